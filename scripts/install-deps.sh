@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs the Debian packages that phongview's build, tests and run need.
+# A no-op when they are all present; as non-root it prints the command to run.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config git
+  python3-glad                      # glad 2 generator: GL 3.3 core loader at configure time
+  libglfw3-dev libglm-dev libimgui-dev libstb-dev
+  libosmesa6-dev libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgl-dev
+  nlohmann-json3-dev libpng-dev zlib1g-dev libtinyobjloader-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev          # libFuzzer and sanitizers
+  xvfb xauth                        # the window test runs under xvfb-run
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "phongview: all build and test packages are installed"
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "phongview: missing packages: ${missing[*]}" >&2
+  echo "run: sudo apt-get update && sudo DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends ${missing[*]}" >&2
+  exit 1
+fi
+
+echo "phongview: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"
