@@ -1,0 +1,12 @@
+# Benchmarks (Google Benchmark) and the baselines the README quotes.
+find_package(benchmark REQUIRED)
+file(GLOB PV_CORE_BENCH CONFIGURE_DEPENDS core_*.cpp)
+if(PV_CORE_BENCH)
+  add_executable(pv_bench_core ${PV_CORE_BENCH})
+  target_link_libraries(pv_bench_core PRIVATE phongview_core benchmark::benchmark pv_warnings)
+endif()
+file(GLOB PV_GL_BENCH CONFIGURE_DEPENDS gl_*.cpp)
+if(PV_GL_BENCH)
+  add_executable(pv_bench_gl ${PV_GL_BENCH})
+  target_link_libraries(pv_bench_gl PRIVATE phongview_gl benchmark::benchmark pv_warnings)
+endif()

@@ -1,0 +1,2 @@
+// phongview's entry point (placeholder).
+int main() { return 0; }

@@ -1,0 +1,1 @@
+// GLFW window context (placeholder until the window work lands).

@@ -1,0 +1,1 @@
+// OSMesa context (placeholder).

@@ -1,0 +1,64 @@
+// The Phong lighting contract on the CPU (SPEC section 2). shaders/phong.glsl
+// is the same function in GLSL; the two take the same parameters, in the
+// same order, so one can be read against the other.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace pv {
+
+using rgb = glm::dvec3;  // linear RGB, channel-wise; values >= 0, may exceed 1
+
+struct PhongMaterial {   // seed symbols in brackets
+  rgb ambient{0.2};      // m_a
+  rgb diffuse{0.8};      // m_d
+  rgb specular{0.5};     // m_s
+  double shininess = 32; // a >= 0; a == 0 means cos^a == 1 wherever lit
+};
+
+struct PhongLight {
+  glm::dvec3 position{2.0, 2.0, 5.0};  // P_i
+  rgb ambient{0.2};                     // l_a
+  rgb diffuse{1.0};                     // l_d
+  rgb specular{1.0};                    // l_s
+};
+
+// Which terms are evaluated (the UI's switches); the default is the contract.
+struct PhongTerms {
+  bool ambient = true;
+  bool diffuse = true;
+  bool specular = true;
+  bool ungated_specular = false;  // teaching toggle: drop the cos_nl > 0 gate
+};
+
+// Everything one light contributes at point O, for the probe and the tests.
+struct PhongLightTerms {
+  glm::dvec3 to_light{0.0};   // L = normalize(P - O); zero when the light is at O
+  glm::dvec3 reflected{0.0};  // R = 2 cos_nl N - L
+  double cos_nl = 0;          // dot(N, L), unclamped
+  double cos_vr = 0;          // max(dot(R, V), 0)
+  rgb ambient{0.0}, diffuse{0.0}, specular{0.0};  // I_a, I_d, I_s
+};
+
+struct PhongDetail {
+  glm::dvec3 normal{0.0};     // N as used (flipped towards V when two-sided)
+  glm::dvec3 to_viewer{0.0};  // V = normalize(E - O)
+  std::vector<PhongLightTerms> lights;
+};
+
+// I at point O with face normal N (unit, or zero for a degenerate face, which
+// gets ambient only), seen from eye E. Returns the unclamped sum over lights.
+rgb phong_shade(const PhongMaterial& m, std::span<const PhongLight> lights,
+                const glm::dvec3& point, const glm::dvec3& normal, const glm::dvec3& eye,
+                bool two_sided, const PhongTerms& terms = {}, PhongDetail* detail = nullptr);
+
+// cos^a with the contract's a == 0 rule (1 wherever lit, also at cos == 0).
+double specular_power(double cos_vr, double shininess);
+
+// 8-bit channel = round(255 * clamp(I, 0, 1)); NaN maps to 0.
+std::uint8_t to_rgb8(double channel);
+
+}  // namespace pv

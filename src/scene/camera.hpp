@@ -1,0 +1,36 @@
+// Perspective camera, the pixel convention (SPEC section 3) and auto-framing.
+#pragma once
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "geometry/polygon_mesh.hpp"
+
+namespace pv {
+
+struct Camera {
+  glm::dvec3 eye{0.0, 0.0, 5.0};
+  glm::dvec3 target{0.0};
+  glm::dvec3 up{0.0, 1.0, 0.0};
+  double fov_y_deg = 45.0;  // vertical field of view, in (0, 180)
+  double near_plane = 0.01;
+  double far_plane = 1000.0;
+};
+
+struct Ray {
+  glm::dvec3 origin;
+  glm::dvec3 direction;  // unit
+};
+
+// The ray through the centre of pixel (x, y) of a width x height image;
+// x from the left, y from the top, sample at (x + 0.5, y + 0.5).
+Ray pixel_ray(const Camera& cam, int width, int height, double x, double y);
+
+// Right-handed view and projection matrices (as glm::lookAt / glm::perspective),
+// with the eye and target taken relative to origin.
+glm::dmat4 view_matrix(const Camera& cam, const glm::dvec3& origin);
+glm::dmat4 projection_matrix(const Camera& cam, double aspect);
+
+// A camera looking down -Z at the bounding box, the whole box in view.
+Camera frame_bounds(const Bounds& b, double fov_y_deg = 45.0);
+
+}  // namespace pv

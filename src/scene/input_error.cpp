@@ -1,0 +1,30 @@
+// Formatting of bad-input errors.
+#include "scene/input_error.hpp"
+
+namespace pv {
+
+static std::string compose(const std::string& file, const std::string& key, const std::string& msg,
+                           int line, int col) {
+  std::string s = file.empty() ? std::string("<command line>") : file;
+  if (line > 0) {
+    s += ":" + std::to_string(line);
+    if (col > 0) s += ":" + std::to_string(col);
+  }
+  s += ": ";
+  if (!key.empty()) s += key + ": ";
+  s += msg;
+  return s;
+}
+
+InputError::InputError(std::string file_, std::string key_path_, std::string message, int line_,
+                       int column_)
+    : std::runtime_error(compose(file_, key_path_, message, line_, column_)),
+      file(std::move(file_)),
+      line(line_),
+      column(column_),
+      key_path(std::move(key_path_)),
+      what_is_wrong(std::move(message)) {}
+
+std::string InputError::formatted() const { return what(); }
+
+}  // namespace pv

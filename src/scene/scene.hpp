@@ -1,0 +1,59 @@
+// The scene model: camera, lights, objects with materials, render settings.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "geometry/polygon_mesh.hpp"
+#include "lighting/phong.hpp"
+#include "scene/camera.hpp"
+
+namespace pv {
+
+struct Transform {
+  glm::dvec3 translate{0.0};
+  glm::dvec3 rotate_deg{0.0};  // applied X, then Y, then Z (extrinsic), after scale
+  glm::dvec3 scale{1.0};       // a negative product flips the winding
+};
+
+struct SceneObject {
+  std::string name;
+  PolygonMesh mesh;           // world space (transform applied), double
+  PhongMaterial material;
+  std::string mesh_path;      // as written in the scene ("" for inline polygons)
+  Transform transform;
+};
+
+enum class ShadingFrequency { Fragment, Vertex, Face };  // Phong, Gouraud, flat
+
+struct RenderSettings {
+  bool two_sided = false;
+  bool show_normals = false;
+  double normals_length = 0.1;  // fraction of the scene's bounding radius
+  ShadingFrequency shading = ShadingFrequency::Fragment;
+  int msaa_samples = 0;         // 0 or 1: none
+};
+
+struct Scene {
+  Camera camera;
+  bool has_camera = false;    // false: framed automatically (SPEC section 3)
+  rgb background{0.1};
+  std::vector<PhongLight> lights;
+  std::vector<SceneObject> objects;
+  RenderSettings render;
+  std::string file;           // where it came from ("" for built-in)
+};
+
+// The seed's chain of three polygons ABCD, CDEF, EFHG, folded so each face
+// has its own normal (also assets/scenes/chain.json).
+Scene default_scene();
+
+// The bounding box of every object.
+Bounds scene_bounds(const Scene& scene);
+
+// The camera the scene uses: its own, or one framing its bounds.
+Camera effective_camera(const Scene& scene);
+
+// Total faces over all objects.
+std::size_t scene_face_count(const Scene& scene);
+
+}  // namespace pv

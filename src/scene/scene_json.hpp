@@ -1,0 +1,35 @@
+// Scene files (JSON, version 1; SPEC section 6) and --set overrides.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace pv {
+
+// One --set PATH=VALUE, as given on the command line.
+struct SceneOverride {
+  std::string path;   // objects[0].material.shininess
+  std::string value;  // JSON text: 64, [1,0,0], true
+};
+
+// Parses "PATH=VALUE"; throws InputError when there is no '='.
+SceneOverride parse_override(const std::string& arg);
+
+// Loads a scene (.json) or a mesh file (.obj .ply .stl .off, which gets the
+// default material, light and a framing camera), applies the overrides and
+// validates. Throws InputError naming the file and the key or line.
+Scene load_scene_file(const std::string& path, const std::vector<SceneOverride>& overrides = {});
+
+// The same for JSON text already in memory; file names it in errors and
+// mesh paths are resolved relative to base_dir.
+Scene load_scene_json(const std::string& text, const std::string& file, const std::string& base_dir,
+                      const std::vector<SceneOverride>& overrides = {});
+
+// Applies overrides to a scene already loaded (the built-in default scene).
+Scene apply_overrides(const Scene& scene, const std::vector<SceneOverride>& overrides);
+
+// Writes the scene as JSON v1 text that load_scene_json reads back to the same scene.
+std::string scene_to_json(const Scene& scene);
+
+}  // namespace pv
