@@ -1,2 +1,60 @@
-// phongview's entry point (placeholder).
-int main() { return 0; }
+// phongview's entry point: dispatches subcommands and is the one place that
+// turns errors into exit statuses and one-line messages.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "context/gl_context.hpp"
+#include "scene/input_error.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage:\n"
+    "  phongview [FILE] [--size WxH] [--frames N] [--screenshot PATH] [--set PATH=VALUE]...\n"
+    "  phongview render FILE -o OUT.png [--size WxH] [--backend auto|osmesa|egl]\n"
+    "                   [--set PATH=VALUE]... [--stats]\n"
+    "  phongview probe  FILE --pixel X,Y [--size WxH] [--set PATH=VALUE]...\n"
+    "  phongview normals FILE [--json]\n"
+    "  phongview bench  [--quick] [--out DIR]\n"
+    "FILE is a scene (.json) or a mesh (.obj .ply .stl .off); without FILE the\n"
+    "built-in default scene (the chain of polygons ABCD, CDEF, EFHG) is shown.\n";
+
+int dispatch(const std::vector<std::string>& argv) {
+  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help")) {
+    std::fputs(kUsage, stdout);
+    return pv::kExitOk;
+  }
+  const std::vector<std::string> rest(argv.size() > 1 ? argv.begin() + 1 : argv.end(), argv.end());
+  if (!argv.empty()) {
+    const std::string& cmd = argv[0];
+    if (cmd == "render") return pv::run_render(rest);
+    if (cmd == "probe") return pv::run_probe(rest);
+    if (cmd == "normals") return pv::run_normals(rest);
+    if (cmd == "bench") return pv::run_bench(rest);
+  }
+  return pv::run_viewer(argv);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    return dispatch(args);
+  } catch (const pv::InputError& e) {
+    std::fprintf(stderr, "phongview: error: %s\n", e.what());
+    return pv::kExitBadInput;
+  } catch (const pv::GlContextError& e) {
+    std::fprintf(stderr, "phongview: error: %s\n", e.what());
+    return pv::kExitNoContext;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "phongview: error: out of memory\n");
+    return pv::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "phongview: error: %s\n", e.what());
+    return 1;
+  }
+}
