@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -32,6 +33,9 @@ class SceneRaycaster {
   std::optional<SurfaceHit> intersect(const Ray& ray, double t_min = 0.0, double t_max = 1e300) const;
   // The unit normal the contract uses for that face (zero if degenerate).
   const glm::dvec3& face_normal(std::size_t object, std::size_t face) const;
+  // The global face id: faces of earlier objects, plus face.
+  std::int64_t global_face_id(std::size_t object, std::size_t face) const;
+  std::size_t triangle_count() const;
 
  private:
   struct Impl;
@@ -48,8 +52,18 @@ struct ReferenceImage {
 struct ReferenceOptions {
   PhongTerms terms{};
   bool honour_near_far = true;  // clip hits outside [near, far] along the view axis like GL does
+  int threads = 0;              // rows are shared among this many threads; 0: one per core
 };
 
 ReferenceImage render_reference(const Scene& scene, int width, int height, const ReferenceOptions& opt = {});
+
+// The same with a raycaster already built for this scene's geometry (the
+// bench renders one geometry under many materials without rebuilding it).
+ReferenceImage render_reference(const Scene& scene, const SceneRaycaster& caster, int width, int height,
+                                const ReferenceOptions& opt = {});
+
+// The t range of a pixel ray whose hits lie within [near, far] of view depth
+// (depth = t * dot(direction, forward)); everything when honour_near_far is off.
+std::pair<double, double> view_depth_range(const Camera& cam, const Ray& ray, bool honour_near_far);
 
 }  // namespace pv

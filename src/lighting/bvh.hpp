@@ -1,0 +1,57 @@
+// A bounding volume hierarchy over triangles, in double, for nearest-hit rays.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "scene/camera.hpp"
+
+namespace pv {
+
+struct BvhTriangle {
+  glm::dvec3 a, b, c;        // corners, in the polygon's winding
+  std::uint32_t object = 0;  // index into scene.objects
+  std::uint32_t face = 0;    // face of that object the triangle was cut from
+};
+
+struct BvhHit {
+  std::size_t triangle = 0;  // index into TriangleBvh::triangles()
+  double t = 0;              // distance along the unit ray
+};
+
+// Built once (median split on the widest centroid axis, <= 4 triangles a
+// leaf); queries are const and may run on several threads at once.
+class TriangleBvh {
+ public:
+  TriangleBvh() = default;
+  explicit TriangleBvh(std::vector<BvhTriangle> triangles);
+
+  // Nearest hit with t in [t_min, t_max]; equal t goes to the lower
+  // (object, face) so the answer does not depend on traversal order.
+  std::optional<BvhHit> intersect(const Ray& ray, double t_min, double t_max) const;
+
+  const std::vector<BvhTriangle>& triangles() const { return tris_; }
+  std::size_t node_count() const { return nodes_.size(); }
+
+ private:
+  struct Node {
+    glm::dvec3 lo{0.0}, hi{0.0};
+    std::uint32_t first = 0;  // leaf: first triangle; interior: left child (right = first + 1)
+    std::uint32_t count = 0;  // triangles in a leaf; 0 for an interior node
+  };
+  void build(std::vector<glm::dvec3>& centroids);
+
+  std::vector<BvhTriangle> tris_;
+  std::vector<Node> nodes_;
+};
+
+// Ray/triangle intersection, both windings, watertight along shared edges:
+// the ray is sheared onto +z and the 2D edge functions are evaluated in double
+// (Woop, Benthin and Wald's formulation), so a ray through an edge shared by
+// two triangles hits at least one of them. Returns t, or nothing.
+std::optional<double> intersect_triangle(const Ray& ray, const glm::dvec3& a, const glm::dvec3& b,
+                                         const glm::dvec3& c, double t_min, double t_max);
+
+}  // namespace pv
