@@ -1,6 +1,7 @@
 # Writes OUT: a C++ file that defines each shader file's text as a string,
-# so the binary needs no shader files at run time. Args: OUT, NAMESPACE, FILES.
+# so the binary needs no shader files at run time. Args: OUT, FILES (|-separated).
 set(body "// Generated from shaders/ by cmake/embed_shaders.cmake; do not edit.\n#include <string_view>\nnamespace pv::shaders {\n")
+string(REPLACE "|" ";" FILES "${FILES}")
 foreach(f ${FILES})
   get_filename_component(name ${f} NAME)
   string(MAKE_C_IDENTIFIER ${name} ident)

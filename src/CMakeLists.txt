@@ -14,11 +14,12 @@ target_compile_definitions(phongview_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 file(GLOB PV_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
   ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 set(PV_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
+string(REPLACE ";" "|" PV_SHADER_LIST "${PV_SHADER_FILES}")
 add_custom_command(OUTPUT ${PV_SHADERS_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${PV_SHADERS_CPP} "-DFILES=${PV_SHADER_FILES}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${PV_SHADERS_CPP} "-DFILES=${PV_SHADER_LIST}"
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   DEPENDS ${PV_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
-  COMMENT "Embedding shaders")
+  COMMENT "Embedding shaders" VERBATIM)
 
 # GL: the only code that includes glad. Render: scene -> buffers -> passes.
 # Context: OSMesa, EGL (GLFW lives with the window in phongview_window).
@@ -37,6 +38,9 @@ target_link_libraries(phongview_window
   PRIVATE pv_warnings PkgConfig::GLFW)
 
 file(GLOB PV_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
-add_executable(phongview ${PV_APP_SOURCES})
-target_link_libraries(phongview PRIVATE phongview_window pv_warnings)
+list(FILTER PV_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(phongview_app STATIC ${PV_APP_SOURCES})
+target_link_libraries(phongview_app PUBLIC phongview_window PRIVATE pv_warnings)
+add_executable(phongview app/main.cpp)
+target_link_libraries(phongview PRIVATE phongview_app pv_warnings)
 set_target_properties(phongview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

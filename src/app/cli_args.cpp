@@ -89,4 +89,8 @@ std::string CliArgs::required_file(const char* command) const {
   return positionals_[0];
 }
 
+std::string CliArgs::optional_file(const char* command) const {
+  return positionals_.empty() ? std::string() : required_file(command);
+}
+
 }  // namespace pv

@@ -27,6 +27,8 @@ class CliArgs {
   std::vector<SceneOverride> overrides() const;
   // Exactly one positional FILE, or an error naming what is missing.
   std::string required_file(const char* command) const;
+  // At most one positional FILE; "" when there is none.
+  std::string optional_file(const char* command) const;
 
  private:
   std::vector<std::pair<std::string, std::string>> options_;

@@ -1,7 +1,73 @@
-// phongview render (placeholder).
+// phongview render FILE -o OUT.png [--size WxH] [--backend ...] [--set ...]... [--stats]
+#include <chrono>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli_args.hpp"
 #include "app/commands.hpp"
+#include "app/scene_input.hpp"
+#include "render/offscreen_render.hpp"
+#include "render/png_write.hpp"
 #include "scene/input_error.hpp"
+
 namespace pv {
-int run_render(const Args&) { throw InputError("", "", "not yet"); }
-int run_probe(const Args&) { throw InputError("", "", "not yet"); }
+
+static double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+static nlohmann::json stats_json(const OffscreenImage& img, double load_ms, double encode_ms) {
+  const RenderStats& s = img.stats;
+  nlohmann::json skipped = nlohmann::json::array();
+  for (const auto& k : s.effects.skipped) skipped.push_back({{"effect", k.effect}, {"reason", k.reason}});
+  return {
+      {"backend", img.backend},
+      {"gl", img.gl_description},
+      {"size", {img.width, img.height}},
+      {"effects", s.effects.needed},
+      {"skipped", skipped},
+      {"variant", s.variant},
+      {"lights", s.effects.light_count},
+      {"cull_back_faces", s.effects.cull_back_faces},
+      {"cull_reason", s.effects.cull_reason},
+      {"faces", s.faces},
+      {"triangles", s.triangles},
+      {"timings_ms",
+       {{"load", load_ms}, {"upload", s.upload_ms}, {"program", s.program_ms}, {"first_frame", img.draw_ms},
+        {"readback", img.readback_ms}, {"encode", encode_ms}}},
+  };
+}
+
+int run_render(const Args& args) {
+  using clock = std::chrono::steady_clock;
+  const CliArgs cli(args, {"-o", "--out", "--size", "--backend", "--set"}, {"--stats"});
+  const std::string file = cli.optional_file("render");  // none: the built-in default scene
+  auto out = cli.value("-o");
+  if (!out) out = cli.value("--out");
+  if (!out) throw InputError("", "-o", "render needs an output file: -o OUT.png");
+  int width = 1280, height = 720;
+  cli.size(width, height);
+  const OffscreenBackend backend = parse_backend(cli.value("--backend").value_or("auto"));
+
+  const auto t0 = clock::now();
+  const Scene scene = load_input_scene(file, cli.overrides());
+  const auto t1 = clock::now();
+  OffscreenSession session(backend, width, height);
+  const OffscreenImage img = session.render(scene);
+  const auto t2 = clock::now();
+  try {
+    write_png(*out, img.width, img.height, 3, img.rgb8.data());
+  } catch (const std::runtime_error& e) {
+    throw InputError(*out, "", "cannot write the PNG (" + std::string(e.what()) + ")");
+  }
+  const auto t3 = clock::now();
+  if (cli.flag("--stats")) {
+    std::printf("%s\n", stats_json(img, ms_between(t0, t1), ms_between(t2, t3)).dump(2).c_str());
+  } else {
+    std::fprintf(stderr, "phongview: rendered %s (%dx%d, %s)\n", out->c_str(), width, height, img.backend.c_str());
+  }
+  return kExitOk;
+}
+
 }  // namespace pv

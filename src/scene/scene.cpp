@@ -17,7 +17,7 @@ Scene default_scene() {
   s.camera.far_plane = 100.0;
   s.background = rgb(0.1);
   PhongLight light;
-  light.position = {1.5, 2.0, 4.0};
+  light.position = {1.0, 1.5, 4.0};
   light.ambient = rgb(0.25);
   light.diffuse = rgb(1.0);
   light.specular = rgb(1.0);

@@ -1,0 +1,83 @@
+// Offscreen framebuffers and read-back.
+#include "gl/framebuffer.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace pv::gl {
+
+OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples, bool float_color)
+    : width_(width), height_(height), samples_(samples > 1 ? samples : 0), float_color_(float_color) {
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples_ = std::min(samples_, static_cast<int>(max_samples));
+  const GLenum format = float_color ? GL_RGBA32F : GL_RGBA8;
+  fbo_ = make_framebuffer();
+  color_ = make_renderbuffer();
+  depth_ = make_renderbuffer();
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
+  glBindRenderbuffer(GL_RENDERBUFFER, color_.get());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.get());
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_.get());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("offscreen framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
+                             " is incomplete");
+  if (samples_ > 0) {
+    resolve_fbo_ = make_framebuffer();
+    resolve_color_ = make_renderbuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.get());
+    glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_.get());
+    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_.get());
+  }
+  PV_GL_CHECK("OffscreenFramebuffer");
+}
+
+void OffscreenFramebuffer::bind_for_drawing() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
+  glViewport(0, 0, width_, height_);
+}
+
+void OffscreenFramebuffer::resolve() {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
+  if (samples_ > 0) {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
+  }
+}
+
+template <typename T>
+static void flip_rows(std::vector<T>& px, int width, int height, int channels) {
+  const std::size_t row = std::size_t(width) * channels;
+  for (int y = 0; y < height / 2; ++y)
+    std::swap_ranges(px.begin() + y * row, px.begin() + (y + 1) * row, px.begin() + (height - 1 - y) * row);
+}
+
+std::vector<std::uint8_t> read_bound_rgb8(int width, int height) {
+  std::vector<std::uint8_t> px(std::size_t(width) * height * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, px.data());
+  flip_rows(px, width, height, 3);  // GL counts rows from the bottom
+  return px;
+}
+
+std::vector<std::uint8_t> OffscreenFramebuffer::read_rgb8() {
+  resolve();
+  return read_bound_rgb8(width_, height_);
+}
+
+std::vector<float> OffscreenFramebuffer::read_rgb_float() {
+  resolve();
+  std::vector<float> px(std::size_t(width_) * height_ * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGB, GL_FLOAT, px.data());
+  flip_rows(px, width_, height_, 3);
+  return px;
+}
+
+}  // namespace pv::gl

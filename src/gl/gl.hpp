@@ -1,0 +1,24 @@
+// The one include of the glad GL 3.3 core loader, plus GL error checking.
+#pragma once
+#include <glad/gl.h>
+
+#include <string>
+
+namespace pv::gl {
+
+// Loads GL entry points through the context's loader; returns false on failure.
+bool load(GLADloadfunc loader);
+
+// "OpenGL 3.3 core: llvmpipe (LLVM 15.0.6, 256 bits)" style description.
+std::string describe_context();
+
+// In debug builds, aborts with the GL error and where it happened.
+void check_error(const char* where);
+
+}  // namespace pv::gl
+
+#ifdef NDEBUG
+#define PV_GL_CHECK(where) ((void)0)
+#else
+#define PV_GL_CHECK(where) ::pv::gl::check_error(where)
+#endif

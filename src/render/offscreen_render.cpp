@@ -1,0 +1,44 @@
+// Offscreen rendering into a framebuffer object and reading it back.
+#include "render/offscreen_render.hpp"
+
+#include <chrono>
+
+#include "gl/framebuffer.hpp"
+
+namespace pv {
+
+OffscreenSession::OffscreenSession(OffscreenBackend backend, int width, int height)
+    : width_(width), height_(height) {
+  context_ = create_offscreen_context(backend, 16, 16);  // drawing goes to our own FBO
+  renderer_ = std::make_unique<Renderer>(context_->loader());
+}
+
+OffscreenSession::~OffscreenSession() {
+  renderer_.reset();  // GL objects go before the context
+  context_.reset();
+}
+
+OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& opt, bool upload) {
+  using clock = std::chrono::steady_clock;
+  context_->make_current();
+  if (upload) renderer_->upload(scene);
+  gl::OffscreenFramebuffer fb(width_, height_, scene.render.msaa_samples);
+  fb.bind_for_drawing();
+  const auto t0 = clock::now();
+  renderer_->draw(scene, effective_camera(scene), width_, height_, opt);
+  glFinish();
+  const auto t1 = clock::now();
+  OffscreenImage img;
+  img.rgb8 = fb.read_rgb8();
+  const auto t2 = clock::now();
+  img.width = width_;
+  img.height = height_;
+  img.backend = context_->backend_name();
+  img.gl_description = renderer_->gl_description();
+  img.stats = renderer_->stats();
+  img.draw_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  img.readback_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  return img;
+}
+
+}  // namespace pv

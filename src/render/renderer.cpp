@@ -1,0 +1,172 @@
+// The renderer's passes: lit geometry with the Phong variant the scene needs,
+// then the normals overlay when it is shown.
+#include "render/renderer.hpp"
+
+#include <chrono>
+#include <string_view>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gl/gl.hpp"
+
+namespace pv::shaders {
+extern const std::string_view phong_glsl, lit_vert, lit_frag, lines_vert, lines_frag;
+}
+
+namespace pv {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+const gl::ProgramSource& lit_source() {
+  static const gl::ProgramSource src{"lit", {shaders::phong_glsl, shaders::lit_vert},
+                                     {shaders::phong_glsl, shaders::lit_frag}};
+  return src;
+}
+
+const gl::ProgramSource& lines_source() {
+  static const gl::ProgramSource src{"lines", {shaders::lines_vert}, {shaders::lines_frag}};
+  return src;
+}
+
+void set_vec3(GLuint prog, const std::string& name, const glm::dvec3& v) {
+  glUniform3f(glGetUniformLocation(prog, name.c_str()), float(v.x), float(v.y), float(v.z));
+}
+
+}  // namespace
+
+gl::ShaderVariantKey lit_variant_key(const EffectSet& e) {
+  auto b = [](bool v) { return std::string(v ? "1" : "0"); };
+  return {{"PV_LIGHT_COUNT", std::to_string(e.light_count)},
+          {"PV_AMBIENT", b(e.ambient)},
+          {"PV_DIFFUSE", b(e.diffuse)},
+          {"PV_SPECULAR", b(e.specular)},
+          {"PV_UNGATED_SPECULAR", b(e.ungated_specular)},
+          {"PV_TWO_SIDED", b(e.two_sided)},
+          {"PV_SHADING", std::to_string(static_cast<int>(e.shading))}};
+}
+
+Renderer::Renderer(GlLoader loader) {
+  if (!gl::load(reinterpret_cast<GLADloadfunc>(loader)))
+    throw GlContextError("could not load GL 3.3 core entry points");
+  gl_description_ = gl::describe_context();
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::upload(const Scene& scene) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Bounds b = scene_bounds(scene);
+  origin_ = b.centre();  // double; every float position is relative to it
+  scene_radius_ = b.empty() ? 1.0 : std::max(b.radius(), 1e-30);
+  meshes_.clear();
+  meshes_.reserve(scene.objects.size());
+  stats_.faces = stats_.triangles = 0;
+  for (const auto& o : scene.objects) {
+    meshes_.emplace_back(o.mesh, origin_);
+    stats_.faces += meshes_.back().face_count();
+    stats_.triangles += meshes_.back().triangle_count();
+  }
+  glFinish();
+  stats_.upload_ms = ms_since(t0);
+}
+
+void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt) {
+  glViewport(0, 0, width, height);
+  const double aspect = double(width) / double(height);
+  view_projection_ = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera, origin_));
+  if (opt.clear) {
+    glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b), 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  draw_lit(scene, camera, opt);
+  if (stats_.effects.normals_overlay) draw_normals_overlay(scene, camera);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  PV_GL_CHECK("Renderer::draw");
+}
+
+void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt) {
+  stats_.effects = analyze_effects(scene, opt.terms, opt.full_shader);
+  const EffectSet& e = stats_.effects;
+  const gl::ShaderVariantKey key = lit_variant_key(e);
+  stats_.variant = gl::describe_key(key);
+  const auto t0 = std::chrono::steady_clock::now();
+  const GLuint prog = programs_.get(lit_source(), key);
+  stats_.program_ms = ms_since(t0);
+  stats_.programs_compiled = programs_.compile_count();
+  glUseProgram(prog);
+  if (e.cull_back_faces) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
+  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
+  set_vec3(prog, "u_eye", camera.eye - origin_);
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const std::string p = "u_lights[" + std::to_string(i) + "].";
+    const PhongLight& l = scene.lights[i];
+    set_vec3(prog, p + "position", l.position - origin_);
+    set_vec3(prog, p + "ambient", l.ambient);
+    set_vec3(prog, p + "diffuse", l.diffuse);
+    set_vec3(prog, p + "specular", l.specular);
+  }
+  for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i) {
+    const PhongMaterial& m = scene.objects[i].material;
+    set_vec3(prog, "u_material.ambient", m.ambient);
+    set_vec3(prog, "u_material.diffuse", m.diffuse);
+    set_vec3(prog, "u_material.specular", m.specular);
+    glUniform1f(glGetUniformLocation(prog, "u_material.shininess"), float(m.shininess));
+    if (e.shading == ShadingFrequency::Face) meshes_[i].ensure_centroids();
+    meshes_[i].draw();
+  }
+}
+
+void Renderer::draw_normals_overlay(const Scene& scene, const Camera& camera) {
+  // One line per face from its centroid along its normal; green when the face
+  // turns its front to the camera, red when its back; degenerate faces get a yellow tick.
+  struct LineVertex { glm::vec3 p, c; };
+  std::vector<LineVertex> lines;
+  const double len = scene.render.normals_length * scene_radius_;
+  for (const auto& m : meshes_) {
+    for (std::size_t f = 0; f < m.face_count(); ++f) {
+      const glm::dvec3 c = m.face_centroids()[f];
+      const FaceNormal& fn = m.face_normals()[f];
+      glm::dvec3 tip = c + fn.normal * len;
+      glm::vec3 colour(1.0f, 0.9f, 0.1f);
+      if (fn.degenerate) tip = c + glm::dvec3(len * 0.2, len * 0.2, 0.0);
+      else colour = glm::dot(fn.normal, camera.eye - c) >= 0.0 ? glm::vec3(0.2f, 0.9f, 0.3f) : glm::vec3(0.95f, 0.2f, 0.2f);
+      lines.push_back({glm::vec3(c - origin_), colour});
+      lines.push_back({glm::vec3(tip - origin_), colour});
+    }
+  }
+  if (!overlay_vao_) {
+    overlay_vao_ = gl::make_vertex_array();
+    overlay_vbo_ = gl::make_buffer();
+    glBindVertexArray(overlay_vao_.get());
+    glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo_.get());
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), reinterpret_cast<const void*>(sizeof(glm::vec3)));
+  }
+  glBindVertexArray(overlay_vao_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo_.get());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(LineVertex)), lines.data(), GL_STREAM_DRAW);
+  const GLuint prog = programs_.get(lines_source(), {});
+  glUseProgram(prog);
+  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
+  glDisable(GL_CULL_FACE);
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size()));
+}
+
+}  // namespace pv

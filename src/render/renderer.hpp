@@ -1,0 +1,75 @@
+// The renderer: scene -> GPU buffers -> passes (lit, normals overlay). It is
+// handed a GL loader and draws into whatever framebuffer is bound; it never
+// knows which context (window, OSMesa, EGL) it runs in.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "context/gl_context.hpp"
+#include "gl/program_cache.hpp"
+#include "render/gpu_mesh.hpp"
+#include "scene/effects.hpp"
+#include "scene/scene.hpp"
+
+namespace pv {
+
+struct FrameOptions {
+  PhongTerms terms{};         // the UI's term switches
+  bool full_shader = false;   // compile every term in (the unspecialised reference)
+  bool clear = true;          // clear to the scene's background first
+};
+
+struct RenderStats {
+  EffectSet effects;
+  std::string variant;        // the lit program's define set
+  std::size_t faces = 0, triangles = 0;
+  double upload_ms = 0;       // normals, triangulation, expansion and buffer upload
+  double program_ms = 0;      // fetching (compiling on first use) the variant
+  int programs_compiled = 0;  // over the renderer's life
+};
+
+class Renderer {
+ public:
+  // Loads GL through the loader of the current context; throws GlContextError.
+  explicit Renderer(GlLoader loader);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Uploads the scene's geometry (call again when geometry changes; materials,
+  // lights and camera are read at every draw).
+  void upload(const Scene& scene);
+  // Draws the uploaded geometry with the scene's parameters into the bound
+  // framebuffer, whose size is width x height.
+  void draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt = {});
+
+  const RenderStats& stats() const { return stats_; }
+  const std::string& gl_description() const { return gl_description_; }
+  gl::ProgramCache& programs() { return programs_; }
+  const glm::dvec3& origin() const { return origin_; }  // vertex positions are relative to it
+  const std::vector<GpuMesh>& meshes() const { return meshes_; }
+  // The view-projection matrix of the last draw, relative to origin().
+  const glm::mat4& view_projection() const { return view_projection_; }
+
+ private:
+  void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt);
+  void draw_normals_overlay(const Scene& scene, const Camera& camera);
+
+  std::string gl_description_;
+  gl::ProgramCache programs_;
+  std::vector<GpuMesh> meshes_;
+  glm::dvec3 origin_{0.0};
+  double scene_radius_ = 1.0;
+  glm::mat4 view_projection_{1.0f};
+  RenderStats stats_;
+  gl::VertexArray overlay_vao_;
+  gl::Buffer overlay_vbo_;
+};
+
+// The lit program's define set for an effect set (also shown by --stats).
+gl::ShaderVariantKey lit_variant_key(const EffectSet& effects);
+
+}  // namespace pv

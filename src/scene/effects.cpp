@@ -1,0 +1,60 @@
+// Deriving the effects a scene needs from its materials, lights and settings.
+#include "scene/effects.hpp"
+
+namespace pv {
+
+static bool nonzero(const rgb& c) { return c.r > 0.0 || c.g > 0.0 || c.b > 0.0; }
+
+// A term is needed when some object's material colour and some light's colour
+// for that term are both non-zero in a common channel.
+template <typename MaterialColour, typename LightColour>
+static bool term_can_be_nonzero(const Scene& s, MaterialColour mc, LightColour lc) {
+  for (const auto& o : s.objects)
+    for (const auto& l : s.lights)
+      if (nonzero(mc(o.material) * lc(l))) return true;
+  return false;
+}
+
+static void decide(EffectSet& e, bool& flag, const char* name, bool switched_on, bool can_be_nonzero,
+                   bool full_shader, const char* zero_reason) {
+  if (full_shader) {
+    flag = true;
+  } else if (!switched_on) {
+    flag = false;
+    e.skipped.push_back({name, "switched off"});
+  } else if (!can_be_nonzero) {
+    flag = false;
+    e.skipped.push_back({name, zero_reason});
+  } else {
+    flag = true;
+  }
+  if (flag) e.needed.push_back(name);
+}
+
+EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_shader) {
+  EffectSet e;
+  e.light_count = static_cast<int>(s.lights.size());
+  const bool any = !s.objects.empty() && !s.lights.empty();
+  const char* why = any ? "every material or light colour for this term is 0" : "no objects or no lights";
+  decide(e, e.ambient, "ambient", terms.ambient,
+         term_can_be_nonzero(s, [](auto& m) { return m.ambient; }, [](auto& l) { return l.ambient; }), full_shader, why);
+  decide(e, e.diffuse, "diffuse", terms.diffuse,
+         term_can_be_nonzero(s, [](auto& m) { return m.diffuse; }, [](auto& l) { return l.diffuse; }), full_shader, why);
+  decide(e, e.specular, "specular", terms.specular,
+         term_can_be_nonzero(s, [](auto& m) { return m.specular; }, [](auto& l) { return l.specular; }), full_shader,
+         why);
+  e.ungated_specular = e.specular && terms.ungated_specular;
+  e.two_sided = s.render.two_sided;
+  if (e.two_sided) e.needed.push_back("two-sided");
+  e.shading = s.render.shading;
+  e.msaa_samples = s.render.msaa_samples > 1 ? s.render.msaa_samples : 0;
+  if (e.msaa_samples) e.needed.push_back("msaa");
+  e.normals_overlay = s.render.show_normals && !s.objects.empty();
+  if (e.normals_overlay) e.needed.push_back("normals-overlay");
+  else e.skipped.push_back({"normals-overlay", "not shown"});
+  e.cull_back_faces = false;
+  e.cull_reason = "culling not proven safe for this scene";
+  return e;
+}
+
+}  // namespace pv
