@@ -16,7 +16,7 @@ gtest_discover_tests(pv_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 file(GLOB PV_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp)
 if(PV_RENDER_TESTS)
   add_executable(pv_render_tests ${PV_RENDER_TESTS})
-  target_link_libraries(pv_render_tests PRIVATE phongview_gl GTest::gtest_main pv_warnings)
+  target_link_libraries(pv_render_tests PRIVATE phongview_app GTest::gtest_main pv_warnings)
   target_compile_definitions(pv_render_tests PRIVATE PV_TEST_DATA="${PV_TEST_DATA}"
     PV_ASSETS="${PV_ASSETS}" PV_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/render_out")
   gtest_discover_tests(pv_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
