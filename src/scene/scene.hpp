@@ -9,6 +9,9 @@
 
 namespace pv {
 
+// Lights a scene may have: the shader's light array has this compile-time size.
+inline constexpr std::size_t kMaxLights = 8;
+
 struct Transform {
   glm::dvec3 translate{0.0};
   glm::dvec3 rotate_deg{0.0};  // applied X, then Y, then Z (extrinsic), after scale
@@ -20,6 +23,7 @@ struct SceneObject {
   PolygonMesh mesh;           // world space (transform applied), double
   PhongMaterial material;
   std::string mesh_path;      // as written in the scene ("" for inline polygons)
+  std::string mesh_file;      // mesh_path resolved against the scene's directory
   Transform transform;
 };
 

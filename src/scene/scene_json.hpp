@@ -29,7 +29,14 @@ Scene load_scene_json(const std::string& text, const std::string& file, const st
 // Applies overrides to a scene already loaded (the built-in default scene).
 Scene apply_overrides(const Scene& scene, const std::vector<SceneOverride>& overrides);
 
-// Writes the scene as JSON v1 text that load_scene_json reads back to the same scene.
+// Writes the scene as JSON v1 text that load_scene_json reads back to the same
+// scene. Polygon objects are written as polygons in world space (their
+// transform already applied, so none is written); mesh objects as their mesh
+// path plus transform, the path as it was written in the scene.
 std::string scene_to_json(const Scene& scene);
+
+// The same, with each mesh path rewritten relative to save_dir, the directory
+// the text will be saved in ("save scene as").
+std::string scene_to_json(const Scene& scene, const std::string& save_dir);
 
 }  // namespace pv
