@@ -1,5 +1,6 @@
 // Flat face normals: one unit vector per polygon, oriented by its winding.
 #pragma once
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -23,14 +24,51 @@ const char* normal_method_name(NormalMethod m);
 struct FaceNormal {
   glm::dvec3 normal{0.0};  // unit, or exactly zero when degenerate
   bool degenerate = true;
+  bool non_finite = false;  // a coordinate is NaN or Inf (then degenerate too)
 };
 
-// The normal of one polygon given by its points, in winding order.
+// A face is degenerate when its vector area is at most this many units of
+// double rounding (times its vertex count) relative to its size squared:
+// |A| <= kDegenerateUlps * n * eps * s^2, s = the largest coordinate of the
+// face relative to its centroid. Larger areas are resolved to about 1e-12 rad.
+constexpr double kDegenerateUlps = 16.0;
+
+// A face is non-planar when a vertex lies farther than this fraction of the
+// face's diameter (its bounding-box diagonal) from the plane through its
+// centroid with its Newell normal.
+constexpr double kNonPlanarTolerance = 1e-5;
+
+// The normal of one polygon given by its points, in winding order. A last
+// point equal to the first is ignored (the same polygon, closed explicitly).
 FaceNormal polygon_normal(std::span<const glm::dvec3> pts,
                           NormalMethod method = NormalMethod::NewellDouble);
+
+// Newell's normal of a triangle in double: the fast path that polygon_normal
+// and the flat vertex buffer share. About A, Newell's sum reduces to (B-A)x(C-A).
+FaceNormal triangle_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
 
 // One normal per face of the mesh, in face order.
 std::vector<FaceNormal> face_normals(const PolygonMesh& mesh,
                                      NormalMethod method = NormalMethod::NewellDouble);
+
+// The number of points of a polygon once a closing point equal to the first
+// is dropped.
+std::size_t open_point_count(std::span<const glm::dvec3> pts);
+
+// Largest distance of a vertex from the plane (centroid, normal), divided by
+// the face's bounding-box diagonal; 0 for degenerate faces.
+double polygon_non_planarity(std::span<const glm::dvec3> pts, const glm::dvec3& normal);
+
+// True when the polygon, seen along its normal, turns the same way at every
+// vertex (collinear vertices allowed) and winds once: a fan then covers it.
+bool polygon_is_convex(std::span<const glm::dvec3> pts, const glm::dvec3& normal);
+
+// Face indices (ascending) of the degenerate, non-planar and concave faces.
+struct FaceClassification {
+  std::vector<std::uint32_t> degenerate;
+  std::vector<std::uint32_t> non_planar;  // non-degenerate faces only
+  std::vector<std::uint32_t> concave;     // non-degenerate faces only
+};
+FaceClassification classify_faces(const PolygonMesh& mesh, std::span<const FaceNormal> normals);
 
 }  // namespace pv

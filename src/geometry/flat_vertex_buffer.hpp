@@ -25,6 +25,10 @@ struct FlatVertexBuffer {
 };
 
 // Computes face normals, triangulates every polygon and expands to flat vertices.
+// Triangle meshes take a fast path (two threads above 200k faces) that keeps
+// one triangle per face, collapsing a face with NaN/Inf coordinates to a zero
+// triangle; other meshes drop such faces. A degenerate face is drawn with a
+// zero normal (ambient only). Reusing out at the same size allocates nothing.
 void build_flat_vertex_buffer(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out,
                               NormalMethod method = NormalMethod::NewellDouble);
 

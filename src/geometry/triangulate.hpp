@@ -8,8 +8,11 @@
 
 namespace pv {
 
-// Appends triangles (triples of indices into pts) covering the polygon.
-// normal is the polygon's unit normal (defines the plane and the winding).
+// Appends triangles (triples of indices into pts) covering the polygon, each
+// wound like the polygon about normal (its unit normal: plane and winding).
+// Convex polygons are fanned; others are ear-clipped in the plane seen along
+// the normal, so concave polygons keep their notches. Repeated and collinear
+// vertices add no triangles; a degenerate face (zero normal) is fanned.
 // Returns the number of triangles appended.
 std::size_t triangulate_polygon(std::span<const glm::dvec3> pts, const glm::dvec3& normal,
                                 std::vector<std::uint32_t>& out);

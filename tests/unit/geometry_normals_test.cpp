@@ -1,0 +1,197 @@
+// Face normals: hand-derived cases, hard cases with angular error bounds,
+// non-finite input, and scale extremes.
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "geometry/face_normals.hpp"
+#include "geometry/flat_vertex_buffer.hpp"
+
+namespace pv {
+namespace {
+
+using P = std::vector<glm::dvec3>;
+
+// Angle between two unit vectors, accurate for small angles: atan2(|a x b|, a.b).
+double angle(const glm::dvec3& a, const glm::dvec3& b) {
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+TEST(GeometryNormals, UnitRightTriangleIsExactlyZ) {
+  const P t = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  for (auto m : {NormalMethod::TriangleFloat, NormalMethod::TriangleDouble, NormalMethod::TriangleKahan,
+                 NormalMethod::NewellFloat, NormalMethod::NewellDouble}) {
+    const FaceNormal n = polygon_normal(t, m);
+    EXPECT_FALSE(n.degenerate) << normal_method_name(m);
+    EXPECT_EQ(n.normal, glm::dvec3(0, 0, 1)) << normal_method_name(m);
+  }
+}
+
+TEST(GeometryNormals, QuadWithCollinearFirstPoints) {
+  // (0,0),(1,0),(2,0) are collinear: the triangle method has no area there.
+  const P q = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 0}};
+  const FaceNormal n = polygon_normal(q);
+  EXPECT_FALSE(n.degenerate);
+  EXPECT_EQ(n.normal, glm::dvec3(0, 0, 1));  // only z terms in the Newell sum
+  EXPECT_TRUE(polygon_normal(q, NormalMethod::TriangleDouble).degenerate);
+  EXPECT_TRUE(polygon_normal(q, NormalMethod::TriangleFloat).degenerate);
+}
+
+TEST(GeometryNormals, LShapeListedAtItsReflexCorner) {
+  // The L (0,0),(2,0),(2,1),(1,1),(1,2),(0,2) is counter-clockwise (+z);
+  // listed from (2,1) the second point (1,1) is the reflex corner, where
+  // (B-A)x(C-A) = (-1,0,0)x(-1,1,0) = (0,0,-1): the wrong side.
+  const P l = {{2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}, {0, 0, 0}, {2, 0, 0}};
+  EXPECT_EQ(polygon_normal(l).normal, glm::dvec3(0, 0, 1));
+  EXPECT_EQ(polygon_normal(l, NormalMethod::TriangleDouble).normal, glm::dvec3(0, 0, -1));
+  EXPECT_FALSE(polygon_is_convex(l, {0, 0, 1}));
+  EXPECT_EQ(polygon_non_planarity(l, {0, 0, 1}), 0.0);
+}
+
+TEST(GeometryNormals, NonPlanarQuadIndependentOfStart) {
+  // For a quad Newell's sum is the cross product of the diagonals:
+  // (p2-p0) x (p3-p1) = (1,1,1) x (-1,1,0) = (-1,-1,2), whichever vertex is first.
+  const P q = {{0, 0, 0}, {1, 0, 0}, {1, 1, 1}, {0, 1, 0}};
+  const glm::dvec3 exact = glm::dvec3(-1, -1, 2) / std::sqrt(6.0);
+  for (int r = 0; r < 4; ++r) {
+    P rot;
+    for (int i = 0; i < 4; ++i) rot.push_back(q[(r + i) % 4]);
+    const FaceNormal n = polygon_normal(rot);
+    EXPECT_LT(angle(n.normal, exact), 1e-15) << "rotation " << r;
+    // Each vertex is 1/(2 sqrt 6) from the plane; the bbox diagonal is sqrt 3.
+    EXPECT_NEAR(polygon_non_planarity(rot, n.normal), 1.0 / (2 * std::sqrt(6.0) * std::sqrt(3.0)), 1e-15);
+  }
+}
+
+TEST(GeometryNormals, BowTieIsDegenerate) {
+  // Shoelace: 0 - 1 + 1 + 0 = 0: the two lobes cancel.
+  const FaceNormal n = polygon_normal(P{{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}});
+  EXPECT_TRUE(n.degenerate);
+  EXPECT_EQ(n.normal, glm::dvec3(0.0));
+}
+
+TEST(GeometryNormals, RepeatedClosingVertexIsDropped) {
+  const P open = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}};
+  P closed = open;
+  closed.push_back(open[0]);
+  EXPECT_EQ(open_point_count(closed), 4u);
+  EXPECT_EQ(polygon_normal(closed).normal, polygon_normal(open).normal);
+  EXPECT_EQ(polygon_normal(closed).normal, glm::dvec3(0, 0, 1));
+  EXPECT_TRUE(polygon_is_convex(closed, {0, 0, 1}));
+  // Fewer than three distinct points: degenerate.
+  EXPECT_TRUE(polygon_normal(P{{0, 0, 0}, {1, 0, 0}, {0, 0, 0}}).degenerate);
+  EXPECT_TRUE(polygon_normal(P{{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0, 0, 0}}).degenerate);
+}
+
+TEST(GeometryNormals, MetreTriangleFarFromOrigin) {
+  // Edges (1,0,0) and (0,1,1) at 1e7: exact normal (0,-1,1)/sqrt 2; every
+  // coordinate (1e7 + 1) is exact in double.
+  const double o = 1e7;
+  const P t = {{o, o, o}, {o + 1, o, o}, {o, o + 1, o + 1}};
+  const glm::dvec3 exact = glm::dvec3(0, -1, 1) / std::sqrt(2.0);
+  const double err = angle(polygon_normal(t).normal, exact);
+  EXPECT_LT(err, 1e-5);
+  const FaceNormal f = polygon_normal(t, NormalMethod::TriangleFloat);
+  std::printf("metre triangle at 1e7: newell-double error %.3g rad, triangle-float %s %.3g rad\n", err,
+              f.degenerate ? "degenerate" : "valid", f.degenerate ? 0.0 : angle(f.normal, exact));
+}
+
+TEST(GeometryNormals, SliverFarOut) {
+  // Base (1000,1000,1000)-(1001,1000,1000), apex at the midpoint raised by
+  // h = 2^-24 in y and z (8.4e-8 off the base); (B-A)x(C-A) = (0,-h,h).
+  const double h = std::ldexp(1.0, -24), o = 1000.0;
+  const P t = {{o, o, o}, {o + 1, o, o}, {o + 0.5, o + h, o + h}};
+  const glm::dvec3 exact = glm::dvec3(0, -1, 1) / std::sqrt(2.0);
+  const FaceNormal n = polygon_normal(t);
+  ASSERT_FALSE(n.degenerate);
+  const double err = angle(n.normal, exact);
+  EXPECT_LT(err, 1e-5);
+  const FaceNormal f = polygon_normal(t, NormalMethod::TriangleFloat);
+  std::printf("sliver at 1000: newell-double error %.3g rad, triangle-float %s\n", err,
+              f.degenerate ? "degenerate" : "valid");
+}
+
+TEST(GeometryNormals, TinyAndHugeTriangles) {
+  for (double s : {1e-20, 1e20, 1e-200, 1e200, 1e-300, 1e300}) {
+    const P right = {{0, 0, 0}, {s, 0, 0}, {0, s, 0}};
+    const FaceNormal a = polygon_normal(right);
+    ASSERT_FALSE(a.degenerate) << s;
+    EXPECT_LT(angle(a.normal, {0, 0, 1}), 1e-15) << s;
+    // A well-shaped quad through the three axis points: normal (1,1,1)/sqrt 3.
+    const P q = {{s, 0, 0}, {0.5 * s, 0.5 * s, 0}, {0, s, 0}, {0, 0, s}};
+    const FaceNormal b = polygon_normal(q);
+    ASSERT_FALSE(b.degenerate) << s;
+    EXPECT_LT(angle(b.normal, glm::dvec3(1, 1, 1) / std::sqrt(3.0)), 1e-15) << s;
+  }
+}
+
+TEST(GeometryNormals, NonFiniteCoordinatesAreFlagged) {
+  const double nan = std::nan(""), inf = INFINITY;
+  for (double bad : {nan, inf, -inf}) {
+    for (std::size_t n : {3u, 4u}) {
+      P p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+      p.resize(n);
+      p[1].y = bad;
+      const FaceNormal f = polygon_normal(p);
+      EXPECT_TRUE(f.degenerate);
+      EXPECT_TRUE(f.non_finite);
+      EXPECT_EQ(f.normal, glm::dvec3(0.0));
+      for (auto m : {NormalMethod::TriangleFloat, NormalMethod::TriangleKahan, NormalMethod::NewellFloat})
+        EXPECT_TRUE(polygon_normal(p, m).degenerate);
+    }
+  }
+}
+
+TEST(GeometryNormals, NothingNonFiniteReachesTheVertexBuffer) {
+  for (bool quads : {false, true}) {
+    PolygonMesh m;
+    const double nan = std::nan("");
+    const std::vector<glm::dvec3> good = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    std::vector<glm::dvec3> bad = good;
+    bad[2].x = nan;
+    m.add_polygon(std::span(good).first(quads ? 4 : 3));
+    m.add_polygon(std::span(bad).first(quads ? 4 : 3));
+    FlatVertexBuffer buf;
+    build_flat_vertex_buffer(m, {0, 0, 0}, buf);
+    ASSERT_EQ(buf.face_normals.size(), 2u);
+    EXPECT_TRUE(buf.face_normals[1].non_finite);
+    for (const auto& v : buf.vertices)
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_TRUE(std::isfinite(v.position[k]));
+        EXPECT_TRUE(std::isfinite(v.normal[k]));
+      }
+    EXPECT_EQ(buf.vertices[0].normal, glm::vec3(0, 0, 1));
+  }
+}
+
+TEST(GeometryNormals, ClassificationByIndex) {
+  PolygonMesh m;
+  m.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});                                         // 0 fine
+  m.add_polygon(P{{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}});                              // 1 bow-tie
+  m.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {1, 1, 1}, {0, 1, 0}});                              // 2 non-planar
+  m.add_polygon(P{{2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}, {0, 0, 0}, {2, 0, 0}});        // 3 concave
+  m.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {1, 1, 1e-9}, {0, 1, 0}});                           // 4 planar enough
+  const auto normals = face_normals(m);
+  const FaceClassification c = classify_faces(m, normals);
+  EXPECT_EQ(c.degenerate, std::vector<std::uint32_t>{1});
+  EXPECT_EQ(c.non_planar, std::vector<std::uint32_t>{2});
+  EXPECT_EQ(c.concave, std::vector<std::uint32_t>{3});
+}
+
+TEST(GeometryNormals, StarPentagramIsNotConvex) {
+  // Every turn of a pentagram is the same way, but it winds twice.
+  P star;
+  for (int i = 0; i < 5; ++i) {
+    const double a = 2 * M_PI * (2 * i) / 5;
+    star.push_back({std::cos(a), std::sin(a), 0});
+  }
+  const FaceNormal n = polygon_normal(star);
+  ASSERT_FALSE(n.degenerate);
+  EXPECT_FALSE(polygon_is_convex(star, n.normal));
+}
+
+}  // namespace
+}  // namespace pv

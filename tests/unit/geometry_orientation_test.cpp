@@ -1,0 +1,128 @@
+// Orientation: a cube (consistent, one face flipped, inverted), a Moebius
+// strip (non-orientable), components and boundary edges.
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "geometry/orientation.hpp"
+
+namespace pv {
+namespace {
+
+// The unit cube with outward (counter-clockwise seen from outside) quads.
+PolygonMesh cube() {
+  PolygonMesh m;
+  for (int i = 0; i < 8; ++i) m.positions.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+  const std::uint32_t f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                 {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : f) m.add_face(q);
+  return m;
+}
+
+void flip_face(PolygonMesh& m, std::size_t f) {
+  std::reverse(m.face_indices.begin() + m.face_offsets[f], m.face_indices.begin() + m.face_offsets[f + 1]);
+}
+
+TEST(GeometryOrientation, CubeIsClosedAndOutward) {
+  const PolygonMesh m = cube();
+  EXPECT_DOUBLE_EQ(signed_volume6(m, {0, 1, 2, 3, 4, 5}), 6.0);  // 6 * unit volume
+  const OrientationReport r = analyze_orientation(m);
+  EXPECT_EQ(r.edges, 12u);
+  EXPECT_EQ(r.inconsistent_edges, 0u);
+  EXPECT_EQ(r.boundary_edges, 0u);
+  EXPECT_EQ(r.non_manifold_edges, 0u);
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_TRUE(r.closed_and_consistent);
+  EXPECT_TRUE(r.closed_consistent_outward);
+  EXPECT_TRUE(r.inconsistent_faces.empty());
+}
+
+TEST(GeometryOrientation, FlippedFaceIsReportedAndFixed) {
+  PolygonMesh m = cube();
+  flip_face(m, 3);
+  const OrientationReport r = analyze_orientation(m);
+  EXPECT_EQ(r.inconsistent_edges, 4u);  // the flipped quad's four edges
+  EXPECT_FALSE(r.closed_and_consistent);
+  // The flipped face and its four neighbours (all but the opposite face 2).
+  EXPECT_EQ(r.inconsistent_faces, (std::vector<std::uint32_t>{0, 1, 3, 4, 5}));
+  const ReorientResult fix = reorient_components(m, OrientPolicy::Majority);
+  EXPECT_EQ(fix.flipped_faces, 1u);
+  EXPECT_EQ(fix.non_orientable_components, 0u);
+  EXPECT_TRUE(analyze_orientation(m).closed_consistent_outward);
+  EXPECT_EQ(m.face(3)[0], 2u);  // face 3 reversed back: 3 7 6 2 or a rotation of 2 6 7 3
+}
+
+TEST(GeometryOrientation, InvertedCubeTurnsOutward) {
+  PolygonMesh m = cube();
+  for (std::size_t f = 0; f < 6; ++f) flip_face(m, f);
+  EXPECT_TRUE(analyze_orientation(m).closed_and_consistent);
+  EXPECT_FALSE(analyze_orientation(m).closed_consistent_outward);
+  EXPECT_EQ(reorient_components(m, OrientPolicy::Majority).flipped_faces, 0u);  // already consistent
+  EXPECT_EQ(reorient_components(m, OrientPolicy::Outward).flipped_faces, 6u);
+  EXPECT_TRUE(analyze_orientation(m).closed_consistent_outward);
+}
+
+TEST(GeometryOrientation, MoebiusStripIsNonOrientable) {
+  // Quads (t_i, b_i, b_i+1, t_i+1) around a loop, the last one joined with
+  // a half twist: (t_n-1, b_n-1, t_0, b_0). Its edge t0-b0 runs the same way as
+  // quad 0's, and no choice of flips can fix every edge.
+  constexpr std::uint32_t n = 8;
+  PolygonMesh m;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    m.positions.push_back({std::cos(a), std::sin(a), 0.2});   // t_i = 2i
+    m.positions.push_back({std::cos(a), std::sin(a), -0.2});  // b_i = 2i+1
+  }
+  for (std::uint32_t i = 0; i + 1 < n; ++i) {
+    const std::uint32_t q[4] = {2 * i, 2 * i + 1, 2 * i + 3, 2 * i + 2};
+    m.add_face(q);
+  }
+  const std::uint32_t last[4] = {2 * n - 2, 2 * n - 1, 0, 1};
+  m.add_face(last);
+  const OrientationReport r = analyze_orientation(m);
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_EQ(r.non_orientable_components, 1u);
+  EXPECT_EQ(r.inconsistent_edges, 1u);
+  EXPECT_EQ(r.boundary_edges, 2u * n);  // one boundary loop of length 2n
+  const ReorientResult fix = reorient_components(m);
+  EXPECT_EQ(fix.non_orientable_components, 1u);
+  EXPECT_EQ(fix.flipped_faces, 0u);
+}
+
+TEST(GeometryOrientation, ComponentsAndOneComponentOnly) {
+  PolygonMesh m = cube();
+  PolygonMesh c2 = cube();
+  const auto base = static_cast<std::uint32_t>(m.positions.size());
+  for (auto p : c2.positions) m.positions.push_back(p + glm::dvec3(5, 0, 0));
+  for (std::size_t f = 0; f < 6; ++f) {
+    std::vector<std::uint32_t> idx;
+    for (auto i : c2.face(f)) idx.push_back(i + base);
+    m.add_face(idx);
+  }
+  flip_face(m, 0);
+  flip_face(m, 7);
+  EXPECT_EQ(analyze_orientation(m).components, 2u);
+  EXPECT_EQ(reorient_components(m, OrientPolicy::Outward, 1u).flipped_faces, 1u);  // face 7 only
+  const OrientationReport r = analyze_orientation(m);
+  EXPECT_EQ(r.inconsistent_edges, 4u);  // face 0 untouched
+  EXPECT_EQ(r.face_component[0], 0u);
+  EXPECT_EQ(r.face_component[11], 1u);
+}
+
+TEST(GeometryOrientation, OpenPatchKeepsMajority) {
+  // Two triangles of a square sharing the diagonal, the second one flipped.
+  PolygonMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const std::uint32_t a[3] = {0, 1, 2}, b[3] = {0, 3, 2};
+  m.add_face(a);
+  m.add_face(b);
+  const OrientationReport r = analyze_orientation(m);
+  EXPECT_EQ(r.inconsistent_edges, 1u);
+  EXPECT_EQ(r.boundary_edges, 4u);
+  EXPECT_EQ(reorient_components(m).flipped_faces, 1u);
+  EXPECT_EQ(analyze_orientation(m).inconsistent_edges, 0u);
+}
+
+}  // namespace
+}  // namespace pv
