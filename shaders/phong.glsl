@@ -67,3 +67,22 @@ vec3 phong_shade(PhongMaterial m, vec3 point, vec3 normal, vec3 eye) {
 #endif
   return total;
 }
+
+#if PV_VIEW != 0 && PV_LIGHT_COUNT > 0
+// For the false-colour views: x = cos(N, L), y = cos(V, R), z = the specular
+// factor (gated, with the a == 0 rule) of light i, as phong_shade computes them.
+vec3 phong_cosines(int i, PhongMaterial m, vec3 point, vec3 normal, vec3 eye) {
+  vec3 V = safe_normalize(eye - point);
+  vec3 N = normal;
+#if PV_TWO_SIDED
+  if (dot(N, V) < 0.0) N = -N;
+#endif
+  vec3 L = safe_normalize(u_lights[i].position - point);
+  if (dot(N, N) == 0.0 || dot(L, L) == 0.0) return vec3(0.0);
+  float cos_nl = dot(N, L);
+  vec3 R = 2.0 * cos_nl * N - L;
+  float cos_vr = max(dot(R, V), 0.0);
+  float f = cos_nl > 0.0 ? specular_power(cos_vr, m.shininess) : 0.0;
+  return vec3(cos_nl, cos_vr, f);
+}
+#endif

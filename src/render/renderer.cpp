@@ -38,15 +38,18 @@ void set_vec3(GLuint prog, const std::string& name, const glm::dvec3& v) {
 
 }  // namespace
 
-gl::ShaderVariantKey lit_variant_key(const EffectSet& e) {
+gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view) {
   auto b = [](bool v) { return std::string(v ? "1" : "0"); };
-  return {{"PV_LIGHT_COUNT", std::to_string(e.light_count)},
+  gl::ShaderVariantKey key{{"PV_LIGHT_COUNT", std::to_string(e.light_count)},
           {"PV_AMBIENT", b(e.ambient)},
           {"PV_DIFFUSE", b(e.diffuse)},
           {"PV_SPECULAR", b(e.specular)},
           {"PV_UNGATED_SPECULAR", b(e.ungated_specular)},
           {"PV_TWO_SIDED", b(e.two_sided)},
           {"PV_SHADING", std::to_string(static_cast<int>(e.shading))}};
+  if (view != ViewMode::Lit) key["PV_VIEW"] = std::to_string(static_cast<int>(view));
+  else key["PV_VIEW"] = "0";
+  return key;
 }
 
 Renderer::Renderer(GlLoader loader) {
@@ -96,7 +99,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
 void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt) {
   stats_.effects = analyze_effects(scene, opt.terms, opt.full_shader);
   const EffectSet& e = stats_.effects;
-  const gl::ShaderVariantKey key = lit_variant_key(e);
+  const gl::ShaderVariantKey key = lit_variant_key(e, opt.view);
   stats_.variant = gl::describe_key(key);
   const auto t0 = std::chrono::steady_clock::now();
   const GLuint prog = programs_.get(lit_source(), key);
@@ -112,6 +115,7 @@ void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOpt
   }
   glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
   set_vec3(prog, "u_eye", camera.eye - origin_);
+  glUniform1i(glGetUniformLocation(prog, "u_view_light"), opt.view_light);
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const std::string p = "u_lights[" + std::to_string(i) + "].";
     const PhongLight& l = scene.lights[i];

@@ -16,8 +16,13 @@
 
 namespace pv {
 
+// What the lit pass shows: the image, or one quantity of the formula.
+enum class ViewMode { Lit = 0, CosNL = 1, CosVR = 2, SpecularFactor = 3, Saturation = 4 };
+
 struct FrameOptions {
   PhongTerms terms{};         // the UI's term switches
+  ViewMode view = ViewMode::Lit;
+  int view_light = 0;         // the light whose cosines the false-colour views show
   bool full_shader = false;   // compile every term in (the unspecialised reference)
   bool clear = true;          // clear to the scene's background first
 };
@@ -70,6 +75,6 @@ class Renderer {
 };
 
 // The lit program's define set for an effect set (also shown by --stats).
-gl::ShaderVariantKey lit_variant_key(const EffectSet& effects);
+gl::ShaderVariantKey lit_variant_key(const EffectSet& effects, ViewMode view = ViewMode::Lit);
 
 }  // namespace pv
