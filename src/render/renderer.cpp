@@ -11,7 +11,7 @@
 #include "gl/gl.hpp"
 
 namespace pv::shaders {
-extern const std::string_view phong_glsl, lit_vert, lit_frag, lines_vert, lines_frag;
+extern const std::string_view phong_glsl, lit_vert, lit_frag;
 }
 
 namespace pv {
@@ -24,11 +24,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 const gl::ProgramSource& lit_source() {
   static const gl::ProgramSource src{"lit", {shaders::phong_glsl, shaders::lit_vert},
                                      {shaders::phong_glsl, shaders::lit_frag}};
-  return src;
-}
-
-const gl::ProgramSource& lines_source() {
-  static const gl::ProgramSource src{"lines", {shaders::lines_vert}, {shaders::lines_frag}};
   return src;
 }
 
@@ -90,7 +85,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   draw_lit(scene, camera, opt);
-  if (stats_.effects.normals_overlay) draw_normals_overlay(scene, camera);
+  if (stats_.effects.normals_overlay) normals_overlay_.draw(*this, scene, camera);
   glBindVertexArray(0);
   glUseProgram(0);
   PV_GL_CHECK("Renderer::draw");
@@ -133,44 +128,6 @@ void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOpt
     if (e.shading == ShadingFrequency::Face) meshes_[i].ensure_centroids();
     meshes_[i].draw();
   }
-}
-
-void Renderer::draw_normals_overlay(const Scene& scene, const Camera& camera) {
-  // One line per face from its centroid along its normal; green when the face
-  // turns its front to the camera, red when its back; degenerate faces get a yellow tick.
-  struct LineVertex { glm::vec3 p, c; };
-  std::vector<LineVertex> lines;
-  const double len = scene.render.normals_length * scene_radius_;
-  for (const auto& m : meshes_) {
-    for (std::size_t f = 0; f < m.face_count(); ++f) {
-      const glm::dvec3 c = m.face_centroids()[f];
-      const FaceNormal& fn = m.face_normals()[f];
-      glm::dvec3 tip = c + fn.normal * len;
-      glm::vec3 colour(1.0f, 0.9f, 0.1f);
-      if (fn.degenerate) tip = c + glm::dvec3(len * 0.2, len * 0.2, 0.0);
-      else colour = glm::dot(fn.normal, camera.eye - c) >= 0.0 ? glm::vec3(0.2f, 0.9f, 0.3f) : glm::vec3(0.95f, 0.2f, 0.2f);
-      lines.push_back({glm::vec3(c - origin_), colour});
-      lines.push_back({glm::vec3(tip - origin_), colour});
-    }
-  }
-  if (!overlay_vao_) {
-    overlay_vao_ = gl::make_vertex_array();
-    overlay_vbo_ = gl::make_buffer();
-    glBindVertexArray(overlay_vao_.get());
-    glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo_.get());
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), reinterpret_cast<const void*>(sizeof(glm::vec3)));
-  }
-  glBindVertexArray(overlay_vao_.get());
-  glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo_.get());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(LineVertex)), lines.data(), GL_STREAM_DRAW);
-  const GLuint prog = programs_.get(lines_source(), {});
-  glUseProgram(prog);
-  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
-  glDisable(GL_CULL_FACE);
-  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size()));
 }
 
 }  // namespace pv

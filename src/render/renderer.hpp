@@ -11,6 +11,7 @@
 #include "context/gl_context.hpp"
 #include "gl/program_cache.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/normals_overlay.hpp"
 #include "scene/effects.hpp"
 #include "scene/scene.hpp"
 
@@ -58,10 +59,11 @@ class Renderer {
   const std::vector<GpuMesh>& meshes() const { return meshes_; }
   // The view-projection matrix of the last draw, relative to origin().
   const glm::mat4& view_projection() const { return view_projection_; }
+  double scene_radius() const { return scene_radius_; }
+  NormalsOverlay& normals_overlay() { return normals_overlay_; }
 
  private:
   void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt);
-  void draw_normals_overlay(const Scene& scene, const Camera& camera);
 
   std::string gl_description_;
   gl::ProgramCache programs_;
@@ -70,8 +72,7 @@ class Renderer {
   double scene_radius_ = 1.0;
   glm::mat4 view_projection_{1.0f};
   RenderStats stats_;
-  gl::VertexArray overlay_vao_;
-  gl::Buffer overlay_vbo_;
+  NormalsOverlay normals_overlay_;
 };
 
 // The lit program's define set for an effect set (also shown by --stats).
