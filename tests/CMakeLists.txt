@@ -39,3 +39,8 @@ foreach(t ${PV_CLI_TESTS})
   add_test(NAME cli.${name} COMMAND bash ${t} $<TARGET_FILE:phongview> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
+
+# libFuzzer targets for the scene loader and mesh readers (clang; scripts/fuzz.sh).
+if(PHONGVIEW_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -92,6 +92,19 @@ PolygonMesh read_mesh_file(const ErrorSite& site, const std::string& rel, const 
   return mesh;
 }
 
+// The same polygons with each face's points stored contiguously in face order,
+// as scene_to_json writes them and the loader reads them back.
+PolygonMesh renumbered(const PolygonMesh& m) {
+  PolygonMesh out;
+  out.positions.reserve(m.face_indices.size());
+  std::vector<glm::dvec3> pts;
+  for (std::size_t f = 0; f < m.face_count(); ++f) {
+    m.face_points(f, pts);
+    out.add_polygon(pts);
+  }
+  return out;
+}
+
 }  // namespace
 
 void check_readable(const std::string& resolved, const std::string& file, const std::string& key,
@@ -128,6 +141,8 @@ SceneObject read_object(const ErrorSite& site, const json& j, const std::string&
     o.mesh = read_mesh_file(site, o.mesh_path, path + ".mesh", base_dir, o.mesh_file, budget);
   }
   apply_transform(o.mesh, o.transform);
+  if (polys && o.transform.scale.x * o.transform.scale.y * o.transform.scale.z < 0)
+    o.mesh = renumbered(o.mesh);  // reversed faces: points stored in drawing order again
   return o;
 }
 

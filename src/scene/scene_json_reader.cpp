@@ -178,7 +178,7 @@ json* DomBuilder::insert(json&& v) {
 
 bool DomBuilder::open(json&& container) {
   if (stack_.size() >= kMaxJsonDepth)
-    fail(key_path(), "nested deeper than the limit of " + std::to_string(kMaxJsonDepth) + " levels");
+    fail("", "nested deeper than the limit of " + std::to_string(kMaxJsonDepth) + " levels");
   std::string path = key_path();
   if (!stack_.empty() && stack_.back().node->is_array()) record(path, offset() > 0 ? offset() - 1 : 0);
   json* node = insert(std::move(container));

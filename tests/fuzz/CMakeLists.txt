@@ -1,0 +1,23 @@
+# libFuzzer targets (clang only): the scene loader and each mesh reader.
+# Built when PHONGVIEW_FUZZ=ON; scripts/fuzz.sh configures and runs them.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "PHONGVIEW_FUZZ needs clang (CXX=clang++-14)")
+endif()
+
+# The code under test gets coverage instrumentation and the same sanitizers.
+target_compile_options(phongview_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+
+set(PV_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+
+add_executable(fuzz_scene_json fuzz_scene_json.cpp)
+target_link_libraries(fuzz_scene_json PRIVATE phongview_core pv_warnings)
+target_compile_options(fuzz_scene_json PRIVATE ${PV_FUZZ_FLAGS})
+target_link_options(fuzz_scene_json PRIVATE ${PV_FUZZ_FLAGS})
+
+foreach(fmt obj ply stl off)
+  add_executable(fuzz_mesh_${fmt} fuzz_mesh.cpp)
+  target_link_libraries(fuzz_mesh_${fmt} PRIVATE phongview_core pv_warnings)
+  target_compile_definitions(fuzz_mesh_${fmt} PRIVATE PV_FUZZ_MESH_EXT="${fmt}")
+  target_compile_options(fuzz_mesh_${fmt} PRIVATE ${PV_FUZZ_FLAGS})
+  target_link_options(fuzz_mesh_${fmt} PRIVATE ${PV_FUZZ_FLAGS})
+endforeach()
