@@ -1,20 +1,103 @@
-// Mesh file import (placeholder until the import work lands).
+// Mesh file import: reads the file, picks the reader by extension, checks the
+// result has faces; welding of STL corners.
 #include "scene/mesh_import.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <unordered_map>
+
 #include "scene/input_error.hpp"
+#include "scene/mesh_import_detail.hpp"
 
 namespace pv {
+namespace {
+
+std::string lower_ext(const std::string& path_or_ext) {
+  const auto dot = path_or_ext.rfind('.');
+  std::string e = dot == std::string::npos ? path_or_ext : path_or_ext.substr(dot + 1);
+  for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+std::string read_file(const std::string& path) {
+  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
+  std::string out;
+  char buf[1 << 16];
+  if (std::fseek(f.get(), 0, SEEK_END) == 0) {
+    const long size = std::ftell(f.get());
+    if (size > 0) out.reserve(static_cast<std::size_t>(size));
+    std::fseek(f.get(), 0, SEEK_SET);
+  }
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) out.append(buf, n);
+  if (std::ferror(f.get())) throw InputError(path, "", "read error (is it a directory?)");
+  return out;
+}
+
+}  // namespace
 
 bool is_mesh_path(const std::string& path) {
-  auto ends = [&](const char* e) {
-    const std::string s(e);
-    return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
-  };
-  return ends(".obj") || ends(".ply") || ends(".stl") || ends(".off");
+  if (path.find('.') == std::string::npos) return false;
+  const std::string e = lower_ext(path);
+  return e == "obj" || e == "ply" || e == "stl" || e == "off";
+}
+
+PolygonMesh load_mesh_memory(std::string_view bytes, const std::string& ext, const std::string& name,
+                             std::vector<std::string>* warnings) {
+  const std::string e = lower_ext(ext);
+  PolygonMesh m;
+  if (e == "obj") m = mesh_detail::parse_obj(bytes, name, warnings);
+  else if (e == "ply") m = mesh_detail::parse_ply(bytes, name);
+  else if (e == "stl") m = mesh_detail::parse_stl(bytes, name);
+  else if (e == "off") m = mesh_detail::parse_off(bytes, name);
+  else throw InputError(name, "", "unknown mesh format '" + ext + "' (expected .obj .ply .stl .off)");
+  if (m.face_count() == 0)
+    throw InputError(name, "", m.positions.empty() ? "no faces (the file has no vertices)"
+                                                   : "no faces (only points or lines)");
+  return m;
 }
 
 PolygonMesh load_mesh_file(const std::string& path) {
-  throw InputError(path, "", "mesh import is not available yet");
+  if (!is_mesh_path(path))
+    throw InputError(path, "", "not a mesh file (expected .obj .ply .stl .off)");
+  const std::string bytes = read_file(path);
+  std::vector<std::string> warnings;
+  PolygonMesh m = load_mesh_memory(bytes, path, path, &warnings);
+  for (const auto& w : warnings) std::fprintf(stderr, "phongview: warning: %s\n", w.c_str());
+  return m;
 }
 
+namespace mesh_detail {
+
+struct PositionHash {
+  std::size_t operator()(const glm::dvec3& p) const {
+    std::uint64_t h = 1469598103934665603ull, b[3];
+    std::memcpy(b, &p, sizeof b);
+    for (auto x : b) h = (h ^ x) * 1099511628211ull ^ (h >> 29);
+    return static_cast<std::size_t>(h);
+  }
+};
+struct PositionEq {  // bitwise, so NaN positions stay comparable
+  bool operator()(const glm::dvec3& a, const glm::dvec3& b) const { return std::memcmp(&a, &b, sizeof a) == 0; }
+};
+
+void weld_positions(PolygonMesh& mesh) {
+  std::unordered_map<glm::dvec3, std::uint32_t, PositionHash, PositionEq> index;
+  index.reserve(mesh.positions.size() / 4 + 16);
+  std::vector<glm::dvec3> kept;
+  std::vector<std::uint32_t> remap(mesh.positions.size());
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::dvec3 p = mesh.positions[i] + glm::dvec3(0.0);  // -0 + 0 = +0
+    const auto [it, fresh] = index.try_emplace(p, static_cast<std::uint32_t>(kept.size()));
+    if (fresh) kept.push_back(p);
+    remap[i] = it->second;
+  }
+  for (auto& i : mesh.face_indices) i = remap[i];
+  mesh.positions = std::move(kept);
+}
+
+}  // namespace mesh_detail
 }  // namespace pv

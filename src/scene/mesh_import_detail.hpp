@@ -1,0 +1,107 @@
+// Internals of mesh import shared by the format readers: a text cursor that
+// counts lines, errors naming file and line, and the per-format parsers.
+#pragma once
+#include <charconv>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geometry/polygon_mesh.hpp"
+#include "scene/input_error.hpp"
+
+namespace pv::mesh_detail {
+
+[[noreturn]] inline void fail(const std::string& file, int line, const std::string& msg) {
+  throw InputError(file, "", msg, line);
+}
+
+// Reads whitespace-separated tokens; '\n' advances the line number.
+class TextCursor {
+ public:
+  TextCursor(std::string_view text, const std::string& file)
+      : p_(text.data()), end_(text.data() + text.size()), file_(file) {}
+
+  bool at_end() const { return p_ >= end_; }
+  int line() const { return line_; }
+  const char* pos() const { return p_; }
+  std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
+  [[noreturn]] void fail(const std::string& msg) const { mesh_detail::fail(file_, line_, msg); }
+
+  // Skips spaces, tabs and carriage returns on the current line.
+  void skip_blanks() {
+    while (p_ < end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\r')) ++p_;
+  }
+  // Skips all whitespace, newlines and '#' comments.
+  void skip_space_and_comments() {
+    while (p_ < end_) {
+      if (*p_ == '\n') ++line_;
+      if (*p_ == '#') {
+        while (p_ < end_ && *p_ != '\n') ++p_;
+        continue;
+      }
+      if (*p_ != ' ' && *p_ != '\t' && *p_ != '\r' && *p_ != '\n') return;
+      ++p_;
+    }
+  }
+  bool at_line_end() {
+    skip_blanks();
+    return p_ >= end_ || *p_ == '\n' || *p_ == '#';
+  }
+  // Moves past the next newline.
+  void next_line() {
+    while (p_ < end_ && *p_ != '\n') ++p_;
+    if (p_ < end_) {
+      ++p_;
+      ++line_;
+    }
+  }
+  // The next token on the current line ("" at the end of the line).
+  std::string_view word() {
+    skip_blanks();
+    const char* b = p_;
+    while (p_ < end_ && *p_ != ' ' && *p_ != '\t' && *p_ != '\r' && *p_ != '\n') ++p_;
+    return {b, static_cast<std::size_t>(p_ - b)};
+  }
+  double number(const char* what) {
+    skip_blanks();
+    if (p_ < end_ && *p_ == '+') ++p_;
+    double v = 0.0;
+    const auto r = std::from_chars(p_, end_, v);
+    if (r.ec == std::errc::result_out_of_range) fail(std::string("number out of range for ") + what);
+    if (r.ec != std::errc() || !ends_token(r.ptr)) fail(std::string("expected a number for ") + what);
+    p_ = r.ptr;
+    return v;
+  }
+  long long integer(const char* what) {
+    skip_blanks();
+    if (p_ < end_ && *p_ == '+') ++p_;
+    long long v = 0;
+    const auto r = std::from_chars(p_, end_, v);
+    if (r.ec != std::errc() || !ends_token(r.ptr)) fail(std::string("expected an integer for ") + what);
+    p_ = r.ptr;
+    return v;
+  }
+  void set_pos(const char* p) { p_ = p; }
+
+ private:
+  bool ends_token(const char* q) const {
+    return q >= end_ || *q == ' ' || *q == '\t' || *q == '\r' || *q == '\n' || *q == '/' || *q == '#';
+  }
+  const char* p_;
+  const char* end_;
+  const std::string& file_;
+  int line_ = 1;
+};
+
+// The readers: bytes in, polygon mesh out (indices validated), or InputError.
+PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings);
+PolygonMesh parse_ply(std::string_view bytes, const std::string& name);
+PolygonMesh parse_stl(std::string_view bytes, const std::string& name);
+PolygonMesh parse_off(std::string_view bytes, const std::string& name);
+
+// Merges bit-identical positions (STL stores each triangle's corners apart)
+// so that shared edges are seen; -0 and +0 are one position.
+void weld_positions(PolygonMesh& mesh);
+
+}  // namespace pv::mesh_detail

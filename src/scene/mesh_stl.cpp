@@ -1,0 +1,102 @@
+// STL reader: binary when the size is exactly 84 + 50 * (the header's
+// triangle count), ASCII when the text parses as solid/facet/endsolid; the
+// word "solid" alone decides nothing (binary headers often start with it).
+#include <cstring>
+
+#include "scene/mesh_import_detail.hpp"
+
+namespace pv::mesh_detail {
+namespace {
+
+std::uint32_t le32(const char* p) {
+  const auto* u = reinterpret_cast<const unsigned char*>(p);
+  return std::uint32_t(u[0]) | std::uint32_t(u[1]) << 8 | std::uint32_t(u[2]) << 16 | std::uint32_t(u[3]) << 24;
+}
+
+float lef32(const char* p) {
+  const std::uint32_t u = le32(p);
+  float f;
+  std::memcpy(&f, &u, 4);
+  return f;
+}
+
+PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n) {
+  PolygonMesh m;
+  m.positions.reserve(3 * std::size_t(n));
+  m.face_indices.reserve(3 * std::size_t(n));
+  m.face_offsets.reserve(std::size_t(n) + 1);
+  for (std::size_t t = 0; t < n; ++t) {
+    const char* rec = bytes.data() + 84 + 50 * t + 12;  // skip the stored normal
+    for (int k = 0; k < 3; ++k) {
+      const char* v = rec + 12 * k;
+      m.positions.emplace_back(lef32(v), lef32(v + 4), lef32(v + 8));
+      m.face_indices.push_back(static_cast<std::uint32_t>(3 * t + k));
+    }
+    m.face_offsets.push_back(static_cast<std::uint32_t>(3 * t + 3));
+  }
+  return m;
+}
+
+void expect(TextCursor& cur, std::string_view want) {
+  cur.skip_space_and_comments();
+  const std::string_view w = cur.word();
+  if (w != want) cur.fail("expected '" + std::string(want) + "', got '" + std::string(w.substr(0, 40)) + "'");
+}
+
+PolygonMesh parse_ascii(std::string_view bytes, const std::string& name) {
+  TextCursor cur(bytes, name);
+  expect(cur, "solid");
+  cur.next_line();  // the solid's name
+  PolygonMesh m;
+  for (;;) {
+    cur.skip_space_and_comments();
+    if (cur.at_end()) cur.fail("truncated: no 'endsolid'");
+    const std::string_view w = cur.word();
+    if (w == "endsolid") break;
+    if (w != "facet") cur.fail("expected 'facet' or 'endsolid', got '" + std::string(w.substr(0, 40)) + "'");
+    expect(cur, "normal");
+    for (int k = 0; k < 3; ++k) cur.number("the facet normal");
+    expect(cur, "outer");
+    expect(cur, "loop");
+    std::size_t corners = 0;
+    for (;;) {
+      cur.skip_space_and_comments();
+      const std::string_view v = cur.word();
+      if (v == "endloop") break;
+      if (v != "vertex") cur.fail("expected 'vertex' or 'endloop', got '" + std::string(v.substr(0, 40)) + "'");
+      const double x = cur.number("vertex x"), y = cur.number("vertex y"), z = cur.number("vertex z");
+      m.face_indices.push_back(static_cast<std::uint32_t>(m.positions.size()));
+      m.positions.emplace_back(x, y, z);
+      ++corners;
+    }
+    if (corners < 3) cur.fail("a facet needs at least 3 vertices, got " + std::to_string(corners));
+    m.face_offsets.push_back(static_cast<std::uint32_t>(m.face_indices.size()));
+    expect(cur, "endfacet");
+  }
+  return m;
+}
+
+}  // namespace
+
+PolygonMesh parse_stl(std::string_view bytes, const std::string& name) {
+  PolygonMesh m;
+  const bool sized_binary = bytes.size() >= 84 && 84 + 50 * std::uint64_t(le32(bytes.data() + 80)) == bytes.size();
+  std::size_t b = 0;
+  while (b < bytes.size() && (bytes[b] == ' ' || bytes[b] == '\t' || bytes[b] == '\r' || bytes[b] == '\n')) ++b;
+  const bool says_solid = bytes.substr(b, 5) == "solid";
+  if (sized_binary) {
+    m = parse_binary(bytes, le32(bytes.data() + 80));
+  } else if (says_solid && bytes.find('\0') == std::string_view::npos) {
+    m = parse_ascii(bytes, name);
+  } else if (bytes.size() >= 84) {
+    const std::uint64_t n = le32(bytes.data() + 80);
+    fail(name, 0, "binary STL header says " + std::to_string(n) + " triangles (" + std::to_string(84 + 50 * n) +
+                      " bytes) but the file has " + std::to_string(bytes.size()) + " bytes");
+  } else {
+    fail(name, 0, "not an STL file (too short for binary, no 'solid' for ASCII)");
+  }
+  weld_positions(m);
+  return m;
+}
+
+}  // namespace pv::mesh_detail
