@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Builds everything with AddressSanitizer + UBSan in build-asan/ and runs the
+# unit, render, gui and cli tests there with leak detection on. Reports from
+# inside Mesa/llvmpipe are suppressed by scripts/lsan-mesa.supp (driver
+# libraries only; our code is never suppressed).
+#   PV_SANITIZE_JOBS   build and ctest parallelism (default 2)
+#   PV_SANITIZE_LABELS ctest label regex (default unit|render|gui|cli)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build="$root/build-asan"
+jobs=${PV_SANITIZE_JOBS:-2}
+labels=${PV_SANITIZE_LABELS:-unit|render|gui|cli}
+
+cmake -S "$root" -B "$build" -DPHONGVIEW_SANITIZE=ON -DPHONGVIEW_TESTS=ON -DPHONGVIEW_BENCH=OFF \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONGVIEW_WERROR=ON > "$build.configure.log" 2>&1 ||
+  { cat "$build.configure.log"; exit 1; }
+cmake --build "$build" -j"$jobs"
+
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=0
+export LSAN_OPTIONS=suppressions=$root/scripts/lsan-mesa.supp:print_suppressions=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir "$build" -L "$labels" -j"$jobs" --output-on-failure --timeout 300
