@@ -42,6 +42,7 @@ class LineCounter {
   explicit LineCounter(std::string_view text) : text_(text) {}
   TextPos at(std::size_t offset) {
     if (offset > text_.size()) offset = text_.size();
+    if (offset < scanned_) offset = scanned_;  // positions only move forward
     for (; scanned_ < offset; ++scanned_)
       if (text_[scanned_] == '\n') {
         ++line_;
@@ -64,7 +65,8 @@ std::string nlohmann_reason(const std::string& what) {
     s = s.substr(p + 2);
   if (s.rfind("parse error", 0) == 0)
     if (auto p = s.find(": "); p != std::string::npos) s = s.substr(p + 2);
-  if (s.rfind("number overflow", 0) == 0) s = "number is out of range (not finite): " + s.substr(16);
+  const std::string overflow = "number overflow parsing ";
+  if (s.rfind(overflow, 0) == 0) s = "number is out of range (not finite): " + s.substr(overflow.size());
   return printable(s, 160);
 }
 
@@ -98,7 +100,10 @@ class DomBuilder {
   bool key(std::string& k);
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) {
     const std::size_t at = position > 0 ? position - 1 : 0;  // the offending byte
-    throw InputError(file_, key_, nlohmann_reason(ex.what()), lines_.at(at).line, lines_.at(at).column);
+    const TextPos p = positions_ ? lines_.at(at) : TextPos{};
+    // A number too large for a double (1e999) names its key; syntax errors only their place.
+    const std::string key = ex.id == 406 && key_.empty() ? key_path() : key_;
+    throw InputError(file_, key, nlohmann_reason(ex.what()), p.line, p.column);
   }
 
  private:

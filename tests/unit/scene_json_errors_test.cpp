@@ -48,7 +48,7 @@ std::vector<BadCase> bad_cases() {
       {"colour of 2", R"({"background": [1, 1]})", "background", "a list of 2"},
       {"bool as number", R"({"lights": [{"ambient": true}]})", "lights[0].ambient", "got true"},
       {"1e999", R"({"background":
-   1e999})", "", "not finite", 2, 0},
+   1e999})", "background", "not finite", 2, 0},
       {"NaN literal", R"({"background": NaN})", "", "syntax error", 1, 16},
       {"polygon of 2", obj(R"("polygons": [[[0,0,0],[1,0,0]]])"), "objects[1].polygons[0]",
        "at least 3 points, got 2"},
