@@ -190,7 +190,7 @@ bool polygon_is_convex(std::span<const glm::dvec3> all, const glm::dvec3& normal
   const std::span<const glm::dvec3> pts = all.first(open_point_count(all));
   if (normal == glm::dvec3(0.0) || pts.size() < 3) return false;
   if (pts.size() == 3) return true;
-  std::vector<glm::dvec2> q;
+  thread_local std::vector<glm::dvec2> q;
   project_polygon(pts, normal, q);
   q.erase(std::unique(q.begin(), q.end()), q.end());  // repeated vertices
   while (q.size() > 1 && q.back() == q.front()) q.pop_back();

@@ -101,6 +101,16 @@ class EarClipper {
   std::size_t remaining_;
 };
 
+// A quad turning strictly the same way (about its normal) at all four
+// corners is convex: four turns each under pi can only sum to 2 pi.
+bool convex_quad(std::span<const glm::dvec3> p, const glm::dvec3& n) {
+  for (int i = 0; i < 4; ++i) {
+    const glm::dvec3 &a = p[(i + 3) % 4], &b = p[i], &c = p[(i + 1) % 4];
+    if (!(glm::dot(glm::cross(b - a, c - b), n) > 0.0)) return false;
+  }
+  return true;
+}
+
 // Ear clipping is O(n^2); beyond this many vertices a polygon is fanned.
 constexpr std::size_t kMaxEarClipVertices = 20000;
 
@@ -114,14 +124,20 @@ std::size_t triangulate_polygon(std::span<const glm::dvec3> all, const glm::dvec
     emit(out, 0, 1, 2);
     return 1;
   }
-  std::vector<std::uint32_t> idx;  // vertices without consecutive repeats
+  if (pts.size() == 4 && convex_quad(pts, normal)) {
+    emit(out, 0, 1, 2);
+    emit(out, 0, 2, 3);
+    return 2;
+  }
+  thread_local std::vector<std::uint32_t> idx;
+  idx.clear();  // vertices without consecutive repeats
   for (std::uint32_t i = 0; i < pts.size(); ++i)
     if (idx.empty() || pts[i] != pts[idx.back()]) idx.push_back(i);
   while (idx.size() > 1 && pts[idx.back()] == pts[idx.front()]) idx.pop_back();
   if (idx.size() < 3) return 0;
   if (normal == glm::dvec3(0.0) || idx.size() > kMaxEarClipVertices || polygon_is_convex(pts, normal))
     return fan(idx, out);
-  std::vector<glm::dvec2> q;
+  thread_local std::vector<glm::dvec2> q;
   project_polygon(pts, normal, q);
   return EarClipper(q, idx).run(out);
 }
