@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "geometry/orientation.hpp"
 #include "render/renderer.hpp"
 
 namespace pv::shaders {
@@ -15,30 +16,69 @@ extern const std::string_view lines_vert, lines_frag;
 
 namespace pv {
 
+struct NormalsOverlay::LineVertex {
+  glm::vec3 p, c;
+};
+
 static const gl::ProgramSource& lines_source() {
   static const gl::ProgramSource src{"lines", {shaders::lines_vert}, {shaders::lines_frag}};
   return src;
 }
 
+void NormalsOverlay::analyse(const Scene& scene) {
+  const std::size_t faces = scene_face_count(scene);
+  if (analysed_ && faces == analysed_faces_ && inconsistent_.size() == scene.objects.size()) return;
+  inconsistent_.clear();
+  for (const auto& o : scene.objects) inconsistent_.push_back(analyze_orientation(o.mesh).inconsistent_faces);
+  analysed_ = true;
+  analysed_faces_ = faces;
+}
+
+void NormalsOverlay::append_outlines(const Scene& scene, const glm::dvec3& origin,
+                                     std::vector<LineVertex>& lines) const {
+  const glm::vec3 magenta(1.0f, 0.2f, 1.0f);  // a face whose winding disagrees with a neighbour's
+  for (std::size_t i = 0; i < inconsistent_.size() && i < scene.objects.size(); ++i) {
+    const PolygonMesh& mesh = scene.objects[i].mesh;
+    for (std::uint32_t f : inconsistent_[i]) {
+      const auto idx = mesh.face(f);
+      for (std::size_t k = 0; k < idx.size(); ++k) {
+        lines.push_back({glm::vec3(mesh.positions[idx[k]] - origin), magenta});
+        lines.push_back({glm::vec3(mesh.positions[idx[(k + 1) % idx.size()]] - origin), magenta});
+      }
+    }
+  }
+}
+
 void NormalsOverlay::draw(Renderer& r, const Scene& scene, const Camera& camera) {
   // One line per face from its centroid along its normal; green when the face
-  // turns its front to the camera, red when its back; degenerate faces get a yellow tick.
-  struct LineVertex { glm::vec3 p, c; };
+  // turns its front to the camera, red when its back; a degenerate face (no
+  // normal) gets a yellow cross at its centroid.
   std::vector<LineVertex> lines;
   const double len = scene.render.normals_length * r.scene_radius();
   const glm::dvec3 origin = r.origin();
+  const glm::dvec3 cam_right = glm::normalize(glm::cross(camera.target - camera.eye, camera.up));
+  const glm::dvec3 cam_up = glm::normalize(camera.up);
   for (const auto& m : r.meshes()) {
     for (std::size_t f = 0; f < m.face_count(); ++f) {
       const glm::dvec3 c = m.face_centroids()[f];
       const FaceNormal& fn = m.face_normals()[f];
-      glm::dvec3 tip = c + fn.normal * len;
-      glm::vec3 colour(1.0f, 0.9f, 0.1f);
-      if (fn.degenerate) tip = c + glm::dvec3(len * 0.2, len * 0.2, 0.0);
-      else colour = glm::dot(fn.normal, camera.eye - c) >= 0.0 ? glm::vec3(0.2f, 0.9f, 0.3f) : glm::vec3(0.95f, 0.2f, 0.2f);
+      if (fn.degenerate) {
+        const glm::vec3 yellow(1.0f, 0.9f, 0.1f);
+        const double s = len * 0.25;
+        for (const glm::dvec3& d : {cam_right + cam_up, cam_right - cam_up}) {
+          lines.push_back({glm::vec3(c - d * s - origin), yellow});
+          lines.push_back({glm::vec3(c + d * s - origin), yellow});
+        }
+        continue;
+      }
+      const glm::vec3 colour = glm::dot(fn.normal, camera.eye - c) >= 0.0 ? glm::vec3(0.2f, 0.9f, 0.3f)
+                                                                          : glm::vec3(0.95f, 0.2f, 0.2f);
       lines.push_back({glm::vec3(c - origin), colour});
-      lines.push_back({glm::vec3(tip - origin), colour});
+      lines.push_back({glm::vec3(c + fn.normal * len - origin), colour});
     }
   }
+  analyse(scene);
+  append_outlines(scene, origin, lines);
   if (!vao_) {
     vao_ = gl::make_vertex_array();
     vbo_ = gl::make_buffer();

@@ -1,5 +1,10 @@
-// The normals overlay pass: one line per face from its centroid along its normal.
+// The normals overlay pass: one arrow per face from its centroid along its
+// normal, coloured by facing; degenerate faces marked, faces on inconsistent
+// edges outlined.
 #pragma once
+#include <cstdint>
+#include <vector>
+
 #include "gl/handles.hpp"
 #include "scene/scene.hpp"
 
@@ -11,10 +16,19 @@ class NormalsOverlay {
  public:
   // Draws into the bound framebuffer with the renderer's last view-projection.
   void draw(Renderer& renderer, const Scene& scene, const Camera& camera);
+  // Forget the cached orientation analysis (the meshes' windings changed).
+  void invalidate() { inconsistent_.clear(); analysed_ = false; }
 
  private:
+  struct LineVertex;
+  void analyse(const Scene& scene);
+  void append_outlines(const Scene& scene, const glm::dvec3& origin, std::vector<LineVertex>& lines) const;
+
   gl::VertexArray vao_;
   gl::Buffer vbo_;
+  bool analysed_ = false;
+  std::size_t analysed_faces_ = 0;                       // cheap check that the scene is the analysed one
+  std::vector<std::vector<std::uint32_t>> inconsistent_;  // per object: faces on an inconsistent edge
 };
 
 }  // namespace pv

@@ -1,0 +1,167 @@
+// The viewer's frame: input, panels, requests, scene pass, probe, overlays, UI.
+#include "app/viewer_core.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include "app/scene_input.hpp"
+#include "gl/framebuffer.hpp"
+#include "render/png_write.hpp"
+#include "scene/input_error.hpp"
+#include "scene/scene_json.hpp"
+#include "ui/panels.hpp"
+
+namespace pv {
+
+ViewerCore::ViewerCore(GlLoader loader, Scene scene, std::string backend_name)
+    : backend_(std::move(backend_name)) {
+  renderer_ = std::make_unique<Renderer>(loader);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // no imgui.ini left in the working directory
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 4.0f;
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core"))
+    throw GlContextError("Dear ImGui's OpenGL 3 renderer could not start (it loads GL from libGL.so.1)");
+  set_scene(std::move(scene));
+}
+
+ViewerCore::~ViewerCore() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+}
+
+void ViewerCore::set_scene(Scene scene) {
+  scene_ = std::move(scene);
+  scene_camera_ = effective_camera(scene_);
+  camera_.set(scene_camera_);
+  scene_.camera = camera_.camera();
+  scene_.has_camera = true;
+  renderer_->upload(scene_);
+  raycaster_.reset();
+  probe_.reset();
+  ui_.object = 0;
+  ui_.view_light = 0;
+  title_ = "phongview - " + (scene_.file.empty() ? std::string("default scene (chain ABCD, CDEF, EFHG)") : scene_.file);
+  redraw_ = true;
+}
+
+bool ViewerCore::open(const std::string& path) {
+  try {
+    set_scene(load_input_scene(path, {}));
+    remember_recent(ui_, path);
+    ui_.error.clear();
+    return true;
+  } catch (const InputError& e) {
+    ui_.error = std::string("could not open: ") + e.what();  // the current scene stays
+  } catch (const std::exception& e) {
+    ui_.error = std::string("could not open ") + path + ": " + e.what();
+  }
+  redraw_ = true;
+  return false;
+}
+
+void ViewerCore::probe_at(int x, int y) { probe_request_ = std::array<int, 2>{x, y}; }
+
+void ViewerCore::request_capture(bool with_ui, const std::string& path) {
+  capture_mode_ = with_ui ? 2 : 1;
+  capture_path_ = path;
+}
+
+const SceneRaycaster& ViewerCore::raycaster() {
+  if (!raycaster_) raycaster_ = std::make_unique<SceneRaycaster>(scene_);
+  return *raycaster_;
+}
+
+void ViewerCore::draw_panels(int fb_w, int fb_h) {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(370, std::max(200.0f, io.DisplaySize.y - 16)), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  if (ImGui::Begin("phongview")) {
+    ImGui::PushItemWidth(-150);
+    if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) ui::material_panel(scene_, ui_);
+    if (ImGui::CollapsingHeader("Lights")) ui::light_panel(scene_, ui_, renderer_->scene_radius());
+    if (ImGui::CollapsingHeader("Terms, views, shading", ImGuiTreeNodeFlags_DefaultOpen)) ui::terms_panel(scene_, ui_);
+    if (ImGui::CollapsingHeader("Normals")) ui::normals_panel(scene_, ui_);
+    if (ImGui::CollapsingHeader("Stats")) {
+      const ui::StatsView sv{&renderer_->stats(), backend_, renderer_->gl_description(), fb_w, fb_h};
+      ui::stats_panel(sv, ui_);
+    }
+    if (ImGui::CollapsingHeader("File")) ui::file_panel(ui_);
+    ImGui::PopItemWidth();
+    ImGui::TextDisabled("LMB orbit, MMB/Shift+LMB pan, wheel zoom, click probes, F frame, R reset, H hide UI");
+  }
+  ImGui::End();
+  probe_panel();
+}
+
+void ViewerCore::handle_requests() {
+  if (!ui_.open_request.empty()) {
+    const std::string path = std::exchange(ui_.open_request, std::string());
+    open(path);
+  }
+  if (ui_.geometry_changed) {
+    renderer_->upload(scene_);
+    renderer_->normals_overlay().invalidate();
+    raycaster_.reset();
+    ui_.geometry_changed = false;
+  }
+  if (std::exchange(ui_.camera_reset_request, false)) camera_.set(scene_camera_);
+  if (std::exchange(ui_.camera_frame_request, false)) camera_.frame(scene_bounds(scene_));
+  if (std::exchange(ui_.save_scene_request, false)) {
+    const std::filesystem::path p(ui_.scene_path);
+    std::ofstream out(p);
+    out << scene_to_json(scene_, p.parent_path().empty() ? std::string(".") : p.parent_path().string());
+    ui_.save_message = out ? "saved " + ui_.scene_path : "could not write " + ui_.scene_path;
+  }
+  if (std::exchange(ui_.screenshot_request, false)) request_capture(ui_.screenshot_with_ui, ui_.screenshot_path);
+}
+
+void ViewerCore::capture(int fb_w, int fb_h, bool with_ui) {
+  capture_ = gl::read_bound_rgb8(fb_w, fb_h);
+  const std::string path = std::exchange(capture_path_, std::string());
+  capture_mode_ = 0;
+  if (path.empty()) return;
+  try {
+    write_png(path, fb_w, fb_h, 3, capture_.data());
+    ui_.save_message = "wrote " + path + (with_ui ? " (with UI)" : " (scene only)");
+  } catch (const std::exception& e) {
+    ui_.save_message = e.what();
+  }
+}
+
+void ViewerCore::frame(int fb_w, int fb_h) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  ui_.scene_changed = false;
+  handle_input(fb_w, fb_h);
+  if (ui_.show_ui) draw_panels(fb_w, fb_h);
+  handle_requests();
+  scene_.camera = camera_.camera();
+  scene_.has_camera = true;
+
+  FrameOptions opt;
+  opt.terms = effective_terms(ui_);
+  opt.view = ui_.view;
+  opt.view_light = std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1));
+  renderer_->draw(scene_, scene_.camera, fb_w, fb_h, opt);
+  update_probe(fb_w, fb_h);
+  draw_overlays();
+  if (capture_mode_ == 1) capture(fb_w, fb_h, false);
+  ImGui::Render();
+  if (ui_.show_ui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (capture_mode_ == 2) capture(fb_w, fb_h, true);
+
+  const Camera& c = scene_.camera;
+  const bool camera_moved = c.eye != last_camera_.eye || c.target != last_camera_.target || c.up != last_camera_.up;
+  last_camera_ = c;
+  redraw_ = ui_.scene_changed || camera_moved || dragging_ || probe_request_.has_value();
+}
+
+}  // namespace pv

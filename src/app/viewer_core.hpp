@@ -1,0 +1,91 @@
+// The viewer without its window: scene, orbit camera, renderer, ImGui panels,
+// probe and overlays, drawn into whatever framebuffer is bound. The window
+// (cmd_viewer.cpp) and the GUI tests (EGL + offscreen framebuffer) drive it.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/probe.hpp"
+#include "render/probe_pass.hpp"
+#include "render/renderer.hpp"
+#include "scene/orbit_camera.hpp"
+#include "ui/ui_state.hpp"
+
+namespace pv {
+
+struct ViewerProbe {
+  int x = -1, y = -1;  // framebuffer pixel (from the top), -1: none
+  PixelProbe result;   // the CPU explanation (same numbers as `phongview probe`)
+};
+
+class ViewerCore {
+ public:
+  // Needs a current GL 3.3 context whose loader this is. Creates the ImGui
+  // context and its OpenGL 3 renderer; the platform side (GLFW, or a test
+  // setting io.MousePos / io.MouseDown) is the caller's.
+  ViewerCore(GlLoader loader, Scene scene, std::string backend_name);
+  ~ViewerCore();
+  ViewerCore(const ViewerCore&) = delete;
+  ViewerCore& operator=(const ViewerCore&) = delete;
+
+  // One frame into the bound framebuffer of fb_w x fb_h pixels; ImGui's
+  // io.DisplaySize / DisplayFramebufferScale must describe it.
+  void frame(int fb_w, int fb_h);
+  // Whether the last frame changed something that needs another frame.
+  bool wants_redraw() const { return redraw_; }
+  // Loads a scene or mesh; on bad input keeps the current scene and shows the error.
+  bool open(const std::string& path);
+  // Probes framebuffer pixel (x, y) at the next frame (as a click there does).
+  void probe_at(int x, int y);
+
+  Scene& scene() { return scene_; }
+  UiState& ui() { return ui_; }
+  OrbitCamera& camera() { return camera_; }
+  Renderer& renderer() { return *renderer_; }
+  const std::optional<ViewerProbe>& probe() const { return probe_; }
+  const std::string& title() const { return title_; }  // for the window
+  // The last frame read back (rgb, rows from the top), when a screenshot was taken.
+  const std::vector<std::uint8_t>& last_capture() const { return capture_; }
+  // Asks the frame to read itself back (with or without UI) and write a PNG to path ("" : keep in memory).
+  void request_capture(bool with_ui, const std::string& path);
+
+ private:
+  void set_scene(Scene scene);
+  void handle_input(int fb_w, int fb_h);
+  void handle_mouse_buttons(float scale_x, float scale_y);
+  void handle_wheel(int fb_w, int fb_h, float scale_x, float scale_y);
+  void handle_keys();
+  void draw_panels(int fb_w, int fb_h);
+  void handle_requests();
+  void update_probe(int fb_w, int fb_h);
+  void draw_overlays();
+  void probe_labels(float scale_x, float scale_y);
+  void probe_panel();
+  void capture(int fb_w, int fb_h, bool with_ui);
+  const SceneRaycaster& raycaster();
+  std::optional<glm::dvec3> surface_point(double px, double py, int fb_w, int fb_h);
+
+  Scene scene_;
+  Camera scene_camera_;  // what R resets to
+  OrbitCamera camera_;
+  UiState ui_;
+  std::string backend_, title_;
+  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<SceneRaycaster> raycaster_;
+  LinePass lines_;
+  std::optional<ViewerProbe> probe_;
+  std::optional<std::array<int, 2>> probe_request_;
+  bool redraw_ = true;
+  bool dragging_ = false, drag_moved_ = false, drag_pan_ = false;
+  float press_x_ = 0, press_y_ = 0;
+  int capture_mode_ = 0;  // 0 none, 1 scene only, 2 with UI
+  std::string capture_path_;
+  std::vector<std::uint8_t> capture_;
+  Camera last_camera_;
+};
+
+}  // namespace pv

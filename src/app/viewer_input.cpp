@@ -1,0 +1,86 @@
+// Mouse and keys for the viewer's camera, read from ImGui's io so the UI never
+// fights the camera: LMB orbits, MMB or Shift+LMB pans, the wheel zooms towards
+// the cursor, a click without motion probes, F frames, R resets, H hides the UI.
+#include <cmath>
+
+#include <imgui.h>
+
+#include "app/viewer_core.hpp"
+
+namespace pv {
+namespace {
+
+constexpr float kClickSlopPx = 3.0f;        // a press that moves less than this is a click
+constexpr double kOrbitRadPerPx = 0.008;    // orbit speed
+constexpr double kZoomPerWheelStep = 0.85;  // distance factor per wheel notch
+
+// Letter keys: GLFW's key codes for letters are their upper-case ASCII codes,
+// which is what ImGui 1.86's io.KeysDown[] is indexed by with the GLFW backend.
+bool key_pressed(char upper) { return ImGui::IsKeyPressed(static_cast<int>(upper), false); }
+
+}  // namespace
+
+std::optional<glm::dvec3> ViewerCore::surface_point(double px, double py, int fb_w, int fb_h) {
+  const Ray ray = pixel_ray(camera_.camera(), fb_w, fb_h, px, py);
+  if (const auto hit = raycaster().intersect(ray)) return hit->point;
+  return std::nullopt;
+}
+
+void ViewerCore::handle_mouse_buttons(float scale_x, float scale_y) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureMouse && (io.MouseClicked[0] || io.MouseClicked[2])) {
+    dragging_ = true;
+    drag_moved_ = false;
+    drag_pan_ = io.MouseClicked[2] || io.KeyShift;
+    press_x_ = io.MousePos.x;
+    press_y_ = io.MousePos.y;
+  }
+  if (!dragging_) return;
+  const bool down = io.MouseDown[0] || io.MouseDown[2];
+  const float dx = io.MouseDelta.x, dy = io.MouseDelta.y;
+  if (std::hypot(io.MousePos.x - press_x_, io.MousePos.y - press_y_) > kClickSlopPx) drag_moved_ = true;
+  if (down && drag_moved_ && (dx != 0.0f || dy != 0.0f)) {
+    if (drag_pan_) camera_.pan(dx, dy, io.DisplaySize.y);  // window coordinates on both sides
+    else camera_.orbit(-dx * kOrbitRadPerPx, dy * kOrbitRadPerPx);
+  }
+  if (!down) {
+    if (!drag_moved_ && io.MouseReleased[0]) {
+      // A click: probe the framebuffer pixel under the press (high-DPI: scaled).
+      probe_at(int(std::floor(press_x_ * scale_x)), int(std::floor(press_y_ * scale_y)));
+    }
+    dragging_ = false;
+  }
+}
+
+void ViewerCore::handle_wheel(int fb_w, int fb_h, float scale_x, float scale_y) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureMouse || io.MouseWheel == 0.0f) return;
+  const double px = io.MousePos.x * scale_x, py = io.MousePos.y * scale_y;
+  // Towards the surface point under the cursor, else the target plane's point there.
+  glm::dvec3 point = camera_.target_plane_point(pixel_ray(camera_.camera(), fb_w, fb_h, px, py));
+  if (const auto hit = surface_point(px, py, fb_w, fb_h)) point = *hit;
+  camera_.zoom_towards(std::pow(kZoomPerWheelStep, double(io.MouseWheel)), point);
+}
+
+void ViewerCore::handle_keys() {
+  if (ImGui::GetIO().WantCaptureKeyboard) return;
+  if (key_pressed('F')) ui_.camera_frame_request = true;
+  if (key_pressed('R')) ui_.camera_reset_request = true;
+  if (key_pressed('H')) {
+    ui_.show_ui = !ui_.show_ui;
+    ui_.scene_changed = true;
+  }
+  if (ui_.camera_frame_request || ui_.camera_reset_request) ui_.scene_changed = true;
+}
+
+void ViewerCore::handle_input(int fb_w, int fb_h) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float sx = io.DisplaySize.x > 0 ? float(fb_w) / io.DisplaySize.x : 1.0f;
+  const float sy = io.DisplaySize.y > 0 ? float(fb_h) / io.DisplaySize.y : 1.0f;
+  handle_mouse_buttons(sx, sy);
+  handle_wheel(fb_w, fb_h, sx, sy);
+  handle_keys();
+  if (dragging_) redraw_ = true;
+}
+
+}  // namespace pv

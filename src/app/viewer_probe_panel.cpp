@@ -1,0 +1,154 @@
+// The viewer's probe (the seed's figure 1 made live): point O under a click,
+// N, L, V, R as labelled arrows, and the formula with its numbers substituted.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <imgui.h>
+
+#include "app/viewer_core.hpp"
+#include "gl/gl.hpp"
+#include "render/light_markers.hpp"
+
+namespace pv {
+namespace {
+
+std::string v3(const glm::dvec3& v) {
+  char b[96];
+  std::snprintf(b, sizeof b, "(%.3f, %.3f, %.3f)", v.x, v.y, v.z);
+  return b;
+}
+
+double angle_deg(const glm::dvec3& a, const glm::dvec3& b) {
+  return glm::degrees(std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)));
+}
+
+const glm::vec3 kColourN(0.95f, 0.95f, 0.95f), kColourV(0.3f, 0.85f, 1.0f), kColourL(1.0f, 0.85f, 0.2f),
+    kColourR(1.0f, 0.35f, 0.9f);
+
+ImU32 im_colour(const glm::vec3& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
+
+void light_terms_text(const PhongMaterial& m, const PhongLight& l, const PhongLightTerms& t, const PhongDetail& d,
+                      const PhongTerms& terms) {
+  ImGui::Text("L = %s   R = %s", v3(t.to_light).c_str(), v3(t.reflected).c_str());
+  ImGui::Text("angle(N,L) = %.1f deg, cos(N,L) = %.4f", angle_deg(d.normal, t.to_light), t.cos_nl);
+  ImGui::Text("angle(V,R) = %.1f deg, cos(V,R) = %.4f (clamped at 0)", angle_deg(t.reflected, d.to_viewer), t.cos_vr);
+  const bool lit = t.cos_nl > 0 || terms.ungated_specular;
+  const double spec_factor = lit ? specular_power(t.cos_vr, m.shininess) : 0.0;
+  const char* off = " (switched off)";
+  ImGui::TextWrapped("I_a = m_a*l_a = %s * %s = %s%s", v3(m.ambient).c_str(), v3(l.ambient).c_str(),
+                     v3(t.ambient).c_str(), terms.ambient ? "" : off);
+  ImGui::TextWrapped("I_d = m_d*l_d*cos(N,L) = %s * %s * %.4f = %s%s", v3(m.diffuse).c_str(), v3(l.diffuse).c_str(),
+                     std::max(t.cos_nl, 0.0), v3(t.diffuse).c_str(), terms.diffuse ? "" : off);
+  ImGui::TextWrapped("I_s = m_s*l_s*cos^a(V,R) = %s * %s * %.4f^%g = %s * %.4g = %s%s", v3(m.specular).c_str(),
+                     v3(l.specular).c_str(), t.cos_vr, m.shininess, v3(m.specular * l.specular).c_str(), spec_factor,
+                     v3(t.specular).c_str(), terms.specular ? "" : off);
+  if (!(t.cos_nl > 0)) ImGui::TextDisabled(terms.ungated_specular ? "light behind the face: ungated, I_s kept"
+                                                                   : "light behind the face: I_d = I_s = 0 (gated)");
+}
+
+}  // namespace
+
+void ViewerCore::update_probe(int fb_w, int fb_h) {
+  if (probe_request_) {
+    const auto [x, y] = *probe_request_;
+    probe_request_.reset();
+    if (x >= 0 && y >= 0 && x < fb_w && y < fb_h) probe_ = ViewerProbe{x, y, {}};
+  }
+  if (!probe_ || probe_->x >= fb_w || probe_->y >= fb_h) return;
+  // Same evaluation as `phongview probe`, at every drawn frame so it follows the sliders.
+  probe_->result = probe_pixel(scene_, raycaster(), fb_w, fb_h, probe_->x, probe_->y, effective_terms(ui_));
+  std::array<std::uint8_t, 3> px{};
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(probe_->x, fb_h - 1 - probe_->y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, px.data());  // GL rows from the bottom
+  probe_->result.rendered_rgb8 = px;
+}
+
+void ViewerCore::draw_overlays() {
+  std::vector<OverlayVertex> lines;
+  const glm::dvec3 origin = renderer_->origin();
+  const double radius = renderer_->scene_radius();
+  append_light_markers(lines, scene_.lights, 0.04 * radius, origin);
+  if (probe_ && probe_->result.hit) {
+    const PixelProbe& p = probe_->result;
+    const glm::dvec3 o = p.hit->point;
+    const double len = 0.3 * radius;
+    append_arrow(lines, o, p.detail.normal, len, kColourN, origin);
+    append_arrow(lines, o, p.detail.to_viewer, len, kColourV, origin);
+    for (const auto& t : p.detail.lights) {
+      append_arrow(lines, o, t.to_light, len, kColourL, origin);
+      append_arrow(lines, o, t.reflected, len, kColourR, origin);
+    }
+  }
+  lines_.draw(renderer_->programs(), renderer_->view_projection(), lines);
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ui_.show_ui) probe_labels(io.DisplaySize.x, io.DisplaySize.y);  // ImGui draws in window coordinates
+}
+
+void ViewerCore::probe_labels(float win_w, float win_h) {
+  if (!probe_ || !probe_->result.hit) return;
+  const PixelProbe& p = probe_->result;
+  const glm::dvec3 o = p.hit->point;
+  const double len = 0.3 * renderer_->scene_radius() * 1.08;  // just past the arrow tips
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const auto label = [&](const glm::dvec3& w, const glm::vec3& c, const std::string& text) {
+    const glm::vec4 clip = renderer_->view_projection() * glm::vec4(glm::vec3(w - renderer_->origin()), 1.0f);
+    if (clip.w <= 0.0f) return;
+    const ImVec2 s((clip.x / clip.w * 0.5f + 0.5f) * win_w, (0.5f - clip.y / clip.w * 0.5f) * win_h);
+    dl->AddText(ImVec2(s.x - 4, s.y - 7), im_colour(c), text.c_str());
+  };
+  label(o, glm::vec3(1.0f), "O");
+  label(o + p.detail.normal * len, kColourN, "N");
+  label(o + p.detail.to_viewer * len, kColourV, "V");
+  const bool many = p.detail.lights.size() > 1;
+  for (std::size_t i = 0; i < p.detail.lights.size(); ++i) {
+    const std::string n = many ? std::to_string(i) : "";
+    label(o + p.detail.lights[i].to_light * len, kColourL, "L" + n);
+    label(o + p.detail.lights[i].reflected * len, kColourR, "R" + n);
+  }
+}
+
+void ViewerCore::probe_panel() {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_FirstUseEver, ImVec2(1, 0));
+  ImGui::SetNextWindowSize(ImVec2(460, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  if (!ImGui::Begin("Probe: point O")) {
+    ImGui::End();
+    return;
+  }
+  if (!probe_) {
+    ImGui::TextWrapped("Click a point of the surface (without dragging) to explain its pixel.");
+  } else {
+    const PixelProbe& p = probe_->result;
+    ImGui::Text("pixel (%d, %d)", p.x, p.y);
+    if (!p.hit) {
+      ImGui::Text("background: %s", v3(p.total).c_str());
+    } else {
+      const SceneObject& obj = scene_.objects[p.hit->object];
+      ImGui::Text("object %zu \"%s\", face %zu", p.hit->object, obj.name.c_str(), p.hit->face);
+      ImGui::Text("O = %s", v3(p.hit->point).c_str());
+      ImGui::Text("N = %s   V = %s", v3(p.detail.normal).c_str(), v3(p.detail.to_viewer).c_str());
+      for (std::size_t i = 0; i < p.detail.lights.size() && i < scene_.lights.size(); ++i) {
+        ImGui::Separator();
+        ImGui::Text("light %zu", i);
+        light_terms_text(obj.material, scene_.lights[i], p.detail.lights[i], p.detail, effective_terms(ui_));
+      }
+      ImGui::Separator();
+      ImGui::Text("I = sum over lights = %s", v3(p.total).c_str());
+    }
+    ImGui::Text("predicted 8-bit: (%d, %d, %d)", p.expected_rgb8[0], p.expected_rgb8[1], p.expected_rgb8[2]);
+    if (p.rendered_rgb8)
+      ImGui::Text("rendered there:  (%d, %d, %d)%s", (*p.rendered_rgb8)[0], (*p.rendered_rgb8)[1],
+                  (*p.rendered_rgb8)[2], ui_.view == ViewMode::Lit ? "" : "  (a false-colour view is shown)");
+    if (ImGui::SmallButton("clear probe")) {
+      probe_.reset();
+      ui_.scene_changed = true;
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace pv

@@ -1,0 +1,35 @@
+// The probe's pass: coloured line segments in world space drawn over the
+// image (the N, L, V, R arrows from O; the light markers use it too).
+#pragma once
+#include <span>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "gl/handles.hpp"
+#include "gl/program_cache.hpp"
+
+namespace pv {
+
+struct OverlayVertex {
+  glm::vec3 position;  // relative to the renderer's origin(), like the meshes
+  glm::vec3 colour;
+};
+
+// Appends an arrow from `from` along `dir` (length len), with a small head.
+void append_arrow(std::vector<OverlayVertex>& out, const glm::dvec3& from, const glm::dvec3& dir, double len,
+                  const glm::vec3& colour, const glm::dvec3& origin);
+
+class LinePass {
+ public:
+  // Draws pairs of vertices as lines into the bound framebuffer, on top of
+  // everything (no depth test), with the renderer's view-projection.
+  void draw(gl::ProgramCache& programs, const glm::mat4& view_projection, std::span<const OverlayVertex> lines);
+
+ private:
+  gl::VertexArray vao_;
+  gl::Buffer vbo_;
+};
+
+}  // namespace pv

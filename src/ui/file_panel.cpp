@@ -1,0 +1,49 @@
+// File panel: open a scene or mesh (path field, recent files), save the scene, screenshots.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "ui/panels.hpp"
+
+namespace pv::ui {
+
+static void open_section(UiState& ui) {
+  ImGui::InputText("path##open", &ui.open_path);
+  ImGui::SameLine();
+  if (ImGui::Button("open") && !ui.open_path.empty()) ui.open_request = ui.open_path;
+  if (!ui.recent.empty() && ImGui::BeginCombo("recent", "recent files...")) {
+    for (const auto& r : ui.recent)
+      if (ImGui::Selectable(r.c_str())) ui.open_request = ui.open_path = r;
+    ImGui::EndCombo();
+  }
+  ImGui::TextDisabled("or drop a .json / .obj / .ply / .stl / .off onto the window");
+  if (!ui.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::TextWrapped("%s", ui.error.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::SmallButton("dismiss")) ui.error.clear();
+  }
+}
+
+static void save_section(UiState& ui) {
+  ImGui::InputText("scene file", &ui.scene_path);
+  if (ImGui::Button("save scene")) ui.save_scene_request = true;
+  ImGui::InputText("PNG file", &ui.screenshot_path);
+  if (ImGui::Button("screenshot with UI")) {
+    ui.screenshot_request = true;
+    ui.screenshot_with_ui = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("without UI")) {
+    ui.screenshot_request = true;
+    ui.screenshot_with_ui = false;
+  }
+  if (!ui.save_message.empty()) ImGui::TextWrapped("%s", ui.save_message.c_str());
+}
+
+void file_panel(UiState& ui) {
+  open_section(ui);
+  ImGui::Separator();
+  save_section(ui);
+}
+
+}  // namespace pv::ui

@@ -1,0 +1,29 @@
+// Stats panel: frame-time plot, faces and triangles, shader variant, skipped effects, GL.
+#include <algorithm>
+
+#include <imgui.h>
+
+#include "ui/panels.hpp"
+
+namespace pv::ui {
+
+void stats_panel(const StatsView& view, const UiState& ui) {
+  const auto& h = ui.frame_ms;
+  const float last = h[std::size_t((ui.frame_ms_next + int(h.size()) - 1) % int(h.size()))];
+  const float top = std::max(1.0f, *std::max_element(h.begin(), h.end()));
+  ImGui::PlotLines("##frame_ms", h.data(), int(h.size()), ui.frame_ms_next, "frame ms (drawn frames only)", 0.0f,
+                   top * 1.2f, ImVec2(-1, 50));
+  ImGui::Text("last frame %.2f ms, %dx%d px", double(last), view.width, view.height);
+  if (!view.stats) return;
+  const RenderStats& s = *view.stats;
+  ImGui::Text("faces %zu, triangles %zu, lights %d", s.faces, s.triangles, s.effects.light_count);
+  ImGui::TextWrapped("variant: %s", s.variant.c_str());
+  ImGui::Text("programs compiled: %d", s.programs_compiled);
+  ImGui::TextWrapped("back-face culling: %s (%s)", s.effects.cull_back_faces ? "on" : "off",
+                     s.effects.cull_reason.c_str());
+  if (s.effects.skipped.empty()) ImGui::TextDisabled("nothing skipped");
+  for (const auto& k : s.effects.skipped) ImGui::TextWrapped("skipped %s: %s", k.effect.c_str(), k.reason.c_str());
+  ImGui::TextWrapped("backend %s; %s", view.backend.c_str(), view.gl_description.c_str());
+}
+
+}  // namespace pv::ui

@@ -1,0 +1,63 @@
+// Terms panel: I_a / I_d / I_s switches, one-term and false-colour views,
+// the saturation view, the ungated-specular teaching toggle, shading frequency.
+#include <string>
+
+#include <imgui.h>
+
+#include "ui/panels.hpp"
+
+namespace pv::ui {
+
+static bool term_switches(UiState& ui) {
+  bool changed = false;
+  changed |= ImGui::Checkbox("I_a (ambient) = m_a*l_a", &ui.terms.ambient);
+  changed |= ImGui::Checkbox("I_d (diffuse) = m_d*l_d*cos(N,L)", &ui.terms.diffuse);
+  changed |= ImGui::Checkbox("I_s (specular) = m_s*l_s*cos^a(V,R)", &ui.terms.specular);
+  int solo = int(ui.solo);
+  ImGui::TextUnformatted("show one term");
+  changed |= ImGui::RadioButton("all", &solo, 0);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("I_a", &solo, 1);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("I_d", &solo, 2);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("I_s", &solo, 3);
+  ui.solo = SoloTerm(solo);
+  changed |= ImGui::Checkbox("ungated specular (teaching)", &ui.terms.ungated_specular);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Drops the cos(N,L) > 0 gate many shaders forget: a highlight appears on the unlit side.");
+  return changed;
+}
+
+static bool view_selector(const Scene& scene, UiState& ui) {
+  static const char* kViews[] = {"lit image", "false colour: cos(N,L)", "false colour: cos(V,R)",
+                                 "false colour: cos^a(V,R)", "saturation (I > 1 marked)"};
+  int v = int(ui.view);
+  bool changed = ImGui::Combo("view", &v, kViews, IM_ARRAYSIZE(kViews));
+  ui.view = ViewMode(v);
+  if (ui.view != ViewMode::Lit && ui.view != ViewMode::Saturation && scene.lights.size() > 1) {
+    changed |= ImGui::SliderInt("of light", &ui.view_light, 0, int(scene.lights.size()) - 1);
+  }
+  return changed;
+}
+
+static bool shading_selector(Scene& scene) {
+  int s = int(scene.render.shading);
+  ImGui::TextUnformatted("shading frequency");
+  bool changed = ImGui::RadioButton("per fragment (Phong)", &s, int(ShadingFrequency::Fragment));
+  changed |= ImGui::RadioButton("per vertex (Gouraud)", &s, int(ShadingFrequency::Vertex));
+  changed |= ImGui::RadioButton("per face (at the centroid)", &s, int(ShadingFrequency::Face));
+  scene.render.shading = ShadingFrequency(s);
+  changed |= ImGui::Checkbox("two-sided (flip N towards the viewer)", &scene.render.two_sided);
+  return changed;
+}
+
+void terms_panel(Scene& scene, UiState& ui) {
+  bool changed = term_switches(ui);
+  changed |= view_selector(scene, ui);
+  ImGui::Separator();
+  changed |= shading_selector(scene);
+  if (changed) ui.scene_changed = true;
+}
+
+}  // namespace pv::ui

@@ -1,0 +1,53 @@
+// What the viewer's panels edit besides the scene: term switches, views,
+// file and save requests, the frame-time history. No GL, no ImGui here.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "lighting/phong.hpp"
+#include "render/renderer.hpp"  // ViewMode, FrameOptions, RenderStats (types only)
+
+namespace pv {
+
+enum class SoloTerm { All = 0, Ambient = 1, Diffuse = 2, Specular = 3 };  // "show one term"
+
+struct UiState {
+  PhongTerms terms{};                 // I_a, I_d, I_s switches and the ungated-specular toggle
+  SoloTerm solo = SoloTerm::All;
+  ViewMode view = ViewMode::Lit;
+  int view_light = 0;                 // the light the false-colour views and the probe arrows use
+  int object = 0;                     // selected in the material panel
+
+  bool show_ui = true;
+  bool scene_changed = false;         // a parameter changed this frame: redraw
+  bool geometry_changed = false;      // meshes changed (re-orient, open): upload again
+  std::string normals_message;        // what the last re-orientation did
+
+  std::string open_path;              // the path field of the open panel
+  std::vector<std::string> recent;    // most recent first
+  std::string open_request;           // set by the panel; the viewer loads it
+  std::string error;                  // shown in the UI; the current scene stays
+
+  std::string screenshot_path = "phongview_screenshot.png";
+  std::string scene_path = "phongview_scene.json";
+  bool screenshot_request = false, screenshot_with_ui = true, save_scene_request = false;
+  std::string save_message;
+
+  bool camera_reset_request = false, camera_frame_request = false;
+
+  std::array<float, 120> frame_ms{};  // ring buffer for the stats plot
+  int frame_ms_next = 0;
+  void push_frame_ms(float ms) {
+    frame_ms[static_cast<std::size_t>(frame_ms_next)] = ms;
+    frame_ms_next = (frame_ms_next + 1) % static_cast<int>(frame_ms.size());
+  }
+};
+
+// The terms the renderer evaluates: the switches, narrowed to one term when soloed.
+PhongTerms effective_terms(const UiState& ui);
+
+// Remembers a file in the recent list (most recent first, at most 8, no repeats).
+void remember_recent(UiState& ui, const std::string& path);
+
+}  // namespace pv
