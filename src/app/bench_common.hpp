@@ -35,6 +35,7 @@ struct BenchRow {
   double err_p99 = 0;
   double err_max = 0;
   double err_rms = 0;     // normals: RMS angle; shading: RMSE in levels over channels
+  double err_rms_float = 0;  // shading: RMSE in levels of a float (RGBA32F) read-back; 0 for normals
   double share_above_1 = 0;  // shading: share of interior pixels off by more than 1 level
   std::size_t samples = 0;   // faces, or compared pixels
   std::size_t wrong_orientation = 0;  // normals: angle > 90 degrees (or missing normal)

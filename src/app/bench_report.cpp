@@ -67,7 +67,8 @@ void shading_table(std::ostringstream& o, const BenchReport& r) {
        "> 1 level | |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& x : r.shading) {
     o << "| " << x.input << " | " << x.config << " | " << time_cell(x, 1e6, "%.2f") << " | "
-      << fmt("%.0f", x.err_max) << " | " << fmt("%.3f", x.err_rms) << " | " << fmt("%.0f", x.err_p99) << " | "
+      << fmt("%.0f", x.err_max) << " | " << fmt("%.3f", x.err_rms) << " | " << fmt("%.4f", x.err_rms_float)
+      << " | " << fmt("%.0f", x.err_p99) << " | "
       << fmt("%.2f%%", 100.0 * x.share_above_1) << " | "
       << (x.note.empty() ? (x.dominated ? "dominated" : "**Pareto**") : x.note) << " |\n";
   }
@@ -78,7 +79,7 @@ void shading_table(std::ostringstream& o, const BenchReport& r) {
 const std::vector<std::string>& bench_csv_columns() {
   static const std::vector<std::string> cols{
       "part", "config", "input", "samples", "time_ns", "time_lo_ns", "time_hi_ns", "err_median", "err_p99",
-      "err_max", "err_rms", "err_unit", "share_above_1", "wrong_orientation", "nan_count", "dominated", "note"};
+      "err_max", "err_rms", "err_rms_float", "err_unit", "share_above_1", "wrong_orientation", "nan_count", "dominated", "note"};
   return cols;
 }
 
@@ -92,6 +93,7 @@ std::string bench_csv(const BenchReport& r) {
       o << x.part << ',' << x.config << ',' << x.input << ',' << x.samples << ',' << fmt("%.6g", x.time_ns) << ','
         << fmt("%.6g", x.time_lo_ns) << ',' << fmt("%.6g", x.time_hi_ns) << ',' << fmt("%.6g", x.err_median) << ','
         << fmt("%.6g", x.err_p99) << ',' << fmt("%.6g", x.err_max) << ',' << fmt("%.6g", x.err_rms) << ','
+        << fmt("%.6g", x.err_rms_float) << ','
         << (normals ? "rad" : "levels") << ',' << fmt("%.6g", x.share_above_1) << ',' << x.wrong_orientation
         << ',' << x.nan_count << ',' << (x.dominated ? 1 : 0) << ',' << x.note << '\n';
     }
@@ -121,7 +123,7 @@ std::string bench_markdown(const BenchReport& r) {
   for (const auto& c : bench_csv_columns()) o << '`' << c << "` ";
   o << "\n\npart = normals | shading; time in ns (per face, or per frame) with the fastest and slowest run; "
        "errors in radians (normals) or 8-bit levels (shading: median/p99/max over interior pixels of the "
-       "worst channel, RMSE over channels); dominated = 1 when another configuration of the same input "
+       "worst channel, RMSE over channels; err_rms_float: the same RMSE from a float read-back, which shows errors below one level; 0 for normals); dominated = 1 when another configuration of the same input "
        "is no slower and no less accurate.\n";
   return o.str();
 }

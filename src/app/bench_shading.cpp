@@ -101,6 +101,19 @@ void pixel_error_quantiles(const std::vector<std::uint8_t>& actual, const Refere
   row.err_p99 = quantile_of(e, 0.99);
 }
 
+// The same frame into a GL_RGBA32F target: RMSE in levels, clamped to [0, 1]
+// like the display, without the 8-bit rounding (errors below one level).
+double float_rmse_levels(Renderer& renderer, const Scene& scene, const Camera& cam, const ReferenceImage& ref,
+                         const std::vector<std::uint8_t>& mask, const BenchConfig& cfg, int msaa) {
+  gl::OffscreenFramebuffer fb(cfg.width, cfg.height, msaa, true);
+  fb.bind_for_drawing();
+  renderer.draw(scene, cam, cfg.width, cfg.height);
+  const std::vector<float> f = fb.read_rgb_float();
+  std::vector<glm::vec3> lin(f.size() / 3);
+  for (std::size_t p = 0; p < lin.size(); ++p) lin[p] = {f[3 * p], f[3 * p + 1], f[3 * p + 2]};
+  return compare_linear(lin, ref.linear, mask).rmse_levels();
+}
+
 // Draws one configuration: a warm-up frame (compiles the variant), then
 // cfg.frames timed frames; reads back the last.
 BenchRow measure(Renderer& renderer, const Scene& scene, const ReferenceImage& ref,
@@ -134,6 +147,7 @@ BenchRow measure(Renderer& renderer, const Scene& scene, const ReferenceImage& r
   row.err_rms = s.rmse;
   row.share_above_1 = s.share_above_1;
   pixel_error_quantiles(img, ref, mask, row);
+  row.err_rms_float = float_rmse_levels(renderer, scene, cam, ref, mask, cfg, sc.msaa);
   return row;
 }
 

@@ -119,10 +119,10 @@ std::string bench_svg(const BenchReport& r) {
   std::map<std::string, int> groups;
   for (const auto& x : r.shading) {
     const int g = groups.emplace(x.input, static_cast<int>(groups.size())).first->second;
-    sp.push_back({x.time_ns / 1e6, std::max(x.err_rms, 1e-3), x.config, x.dominated, g});
+    sp.push_back({x.time_ns / 1e6, std::max(x.err_rms_float, 1e-4), x.config, x.dominated, g});
   }
   Panel a{70, 50, 420, 400, "Face normals (planar inputs)", "ns per face (median)", "p99 angular error, rad"};
-  Panel b{610, 50, 420, 400, "Shading vs reference", "GPU frame time, ms (median)", "RMSE, 8-bit levels (0 drawn at 1e-3)"};
+  Panel b{610, 50, 420, 400, "Shading vs reference", "GPU frame time, ms (median)", "RMSE in levels (float read-back; 0 at 1e-4)"};
   fit_axes(a, np);
   fit_axes(b, sp);
   draw_axes(o, a);

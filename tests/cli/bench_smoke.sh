@@ -17,10 +17,10 @@ grep -q '^# What accuracy costs' "$tmp/stdout" || fail "the table was not printe
 grep -q '<svg' "$tmp/out/accuracy.svg" && grep -q '</svg>' "$tmp/out/accuracy.svg" || fail "accuracy.svg is not an SVG"
 grep -q '<circle' "$tmp/out/accuracy.svg" || fail "accuracy.svg has no points"
 
-header='part,config,input,samples,time_ns,time_lo_ns,time_hi_ns,err_median,err_p99,err_max,err_rms,err_unit,share_above_1,wrong_orientation,nan_count,dominated,note'
+header='part,config,input,samples,time_ns,time_lo_ns,time_hi_ns,err_median,err_p99,err_max,err_rms,err_rms_float,err_unit,share_above_1,wrong_orientation,nan_count,dominated,note'
 [ "$(head -n1 "$tmp/out/accuracy.csv")" = "$header" ] || fail "CSV header differs from the documented columns"
 
-awk -F, -v cols=17 '
+awk -F, -v cols=18 '
   function num(s) { return s ~ /^-?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?$/ }
   NR == 1 { next }
   NF != cols { print "row " NR ": " NF " fields"; bad = 1; next }
@@ -28,11 +28,11 @@ awk -F, -v cols=17 '
   { parts[$1]++ }
   !num($4) || $4 <= 0 { print "row " NR ": samples " $4; bad = 1 }
   { for (i = 5; i <= 7; i++) if (!num($i) || $i <= 0) { print "row " NR ": time column " i " = " $i; bad = 1 } }
-  { for (i = 8; i <= 11; i++) if (!num($i) || $i < 0) { print "row " NR ": error column " i " = " $i; bad = 1 } }
+  { for (i = 8; i <= 12; i++) if (!num($i) || $i < 0) { print "row " NR ": error column " i " = " $i; bad = 1 } }
   $5 < $6 || $5 > $7 { print "row " NR ": median time outside its spread"; bad = 1 }
-  $12 != "rad" && $12 != "levels" { print "row " NR ": unit " $12; bad = 1 }
-  !num($13) || $13 < 0 || $13 > 1 { print "row " NR ": share " $13; bad = 1 }
-  !num($14) || !num($15) || ($16 != 0 && $16 != 1) { print "row " NR ": counts"; bad = 1 }
+  $13 != "rad" && $13 != "levels" { print "row " NR ": unit " $13; bad = 1 }
+  !num($14) || $14 < 0 || $14 > 1 { print "row " NR ": share " $14; bad = 1 }
+  !num($15) || !num($16) || ($17 != 0 && $17 != 1) { print "row " NR ": counts"; bad = 1 }
   END {
     if (parts["normals"] < 5) { print "fewer than 5 normals rows"; bad = 1 }
     if (parts["shading"] < 6) { print "fewer than 6 shading rows"; bad = 1 }
