@@ -3,7 +3,11 @@
 // PV_VIEW: 0 lit, 1 cos(N,L), 2 cos(V,R), 3 cos^a(V,R) of light u_view_light
 // in false colour, 4 lit with pixels where I is clamped above 1 marked magenta.
 in vec3 v_position;
+#if PV_NORMAL_BUFFER
+uniform samplerBuffer u_face_normals;   // one unit (or zero) normal per triangle, texture unit 0
+#else
 flat in vec3 v_normal;
+#endif
 #if PV_SHADING == 1
 in vec3 v_color;
 #elif PV_SHADING == 2
@@ -22,6 +26,9 @@ vec3 false_colour(float v) {
 }
 
 void main() {
+#if PV_NORMAL_BUFFER
+  vec3 v_normal = texelFetch(u_face_normals, gl_PrimitiveID).xyz;
+#endif
 #if PV_SHADING == 0
   vec3 I = phong_shade(u_material, v_position, v_normal, u_eye);
 #else

@@ -17,7 +17,11 @@ static double ms_between(std::chrono::steady_clock::time_point a, std::chrono::s
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-static nlohmann::json stats_json(const OffscreenImage& img, double load_ms, double encode_ms) {
+struct CommandTimings {
+  double load_ms = 0, context_ms = 0, encode_ms = 0, total_ms = 0;
+};
+
+static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings& t) {
   const RenderStats& s = img.stats;
   nlohmann::json skipped = nlohmann::json::array();
   for (const auto& k : s.effects.skipped) skipped.push_back({{"effect", k.effect}, {"reason", k.reason}});
@@ -29,13 +33,20 @@ static nlohmann::json stats_json(const OffscreenImage& img, double load_ms, doub
       {"skipped", skipped},
       {"variant", s.variant},
       {"lights", s.effects.light_count},
+      {"depth_test", s.effects.depth_test},
+      {"depth_reason", s.effects.depth_reason},
       {"cull_back_faces", s.effects.cull_back_faces},
       {"cull_reason", s.effects.cull_reason},
       {"faces", s.faces},
       {"triangles", s.triangles},
+      {"programs_compiled", s.programs_compiled},
+      // compile: glCompileShader + glLinkProgram; jit: llvmpipe's code generation,
+      // which it defers to the first draw (a one-triangle warm-up draw, cleared);
+      // first_frame: the frame itself up to glFinish.
       {"timings_ms",
-       {{"load", load_ms}, {"upload", s.upload_ms}, {"program", s.program_ms}, {"first_frame", img.draw_ms},
-        {"readback", img.readback_ms}, {"encode", encode_ms}}},
+       {{"load", t.load_ms}, {"context", t.context_ms}, {"normals", s.normals_ms}, {"upload", s.upload_ms},
+        {"analysis", s.analysis_ms}, {"compile", s.program_ms}, {"jit", s.jit_ms}, {"first_frame", img.draw_ms},
+        {"readback", img.readback_ms}, {"encode", t.encode_ms}, {"total", t.total_ms}}},
   };
 }
 
@@ -54,6 +65,7 @@ int run_render(const Args& args) {
   const Scene scene = load_input_scene(file, cli.overrides());
   const auto t1 = clock::now();
   OffscreenSession session(backend, width, height);
+  const auto t1b = clock::now();
   const OffscreenImage img = session.render(scene);
   const auto t2 = clock::now();
   try {
@@ -63,7 +75,8 @@ int run_render(const Args& args) {
   }
   const auto t3 = clock::now();
   if (cli.flag("--stats")) {
-    std::printf("%s\n", stats_json(img, ms_between(t0, t1), ms_between(t2, t3)).dump(2).c_str());
+    const CommandTimings t{ms_between(t0, t1), ms_between(t1, t1b), ms_between(t2, t3), ms_between(t0, t3)};
+    std::printf("%s\n", stats_json(img, t).dump(2).c_str());
   } else {
     std::fprintf(stderr, "phongview: rendered %s (%dx%d, %s)\n", out->c_str(), width, height, img.backend.c_str());
   }

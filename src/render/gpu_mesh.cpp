@@ -1,29 +1,126 @@
-// Uploading flat vertex buffers.
+// Uploading meshes: indexed positions with a per-triangle normal buffer, or flat vertices.
 #include "render/gpu_mesh.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstddef>
+#include <thread>
+
+#include <glm/vec4.hpp>
 
 namespace pv {
+namespace {
 
-GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin) : origin_(origin) {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool all_triangles(const PolygonMesh& mesh) {
+  const std::size_t nf = mesh.face_count();
+  if (mesh.face_indices.size() != 3 * nf) return false;
+  for (std::size_t f = 0; f <= nf; ++f)
+    if (mesh.face_offsets[f] != 3 * f) return false;
+  return true;
+}
+
+// Runs body(begin, end) over [0, n) on two threads when n is large.
+template <typename Body>
+void parallel_range(std::size_t n, Body body) {
+  if (n < 200000 || std::thread::hardware_concurrency() < 2) return body(std::size_t(0), n);
+  std::thread helper([&] { body(n / 2, n); });
+  body(std::size_t(0), n / 2);
+  helper.join();
+}
+
+// Float positions relative to the origin; false when a coordinate is not finite.
+bool relative_positions(const PolygonMesh& mesh, const glm::dvec3& origin, std::vector<glm::vec3>& out) {
+  out.resize(mesh.positions.size());
+  bool finite[2] = {true, true};
+  parallel_range(out.size(), [&](std::size_t b, std::size_t e) {
+    bool ok = true;
+    for (std::size_t i = b; i < e; ++i) {
+      const glm::dvec3& p = mesh.positions[i];
+      ok = ok && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+      out[i] = glm::vec3(p - origin);
+    }
+    finite[b == 0 ? 0 : 1] = ok;
+  });
+  return finite[0] && finite[1];
+}
+
+// One Newell normal (double, then float) per triangle, as the flat buffer computes it.
+std::vector<glm::vec4> triangle_normals(const PolygonMesh& mesh) {
+  std::vector<glm::vec4> n(mesh.face_count());
+  const std::uint32_t* idx = mesh.face_indices.data();
+  const glm::dvec3* pos = mesh.positions.data();
+  parallel_range(n.size(), [&](std::size_t b, std::size_t e) {
+    for (std::size_t f = b; f < e; ++f)
+      n[f] = glm::vec4(glm::vec3(triangle_normal(pos[idx[3 * f]], pos[idx[3 * f + 1]], pos[idx[3 * f + 2]]).normal),
+                       0.0f);
+  });
+  return n;
+}
+
+}  // namespace
+
+GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings)
+    : faces_(mesh.face_count()), origin_(origin) {
+  if (!upload_indexed(mesh, timings)) upload_flat(mesh, &timings);
+}
+
+bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
+  GLint max_texels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
+  if (!all_triangles(mesh) || mesh.face_count() == 0 || mesh.face_count() > std::size_t(max_texels)) return false;
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<glm::vec3> positions;
+  if (!relative_positions(mesh, origin_, positions)) return false;  // the flat path collapses such faces
+  const std::vector<glm::vec4> normals = triangle_normals(mesh);
+  t.normals_ms += ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  triangles_ = mesh.face_count();
+  indexed_vao_ = gl::make_vertex_array();
+  positions_ = gl::make_buffer();
+  indices_ = gl::make_buffer();
+  glBindVertexArray(indexed_vao_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, positions_.get());
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(glm::vec3)), positions.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.face_indices.size() * sizeof(std::uint32_t)),
+               mesh.face_indices.data(), GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  normal_buffer_ = gl::make_buffer();
+  glBindBuffer(GL_TEXTURE_BUFFER, normal_buffer_.get());
+  glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(normals.size() * sizeof(glm::vec4)), normals.data(), GL_STATIC_DRAW);
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  normal_texture_ = gl::Texture(tex);
+  glBindTexture(GL_TEXTURE_BUFFER, tex);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, normal_buffer_.get());
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  PV_GL_CHECK("GpuMesh indexed upload");
+  t.upload_ms += ms_since(t0);
+  return true;
+}
+
+void GpuMesh::upload_flat(const PolygonMesh& mesh, UploadTimings* t) {
+  auto t0 = std::chrono::steady_clock::now();
   FlatVertexBuffer flat;
-  build_flat_vertex_buffer(mesh, origin, flat);
+  build_flat_vertex_buffer(mesh, origin_, flat);
+  if (t) t->normals_ms += ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
   triangles_ = flat.triangle_count();
   triangle_face_ = std::move(flat.triangle_face);
-  face_normals_ = std::move(flat.face_normals);
-  face_centroids_.resize(mesh.face_count());
-  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
-    glm::dvec3 c(0.0);
-    const auto idx = mesh.face(f);
-    for (auto i : idx) c += mesh.positions[i];
-    face_centroids_[f] = idx.empty() ? c : c / static_cast<double>(idx.size());  // vertex average
-  }
-  vao_ = gl::make_vertex_array();
-  vbo_ = gl::make_buffer();
-  glBindVertexArray(vao_.get());
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_.get());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(flat.vertices.size() * sizeof(FlatVertex)),
-               flat.vertices.data(), GL_STATIC_DRAW);
+  flat_vao_ = gl::make_vertex_array();
+  flat_vbo_ = gl::make_buffer();
+  glBindVertexArray(flat_vao_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, flat_vbo_.get());
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(flat.vertices.size() * sizeof(FlatVertex)), flat.vertices.data(),
+               GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(FlatVertex),
                         reinterpret_cast<const void*>(offsetof(FlatVertex, position)));
@@ -32,11 +129,25 @@ GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin) : origin_(or
                         reinterpret_cast<const void*>(offsetof(FlatVertex, normal)));
   glVertexAttrib3f(2, 0.f, 0.f, 0.f);
   glBindVertexArray(0);
-  PV_GL_CHECK("GpuMesh upload");
+  PV_GL_CHECK("GpuMesh flat upload");
+  if (t) t->upload_ms += ms_since(t0);
 }
 
-void GpuMesh::ensure_centroids() {
+void GpuMesh::ensure_face_data(const PolygonMesh& mesh) {
+  if (face_centroids_.size() == mesh.face_count()) return;
+  face_normals_ = pv::face_normals(mesh);
+  face_centroids_.resize(mesh.face_count());
+  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+    glm::dvec3 c(0.0);
+    const auto idx = mesh.face(f);
+    for (auto i : idx) c += mesh.positions[i];
+    face_centroids_[f] = idx.empty() ? c : c / static_cast<double>(idx.size());  // vertex average
+  }
+}
+
+void GpuMesh::ensure_centroid_attribute(const PolygonMesh& mesh) {
   if (centroid_vbo_) return;
+  ensure_face_data(mesh);
   std::vector<glm::vec3> per_vertex;
   per_vertex.reserve(triangles_ * 3);
   for (auto f : triangle_face_) {
@@ -44,18 +155,28 @@ void GpuMesh::ensure_centroids() {
     per_vertex.insert(per_vertex.end(), {c, c, c});
   }
   centroid_vbo_ = gl::make_buffer();
-  glBindVertexArray(vao_.get());
+  glBindVertexArray(flat_vao_.get());
   glBindBuffer(GL_ARRAY_BUFFER, centroid_vbo_.get());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(per_vertex.size() * sizeof(glm::vec3)), per_vertex.data(),
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(per_vertex.size() * sizeof(glm::vec3)), per_vertex.data(),
                GL_STATIC_DRAW);
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
   glBindVertexArray(0);
 }
 
-void GpuMesh::draw() const {
-  glBindVertexArray(vao_.get());
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles_ * 3));
+void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles) {
+  const std::size_t n = max_triangles ? std::min(max_triangles, triangles_) : triangles_;
+  if (uses_normal_buffer(shading)) {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, normal_texture_.get());
+    glBindVertexArray(indexed_vao_.get());
+    glDrawElements(GL_TRIANGLES, GLsizei(n * 3), GL_UNSIGNED_INT, nullptr);
+    return;
+  }
+  if (!flat_vao_) upload_flat(mesh, nullptr);
+  if (shading == ShadingFrequency::Face) ensure_centroid_attribute(mesh);
+  glBindVertexArray(flat_vao_.get());
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(n * 3));
 }
 
 }  // namespace pv

@@ -1,5 +1,7 @@
-// One object's geometry on the GPU: the flat vertex buffer and, on demand,
-// the per-vertex face centroids that per-face shading reads.
+// One object's geometry on the GPU. Triangle meshes with finite coordinates
+// go up indexed: shared float positions plus one normal per triangle in a
+// buffer texture that the fragment shader reads by gl_PrimitiveID. Other
+// meshes, and per-vertex or per-face shading, use the flat vertex buffer.
 #pragma once
 #include <vector>
 
@@ -7,24 +9,43 @@
 
 #include "geometry/flat_vertex_buffer.hpp"
 #include "gl/handles.hpp"
+#include "scene/scene.hpp"
 
 namespace pv {
 
+struct UploadTimings {
+  double normals_ms = 0;  // face normals, triangulation, expansion (CPU)
+  double upload_ms = 0;   // GL buffer creation and transfer
+};
+
 class GpuMesh {
  public:
-  GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin);
-  void draw() const;
-  void ensure_centroids();  // builds attribute 2 the first time per-face shading asks
+  GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings);
+  // True when the indexed representation exists: the per-fragment program
+  // then reads normals from the buffer texture (PV_NORMAL_BUFFER).
+  bool indexed() const { return indexed_vao_.get() != 0; }
+  bool uses_normal_buffer(ShadingFrequency s) const { return indexed() && s == ShadingFrequency::Fragment; }
+  // Draws with the representation the shading frequency needs, building the
+  // flat one (and per-face centroids) the first time it is asked for.
+  // max_triangles: 0 draws all, otherwise at most that many (a warm-up draw).
+  void draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles = 0);
+  // Builds the world-space centroids and double normals the overlay reads.
+  void ensure_face_data(const PolygonMesh& mesh);
   std::size_t triangle_count() const { return triangles_; }
-  std::size_t face_count() const { return face_centroids_.size(); }
-  const std::vector<glm::dvec3>& face_centroids() const { return face_centroids_; }  // world space
-  const std::vector<FaceNormal>& face_normals() const { return face_normals_; }
+  std::size_t face_count() const { return faces_; }
+  const std::vector<glm::dvec3>& face_centroids() const { return face_centroids_; }  // after ensure_face_data
+  const std::vector<FaceNormal>& face_normals() const { return face_normals_; }      // after ensure_face_data
 
  private:
-  gl::VertexArray vao_;
-  gl::Buffer vbo_, centroid_vbo_;
-  std::size_t triangles_ = 0;
-  std::vector<std::uint32_t> triangle_face_;
+  bool upload_indexed(const PolygonMesh& mesh, UploadTimings& t);
+  void upload_flat(const PolygonMesh& mesh, UploadTimings* t);
+  void ensure_centroid_attribute(const PolygonMesh& mesh);
+
+  gl::VertexArray indexed_vao_, flat_vao_;
+  gl::Buffer positions_, indices_, normal_buffer_, flat_vbo_, centroid_vbo_;
+  gl::Texture normal_texture_;
+  std::size_t triangles_ = 0, faces_ = 0;
+  std::vector<std::uint32_t> triangle_face_;  // flat representation only
   std::vector<glm::dvec3> face_centroids_;
   std::vector<FaceNormal> face_normals_;
   glm::dvec3 origin_;

@@ -14,7 +14,8 @@ OffscreenSession::OffscreenSession(OffscreenBackend backend, int width, int heig
 }
 
 OffscreenSession::~OffscreenSession() {
-  renderer_.reset();  // GL objects go before the context
+  framebuffer_.reset();  // GL objects go before the context
+  renderer_.reset();
   context_.reset();
 }
 
@@ -22,7 +23,10 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   using clock = std::chrono::steady_clock;
   context_->make_current();
   if (upload) renderer_->upload(scene);
-  gl::OffscreenFramebuffer fb(width_, height_, scene.render.msaa_samples);
+  const int samples = scene.render.msaa_samples > 1 ? scene.render.msaa_samples : 0;
+  if (!framebuffer_ || framebuffer_->samples() != samples)
+    framebuffer_ = std::make_unique<gl::OffscreenFramebuffer>(width_, height_, samples);
+  gl::OffscreenFramebuffer& fb = *framebuffer_;
   fb.bind_for_drawing();
   const auto t0 = clock::now();
   renderer_->draw(scene, effective_camera(scene), width_, height_, opt);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "context/gl_context.hpp"
+#include "gl/framebuffer.hpp"
 #include "render/renderer.hpp"
 
 namespace pv {
@@ -26,13 +27,15 @@ class OffscreenSession {
   ~OffscreenSession();
   Renderer& renderer() { return *renderer_; }
   GlContext& context() { return *context_; }
-  // Uploads (when upload is true), draws and reads back.
+  // Uploads (when upload is true), draws and reads back. draw_ms covers the
+  // frame up to glFinish; a new variant's code generation is in stats.jit_ms.
   OffscreenImage render(const Scene& scene, const FrameOptions& opt = {}, bool upload = true);
 
  private:
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<Renderer> renderer_;
   int width_, height_;
+  std::unique_ptr<gl::OffscreenFramebuffer> framebuffer_;  // kept between renders of the same sample count
 };
 
 }  // namespace pv

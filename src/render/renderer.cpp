@@ -1,5 +1,6 @@
-// The renderer's passes: lit geometry with the Phong variant the scene needs,
-// then the normals overlay when it is shown.
+// The renderer's passes: lit geometry with the Phong variant the scene needs
+// (depth test and back-face culling only where the effect analysis allows), then
+// the normals overlay when it is shown.
 #include "render/renderer.hpp"
 
 #include <chrono>
@@ -33,18 +34,17 @@ void set_vec3(GLuint prog, const std::string& name, const glm::dvec3& v) {
 
 }  // namespace
 
-gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view) {
+gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view, bool normal_buffer) {
   auto b = [](bool v) { return std::string(v ? "1" : "0"); };
-  gl::ShaderVariantKey key{{"PV_LIGHT_COUNT", std::to_string(e.light_count)},
+  return {{"PV_LIGHT_COUNT", std::to_string(e.light_count)},
           {"PV_AMBIENT", b(e.ambient)},
           {"PV_DIFFUSE", b(e.diffuse)},
           {"PV_SPECULAR", b(e.specular)},
           {"PV_UNGATED_SPECULAR", b(e.ungated_specular)},
           {"PV_TWO_SIDED", b(e.two_sided)},
-          {"PV_SHADING", std::to_string(static_cast<int>(e.shading))}};
-  if (view != ViewMode::Lit) key["PV_VIEW"] = std::to_string(static_cast<int>(view));
-  else key["PV_VIEW"] = "0";
-  return key;
+          {"PV_SHADING", std::to_string(static_cast<int>(e.shading))},
+          {"PV_NORMAL_BUFFER", b(normal_buffer)},
+          {"PV_VIEW", std::to_string(static_cast<int>(view))}};
 }
 
 Renderer::Renderer(GlLoader loader) {
@@ -56,51 +56,35 @@ Renderer::Renderer(GlLoader loader) {
 Renderer::~Renderer() = default;
 
 void Renderer::upload(const Scene& scene) {
-  const auto t0 = std::chrono::steady_clock::now();
   const Bounds b = scene_bounds(scene);
   origin_ = b.centre();  // double; every float position is relative to it
   scene_radius_ = b.empty() ? 1.0 : std::max(b.radius(), 1e-30);
   meshes_.clear();
   meshes_.reserve(scene.objects.size());
   stats_.faces = stats_.triangles = 0;
+  UploadTimings t;
   for (const auto& o : scene.objects) {
-    meshes_.emplace_back(o.mesh, origin_);
+    meshes_.emplace_back(o.mesh, origin_, t);
     stats_.faces += meshes_.back().face_count();
     stats_.triangles += meshes_.back().triangle_count();
   }
-  glFinish();
-  stats_.upload_ms = ms_since(t0);
-}
-
-void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt) {
-  glViewport(0, 0, width, height);
-  const double aspect = double(width) / double(height);
-  view_projection_ = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera, origin_));
-  if (opt.clear) {
-    glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b), 1.0f);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  }
-  glDisable(GL_BLEND);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  draw_lit(scene, camera, opt);
-  if (stats_.effects.normals_overlay) normals_overlay_.draw(*this, scene, camera);
-  glBindVertexArray(0);
-  glUseProgram(0);
-  PV_GL_CHECK("Renderer::draw");
-}
-
-void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt) {
-  stats_.effects = analyze_effects(scene, opt.terms, opt.full_shader);
-  const EffectSet& e = stats_.effects;
-  const gl::ShaderVariantKey key = lit_variant_key(e, opt.view);
-  stats_.variant = gl::describe_key(key);
   const auto t0 = std::chrono::steady_clock::now();
-  const GLuint prog = programs_.get(lit_source(), key);
-  stats_.program_ms = ms_since(t0);
-  stats_.programs_compiled = programs_.compile_count();
-  glUseProgram(prog);
+  glFinish();
+  stats_.normals_ms = t.normals_ms;
+  stats_.upload_ms = t.upload_ms + ms_since(t0);
+  geometry_ = {};
+  geometry_analysed_ = false;
+  stats_.analysis_ms = 0;
+}
+
+void Renderer::set_state(const EffectSet& e) {
+  glDisable(GL_BLEND);
+  if (e.depth_test) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+  } else {
+    glDisable(GL_DEPTH_TEST);
+  }
   if (e.cull_back_faces) {
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
@@ -108,9 +92,68 @@ void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOpt
   } else {
     glDisable(GL_CULL_FACE);
   }
+}
+
+void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt) {
+  glViewport(0, 0, width, height);
+  const double aspect = double(width) / double(height);
+  view_projection_ = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera, origin_));
+  if (!geometry_analysed_ && !opt.full_shader && !scene.render.two_sided) {
+    const auto t0 = std::chrono::steady_clock::now();
+    geometry_ = analyze_geometry(scene);  // once per upload: the geometry does not change between frames
+    geometry_analysed_ = true;
+    stats_.analysis_ms = ms_since(t0);
+  }
+  stats_.effects = analyze_effects(scene, opt.terms, opt.full_shader, geometry_, camera, aspect);
+  set_state(stats_.effects);
+  stats_.program_ms = stats_.jit_ms = 0;
+  const int compiled_before = programs_.compile_count();
+  if (meshes_.empty()) stats_.variant = gl::describe_key(lit_variant_key(stats_.effects, opt.view));
+  for (const auto& m : meshes_) program_for(m, opt);  // compile (or fetch) every variant this frame uses
+  if (programs_.compile_count() != compiled_before && opt.clear) warm_up(scene, camera, opt);
+  if (opt.clear) {
+    glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b), 1.0f);
+    glClearDepth(1.0);
+    glClear(stats_.effects.depth_test ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT);
+  }
+  draw_lit(scene, camera, opt);
+  if (stats_.effects.normals_overlay) {
+    for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
+      meshes_[i].ensure_face_data(scene.objects[i].mesh);
+    normals_overlay_.draw(*this, scene, camera);
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+  PV_GL_CHECK("Renderer::draw");
+}
+
+GLuint Renderer::program_for(const GpuMesh& mesh, const FrameOptions& opt) {
+  const EffectSet& e = stats_.effects;
+  const gl::ShaderVariantKey key = lit_variant_key(e, opt.view, mesh.uses_normal_buffer(e.shading));
+  if (&mesh == &meshes_.front()) stats_.variant = gl::describe_key(key);
+  const auto t0 = std::chrono::steady_clock::now();
+  const GLuint prog = programs_.get(lit_source(), key);
+  stats_.program_ms += ms_since(t0);
+  stats_.programs_compiled = programs_.compile_count();
+  return prog;
+}
+
+// llvmpipe generates the code of a program at its first draw, not at link
+// time. A one-triangle draw with the frame's state, cleared afterwards,
+// moves that cost out of the frame and into jit_ms, where --stats shows it.
+void Renderer::warm_up(const Scene& scene, const Camera& camera, const FrameOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  draw_lit(scene, camera, opt, 1);
+  glFinish();
+  stats_.jit_ms = ms_since(t0);
+}
+
+void Renderer::set_frame_uniforms(GLuint prog, const Scene& scene, const Camera& camera, const FrameOptions& opt) {
+  glUseProgram(prog);
   glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
   set_vec3(prog, "u_eye", camera.eye - origin_);
   glUniform1i(glGetUniformLocation(prog, "u_view_light"), opt.view_light);
+  glUniform1i(glGetUniformLocation(prog, "u_face_normals"), 0);
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const std::string p = "u_lights[" + std::to_string(i) + "].";
     const PhongLight& l = scene.lights[i];
@@ -119,14 +162,21 @@ void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOpt
     set_vec3(prog, p + "diffuse", l.diffuse);
     set_vec3(prog, p + "specular", l.specular);
   }
+}
+
+void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt, std::size_t max_triangles) {
+  GLuint current = 0;
   for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i) {
+    const GLuint prog = program_for(meshes_[i], opt);
+    if (prog != current) set_frame_uniforms(prog, scene, camera, opt);
+    current = prog;
     const PhongMaterial& m = scene.objects[i].material;
     set_vec3(prog, "u_material.ambient", m.ambient);
     set_vec3(prog, "u_material.diffuse", m.diffuse);
     set_vec3(prog, "u_material.specular", m.specular);
     glUniform1f(glGetUniformLocation(prog, "u_material.shininess"), float(m.shininess));
-    if (e.shading == ShadingFrequency::Face) meshes_[i].ensure_centroids();
-    meshes_[i].draw();
+    meshes_[i].draw(scene.objects[i].mesh, stats_.effects.shading, max_triangles);
+    if (max_triangles) return;  // the warm-up draws one triangle of the first mesh
   }
 }
 

@@ -32,8 +32,11 @@ struct RenderStats {
   EffectSet effects;
   std::string variant;        // the lit program's define set
   std::size_t faces = 0, triangles = 0;
-  double upload_ms = 0;       // normals, triangulation, expansion and buffer upload
-  double program_ms = 0;      // fetching (compiling on first use) the variant
+  double normals_ms = 0;      // face normals, triangulation, expansion (CPU, at upload)
+  double upload_ms = 0;       // GL buffer creation and transfer, glFinish-bounded
+  double analysis_ms = 0;     // orientation analysis for the culling proof (once per upload)
+  double program_ms = 0;      // fetching (compiling and linking on first use) the variants of this frame
+  double jit_ms = 0;          // llvmpipe's lazy code generation: a one-triangle draw with a new variant
   int programs_compiled = 0;  // over the renderer's life
 };
 
@@ -63,11 +66,18 @@ class Renderer {
   NormalsOverlay& normals_overlay() { return normals_overlay_; }
 
  private:
-  void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt);
+  void set_state(const EffectSet& e);
+  GLuint program_for(const GpuMesh& mesh, const FrameOptions& opt);
+  void set_frame_uniforms(GLuint prog, const Scene& scene, const Camera& camera, const FrameOptions& opt);
+  void warm_up(const Scene& scene, const Camera& camera, const FrameOptions& opt);
+  // max_triangles: 0 draws everything; otherwise that many triangles of the first mesh.
+  void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt, std::size_t max_triangles = 0);
 
   std::string gl_description_;
   gl::ProgramCache programs_;
   std::vector<GpuMesh> meshes_;
+  GeometryFacts geometry_;        // orientation facts, computed once per upload when culling may apply
+  bool geometry_analysed_ = false;
   glm::dvec3 origin_{0.0};
   double scene_radius_ = 1.0;
   glm::mat4 view_projection_{1.0f};
@@ -76,6 +86,8 @@ class Renderer {
 };
 
 // The lit program's define set for an effect set (also shown by --stats).
-gl::ShaderVariantKey lit_variant_key(const EffectSet& effects, ViewMode view = ViewMode::Lit);
+// normal_buffer: the mesh is indexed and its normals come from a buffer texture.
+gl::ShaderVariantKey lit_variant_key(const EffectSet& effects, ViewMode view = ViewMode::Lit,
+                                     bool normal_buffer = false);
 
 }  // namespace pv

@@ -32,6 +32,30 @@ static void decide(EffectSet& e, bool& flag, const char* name, bool switched_on,
 }
 
 EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_shader) {
+  return analyze_effects(s, terms, full_shader, GeometryFacts{}, effective_camera(s), 1.0);
+}
+
+// The depth buffer is needed unless the only face drawn is one planar convex
+// polygon (its triangles never overlap) and no overlay is drawn over it.
+static void decide_depth(EffectSet& e, const Scene& s, const GeometryFacts& g, bool full_shader) {
+  std::size_t faces = 0;
+  bool convex = true;
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    faces += s.objects[i].mesh.face_count();
+    convex = convex && i < g.meshes.size() && g.meshes[i].single_convex_polygon;
+  }
+  e.depth_test = full_shader || faces > 1 || !convex || e.normals_overlay;
+  if (e.depth_test) {
+    e.depth_reason = full_shader ? "full shader" : "faces may overlap in view";
+    e.needed.push_back("depth-test");
+  } else {
+    e.depth_reason = faces == 0 ? "nothing to draw" : "one planar convex polygon never overlaps itself";
+    e.skipped.push_back({"depth-test", e.depth_reason});
+  }
+}
+
+EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_shader, const GeometryFacts& geometry,
+                          const Camera& camera, double aspect) {
   EffectSet e;
   e.light_count = static_cast<int>(s.lights.size());
   const bool any = !s.objects.empty() && !s.lights.empty();
@@ -46,14 +70,21 @@ EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_sha
   e.ungated_specular = e.specular && terms.ungated_specular;
   e.two_sided = s.render.two_sided;
   if (e.two_sided) e.needed.push_back("two-sided");
+  else e.skipped.push_back({"two-sided", "one-sided lighting: back faces keep their own normal"});
   e.shading = s.render.shading;
   e.msaa_samples = s.render.msaa_samples > 1 ? s.render.msaa_samples : 0;
+  e.needed.push_back(e.shading == ShadingFrequency::Fragment ? "per-fragment"
+                     : e.shading == ShadingFrequency::Vertex ? "per-vertex"
+                                                             : "per-face");
   if (e.msaa_samples) e.needed.push_back("msaa");
+  else e.skipped.push_back({"msaa", "not asked for"});
   e.normals_overlay = s.render.show_normals && !s.objects.empty();
   if (e.normals_overlay) e.needed.push_back("normals-overlay");
   else e.skipped.push_back({"normals-overlay", "not shown"});
-  e.cull_back_faces = false;
-  e.cull_reason = "culling not proven safe for this scene";
+  decide_depth(e, s, geometry, full_shader);
+  const CullDecision c = full_shader ? CullDecision{false, "full shader"} : decide_culling(s, geometry, camera, aspect);
+  e.cull_back_faces = c.cull;
+  e.cull_reason = c.reason;
   return e;
 }
 

@@ -1,5 +1,5 @@
 // What a scene calls for (SPEC section 7): the terms that can be non-zero,
-// the light count, sidedness, shading frequency, passes. No GL here.
+// the light count, sidedness, shading frequency, passes, depth test, culling. No GL here.
 #pragma once
 #include <string>
 #include <vector>
@@ -14,6 +14,21 @@ struct SkippedEffect {
   std::string reason;  // why it cannot change the image
 };
 
+// What the orientation analysis says about one object's mesh; computed once
+// per upload (the geometry does not change between frames).
+struct MeshFacts {
+  bool closed_consistent_outward = false;
+  std::size_t boundary_edges = 0, inconsistent_edges = 0, non_manifold_edges = 0;
+  std::size_t non_orientable_components = 0;
+  bool single_convex_polygon = false;  // exactly one planar convex face: its triangles never overlap
+  Bounds bounds;
+};
+
+struct GeometryFacts {
+  std::vector<MeshFacts> meshes;  // one per scene object, in order
+};
+GeometryFacts analyze_geometry(const Scene& scene);
+
 struct EffectSet {
   bool ambient = true, diffuse = true, specular = true;
   bool ungated_specular = false;
@@ -23,6 +38,7 @@ struct EffectSet {
   bool normals_overlay = false;
   int msaa_samples = 0;
   bool depth_test = true;
+  std::string depth_reason;             // why the depth buffer is (not) used
   bool cull_back_faces = false;
   std::string cull_reason;              // why culling is (not) safe
   std::vector<std::string> needed;      // names of the effects simulated
@@ -30,7 +46,26 @@ struct EffectSet {
 };
 
 // The effects to simulate. terms are the UI's switches (all on by default).
-// full_shader: every term compiled in regardless (the reference variant).
+// full_shader: every term compiled in, depth test on, no culling (the
+// unspecialised reference). Without geometry facts, depth is tested and nothing is culled.
 EffectSet analyze_effects(const Scene& scene, const PhongTerms& terms = {}, bool full_shader = false);
+
+// The same, with the upload's geometry facts and the camera of this frame
+// (aspect = width / height) deciding depth test and back-face culling.
+EffectSet analyze_effects(const Scene& scene, const PhongTerms& terms, bool full_shader, const GeometryFacts& geometry,
+                          const Camera& camera, double aspect);
+
+struct CullDecision {
+  bool cull = false;
+  std::string reason;
+};
+// Back faces may be culled only when that cannot change the image: one-sided
+// lighting, every mesh closed, consistently oriented and outward, and the
+// camera outside every mesh with the near plane's visible rectangle clear of
+// its surface (a clipped front face would uncover back faces).
+CullDecision decide_culling(const Scene& scene, const GeometryFacts& geometry, const Camera& camera, double aspect);
+
+// The largest distance from the eye to a point of the near plane inside the view.
+double near_rectangle_reach(const Camera& camera, double aspect);
 
 }  // namespace pv
