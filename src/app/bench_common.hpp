@@ -1,5 +1,6 @@
 // The accuracy-vs-time report: its settings, its rows, and small statistics.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -53,15 +54,17 @@ inline BenchRow bench_row(std::string part, std::string config, std::string inpu
 }
 
 // Marks rows dominated within each group (rows with equal group_key): b
-// dominates a when b.time <= a.time and err(b) <= err(a), one strictly.
+// dominates a when b.time <= a.time and err(b) <= err(a), one strictly;
+// errors within 2% of each other count as equal (measurement noise).
 template <typename GroupKey, typename Err>
 void mark_dominated(std::vector<BenchRow>& rows, GroupKey group_key, Err err) {
   for (auto& a : rows) {
     a.dominated = false;
     for (const auto& b : rows) {
       if (&a == &b || group_key(a) != group_key(b) || !b.note.empty()) continue;
-      const bool no_worse = b.time_ns <= a.time_ns && err(b) <= err(a);
-      const bool better = b.time_ns < a.time_ns || err(b) < err(a);
+      const double tol = 0.02 * std::max(err(a), err(b));  // closer than 2%: equally accurate
+      const bool no_worse = b.time_ns <= a.time_ns && err(b) <= err(a) + tol;
+      const bool better = b.time_ns < a.time_ns || err(b) < err(a) - tol;
       if (no_worse && better) a.dominated = true;
     }
   }

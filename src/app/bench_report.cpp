@@ -63,8 +63,8 @@ void normals_by_class(std::ostringstream& o, const BenchReport& r) {
 }
 
 void shading_table(std::ostringstream& o, const BenchReport& r) {
-  o << "\n| scene | configuration | frame ms median [min–max] | max levels | RMSE levels | p99 levels | "
-       "> 1 level | |\n|---|---|---|---|---|---|---|---|\n";
+  o << "\n| scene | configuration | frame ms median [min–max] | max levels | RMSE levels | RMSE float | "
+       "p99 levels | > 1 level | |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& x : r.shading) {
     o << "| " << x.input << " | " << x.config << " | " << time_cell(x, 1e6, "%.2f") << " | "
       << fmt("%.0f", x.err_max) << " | " << fmt("%.3f", x.err_rms) << " | " << fmt("%.4f", x.err_rms_float)
@@ -107,13 +107,15 @@ std::string bench_markdown(const BenchReport& r) {
     << " s on " << r.machine << "; GL: " << r.gl << ". Chart: `accuracy.svg`; every number: `accuracy.csv`.\n";
   o << "\n## Face normals\n\nAngular error against a long-double Newell reference; a missing normal on a "
        "face that has one counts as pi. *planar* pools every planar class, *all* adds the non-planar one. "
-       "Dominated: another method is no slower and no less accurate (p99) on the same inputs.\n";
+       "Dominated: another method is no slower and no less accurate (p99; errors within 2% count as equal) on the same inputs.\n";
   normals_summary(o, r, "planar");
   normals_summary(o, r, "all");
   normals_by_class(o, r);
   o << "\n## Shading\n\nFrame time: median of N frames, each ended by glFinish. Error in 8-bit levels on face "
        "interiors (3x3 single face id, background excluded) against the double-precision reference "
-       "renderer (one ray per pixel centre). Dominated within the same scene and exponent, by RMSE.\n";
+       "renderer (one ray per pixel centre). Dominated within the same scene and exponent, by 8-bit RMSE (within 2% counts as equal). "
+       "Against a point-sampled reference, MSAA shows up as error where it blends neighbouring faces; the "
+       "sphere is compared on object interiors, because its faces are only a pixel or two wide.\n";
   if (r.shading.empty()) o << "\nNot measured: " << r.gl << "\n";
   else shading_table(o, r);
   std::set<std::string> seen;
