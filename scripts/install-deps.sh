@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git python3
   python3-glad                      # glad 2 generator: GL 3.3 core loader at configure time
   libglfw3-dev libglm-dev libimgui-dev libstb-dev
   libosmesa6-dev libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgl-dev

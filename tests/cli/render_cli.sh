@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# phongview render and probe from the command line: outputs, JSON, exit statuses.
+# Args: $1 = phongview binary, $2 = repository root.
+set -uo pipefail
+PV=$1
+ROOT=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() {  # check NAME CONDITION...
+  local name=$1; shift
+  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fail=1; fi
+}
+one_error_line() {  # the stderr file holds exactly one line starting "phongview: error: "
+  [ "$(wc -l <"$1")" -eq 1 ] && grep -q '^phongview: error: ' "$1"
+}
+
+# A scene file renders on each backend and the PNG has the requested size.
+for b in osmesa egl auto; do
+  "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/$b.png" --size 64x48 --backend $b 2>"$tmp/err"
+  check "render on $b exits 0" [ $? -eq 0 ]
+  check "render on $b writes a 64x48 PNG" python3 -c "
+import struct,sys
+d=open('$tmp/$b.png','rb').read()
+assert d[:8]==b'\x89PNG\r\n\x1a\n'
+w,h=struct.unpack('>II',d[16:24]); assert (w,h)==(64,48),(w,h)"
+done
+check "osmesa and egl images are identical" cmp -s "$tmp/osmesa.png" "$tmp/egl.png"
+
+# --stats prints one JSON object with the documented keys.
+"$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/s.png" --size 32x32 --stats >"$tmp/stats.json" 2>/dev/null
+check "--stats JSON has the documented keys" python3 -c "
+import json
+j=json.load(open('$tmp/stats.json'))
+for k in ('backend','effects','skipped','variant','faces','triangles','timings_ms'): assert k in j,k
+assert j['faces']==3 and j['triangles']==6, j
+assert all(v>=0 for v in j['timings_ms'].values())"
+
+# probe prints the documented keys; rendered and expected agree within 1 level.
+"$PV" probe "$ROOT/assets/scenes/chain.json" --pixel 64,40 --size 128x96 >"$tmp/probe.json" 2>/dev/null
+check "probe JSON has the documented keys and agrees with the render" python3 -c "
+import json
+j=json.load(open('$tmp/probe.json'))
+for k in ('pixel','hit','object','face','point','normal','to_viewer','lights','total','expected_rgb8','rendered_rgb8'): assert k in j,k
+assert j['hit'] is True and j['face']==1, j
+for k in ('to_light','reflected','cos_nl','cos_vr','ambient','diffuse','specular'): assert k in j['lights'][0],k
+assert max(abs(a-b) for a,b in zip(j['expected_rgb8'],j['rendered_rgb8']))<=1, j"
+
+# Bad input: exit 2 and one line naming the problem.
+"$PV" render "$tmp/missing.json" -o "$tmp/x.png" 2>"$tmp/err"; rc=$?
+check "missing file: exit 2" [ $rc -eq 2 ]
+check "missing file: one line naming the file" bash -c "$(declare -f one_error_line); one_error_line '$tmp/err' && grep -q missing.json '$tmp/err'"
+"$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/x.png" --size 0x10 2>"$tmp/err"; rc=$?
+check "bad --size: exit 2, names --size" bash -c "[ $rc -eq 2 ] && grep -q -- '--size' '$tmp/err'"
+"$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/x.png" --backend vulkan 2>"$tmp/err"; rc=$?
+check "bad --backend: exit 2" bash -c "[ $rc -eq 2 ] && grep -q -- '--backend' '$tmp/err'"
+"$PV" render "$ROOT/assets/scenes/chain.json" 2>"$tmp/err"; rc=$?
+check "render without -o: exit 2" [ $rc -eq 2 ]
+"$PV" probe "$ROOT/assets/scenes/chain.json" --pixel 500,5 --size 64x64 2>"$tmp/err"; rc=$?
+check "probe pixel outside the image: exit 2" bash -c "[ $rc -eq 2 ] && grep -q -- '--pixel' '$tmp/err'"
+"$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/no/such/dir/x.png" 2>"$tmp/err"; rc=$?
+check "unwritable output: exit 2 naming it" bash -c "[ $rc -eq 2 ] && grep -q 'no/such/dir' '$tmp/err'"
+
+# No GL context: exit 3, saying what was tried. An EGL loader with no vendor library cannot start.
+__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/x.png" \
+  --backend egl 2>"$tmp/err"; rc=$?
+check "no EGL: exit 3 naming egl" bash -c "[ $rc -eq 3 ] && grep -q 'egl' '$tmp/err'"
+
+exit $fail
