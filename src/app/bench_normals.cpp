@@ -51,13 +51,13 @@ constexpr NormalMethod kMethods[] = {NormalMethod::TriangleFloat, NormalMethod::
 void time_method(const FaceSet& set, NormalMethod m, int runs, BenchRow& row) {
   std::vector<double> ns;
   volatile double sink = 0;
-  for (int r = 0; r < runs; ++r) {
+  for (int r = -1; r < runs; ++r) {  // run -1 warms caches and is not counted
     double acc = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t f = 0; f < set.size(); ++f) acc += polygon_normal(set.face(f), m).normal.x;
     const auto t1 = std::chrono::steady_clock::now();
     sink = sink + acc;
-    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(set.size()));
+    if (r >= 0) ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(set.size()));
   }
   row.time_ns = median_of(ns);
   row.time_lo_ns = ns.front();
