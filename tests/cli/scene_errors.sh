@@ -72,7 +72,9 @@ def run(args):
     return subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=60)
 
 failures = []
+checked = [0]
 def check(name, shown_file, args, expect, line):
+    checked[0] += 1
     p = run(args)
     err = p.stderr.decode("utf-8", "replace")
     lines = err.splitlines()
@@ -114,7 +116,7 @@ big = os.path.join(tmp, "big.json")
 with open(big, "wb") as f: f.truncate((64 << 20) + 1)
 check("too big", big, ["render", big, "-o", out_png], "exceeds the limit of 67108864 bytes", None)
 
-total = len(CASES) + len(SETS) + 4
+total = checked[0]
 if failures:
     print("%d of %d malformed inputs failed:" % (len(failures), total))
     for f in failures: print("  " + f)

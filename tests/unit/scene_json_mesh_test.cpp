@@ -19,8 +19,8 @@ TEST(SceneMesh, MeshPathRelativeToTheSceneWithMirroringTransform) {
   EXPECT_EQ(o.mesh_path, "meshes/quad.obj");
   EXPECT_EQ(o.transform.scale, glm::dvec3(-2, 1, 1));
   ASSERT_EQ(o.mesh.face_count(), 1u);
-  // (1,1,0) -> (-2,1,0) + (5,0,0) = (3,1,0).
-  EXPECT_EQ(o.mesh.positions[2], glm::dvec3(3, 1, 0));
+  // (1,1,0) -> (-2,1,0) + (3,0,0) = (1,1,0).
+  EXPECT_EQ(o.mesh.positions[2], glm::dvec3(1, 1, 0));
   // diag(-2,1,1)^-T (0,0,1) = (0,0,1): the mirrored quad still faces +z.
   std::vector<glm::dvec3> pts;
   o.mesh.face_points(0, pts);
