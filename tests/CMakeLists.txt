@@ -26,7 +26,7 @@ endif()
 file(GLOB PV_GUI_TESTS CONFIGURE_DEPENDS gui/*.cpp)
 if(PV_GUI_TESTS)
   add_executable(pv_gui_tests ${PV_GUI_TESTS})
-  target_link_libraries(pv_gui_tests PRIVATE phongview_window GTest::gtest_main pv_warnings)
+  target_link_libraries(pv_gui_tests PRIVATE phongview_app GTest::gtest_main pv_warnings)
   target_compile_definitions(pv_gui_tests PRIVATE PV_TEST_DATA="${PV_TEST_DATA}"
     PV_ASSETS="${PV_ASSETS}" PV_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/gui_out")
   gtest_discover_tests(pv_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui)

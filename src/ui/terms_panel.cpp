@@ -5,14 +5,18 @@
 #include <imgui.h>
 
 #include "ui/panels.hpp"
+#include "ui/widgets.hpp"
 
 namespace pv::ui {
 
 static bool term_switches(UiState& ui) {
   bool changed = false;
   changed |= ImGui::Checkbox("I_a (ambient) = m_a*l_a", &ui.terms.ambient);
+  note_item("I_a");
   changed |= ImGui::Checkbox("I_d (diffuse) = m_d*l_d*cos(N,L)", &ui.terms.diffuse);
+  note_item("I_d");
   changed |= ImGui::Checkbox("I_s (specular) = m_s*l_s*cos^a(V,R)", &ui.terms.specular);
+  note_item("I_s");
   int solo = int(ui.solo);
   ImGui::TextUnformatted("show one term");
   changed |= ImGui::RadioButton("all", &solo, 0);

@@ -2,10 +2,28 @@
 #include "ui/widgets.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include <imgui.h>
 
 namespace pv::ui {
+namespace {
+std::map<std::string, ItemRect>& item_rects() {
+  static std::map<std::string, ItemRect> rects;
+  return rects;
+}
+}  // namespace
+
+void note_item(const std::string& key, float frame_width) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  item_rects()[key] = ItemRect{a.x, a.y, frame_width > 0 ? a.x + frame_width : b.x, b.y};
+}
+
+std::optional<ItemRect> item_rect(const std::string& key) {
+  const auto it = item_rects().find(key);
+  if (it == item_rects().end()) return std::nullopt;
+  return it->second;
+}
 
 bool colour_with_grey(const char* label, rgb& value, float max) {
   ImGui::PushID(label);
@@ -17,10 +35,12 @@ bool colour_with_grey(const char* label, rgb& value, float max) {
     changed = true;
   }
   float grey = float((value.r + value.g + value.b) / 3.0);
+  const float frame_w = ImGui::CalcItemWidth();
   if (ImGui::SliderFloat("grey##grey", &grey, 0.0f, max, "%.3f")) {
     value = rgb(std::max(grey, 0.0f));
     changed = true;
   }
+  note_item(std::string(label) + "/grey", frame_w);
   ImGui::PopID();
   return changed;
 }
