@@ -17,6 +17,11 @@ static double ms_between(std::chrono::steady_clock::time_point a, std::chrono::s
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
+// One frame only: above this many faces the orientation analysis behind the
+// culling proof takes longer than the back faces it would save (measured on
+// llvmpipe, see README "Speed"); the viewer, drawing many frames, always tries.
+constexpr std::size_t kSingleFrameCullProofFaces = 200000;
+
 struct CommandTimings {
   double load_ms = 0, context_ms = 0, encode_ms = 0, total_ms = 0;
 };
@@ -42,10 +47,11 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
       {"programs_compiled", s.programs_compiled},
       // compile: glCompileShader + glLinkProgram; jit: llvmpipe's code generation,
       // which it defers to the first draw (a one-triangle warm-up draw, cleared);
-      // first_frame: the frame itself up to glFinish.
+      // first_frame: the frame itself up to glFinish. analysis (orientation, for the
+      // culling proof) runs beside normals and upload; analysis_wait is what the frame waited.
       {"timings_ms",
        {{"load", t.load_ms}, {"context", t.context_ms}, {"normals", s.normals_ms}, {"upload", s.upload_ms},
-        {"analysis", s.analysis_ms}, {"compile", s.program_ms}, {"jit", s.jit_ms}, {"first_frame", img.draw_ms},
+        {"analysis", s.analysis_ms}, {"analysis_wait", s.analysis_wait_ms}, {"compile", s.program_ms}, {"jit", s.jit_ms}, {"first_frame", img.draw_ms},
         {"readback", img.readback_ms}, {"encode", t.encode_ms}, {"total", t.total_ms}}},
   };
 }
@@ -65,6 +71,7 @@ int run_render(const Args& args) {
   const Scene scene = load_input_scene(file, cli.overrides());
   const auto t1 = clock::now();
   OffscreenSession session(backend, width, height);
+  session.renderer().set_cull_proof_limit(kSingleFrameCullProofFaces);
   const auto t1b = clock::now();
   const OffscreenImage img = session.render(scene);
   const auto t2 = clock::now();

@@ -40,7 +40,10 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   img.backend = context_->backend_name();
   img.gl_description = renderer_->gl_description();
   img.stats = renderer_->stats();
-  img.draw_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  // The frame alone: waiting for the culling proof, compiling and llvmpipe's
+  // code generation are reported on their own (stats).
+  img.draw_ms = std::chrono::duration<double, std::milli>(t1 - t0).count() - img.stats.analysis_wait_ms -
+                img.stats.program_ms - img.stats.jit_ms;
   img.readback_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
   return img;
 }

@@ -28,7 +28,8 @@ class OffscreenSession {
   Renderer& renderer() { return *renderer_; }
   GlContext& context() { return *context_; }
   // Uploads (when upload is true), draws and reads back. draw_ms covers the
-  // frame up to glFinish; a new variant's code generation is in stats.jit_ms.
+  // frame up to glFinish, less the waits that stats report on their own
+  // (analysis_wait_ms, program_ms, jit_ms).
   OffscreenImage render(const Scene& scene, const FrameOptions& opt = {}, bool upload = true);
 
  private:

@@ -59,6 +59,20 @@ void Renderer::upload(const Scene& scene) {
   const Bounds b = scene_bounds(scene);
   origin_ = b.centre();  // double; every float position is relative to it
   scene_radius_ = b.empty() ? 1.0 : std::max(b.radius(), 1e-30);
+  if (geometry_job_.valid()) geometry_job_.wait();  // it reads the previous geometry
+  geometry_ = {};
+  stats_.analysis_ms = stats_.analysis_wait_ms = 0;
+  const std::size_t faces = scene_face_count(scene);
+  if (faces > cull_proof_limit_) {
+    geometry_.not_analysed = "not attempted: proving it for " + std::to_string(faces) +
+                             " faces costs more than culling saves in one frame";
+  } else {
+    geometry_job_ = std::async(std::launch::async, [&scene] {
+      const auto t0 = std::chrono::steady_clock::now();
+      GeometryFacts g = analyze_geometry(scene);
+      return std::make_pair(std::move(g), ms_since(t0));
+    });
+  }
   meshes_.clear();
   meshes_.reserve(scene.objects.size());
   stats_.faces = stats_.triangles = 0;
@@ -72,9 +86,6 @@ void Renderer::upload(const Scene& scene) {
   glFinish();
   stats_.normals_ms = t.normals_ms;
   stats_.upload_ms = t.upload_ms + ms_since(t0);
-  geometry_ = {};
-  geometry_analysed_ = false;
-  stats_.analysis_ms = 0;
 }
 
 void Renderer::set_state(const EffectSet& e) {
@@ -98,11 +109,12 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
   glViewport(0, 0, width, height);
   const double aspect = double(width) / double(height);
   view_projection_ = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera, origin_));
-  if (!geometry_analysed_ && !opt.full_shader && !scene.render.two_sided) {
+  if (geometry_job_.valid()) {
     const auto t0 = std::chrono::steady_clock::now();
-    geometry_ = analyze_geometry(scene);  // once per upload: the geometry does not change between frames
-    geometry_analysed_ = true;
-    stats_.analysis_ms = ms_since(t0);
+    auto [facts, ms] = geometry_job_.get();
+    geometry_ = std::move(facts);
+    stats_.analysis_ms = ms;
+    stats_.analysis_wait_ms = ms_since(t0);
   }
   stats_.effects = analyze_effects(scene, opt.terms, opt.full_shader, geometry_, camera, aspect);
   set_state(stats_.effects);

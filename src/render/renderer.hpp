@@ -2,9 +2,13 @@
 // handed a GL loader and draws into whatever framebuffer is bound; it never
 // knows which context (window, OSMesa, EGL) it runs in.
 #pragma once
+#include <cstdint>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <utility>
 
 #include <glm/mat4x4.hpp>
 
@@ -34,7 +38,8 @@ struct RenderStats {
   std::size_t faces = 0, triangles = 0;
   double normals_ms = 0;      // face normals, triangulation, expansion (CPU, at upload)
   double upload_ms = 0;       // GL buffer creation and transfer, glFinish-bounded
-  double analysis_ms = 0;     // orientation analysis for the culling proof (once per upload)
+  double analysis_ms = 0;     // orientation analysis for the culling proof (once per upload, on a helper thread)
+  double analysis_wait_ms = 0;  // how long the first draw waited for it
   double program_ms = 0;      // fetching (compiling and linking on first use) the variants of this frame
   double jit_ms = 0;          // llvmpipe's lazy code generation: a one-triangle draw with a new variant
   int programs_compiled = 0;  // over the renderer's life
@@ -49,12 +54,16 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Uploads the scene's geometry (call again when geometry changes; materials,
-  // lights and camera are read at every draw).
+  // lights and camera are read at every draw). The geometry must stay as it
+  // is until the next draw, which collects the orientation analysis started here.
   void upload(const Scene& scene);
   // Draws the uploaded geometry with the scene's parameters into the bound
   // framebuffer, whose size is width x height.
   void draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt = {});
 
+  // Above this many faces upload() does not run the orientation analysis, so
+  // nothing is culled: for a single frame the proof costs more than culling saves.
+  void set_cull_proof_limit(std::size_t faces) { cull_proof_limit_ = faces; }
   const RenderStats& stats() const { return stats_; }
   const std::string& gl_description() const { return gl_description_; }
   gl::ProgramCache& programs() { return programs_; }
@@ -76,8 +85,11 @@ class Renderer {
   std::string gl_description_;
   gl::ProgramCache programs_;
   std::vector<GpuMesh> meshes_;
-  GeometryFacts geometry_;        // orientation facts, computed once per upload when culling may apply
-  bool geometry_analysed_ = false;
+  // Orientation facts for the culling proof: computed once per upload on a
+  // helper thread (overlapping buffer building and upload), collected at the first draw.
+  std::future<std::pair<GeometryFacts, double>> geometry_job_;  // facts, ms spent
+  GeometryFacts geometry_;
+  std::size_t cull_proof_limit_ = SIZE_MAX;
   glm::dvec3 origin_{0.0};
   double scene_radius_ = 1.0;
   glm::mat4 view_projection_{1.0f};

@@ -26,6 +26,7 @@ struct MeshFacts {
 
 struct GeometryFacts {
   std::vector<MeshFacts> meshes;  // one per scene object, in order
+  std::string not_analysed;       // when meshes is empty on purpose: why
 };
 GeometryFacts analyze_geometry(const Scene& scene);
 

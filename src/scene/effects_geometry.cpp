@@ -72,8 +72,9 @@ static std::string camera_blocks_culling(const PolygonMesh& mesh, const MeshFact
 
 CullDecision decide_culling(const Scene& scene, const GeometryFacts& geometry, const Camera& camera, double aspect) {
   if (scene.render.two_sided) return {false, "two-sided lighting shows back faces"};
-  if (scene.objects.empty() || geometry.meshes.size() != scene.objects.size())
-    return {false, "no geometry analysed"};
+  if (scene.objects.empty()) return {false, "nothing to draw"};
+  if (geometry.meshes.size() != scene.objects.size())
+    return {false, geometry.not_analysed.empty() ? "no geometry analysed" : geometry.not_analysed};
   const double reach = near_rectangle_reach(camera, aspect) * (1.0 + 1e-9);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     std::string why = mesh_blocks_culling(geometry.meshes[i]);

@@ -1,0 +1,125 @@
+// Per-frame benchmarks on llvmpipe, measured side by side and alternating:
+// the seed's legacy frame against phongview's, and specialised against full shader.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "gl/framebuffer.hpp"
+#include "gl_legacy.hpp"
+#include "gl_sphere_mesh.hpp"
+#include "render/renderer.hpp"
+
+namespace pv::bench {
+namespace {
+
+constexpr int kW = 1280, kH = 720;
+
+Scene sphere_scene(std::size_t triangles, double specular) {
+  Scene s;
+  SceneObject o;
+  o.name = "sphere";
+  o.mesh = uv_sphere(triangles);
+  o.material.ambient = rgb(0.1);
+  o.material.diffuse = rgb(0.7, 0.5, 0.3);
+  o.material.specular = rgb(specular);
+  o.material.shininess = 32;
+  s.objects.push_back(std::move(o));
+  PhongLight l;
+  l.position = {2, 3, 4};
+  l.ambient = rgb(0.2);
+  l.diffuse = rgb(1);
+  l.specular = rgb(1);
+  s.lights.push_back(l);
+  return s;  // auto-framed camera, outside the sphere
+}
+
+// phongview's renderer on its own offscreen context and framebuffer.
+class PvFrame {
+ public:
+  PvFrame(OffscreenBackend backend, const Scene& scene)
+      : context_(create_offscreen_context(backend, 16, 16)), renderer_(context_->loader()), fb_(kW, kH) {
+    renderer_.upload(scene);
+  }
+  double draw(const Scene& scene, const FrameOptions& opt) {
+    context_->make_current();
+    fb_.bind_for_drawing();
+    const auto t0 = std::chrono::steady_clock::now();
+    renderer_.draw(scene, effective_camera(scene), kW, kH, opt);
+    glFinish();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  const RenderStats& stats() const { return renderer_.stats(); }
+
+ private:
+  std::unique_ptr<GlContext> context_;
+  Renderer renderer_;
+  gl::OffscreenFramebuffer fb_;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+FrameOptions full() {
+  FrameOptions o;
+  o.full_shader = true;
+  return o;
+}
+
+// Legacy immediate mode vs phongview (specialised, culling where proven) vs
+// phongview's full shader (no culling), on OSMesa, one frame of each per iteration.
+void BM_LegacyVsPhongview(benchmark::State& state) {
+  const Scene scene = sphere_scene(std::size_t(state.range(0)), 0.5);
+  LegacyRenderer legacy(kW, kH);
+  PvFrame pv(OffscreenBackend::OSMesa, scene);
+  pv.draw(scene, full());  // compile and generate code outside the timing
+  pv.draw(scene, {});
+  legacy.draw(scene);
+  std::vector<double> l, p, f;
+  const bool culls = pv.stats().effects.cull_back_faces;  // of the specialised draw
+  for (auto _ : state) {
+    l.push_back(legacy.draw(scene));
+    p.push_back(pv.draw(scene, {}));
+    f.push_back(pv.draw(scene, full()));
+  }
+  state.counters["legacy_ms"] = median(l);
+  state.counters["pv_ms"] = median(p);
+  state.counters["pv_unculled_ms"] = median(f);
+  state.counters["legacy_over_pv"] = median(l) / median(p);
+  state.counters["legacy_over_pv_unculled"] = median(l) / median(f);
+  state.SetLabel(culls ? "pv culls back faces (proven)" : "pv does not cull");
+}
+BENCHMARK(BM_LegacyVsPhongview)->Arg(1000000)->Iterations(7)->Unit(benchmark::kMillisecond);
+
+// No specular anywhere: the specialised variant against the full shader.
+// open_mesh: one triangle removed, so neither culls and only the terms differ.
+void BM_Specialisation(benchmark::State& state) {
+  Scene scene = sphere_scene(std::size_t(state.range(0)), 0.0);
+  const bool open_mesh = state.range(1) != 0;
+  if (open_mesh) {
+    PolygonMesh& m = scene.objects[0].mesh;
+    m.face_indices.resize(m.face_indices.size() - 3);
+    m.face_offsets.pop_back();
+  }
+  PvFrame pv(OffscreenBackend::OSMesa, scene);
+  pv.draw(scene, {});
+  pv.draw(scene, full());
+  std::vector<double> s, f;
+  for (auto _ : state) {
+    s.push_back(pv.draw(scene, {}));
+    f.push_back(pv.draw(scene, full()));
+  }
+  state.counters["specialised_ms"] = median(s);
+  state.counters["full_ms"] = median(f);
+  state.counters["full_over_specialised"] = median(f) / median(s);
+  state.SetLabel(open_mesh ? "terms only (open mesh, no culling)" : "terms and culling");
+}
+BENCHMARK(BM_Specialisation)->Args({1000000, 0})->Args({1000000, 1})->Iterations(7)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace pv::bench
+
+BENCHMARK_MAIN();
