@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdio>
 
+#include "lighting/image_compare.hpp"
+#include "lighting/reference_renderer.hpp"
 #include "planar_reference.hpp"
 #include "render/offscreen_render.hpp"
 
@@ -70,6 +72,14 @@ class RenderContract : public ::testing::TestWithParam<OffscreenBackend> {
     EXPECT_TRUE(ok) << name << " on " << backend << ": max error " << cmp.max_error << " levels at ("
                     << cmp.worst_x << "," << cmp.worst_y << "), RMSE " << cmp.rmse << " over " << cmp.compared
                     << " pixels; images: " << where;
+    // The same image against the BVH reference renderer (issue 6's oracle).
+    const ReferenceImage bvh_ref = render_reference(scene, kW, kH);
+    const ImageErrorStats vs_ref = compare_to_reference(bvh_ref, img.rgb8);
+    EXPECT_GT(vs_ref.pixels, 1000u);
+    EXPECT_LE(vs_ref.max_error, 1) << name << " on " << backend << " against the reference renderer";
+    EXPECT_LE(vs_ref.rmse, 0.5);
+    std::printf("[ stats    ] %s on %s against the reference renderer: max %d, RMSE %.3f over %zu face pixels\n",
+                name.c_str(), backend.c_str(), vs_ref.max_error, vs_ref.rmse, vs_ref.pixels);
     std::printf("[ stats    ] %s on %s: max error %d levels, RMSE %.3f over %d interior pixels (%d on faces)\n",
                 name.c_str(), backend.c_str(), cmp.max_error, cmp.rmse, cmp.compared, cmp.face_pixels);
   }
