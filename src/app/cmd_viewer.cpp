@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <array>
 #include <memory>
+#include <optional>
 
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -29,6 +31,7 @@ struct ViewerRun {
   double quit_after_s = 0;    // 0: never (for tests of the idle behaviour)
   std::string screenshot;     // written from the last frame, UI included
   bool report_frames = false; // one line on stderr at exit: frames drawn and their rate
+  std::optional<std::array<int, 2>> probe;  // --probe X,Y: as if that pixel were clicked
 };
 
 void write_png_or_throw(const std::string& path, int w, int h, const std::vector<std::uint8_t>& rgb) {
@@ -106,6 +109,11 @@ ViewerRun parse_run(const CliArgs& cli) {
   if (auto v = cli.value("--quit-after")) run.quit_after_s = number("--quit-after", *v, 0);
   run.screenshot = cli.value("--screenshot").value_or("");
   run.report_frames = cli.flag("--report-frames");
+  if (auto v = cli.value("--probe")) {
+    std::array<int, 2> p{};
+    parse_int_pair(*v, ',', "--probe", p[0], p[1]);
+    run.probe = p;
+  }
   if (!run.screenshot.empty() && run.frames == 0) run.frames = 1;  // a screenshot needs a last frame
   return run;
 }
@@ -113,7 +121,7 @@ ViewerRun parse_run(const CliArgs& cli) {
 }  // namespace
 
 int run_viewer(const Args& args) {
-  const CliArgs cli(args, {"--size", "--frames", "--screenshot", "--set", "--quit-after"}, {"--report-frames"});
+  const CliArgs cli(args, {"--size", "--frames", "--screenshot", "--set", "--quit-after", "--probe"}, {"--report-frames"});
   const std::string file = cli.optional_file("phongview");
   const ViewerRun run = parse_run(cli);
   Scene scene = load_input_scene(file, cli.overrides());  // bad input: exit 2 before any window
@@ -133,6 +141,7 @@ int run_viewer(const Args& args) {
     });
     if (!file.empty()) remember_recent(core.ui(), file);
     window->set_title(core.title());
+    if (run.probe) core.probe_at((*run.probe)[0], (*run.probe)[1]);
     result = window_loop(*window, core, run);
     ImGui_ImplGlfw_Shutdown();
   }

@@ -74,7 +74,7 @@ void ViewerCore::draw_overlays() {
   if (probe_ && probe_->result.hit) {
     const PixelProbe& p = probe_->result;
     const glm::dvec3 o = p.hit->point;
-    const double len = 0.3 * radius;
+    const double len = 0.5 * radius;
     append_arrow(lines, o, p.detail.normal, len, kColourN, origin);
     append_arrow(lines, o, p.detail.to_viewer, len, kColourV, origin);
     for (const auto& t : p.detail.lights) {
@@ -91,7 +91,7 @@ void ViewerCore::probe_labels(float win_w, float win_h) {
   if (!probe_ || !probe_->result.hit) return;
   const PixelProbe& p = probe_->result;
   const glm::dvec3 o = p.hit->point;
-  const double len = 0.3 * renderer_->scene_radius() * 1.08;  // just past the arrow tips
+  const double len = 0.5 * renderer_->scene_radius() * 1.08;  // just past the arrow tips
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   const auto label = [&](const glm::dvec3& w, const glm::vec3& c, const std::string& text) {
     const glm::vec4 clip = renderer_->view_projection() * glm::vec4(glm::vec3(w - renderer_->origin()), 1.0f);
@@ -112,13 +112,14 @@ void ViewerCore::probe_labels(float win_w, float win_h) {
 
 void ViewerCore::probe_panel() {
   const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_FirstUseEver, ImVec2(1, 0));
-  ImGui::SetNextWindowSize(ImVec2(460, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_Always, ImVec2(1, 0));  // kept at the right edge as it grows
+  ImGui::SetNextWindowSizeConstraints(ImVec2(300, 0), ImVec2(520, io.DisplaySize.y - 16));
   ImGui::SetNextWindowBgAlpha(0.92f);
-  if (!ImGui::Begin("Probe: point O")) {
+  if (!ImGui::Begin("Probe: point O", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::End();
     return;
   }
+  ImGui::PushTextWrapPos(470.0f);  // wrapped lines in an auto-sized window
   if (!probe_) {
     ImGui::TextWrapped("Click a point of the surface (without dragging) to explain its pixel.");
   } else {
@@ -148,6 +149,7 @@ void ViewerCore::probe_panel() {
       ui_.scene_changed = true;
     }
   }
+  ImGui::PopTextWrapPos();
   ImGui::End();
 }
 
