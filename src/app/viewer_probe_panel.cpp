@@ -1,5 +1,6 @@
 // The viewer's probe (the seed's figure 1 made live): point O under a click,
 // N, L, V, R as labelled arrows, and the formula with its numbers substituted.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -113,13 +114,13 @@ void ViewerCore::probe_labels(float win_w, float win_h) {
 void ViewerCore::probe_panel() {
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_Always, ImVec2(1, 0));  // kept at the right edge as it grows
-  ImGui::SetNextWindowSizeConstraints(ImVec2(300, 0), ImVec2(520, io.DisplaySize.y - 16));
+  ImGui::SetNextWindowSize(ImVec2(std::min(500.0f, io.DisplaySize.x * 0.45f), 0.0f));  // height 0: fit the content
   ImGui::SetNextWindowBgAlpha(0.92f);
-  if (!ImGui::Begin("Probe: point O", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (!ImGui::Begin("Probe: point O")) {
     ImGui::End();
     return;
   }
-  ImGui::PushTextWrapPos(470.0f);  // wrapped lines in an auto-sized window
+  ImGui::PushTextWrapPos(0.0f);  // wrap at the window's edge
   if (!probe_) {
     ImGui::TextWrapped("Click a point of the surface (without dragging) to explain its pixel.");
   } else {
@@ -143,7 +144,8 @@ void ViewerCore::probe_panel() {
     ImGui::Text("predicted 8-bit: (%d, %d, %d)", p.expected_rgb8[0], p.expected_rgb8[1], p.expected_rgb8[2]);
     if (p.rendered_rgb8)
       ImGui::Text("rendered there:  (%d, %d, %d)%s", (*p.rendered_rgb8)[0], (*p.rendered_rgb8)[1],
-                  (*p.rendered_rgb8)[2], ui_.view == ViewMode::Lit ? "" : "  (a false-colour view is shown)");
+                  (*p.rendered_rgb8)[2], ui_.view != ViewMode::Lit ? "  (a false-colour view is shown)"
+                                         : scene_.render.show_normals ? "  (normals overlay included)" : "");
     if (ImGui::SmallButton("clear probe")) {
       probe_.reset();
       ui_.scene_changed = true;
