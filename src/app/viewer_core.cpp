@@ -2,6 +2,7 @@
 #include "app/viewer_core.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -11,6 +12,7 @@
 #include "app/scene_input.hpp"
 #include "gl/framebuffer.hpp"
 #include "render/png_write.hpp"
+#include "render/view_compare.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_json.hpp"
 #include "ui/panels.hpp"
@@ -123,6 +125,20 @@ void ViewerCore::handle_requests() {
   if (std::exchange(ui_.screenshot_request, false)) request_capture(ui_.screenshot_with_ui, ui_.screenshot_path);
 }
 
+void ViewerCore::compare_with_reference(int fb_w, int fb_h) {
+  FrameOptions opt;
+  opt.terms = effective_terms(ui_);
+  const ViewComparison c = compare_view_with_reference(*renderer_, scene_, scene_.camera, opt, fb_w, fb_h);
+  static const char* kShading[] = {"per fragment", "per vertex", "per face"};
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "%s vs reference: max %d levels, RMSE %.3f, %.2f%% of %zu interior pixels above 1 level "
+                "(reference took %.0f ms)",
+                kShading[static_cast<int>(scene_.render.shading)], c.stats.max_error, c.stats.rmse,
+                100.0 * c.stats.share_above_1, c.stats.pixels, c.reference_ms);
+  ui_.reference_report = text;
+}
+
 void ViewerCore::capture(int fb_w, int fb_h, bool with_ui) {
   capture_ = gl::read_bound_rgb8(fb_w, fb_h);
   const std::string path = std::exchange(capture_path_, std::string());
@@ -145,6 +161,7 @@ void ViewerCore::frame(int fb_w, int fb_h) {
   handle_requests();
   scene_.camera = camera_.camera();
   scene_.has_camera = true;
+  if (std::exchange(ui_.reference_request, false)) compare_with_reference(fb_w, fb_h);
 
   FrameOptions opt;
   opt.terms = effective_terms(ui_);

@@ -66,6 +66,7 @@ class ViewerCore {
   void probe_labels(float scale_x, float scale_y);
   void probe_panel();
   void capture(int fb_w, int fb_h, bool with_ui);
+  void compare_with_reference(int fb_w, int fb_h);
   const SceneRaycaster& raycaster();
   std::optional<glm::dvec3> surface_point(double px, double py, int fb_w, int fb_h);
 

@@ -18,7 +18,7 @@ struct StatsView {
   std::string backend, gl_description;
   int width = 0, height = 0;  // framebuffer pixels
 };
-void stats_panel(const StatsView& view, const UiState& ui);
+void stats_panel(const StatsView& view, UiState& ui);
 void file_panel(UiState& ui);  // open (path + recent), save scene, screenshot
 
 }  // namespace pv::ui

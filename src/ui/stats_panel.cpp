@@ -7,7 +7,7 @@
 
 namespace pv::ui {
 
-void stats_panel(const StatsView& view, const UiState& ui) {
+void stats_panel(const StatsView& view, UiState& ui) {
   const auto& h = ui.frame_ms;
   const float last = h[std::size_t((ui.frame_ms_next + int(h.size()) - 1) % int(h.size()))];
   const float top = std::max(1.0f, *std::max_element(h.begin(), h.end()));
@@ -24,6 +24,9 @@ void stats_panel(const StatsView& view, const UiState& ui) {
   if (s.effects.skipped.empty()) ImGui::TextDisabled("nothing skipped");
   for (const auto& k : s.effects.skipped) ImGui::TextWrapped("skipped %s: %s", k.effect.c_str(), k.reason.c_str());
   ImGui::TextWrapped("backend %s; %s", view.backend.c_str(), view.gl_description.c_str());
+  // The error of the current shading frequency against the CPU reference (double), on request.
+  if (ImGui::Button("compare with the reference renderer")) ui.reference_request = true;
+  if (!ui.reference_report.empty()) ImGui::TextWrapped("%s", ui.reference_report.c_str());
 }
 
 }  // namespace pv::ui

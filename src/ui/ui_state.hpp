@@ -35,6 +35,8 @@ struct UiState {
   std::string save_message;
 
   bool camera_reset_request = false, camera_frame_request = false;
+  bool reference_request = false;     // compare the view with the reference renderer (on request only)
+  std::string reference_report;       // its result
 
   std::array<float, 120> frame_ms{};  // ring buffer for the stats plot
   int frame_ms_next = 0;
