@@ -12,7 +12,7 @@ jobs=${PV_SANITIZE_JOBS:-2}
 labels=${PV_SANITIZE_LABELS:-unit|render|gui|cli}
 
 cmake -S "$root" -B "$build" -DPHONGVIEW_SANITIZE=ON -DPHONGVIEW_TESTS=ON -DPHONGVIEW_BENCH=OFF \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONGVIEW_WERROR=ON > "$build.configure.log" 2>&1 ||
+  -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" "-DCMAKE_C_FLAGS=-O1" -DPHONGVIEW_WERROR=ON > "$build.configure.log" 2>&1 ||
   { cat "$build.configure.log"; exit 1; }
 cmake --build "$build" -j"$jobs"
 
