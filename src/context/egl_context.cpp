@@ -5,6 +5,8 @@
 #include <cstring>
 #include <string>
 
+
+#include "context/driver_pinning.hpp"
 #include "context/gl_context.hpp"
 
 namespace pv {
@@ -61,6 +63,7 @@ EGLDisplay open_display(std::string& why) {
   return EGL_NO_DISPLAY;
 }
 
+
 class EglContextImpl final : public GlContext {
  public:
   EglContextImpl() {
@@ -81,6 +84,7 @@ class EglContextImpl final : public GlContext {
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, ctx_attribs);
     if (context_ == EGL_NO_CONTEXT) fail("eglCreateContext(GL 3.3 core)");
     make_current();
+    pin_driver_libraries();
   }
   ~EglContextImpl() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);

@@ -6,6 +6,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include "context/driver_pinning.hpp"
+
 namespace pv {
 namespace {
 
@@ -58,6 +60,7 @@ GlfwWindow::GlfwWindow(const GlfwWindowDesc& desc) {
   }
   glfwSetWindowUserPointer(window_, this);
   glfwMakeContextCurrent(window_);
+  pin_driver_libraries();  // sanitizer builds only
   glfwSwapInterval(desc.vsync ? 1 : 0);
   install_callbacks(window_);
 }
