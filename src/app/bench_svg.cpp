@@ -111,7 +111,7 @@ std::string xml_escape(const std::string& s) {
 
 std::string bench_svg(const BenchReport& r) {
   std::ostringstream o;
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='1100' height='560' font-family='sans-serif'>\n"
+  o << "<svg xmlns='http://www.w3.org/2000/svg' width='1100' height='600' font-family='sans-serif'>\n"
        "<rect width='100%' height='100%' fill='white'/>\n";
   std::vector<Point> np, sp;
   for (const auto& x : r.normals)
@@ -129,16 +129,17 @@ std::string bench_svg(const BenchReport& r) {
   draw_axes(o, b);
   draw_points(o, a, np, true);
   draw_points(o, b, sp, false);
-  double ly = 480;
+  // The legend: three entries a row, below the shading panel's axis title.
+  int k = 0;
   for (const auto& [name, g] : groups) {
-    const double lx = 610 + (g % 3) * 150;
-    if (g % 3 == 0 && g) ly += 16;
+    const double lx = 610 + (k % 3) * 150, ly = 508 + (k / 3) * 16;
+    ++k;
     o << "<circle cx='" << lx << "' cy='" << ly << "' r='4' fill='" << kColours[g % 8] << "'/><text x='" << lx + 8
       << "' y='" << ly + 4 << "' font-size='11'>" << name << "</text>\n";
   }
-  o << "<text x='70' y='520' font-size='11'>Filled: Pareto-optimal (no other configuration of the same input is "
+  o << "<text x='70' y='562' font-size='11'>Filled: Pareto-optimal (no other configuration of the same input is "
        "both faster and more accurate); hollow: dominated. Lines: Pareto fronts. Hover a point for its name.</text>\n"
-    << "<text x='70' y='538' font-size='11'>" << xml_escape(r.machine) << " — GL: " << xml_escape(r.gl) << "</text>\n</svg>\n";
+    << "<text x='70' y='580' font-size='11'>" << xml_escape(r.machine) << " — GL: " << xml_escape(r.gl) << "</text>\n</svg>\n";
   return o.str();
 }
 
