@@ -8,5 +8,6 @@ endif()
 file(GLOB PV_GL_BENCH CONFIGURE_DEPENDS gl_*.cpp)
 if(PV_GL_BENCH)
   add_executable(pv_bench_gl ${PV_GL_BENCH})
-  target_link_libraries(pv_bench_gl PRIVATE phongview_gl benchmark::benchmark pv_warnings)
+  # The legacy baseline calls OSMesa directly (a compatibility-profile context).
+  target_link_libraries(pv_bench_gl PRIVATE phongview_gl benchmark::benchmark pv_warnings PkgConfig::OSMESA)
 endif()

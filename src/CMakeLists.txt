@@ -28,7 +28,9 @@ file(GLOB PV_GL_SOURCES CONFIGURE_DEPENDS gl/*.cpp render/*.cpp context/osmesa*.
 add_library(phongview_gl STATIC ${PV_GL_SOURCES} ${PV_SHADERS_CPP})
 target_link_libraries(phongview_gl
   PUBLIC phongview_core pv_glad
-  PRIVATE pv_warnings PkgConfig::OSMESA OpenGL::EGL PNG::PNG)
+  PRIVATE pv_warnings OpenGL::EGL PNG::PNG ${CMAKE_DL_LIBS})
+# OSMesa is opened with dlopen on first use (osmesa_context.cpp); only its header is needed here.
+target_include_directories(phongview_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
 
 # Window and UI: GLFW and Dear ImGui.
 file(GLOB PV_WINDOW_SOURCES CONFIGURE_DEPENDS ui/*.cpp context/glfw*.cpp)

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -47,12 +48,25 @@ int dispatch(const std::vector<std::string>& argv) {
 // 4 KiB page fault is expensive enough to dominate a 1M-triangle render
 // (measured: 2.6x the wall time). glibc backs large allocations with
 // transparent huge pages when glibc.malloc.hugetlb=1 is set, but reads its
-// tunables only at start-up, so phongview re-executes itself once with it set.
-// PHONGVIEW_NO_HUGEPAGES=1 opts out; sanitizer builds (their own allocator) skip it.
-void reexec_with_huge_pages(char** argv) {
+// tunables only at start-up, so phongview re-executes itself once with it set,
+// when an input file is large enough for that to pay (the second start-up
+// costs about as much as 8 MB of page faults). PHONGVIEW_NO_HUGEPAGES=1 opts
+// out; sanitizer builds (their own allocator) skip it.
+constexpr std::uintmax_t kHugePageInputBytes = 8u << 20;
+
+bool has_large_input(int argc, char** argv) {
+  std::error_code ec;
+  for (int i = 1; i < argc; ++i)
+    if (std::filesystem::is_regular_file(argv[i], ec) && std::filesystem::file_size(argv[i], ec) >= kHugePageInputBytes)
+      return true;
+  return false;
+}
+
+void reexec_with_huge_pages(int argc, char** argv) {
 #if !defined(__SANITIZE_ADDRESS__)
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (std::getenv("PHONGVIEW_NO_HUGEPAGES") || (tunables && std::strstr(tunables, "glibc.malloc.hugetlb"))) return;
+  if (!has_large_input(argc, argv)) return;
   const std::string value = tunables && *tunables ? std::string(tunables) + ":glibc.malloc.hugetlb=1"
                                                   : std::string("glibc.malloc.hugetlb=1");
   if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
@@ -60,6 +74,7 @@ void reexec_with_huge_pages(char** argv) {
   unsetenv("GLIBC_TUNABLES");
   if (tunables) setenv("GLIBC_TUNABLES", tunables, 1);
 #else
+  (void)argc;
   (void)argv;
 #endif
 }
@@ -67,7 +82,7 @@ void reexec_with_huge_pages(char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  reexec_with_huge_pages(argv);
+  reexec_with_huge_pages(argc, argv);
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
     return dispatch(args);
