@@ -9,5 +9,6 @@ file(GLOB PV_GL_BENCH CONFIGURE_DEPENDS gl_*.cpp)
 if(PV_GL_BENCH)
   add_executable(pv_bench_gl ${PV_GL_BENCH})
   # The legacy baseline calls OSMesa directly (a compatibility-profile context).
-  target_link_libraries(pv_bench_gl PRIVATE phongview_gl benchmark::benchmark pv_warnings PkgConfig::OSMESA)
+  # libOSMesa comes first so that its GL entry points, not glvnd's, serve the legacy calls.
+  target_link_libraries(pv_bench_gl PRIVATE PkgConfig::OSMESA phongview_gl benchmark::benchmark pv_warnings)
 endif()

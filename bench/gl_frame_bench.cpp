@@ -7,7 +7,10 @@
 #include <vector>
 
 #include "gl/framebuffer.hpp"
+#include <cstdlib>
+
 #include "gl_legacy.hpp"
+#include "render/png_write.hpp"
 #include "gl_sphere_mesh.hpp"
 #include "render/renderer.hpp"
 
@@ -84,6 +87,21 @@ void BM_LegacyVsPhongview(benchmark::State& state) {
     l.push_back(legacy.draw(scene));
     p.push_back(pv.draw(scene, {}));
     f.push_back(pv.draw(scene, full()));
+  }
+  {  // a baseline that drew nothing (GL calls served by the wrong library) would be absurdly fast
+    const auto& px = legacy.rgba();
+    const std::size_t centre = (std::size_t(kH / 2) * kW + kW / 2) * 4;
+    if (px.size() <= centre || (px[centre] == px[0] && px[centre + 1] == px[1] && px[centre + 2] == px[2]))
+      state.SkipWithError("the legacy baseline drew nothing at the centre of the image");
+  }
+  if (const char* dump = std::getenv("PV_BENCH_DUMP")) {  // look at what the baseline drew
+    const auto& px = legacy.rgba();
+    std::vector<std::uint8_t> rgb(std::size_t(kW) * kH * 3);
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x)
+        for (int c = 0; c < 3; ++c)
+          rgb[(std::size_t(kH - 1 - y) * kW + x) * 3 + c] = px[(std::size_t(y) * kW + x) * 4 + c];
+    write_png(dump, kW, kH, 3, rgb.data());
   }
   state.counters["legacy_ms"] = median(l);
   state.counters["pv_ms"] = median(p);

@@ -56,6 +56,8 @@ static void set_lights(const Scene& scene) {
   }
 }
 
+const std::vector<unsigned char>& LegacyRenderer::rgba() const { return state_->pixels; }
+
 double LegacyRenderer::draw(const Scene& scene) {
   State& st = *state_;
   if (!OSMesaMakeCurrent(st.ctx, st.pixels.data(), GL_UNSIGNED_BYTE, st.width, st.height))

@@ -2,6 +2,7 @@
 // per-vertex lighting, compatibility profile (OSMesa). No GL types leak out.
 #pragma once
 #include <memory>
+#include <vector>
 
 #include "scene/scene.hpp"
 
@@ -16,6 +17,8 @@ class LegacyRenderer {
   // One frame of every object of the scene, glFinish-bounded: glBegin(GL_TRIANGLES),
   // glNormal3d per triangle, glVertex3d per corner; returns milliseconds.
   double draw(const Scene& scene);
+  // The last frame, RGBA, rows from the bottom (as OSMesa keeps them).
+  const std::vector<unsigned char>& rgba() const;
 
  private:
   struct State;
