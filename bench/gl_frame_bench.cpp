@@ -114,6 +114,7 @@ BENCHMARK(BM_LegacyVsPhongview)->Arg(1000000)->Iterations(7)->Unit(benchmark::kM
 
 // No specular anywhere: the specialised variant against the full shader.
 // open_mesh: one triangle removed, so neither culls and only the terms differ.
+// The 2000-triangle sphere has large triangles: the frame is fragment-bound.
 void BM_Specialisation(benchmark::State& state) {
   Scene scene = sphere_scene(std::size_t(state.range(0)), 0.0);
   const bool open_mesh = state.range(1) != 0;
@@ -135,7 +136,7 @@ void BM_Specialisation(benchmark::State& state) {
   state.counters["full_over_specialised"] = median(f) / median(s);
   state.SetLabel(open_mesh ? "terms only (open mesh, no culling)" : "terms and culling");
 }
-BENCHMARK(BM_Specialisation)->Args({1000000, 0})->Args({1000000, 1})->Iterations(7)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Specialisation)->Args({1000000, 0})->Args({1000000, 1})->Args({2000, 1})->Iterations(15)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace pv::bench
