@@ -1,29 +1,14 @@
 // The normals overlay pass: an arrow per face, drawn only when shown.
 #include "render/normals_overlay.hpp"
 
-#include <string_view>
 #include <vector>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/type_ptr.hpp>
 
 #include "geometry/orientation.hpp"
 #include "render/renderer.hpp"
 
-namespace pv::shaders {
-extern const std::string_view lines_vert, lines_frag;
-}
-
 namespace pv {
-
-struct NormalsOverlay::LineVertex {
-  glm::vec3 p, c;
-};
-
-static const gl::ProgramSource& lines_source() {
-  static const gl::ProgramSource src{"lines", {shaders::lines_vert}, {shaders::lines_frag}};
-  return src;
-}
 
 void NormalsOverlay::analyse(const Scene& scene) {
   const std::size_t faces = scene_face_count(scene);
@@ -35,7 +20,7 @@ void NormalsOverlay::analyse(const Scene& scene) {
 }
 
 void NormalsOverlay::append_outlines(const Scene& scene, const glm::dvec3& origin,
-                                     std::vector<LineVertex>& lines) const {
+                                     std::vector<OverlayVertex>& lines) const {
   const glm::vec3 magenta(1.0f, 0.2f, 1.0f);  // a face whose winding disagrees with a neighbour's
   for (std::size_t i = 0; i < inconsistent_.size() && i < scene.objects.size(); ++i) {
     const PolygonMesh& mesh = scene.objects[i].mesh;
@@ -53,7 +38,7 @@ void NormalsOverlay::draw(Renderer& r, const Scene& scene, const Camera& camera)
   // One line per face from its centroid along its normal; green when the face
   // turns its front to the camera, red when its back; a degenerate face (no
   // normal) gets a yellow cross at its centroid.
-  std::vector<LineVertex> lines;
+  std::vector<OverlayVertex> lines;
   const double len = scene.render.normals_length * r.scene_radius();
   const glm::dvec3 origin = r.origin();
   const glm::dvec3 cam_right = glm::normalize(glm::cross(camera.target - camera.eye, camera.up));
@@ -79,24 +64,8 @@ void NormalsOverlay::draw(Renderer& r, const Scene& scene, const Camera& camera)
   }
   analyse(scene);
   append_outlines(scene, origin, lines);
-  if (!vao_) {
-    vao_ = gl::make_vertex_array();
-    vbo_ = gl::make_buffer();
-    glBindVertexArray(vao_.get());
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_.get());
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), reinterpret_cast<const void*>(sizeof(glm::vec3)));
-  }
-  glBindVertexArray(vao_.get());
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_.get());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(LineVertex)), lines.data(), GL_STREAM_DRAW);
-  const GLuint prog = r.programs().get(lines_source(), {});
-  glUseProgram(prog);
-  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(r.view_projection()));
-  glDisable(GL_CULL_FACE);
-  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size()));
+  // Depth-tested: an arrow behind the surface is hidden like the face it belongs to.
+  pass_.draw(r.programs(), r.view_projection(), lines, true);
 }
 
 }  // namespace pv

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "gl/handles.hpp"
+#include "render/probe_pass.hpp"
 #include "scene/scene.hpp"
 
 namespace pv {
@@ -20,12 +20,10 @@ class NormalsOverlay {
   void invalidate() { inconsistent_.clear(); analysed_ = false; }
 
  private:
-  struct LineVertex;
   void analyse(const Scene& scene);
-  void append_outlines(const Scene& scene, const glm::dvec3& origin, std::vector<LineVertex>& lines) const;
+  void append_outlines(const Scene& scene, const glm::dvec3& origin, std::vector<OverlayVertex>& lines) const;
 
-  gl::VertexArray vao_;
-  gl::Buffer vbo_;
+  LinePass pass_;
   bool analysed_ = false;
   std::size_t analysed_faces_ = 0;                       // cheap check that the scene is the analysed one
   std::vector<std::vector<std::uint32_t>> inconsistent_;  // per object: faces on an inconsistent edge

@@ -32,7 +32,7 @@ void append_arrow(std::vector<OverlayVertex>& out, const glm::dvec3& from, const
 }
 
 void LinePass::draw(gl::ProgramCache& programs, const glm::mat4& view_projection,
-                    std::span<const OverlayVertex> lines) {
+                    std::span<const OverlayVertex> lines, bool depth_test) {
   if (lines.empty()) return;
   static const gl::ProgramSource src{"lines", {shaders::lines_vert}, {shaders::lines_frag}};
   if (!vao_) {
@@ -52,7 +52,7 @@ void LinePass::draw(gl::ProgramCache& programs, const glm::mat4& view_projection
   const GLuint prog = programs.get(src, {});
   glUseProgram(prog);
   glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-  glDisable(GL_DEPTH_TEST);
+  if (!depth_test) glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size()));
   glEnable(GL_DEPTH_TEST);

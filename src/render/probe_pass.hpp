@@ -23,9 +23,11 @@ void append_arrow(std::vector<OverlayVertex>& out, const glm::dvec3& from, const
 
 class LinePass {
  public:
-  // Draws pairs of vertices as lines into the bound framebuffer, on top of
-  // everything (no depth test), with the renderer's view-projection.
-  void draw(gl::ProgramCache& programs, const glm::mat4& view_projection, std::span<const OverlayVertex> lines);
+  // Draws pairs of vertices as lines into the bound framebuffer with the
+  // renderer's view-projection: on top of everything, or (depth_test) hidden
+  // where the surface is in front of them.
+  void draw(gl::ProgramCache& programs, const glm::mat4& view_projection, std::span<const OverlayVertex> lines,
+            bool depth_test = false);
 
  private:
   gl::VertexArray vao_;
