@@ -52,6 +52,7 @@ int dispatch(const std::vector<std::string>& argv) {
 // when an input file is large enough for that to pay (the second start-up
 // costs about as much as 8 MB of page faults). PHONGVIEW_NO_HUGEPAGES=1 opts
 // out; sanitizer builds (their own allocator) skip it.
+#if !defined(__SANITIZE_ADDRESS__)
 constexpr std::uintmax_t kHugePageInputBytes = 8u << 20;
 
 bool has_large_input(int argc, char** argv) {
@@ -61,6 +62,7 @@ bool has_large_input(int argc, char** argv) {
       return true;
   return false;
 }
+#endif
 
 void reexec_with_huge_pages(int argc, char** argv) {
 #if !defined(__SANITIZE_ADDRESS__)

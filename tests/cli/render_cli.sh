@@ -61,6 +61,14 @@ check "probe pixel outside the image: exit 2" bash -c "[ $rc -eq 2 ] && grep -q 
 "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/no/such/dir/x.png" 2>"$tmp/err"; rc=$?
 check "unwritable output: exit 2 naming it" bash -c "[ $rc -eq 2 ] && grep -q 'no/such/dir' '$tmp/err'"
 
+# A large mesh (over 8 MB: phongview re-executes itself with huge-page malloc) renders the same
+# as with that turned off.
+python3 "$ROOT/bench/make_sphere_obj.py" 250000 "$tmp/big.obj"
+"$PV" render "$tmp/big.obj" -o "$tmp/big.png" --size 160x120 2>/dev/null; rc=$?
+PHONGVIEW_NO_HUGEPAGES=1 "$PV" render "$tmp/big.obj" -o "$tmp/big_plain.png" --size 160x120 2>/dev/null
+check "large mesh renders (exit $rc)" [ $rc -eq 0 ]
+check "large mesh: same image with and without huge pages" cmp -s "$tmp/big.png" "$tmp/big_plain.png"
+
 # No GL context: exit 3, saying what was tried. An EGL loader with no vendor library cannot start.
 __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/x.png" \
   --backend egl 2>"$tmp/err"; rc=$?
