@@ -12,25 +12,24 @@ target_link_libraries(pv_unit_tests PRIVATE phongview_core GTest::gtest_main pv_
 target_compile_definitions(pv_unit_tests PRIVATE PV_TEST_DATA="${PV_TEST_DATA}" PV_ASSETS="${PV_ASSETS}")
 gtest_discover_tests(pv_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# Render tests need an offscreen GL context (OSMesa and EGL on llvmpipe).
-file(GLOB PV_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp)
-if(PV_RENDER_TESTS)
-  add_executable(pv_render_tests ${PV_RENDER_TESTS})
-  target_link_libraries(pv_render_tests PRIVATE phongview_app GTest::gtest_main pv_warnings)
-  target_compile_definitions(pv_render_tests PRIVATE PV_TEST_DATA="${PV_TEST_DATA}"
-    PV_ASSETS="${PV_ASSETS}" PV_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/render_out")
-  gtest_discover_tests(pv_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
-endif()
+# A GoogleTest binary of every .cpp in DIR that needs a GL context; LABEL
+# names its CTest label and its output folder (failure images).
+function(pv_gl_test_binary target dir label)
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE phongview_app GTest::gtest_main pv_warnings)
+  target_compile_definitions(${target} PRIVATE PV_TEST_DATA="${PV_TEST_DATA}" PV_ASSETS="${PV_ASSETS}"
+    PV_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/${label}_out")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+endfunction()
 
+# Render tests need an offscreen GL context (OSMesa and EGL on llvmpipe).
+pv_gl_test_binary(pv_render_tests render render)
 # GUI tests: ImGui panels on an offscreen context with synthetic input.
-file(GLOB PV_GUI_TESTS CONFIGURE_DEPENDS gui/*.cpp)
-if(PV_GUI_TESTS)
-  add_executable(pv_gui_tests ${PV_GUI_TESTS})
-  target_link_libraries(pv_gui_tests PRIVATE phongview_app GTest::gtest_main pv_warnings)
-  target_compile_definitions(pv_gui_tests PRIVATE PV_TEST_DATA="${PV_TEST_DATA}"
-    PV_ASSETS="${PV_ASSETS}" PV_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/gui_out")
-  gtest_discover_tests(pv_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui)
-endif()
+pv_gl_test_binary(pv_gui_tests gui gui)
 
 # Command-line tests: shell scripts in cli/ run against the built binary.
 file(GLOB PV_CLI_TESTS CONFIGURE_DEPENDS cli/*.sh)

@@ -25,6 +25,4 @@ InputError::InputError(std::string file_, std::string key_path_, std::string mes
       key_path(std::move(key_path_)),
       what_is_wrong(std::move(message)) {}
 
-std::string InputError::formatted() const { return what(); }
-
 }  // namespace pv

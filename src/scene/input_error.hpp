@@ -5,6 +5,7 @@
 
 namespace pv {
 
+// what() is the one-line form FILE[:LINE[:COL]]: [key: ]message (main adds "phongview: error: ").
 struct InputError : std::runtime_error {
   std::string file;      // the file at fault ("" for the command line)
   int line = 0;          // 1-based, 0 when unknown
@@ -14,9 +15,6 @@ struct InputError : std::runtime_error {
 
   InputError(std::string file_, std::string key_path_, std::string message, int line_ = 0,
              int column_ = 0);
-
-  // The one-line form: FILE[:LINE[:COL]]: [key: ]message (without the "phongview: error: ").
-  std::string formatted() const;
 };
 
 }  // namespace pv

@@ -3,6 +3,7 @@
 
 #include <array>
 
+#include "backends.hpp"
 #include "render/offscreen_render.hpp"
 
 namespace pv {
@@ -68,10 +69,7 @@ TEST_P(ConcaveRender, NotchStaysEmptyAndArmsAreFilled) {
   EXPECT_GT(arms, 1500);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, ConcaveRender, ::testing::Values(OffscreenBackend::OSMesa, OffscreenBackend::EGL),
-                         [](const ::testing::TestParamInfo<OffscreenBackend>& p) {
-                           return p.param == OffscreenBackend::EGL ? "egl" : "osmesa";
-                         });
+PV_INSTANTIATE_ON_BOTH_BACKENDS(ConcaveRender);
 
 }  // namespace
 }  // namespace pv

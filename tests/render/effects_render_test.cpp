@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 
+#include "backends.hpp"
 #include "gl/program_cache.hpp"
 #include "planar_reference.hpp"
 #include "render/offscreen_render.hpp"
@@ -207,8 +208,7 @@ TEST_P(EffectsRender, CompileFailureReportsTheLogAndTheDefines) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, EffectsRender, ::testing::Values(OffscreenBackend::OSMesa, OffscreenBackend::EGL),
-                         [](const auto& p) { return p.param == OffscreenBackend::EGL ? "EGL" : "OSMesa"; });
+PV_INSTANTIATE_ON_BOTH_BACKENDS(EffectsRender);
 
 }  // namespace
 }  // namespace pv

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdlib>
 
+#include "backends.hpp"
 #include "render/offscreen_render.hpp"
 
 namespace pv {
@@ -68,11 +69,7 @@ TEST_P(NormalsOverlayRender, DrawnOnlyWhenShownWithFacingColours) {
   EXPECT_TRUE(skipped) << "the pass is skipped, and reported so, when not shown";
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, NormalsOverlayRender,
-                         ::testing::Values(OffscreenBackend::OSMesa, OffscreenBackend::EGL),
-                         [](const ::testing::TestParamInfo<OffscreenBackend>& p) {
-                           return p.param == OffscreenBackend::EGL ? "egl" : "osmesa";
-                         });
+PV_INSTANTIATE_ON_BOTH_BACKENDS(NormalsOverlayRender);
 
 }  // namespace
 }  // namespace pv

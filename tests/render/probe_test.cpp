@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "backends.hpp"
 #include "app/probe.hpp"
 #include "render/offscreen_render.hpp"
 
@@ -76,10 +77,7 @@ TEST_P(ProbeRendered, RenderedPixelAgreesWithExpected) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, ProbeRendered, ::testing::Values(OffscreenBackend::OSMesa, OffscreenBackend::EGL),
-                         [](const ::testing::TestParamInfo<OffscreenBackend>& p) {
-                           return p.param == OffscreenBackend::EGL ? "egl" : "osmesa";
-                         });
+PV_INSTANTIATE_ON_BOTH_BACKENDS(ProbeRendered);
 
 }  // namespace
 }  // namespace pv

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 
+#include "backends.hpp"
 #include "lighting/image_compare.hpp"
 #include "lighting/reference_renderer.hpp"
 #include "planar_reference.hpp"
@@ -173,11 +174,7 @@ TEST_P(RenderContract, DefaultSceneFacesEachShowTheirOwnColour) {
   EXPECT_LE(cmp.rmse, 0.5);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, RenderContract,
-                         ::testing::Values(OffscreenBackend::OSMesa, OffscreenBackend::EGL),
-                         [](const ::testing::TestParamInfo<OffscreenBackend>& p) {
-                           return p.param == OffscreenBackend::EGL ? "egl" : "osmesa";
-                         });
+PV_INSTANTIATE_ON_BOTH_BACKENDS(RenderContract);
 
 }  // namespace
 }  // namespace pv
