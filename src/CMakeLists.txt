@@ -1,16 +1,35 @@
-# phongview's libraries, layered: core (no GL) <- gl/render/context <- ui <- app.
+# phongview's libraries, one per layer (docs/architecture.md). Each links only
+# the layer below it, so a call against the order fails to link, and
+# scripts/check-layers.sh checks the includes:
+#   geometry <- scene <- lighting <- reference <- context <- gl <- render
+#   <- ui <- viewer, report <- cli
+# Everything up to reference is GL-free; the unit tests link only that much.
 
-# Geometry, lighting and scene: GLM and parsers only, no GL. Unit tests link only this.
-file(GLOB PV_CORE_SOURCES CONFIGURE_DEPENDS
-  geometry/*.cpp lighting/*.cpp scene/*.cpp)
-add_library(phongview_core STATIC ${PV_CORE_SOURCES})
-target_include_directories(phongview_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phongview_core
-  PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE pv_warnings PkgConfig::TINYOBJ Threads::Threads)
-target_compile_definitions(phongview_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
+function(pv_layer name)
+  cmake_parse_arguments(L "" "" "PUBLIC;PRIVATE;SOURCES" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${name}/*.cpp)
+  add_library(pv_${name} STATIC ${sources} ${L_SOURCES})
+  target_include_directories(pv_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(pv_${name} PUBLIC ${L_PUBLIC} PRIVATE pv_warnings ${L_PRIVATE})
+endfunction()
 
-# Shaders embedded as strings at build time.
+pv_layer(geometry PUBLIC glm::glm)
+target_compile_definitions(pv_geometry PUBLIC GLM_ENABLE_EXPERIMENTAL)
+pv_layer(scene PUBLIC pv_geometry nlohmann_json::nlohmann_json PRIVATE PkgConfig::TINYOBJ Threads::Threads)
+pv_layer(lighting PUBLIC pv_scene)
+pv_layer(reference PUBLIC pv_lighting PRIVATE Threads::Threads)
+add_library(phongview_core INTERFACE)  # the GL-free core, what unit tests link
+target_link_libraries(phongview_core INTERFACE pv_reference)
+
+# Contexts: OSMesa (opened with dlopen on first use; only its header is
+# needed here), EGL and the GLFW window.
+pv_layer(context PUBLIC pv_reference PRIVATE OpenGL::EGL PkgConfig::GLFW ${CMAKE_DL_LIBS})
+target_include_directories(pv_context PRIVATE ${OSMESA_INCLUDE_DIRS})
+
+# GL: the glad loader, handles, framebuffers, programs.
+pv_layer(gl PUBLIC pv_context pv_glad)
+
+# Shaders embedded as strings at build time, compiled into render.
 file(GLOB PV_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
   ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 set(PV_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
@@ -20,29 +39,22 @@ add_custom_command(OUTPUT ${PV_SHADERS_CPP}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   DEPENDS ${PV_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding shaders" VERBATIM)
+pv_layer(render PUBLIC pv_gl PRIVATE PNG::PNG SOURCES ${PV_SHADERS_CPP})
+add_library(phongview_gl INTERFACE)  # offscreen rendering without the UI
+target_link_libraries(phongview_gl INTERFACE pv_render)
 
-# GL: the only code that includes glad. Render: scene -> buffers -> passes.
-# Context: OSMesa, EGL (GLFW lives with the window in phongview_window).
-file(GLOB PV_GL_SOURCES CONFIGURE_DEPENDS gl/*.cpp render/*.cpp context/osmesa*.cpp
-  context/egl*.cpp context/offscreen*.cpp context/gl_context*.cpp)
-add_library(phongview_gl STATIC ${PV_GL_SOURCES} ${PV_SHADERS_CPP})
-target_link_libraries(phongview_gl
-  PUBLIC phongview_core pv_glad
-  PRIVATE pv_warnings OpenGL::EGL PNG::PNG ${CMAKE_DL_LIBS})
-# OSMesa is opened with dlopen on first use (osmesa_context.cpp); only its header is needed here.
-target_include_directories(phongview_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
+pv_layer(ui PUBLIC pv_render pv_imgui)
+pv_layer(viewer PUBLIC pv_ui PRIVATE PkgConfig::GLFW)
+pv_layer(report PUBLIC pv_render)
 
-# Window and UI: GLFW and Dear ImGui.
-file(GLOB PV_WINDOW_SOURCES CONFIGURE_DEPENDS ui/*.cpp context/glfw*.cpp)
-add_library(phongview_window STATIC ${PV_WINDOW_SOURCES})
-target_link_libraries(phongview_window
-  PUBLIC phongview_gl pv_imgui
-  PRIVATE pv_warnings PkgConfig::GLFW)
+file(GLOB PV_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+list(FILTER PV_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(pv_cli STATIC ${PV_CLI_SOURCES})
+target_include_directories(pv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pv_cli PUBLIC pv_viewer pv_report PRIVATE pv_warnings)
+add_library(phongview_app INTERFACE)  # everything, for the GL and GUI tests
+target_link_libraries(phongview_app INTERFACE pv_cli)
 
-file(GLOB PV_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
-list(FILTER PV_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
-add_library(phongview_app STATIC ${PV_APP_SOURCES})
-target_link_libraries(phongview_app PUBLIC phongview_window PRIVATE pv_warnings)
-add_executable(phongview app/main.cpp)
-target_link_libraries(phongview PRIVATE phongview_app pv_warnings)
+add_executable(phongview cli/main.cpp)
+target_link_libraries(phongview PRIVATE pv_cli pv_warnings)
 set_target_properties(phongview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -4,7 +4,7 @@
 #include <chrono>
 
 #include "gl/framebuffer.hpp"
-#include "lighting/reference_renderer.hpp"
+#include "reference/reference_renderer.hpp"
 
 namespace pv {
 

@@ -1,7 +1,7 @@
 // The error of the current view against the reference renderer, computed on
 // request (not per frame): the lit pass offscreen versus the CPU contract in double.
 #pragma once
-#include "lighting/image_compare.hpp"
+#include "reference/image_compare.hpp"
 #include "render/renderer.hpp"
 
 namespace pv {

@@ -4,6 +4,7 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/polygon_mesh.hpp"
+#include "geometry/ray.hpp"
 
 namespace pv {
 
@@ -14,11 +15,6 @@ struct Camera {
   double fov_y_deg = 45.0;  // vertical field of view, in (0, 180)
   double near_plane = 0.01;
   double far_plane = 1000.0;
-};
-
-struct Ray {
-  glm::dvec3 origin;
-  glm::dvec3 direction;  // unit
 };
 
 // The ray through the centre of pixel (x, y) of a width x height image;

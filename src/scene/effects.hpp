@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "lighting/phong.hpp"
+#include "scene/material.hpp"
 #include "scene/scene.hpp"
 
 namespace pv {

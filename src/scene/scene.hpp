@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "geometry/polygon_mesh.hpp"
-#include "lighting/phong.hpp"
+#include "scene/material.hpp"
 #include "scene/camera.hpp"
 
 namespace pv {

@@ -5,7 +5,9 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 # The code under test gets coverage instrumentation and the same sanitizers.
-target_compile_options(phongview_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+foreach(layer geometry scene lighting reference)
+  target_compile_options(pv_${layer} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+endforeach()
 
 set(PV_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 

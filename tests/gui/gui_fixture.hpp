@@ -8,7 +8,7 @@
 #include <array>
 #include <memory>
 
-#include "app/viewer_core.hpp"
+#include "viewer/viewer_core.hpp"
 #include "context/gl_context.hpp"
 #include "gl/framebuffer.hpp"
 

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/face_normals.hpp"
+#include "lighting/phong.hpp"
 #include "render/png_write.hpp"
 
 namespace pv::test {

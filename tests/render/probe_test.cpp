@@ -5,7 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "backends.hpp"
-#include "app/probe.hpp"
+#include "reference/probe.hpp"
 #include "render/offscreen_render.hpp"
 
 namespace pv {

@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "backends.hpp"
-#include "lighting/image_compare.hpp"
-#include "lighting/reference_renderer.hpp"
+#include "reference/image_compare.hpp"
+#include "reference/reference_renderer.hpp"
 #include "planar_reference.hpp"
 #include "render/offscreen_render.hpp"
 

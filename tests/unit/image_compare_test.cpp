@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "lighting/image_compare.hpp"
-#include "lighting/reference_renderer.hpp"
+#include "reference/image_compare.hpp"
+#include "reference/reference_renderer.hpp"
 
 namespace pv {
 namespace {

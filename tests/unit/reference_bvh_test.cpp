@@ -5,8 +5,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "lighting/bvh.hpp"
-#include "lighting/reference_renderer.hpp"
+#include "reference/bvh.hpp"
+#include "reference/reference_renderer.hpp"
 
 namespace pv {
 namespace {

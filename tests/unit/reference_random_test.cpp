@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "lighting/reference_renderer.hpp"
+#include "reference/reference_renderer.hpp"
 
 namespace pv {
 namespace {

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "lighting/reference_renderer.hpp"
+#include "reference/reference_renderer.hpp"
 
 namespace pv {
 namespace {

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
-#include "app/cli_args.hpp"
-#include "app/commands.hpp"
+#include "cli/cli_args.hpp"
+#include "cli/commands.hpp"
 #include "geometry/face_normals.hpp"
 #include "geometry/orientation.hpp"
 #include "scene/mesh_import.hpp"

@@ -1,5 +1,5 @@
 // Pixel probes: ray through the pixel centre, nearest hit, the contract at O.
-#include "app/probe.hpp"
+#include "reference/probe.hpp"
 
 #include <glm/geometric.hpp>
 

@@ -1,6 +1,6 @@
 // The shading bench: frame time (median of N glFinish-bounded frames) and
 // error in levels on face interiors against the reference renderer.
-#include "app/bench_shading.hpp"
+#include "report/shading_report.hpp"
 
 #include <algorithm>
 #include <array>
@@ -11,8 +11,8 @@
 #include "context/gl_context.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/gl.hpp"
-#include "lighting/image_compare.hpp"
-#include "lighting/reference_renderer.hpp"
+#include "reference/image_compare.hpp"
+#include "reference/reference_renderer.hpp"
 #include "render/renderer.hpp"
 
 namespace pv {

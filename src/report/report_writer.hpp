@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "app/bench_common.hpp"
+#include "report/report_common.hpp"
 
 namespace pv {
 

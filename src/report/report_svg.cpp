@@ -6,7 +6,7 @@
 #include <map>
 #include <sstream>
 
-#include "app/bench_report.hpp"
+#include "report/report_writer.hpp"
 
 namespace pv {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/commands.hpp"
+#include "cli/commands.hpp"
 #include "context/gl_context.hpp"
 #include "scene/input_error.hpp"
 

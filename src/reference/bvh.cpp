@@ -1,11 +1,13 @@
 // The triangle BVH: median-split build and stack-based nearest-hit traversal.
-#include "lighting/bvh.hpp"
+#include "reference/bvh.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
 #include <utility>
+
+#include <glm/common.hpp>
 
 namespace pv {
 namespace {

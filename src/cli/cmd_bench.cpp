@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/bench_normals.hpp"
-#include "app/bench_report.hpp"
-#include "app/bench_shading.hpp"
-#include "app/cli_args.hpp"
-#include "app/commands.hpp"
+#include "report/normals_report.hpp"
+#include "report/report_writer.hpp"
+#include "report/shading_report.hpp"
+#include "cli/cli_args.hpp"
+#include "cli/commands.hpp"
 #include "context/gl_context.hpp"
 #include "scene/input_error.hpp"
 

@@ -1,5 +1,5 @@
 // The CPU reference renderer: BVH ray casting and the shared Phong function.
-#include "lighting/reference_renderer.hpp"
+#include "reference/reference_renderer.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -9,7 +9,7 @@
 
 #include "geometry/face_normals.hpp"
 #include "geometry/triangulate.hpp"
-#include "lighting/bvh.hpp"
+#include "reference/bvh.hpp"
 
 namespace pv {
 

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lighting/phong.hpp"
-#include "lighting/reference_renderer.hpp"
+#include "reference/reference_renderer.hpp"
 #include "scene/scene.hpp"
 
 namespace pv {

@@ -1,5 +1,5 @@
 // The command-line reader.
-#include "app/cli_args.hpp"
+#include "cli/cli_args.hpp"
 
 #include <algorithm>
 #include <charconv>

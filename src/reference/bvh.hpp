@@ -6,7 +6,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "scene/camera.hpp"
+#include "geometry/ray.hpp"
 
 namespace pv {
 

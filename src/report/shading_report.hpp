@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "app/bench_common.hpp"
+#include "report/report_common.hpp"
 #include "scene/scene.hpp"
 
 namespace pv {

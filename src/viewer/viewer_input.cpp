@@ -5,7 +5,7 @@
 
 #include <imgui.h>
 
-#include "app/viewer_core.hpp"
+#include "viewer/viewer_core.hpp"
 
 namespace pv {
 namespace {

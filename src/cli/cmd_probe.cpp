@@ -1,10 +1,10 @@
 // phongview probe FILE --pixel X,Y [--size WxH] [--backend ...] [--set PATH=VALUE]...
 #include <cstdio>
 
-#include "app/cli_args.hpp"
-#include "app/commands.hpp"
-#include "app/probe.hpp"
-#include "app/scene_input.hpp"
+#include "cli/cli_args.hpp"
+#include "cli/commands.hpp"
+#include "reference/probe.hpp"
+#include "scene/scene_input.hpp"
 #include "render/offscreen_render.hpp"
 #include "scene/input_error.hpp"
 

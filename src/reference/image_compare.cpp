@@ -1,5 +1,5 @@
 // Image comparison on face interiors (no GL, no file formats).
-#include "lighting/image_compare.hpp"
+#include "reference/image_compare.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <limits>
 
-#include "lighting/reference_renderer.hpp"
+#include "reference/reference_renderer.hpp"
 
 namespace pv {
 namespace {

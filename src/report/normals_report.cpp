@@ -1,12 +1,12 @@
 // The normals bench: time per face and angular error against a long-double
 // Newell reference, per method and input class.
-#include "app/bench_normals.hpp"
+#include "report/normals_report.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <numbers>
 
-#include "app/bench_normal_inputs.hpp"
+#include "report/normal_inputs.hpp"
 #include "geometry/face_normals.hpp"
 
 namespace pv {

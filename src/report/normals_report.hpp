@@ -2,7 +2,7 @@
 #pragma once
 #include <vector>
 
-#include "app/bench_common.hpp"
+#include "report/report_common.hpp"
 
 namespace pv {
 

@@ -1,5 +1,5 @@
 // Settings per bench mode and sample statistics.
-#include "app/bench_common.hpp"
+#include "report/report_common.hpp"
 
 #include <algorithm>
 #include <cmath>

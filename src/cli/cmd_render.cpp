@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/cli_args.hpp"
-#include "app/commands.hpp"
-#include "app/scene_input.hpp"
+#include "cli/cli_args.hpp"
+#include "cli/commands.hpp"
+#include "scene/scene_input.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
 #include "scene/input_error.hpp"

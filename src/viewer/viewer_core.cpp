@@ -1,5 +1,5 @@
 // The viewer's frame: input, panels, requests, scene pass, probe, overlays, UI.
-#include "app/viewer_core.hpp"
+#include "viewer/viewer_core.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
-#include "app/scene_input.hpp"
+#include "scene/scene_input.hpp"
 #include "gl/framebuffer.hpp"
 #include "render/png_write.hpp"
 #include "render/view_compare.hpp"

@@ -1,5 +1,5 @@
 // The report's CSV and Markdown: one row per configuration, tables by part.
-#include "app/bench_report.hpp"
+#include "report/report_writer.hpp"
 
 #include <algorithm>
 #include <cstdio>

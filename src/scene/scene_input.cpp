@@ -1,5 +1,5 @@
 // Loading the scene a subcommand works on.
-#include "app/scene_input.hpp"
+#include "scene/scene_input.hpp"
 
 namespace pv {
 

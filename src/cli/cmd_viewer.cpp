@@ -11,10 +11,10 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 
-#include "app/cli_args.hpp"
-#include "app/commands.hpp"
-#include "app/scene_input.hpp"
-#include "app/viewer_core.hpp"
+#include "cli/cli_args.hpp"
+#include "cli/commands.hpp"
+#include "scene/scene_input.hpp"
+#include "viewer/viewer_core.hpp"
 #include "context/glfw_window.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"

@@ -1,6 +1,6 @@
 // Input classes for the normals bench: well-shaped, slivers by aspect ratio,
 // far from the origin, a collinear first corner, concave, non-planar.
-#include "app/bench_normal_inputs.hpp"
+#include "report/normal_inputs.hpp"
 
 #include <cmath>
 #include <numbers>

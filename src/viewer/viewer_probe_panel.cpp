@@ -9,7 +9,7 @@
 #include <glm/trigonometric.hpp>
 #include <imgui.h>
 
-#include "app/viewer_core.hpp"
+#include "viewer/viewer_core.hpp"
 #include "gl/gl.hpp"
 #include "render/light_markers.hpp"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "app/probe.hpp"
+#include "reference/probe.hpp"
 #include "render/probe_pass.hpp"
 #include "render/renderer.hpp"
 #include "scene/orbit_camera.hpp"
