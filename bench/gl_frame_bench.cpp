@@ -13,6 +13,7 @@
 #include "render/png_write.hpp"
 #include "gl_sphere_mesh.hpp"
 #include "render/renderer.hpp"
+#include "gl/gl.hpp"
 
 namespace pv::bench {
 namespace {

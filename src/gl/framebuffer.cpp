@@ -1,5 +1,6 @@
 // Offscreen framebuffers and read-back.
 #include "gl/framebuffer.hpp"
+#include "gl/gl.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -79,5 +80,14 @@ std::vector<float> OffscreenFramebuffer::read_rgb_float() {
   flip_rows(px, width_, height_, 3);
   return px;
 }
+
+std::array<std::uint8_t, 3> read_bound_pixel_rgb8(int x, int y, int height) {
+  std::array<std::uint8_t, 3> px{};
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x, height - 1 - y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, px.data());  // GL rows from the bottom
+  return px;
+}
+
+void finish() { glFinish(); }
 
 }  // namespace pv::gl

@@ -1,6 +1,7 @@
 // An offscreen render target: colour and depth renderbuffers, optional MSAA
 // with a resolve target, read-back top-down as SPEC section 3 counts rows.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -29,5 +30,9 @@ class OffscreenFramebuffer {
 
 // Reads the currently bound read framebuffer (e.g. a window's), rows from the top.
 std::vector<std::uint8_t> read_bound_rgb8(int width, int height);
+// One pixel of the bound read framebuffer; y counts from the top of a height-row image.
+std::array<std::uint8_t, 3> read_bound_pixel_rgb8(int x, int y, int height);
+// Blocks until every GL command issued so far has completed (glFinish).
+void finish();
 
 }  // namespace pv::gl

@@ -1,16 +1,20 @@
 // Move-only RAII handles for GL objects; the context must outlive them.
 #pragma once
+#include <cstdint>
 #include <utility>
 
-#include "gl/gl.hpp"
+// No glad here: an object name is a plain 32-bit integer (gl.cpp checks
+// that it is Id), so headers above gl/ can hold handles without GL.
 
 namespace pv::gl {
 
-template <void (*Delete)(GLuint)>
+using Id = std::uint32_t;  // a GL object name (Id)
+
+template <void (*Delete)(Id)>
 class Handle {
  public:
   Handle() = default;
-  explicit Handle(GLuint id) : id_(id) {}
+  explicit Handle(Id id) : id_(id) {}
   ~Handle() { reset(); }
   Handle(Handle&& o) noexcept : id_(std::exchange(o.id_, 0)) {}
   Handle& operator=(Handle&& o) noexcept {
@@ -22,7 +26,7 @@ class Handle {
   }
   Handle(const Handle&) = delete;
   Handle& operator=(const Handle&) = delete;
-  GLuint get() const { return id_; }
+  Id get() const { return id_; }
   explicit operator bool() const { return id_ != 0; }
   void reset() {
     if (id_) Delete(id_);
@@ -30,16 +34,16 @@ class Handle {
   }
 
  private:
-  GLuint id_ = 0;
+  Id id_ = 0;
 };
 
-inline void delete_buffer(GLuint id) { glDeleteBuffers(1, &id); }
-inline void delete_vertex_array(GLuint id) { glDeleteVertexArrays(1, &id); }
-inline void delete_texture(GLuint id) { glDeleteTextures(1, &id); }
-inline void delete_renderbuffer(GLuint id) { glDeleteRenderbuffers(1, &id); }
-inline void delete_framebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
-inline void delete_program(GLuint id) { glDeleteProgram(id); }
-inline void delete_shader(GLuint id) { glDeleteShader(id); }
+void delete_buffer(Id id);
+void delete_vertex_array(Id id);
+void delete_texture(Id id);
+void delete_renderbuffer(Id id);
+void delete_framebuffer(Id id);
+void delete_program(Id id);
+void delete_shader(Id id);
 
 using Buffer = Handle<delete_buffer>;
 using VertexArray = Handle<delete_vertex_array>;
@@ -49,9 +53,9 @@ using Framebuffer = Handle<delete_framebuffer>;
 using Program = Handle<delete_program>;
 using Shader = Handle<delete_shader>;
 
-inline Buffer make_buffer() { GLuint id = 0; glGenBuffers(1, &id); return Buffer(id); }
-inline VertexArray make_vertex_array() { GLuint id = 0; glGenVertexArrays(1, &id); return VertexArray(id); }
-inline Renderbuffer make_renderbuffer() { GLuint id = 0; glGenRenderbuffers(1, &id); return Renderbuffer(id); }
-inline Framebuffer make_framebuffer() { GLuint id = 0; glGenFramebuffers(1, &id); return Framebuffer(id); }
+Buffer make_buffer();
+VertexArray make_vertex_array();
+Renderbuffer make_renderbuffer();
+Framebuffer make_framebuffer();
 
 }  // namespace pv::gl

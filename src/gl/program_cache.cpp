@@ -1,5 +1,6 @@
 // Compiling and caching shader variants.
 #include "gl/program_cache.hpp"
+#include "gl/gl.hpp"
 
 namespace pv::gl {
 

@@ -30,7 +30,7 @@ struct ProgramSource {
 class ProgramCache {
  public:
   // The program for this source and define set; compiles it on first use.
-  GLuint get(const ProgramSource& src, const ShaderVariantKey& key);
+  Id get(const ProgramSource& src, const ShaderVariantKey& key);
   int compile_count() const { return compiles_; }
   std::size_t size() const { return programs_.size(); }
   void clear() { programs_.clear(); }

@@ -1,5 +1,6 @@
 // Uploading meshes: indexed positions with a per-triangle normal buffer, or flat vertices.
 #include "render/gpu_mesh.hpp"
+#include "gl/gl.hpp"
 
 #include <algorithm>
 #include <chrono>

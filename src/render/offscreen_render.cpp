@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "gl/framebuffer.hpp"
+#include "gl/gl.hpp"
 
 namespace pv {
 

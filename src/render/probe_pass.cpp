@@ -1,5 +1,6 @@
 // Line segments over the image: arrow geometry and the GL pass that draws them.
 #include "render/probe_pass.hpp"
+#include "gl/gl.hpp"
 
 #include <string_view>
 

@@ -76,8 +76,8 @@ class Renderer {
 
  private:
   void set_state(const EffectSet& e);
-  GLuint program_for(const GpuMesh& mesh, const FrameOptions& opt);
-  void set_frame_uniforms(GLuint prog, const Scene& scene, const Camera& camera, const FrameOptions& opt);
+  gl::Id program_for(const GpuMesh& mesh, const FrameOptions& opt);
+  void set_frame_uniforms(gl::Id prog, const Scene& scene, const Camera& camera, const FrameOptions& opt);
   void warm_up(const Scene& scene, const Camera& camera, const FrameOptions& opt);
   // max_triangles: 0 draws everything; otherwise that many triangles of the first mesh.
   void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt, std::size_t max_triangles = 0);

@@ -5,6 +5,7 @@
 
 #include "gl/framebuffer.hpp"
 #include "reference/reference_renderer.hpp"
+#include "gl/gl.hpp"
 
 namespace pv {
 

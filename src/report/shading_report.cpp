@@ -10,7 +10,6 @@
 
 #include "context/gl_context.hpp"
 #include "gl/framebuffer.hpp"
-#include "gl/gl.hpp"
 #include "reference/image_compare.hpp"
 #include "reference/reference_renderer.hpp"
 #include "render/renderer.hpp"
@@ -129,12 +128,12 @@ BenchRow measure(Renderer& renderer, const Scene& scene, const ReferenceImage& r
   const Camera cam = effective_camera(scene);
   fb.bind_for_drawing();
   renderer.draw(scene, cam, cfg.width, cfg.height);
-  glFinish();
+  gl::finish();
   std::vector<double> ns;
   for (int f = 0; f < cfg.frames; ++f) {
     const auto t0 = clock::now();
     renderer.draw(scene, cam, cfg.width, cfg.height);
-    glFinish();
+    gl::finish();
     ns.push_back(std::chrono::duration<double, std::nano>(clock::now() - t0).count());
   }
   row.time_ns = median_of(ns);

@@ -10,7 +10,7 @@
 #include <imgui.h>
 
 #include "viewer/viewer_core.hpp"
-#include "gl/gl.hpp"
+#include "gl/framebuffer.hpp"
 #include "render/light_markers.hpp"
 
 namespace pv {
@@ -61,10 +61,7 @@ void ViewerCore::update_probe(int fb_w, int fb_h) {
   if (!probe_ || probe_->x >= fb_w || probe_->y >= fb_h) return;
   // Same evaluation as `phongview probe`, at every drawn frame so it follows the sliders.
   probe_->result = probe_pixel(scene_, raycaster(), fb_w, fb_h, probe_->x, probe_->y, effective_terms(ui_));
-  std::array<std::uint8_t, 3> px{};
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(probe_->x, fb_h - 1 - probe_->y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, px.data());  // GL rows from the bottom
-  probe_->result.rendered_rgb8 = px;
+  probe_->result.rendered_rgb8 = gl::read_bound_pixel_rgb8(probe_->x, probe_->y, fb_h);
 }
 
 void ViewerCore::draw_overlays() {
