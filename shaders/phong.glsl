@@ -1,5 +1,6 @@
-// The Phong lighting contract in GLSL (SPEC section 2). src/lighting/phong.cpp
-// is the same function in C++ with the same parameters: read one against the other.
+// The Phong lighting contract in GLSL (docs/contract.md, Lighting). src/lighting/phong.cpp
+// is the same function in C++, step for step; there the lights, two-sidedness
+// and term switches are arguments, here a uniform array and variant defines.
 // Variant defines: PV_LIGHT_COUNT (compile-time), PV_AMBIENT, PV_DIFFUSE,
 // PV_SPECULAR (terms that can be non-zero), PV_TWO_SIDED, PV_UNGATED_SPECULAR.
 

@@ -1,5 +1,5 @@
 // phongview normals FILE [--json]: per-face flat normals, degenerate,
-// non-planar and concave faces, orientation (SPEC section 5). A scene's
+// non-planar and concave faces, orientation (docs/contract.md, Command line). A scene's
 // objects are reported concatenated, faces numbered in object order.
 #include <charconv>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// The subcommands of the phongview executable (SPEC section 5).
+// The subcommands of the phongview executable (docs/contract.md, Command line).
 #pragma once
 #include <string>
 #include <vector>

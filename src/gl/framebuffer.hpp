@@ -1,5 +1,5 @@
 // An offscreen render target: colour and depth renderbuffers, optional MSAA
-// with a resolve target, read-back top-down as SPEC section 3 counts rows.
+// with a resolve target, read-back top-down as docs/contract.md (Camera and pixels) counts rows.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The Phong lighting contract on the CPU, in double (SPEC section 2).
+// The Phong lighting contract on the CPU, in double (docs/contract.md, Lighting).
 #include "lighting/phong.hpp"
 
 #include <algorithm>

@@ -1,6 +1,7 @@
-// The Phong lighting contract on the CPU (SPEC section 2). shaders/phong.glsl
-// is the same function in GLSL; the two take the same parameters, in the
-// same order, so one can be read against the other.
+// The Phong lighting contract on the CPU (docs/contract.md, Lighting).
+// shaders/phong.glsl is the same function in GLSL, step for step: there the
+// material, O, N and E are arguments as here, while the lights arrive as a
+// uniform array and two-sidedness and the term switches as variant defines.
 #pragma once
 #include <cstdint>
 #include <span>

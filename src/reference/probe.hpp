@@ -27,7 +27,7 @@ struct PixelProbe {
 PixelProbe probe_pixel(const Scene& scene, const SceneRaycaster& raycaster, int width, int height, int x, int y,
                        const PhongTerms& terms = {});
 
-// The JSON of SPEC section 5.
+// The JSON of docs/contract.md, Command line.
 nlohmann::json probe_json(const Scene& scene, const PixelProbe& p);
 
 }  // namespace pv

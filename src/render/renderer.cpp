@@ -105,17 +105,20 @@ void Renderer::set_state(const EffectSet& e) {
   }
 }
 
+void Renderer::collect_analysis() {
+  if (!geometry_job_.valid()) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto [facts, ms] = geometry_job_.get();
+  geometry_ = std::move(facts);
+  stats_.analysis_ms = ms;
+  stats_.analysis_wait_ms = ms_since(t0);
+}
+
 void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt) {
   glViewport(0, 0, width, height);
   const double aspect = double(width) / double(height);
   view_projection_ = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera, origin_));
-  if (geometry_job_.valid()) {
-    const auto t0 = std::chrono::steady_clock::now();
-    auto [facts, ms] = geometry_job_.get();
-    geometry_ = std::move(facts);
-    stats_.analysis_ms = ms;
-    stats_.analysis_wait_ms = ms_since(t0);
-  }
+  collect_analysis();
   stats_.effects = analyze_effects(scene, opt.terms, opt.full_shader, geometry_, camera, aspect);
   set_state(stats_.effects);
   stats_.program_ms = stats_.jit_ms = 0;

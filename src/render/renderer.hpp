@@ -54,9 +54,13 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Uploads the scene's geometry (call again when geometry changes; materials,
-  // lights and camera are read at every draw). The geometry must stay as it
-  // is until the next draw, which collects the orientation analysis started here.
+  // lights and camera are read at every draw). The orientation analysis started
+  // here reads the scene's geometry on a helper thread: it must stay alive and
+  // unchanged until collect_analysis(), which the next draw calls.
   void upload(const Scene& scene);
+  // Waits for the analysis of the last upload, if any; after it the scene
+  // passed to upload() may be freed. Call it before freeing that scene.
+  void collect_analysis();
   // Draws the uploaded geometry with the scene's parameters into the bound
   // framebuffer, whose size is width x height.
   void draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt = {});

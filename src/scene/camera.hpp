@@ -1,4 +1,4 @@
-// Perspective camera, the pixel convention (SPEC section 3) and auto-framing.
+// Perspective camera, the pixel convention (docs/contract.md, Camera and pixels) and auto-framing.
 #pragma once
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>

@@ -1,4 +1,4 @@
-// What a scene calls for (SPEC section 7): the terms that can be non-zero,
+// What a scene calls for (docs/contract.md, Effects): the terms that can be non-zero,
 // the light count, sidedness, shading frequency, passes, depth test, culling. No GL here.
 #pragma once
 #include <string>

@@ -39,7 +39,7 @@ struct RenderSettings {
 
 struct Scene {
   Camera camera;
-  bool has_camera = false;    // false: framed automatically (SPEC section 3)
+  bool has_camera = false;    // false: framed automatically (docs/contract.md, Camera and pixels)
   rgb background{0.1};
   std::vector<PhongLight> lights;
   std::vector<SceneObject> objects;

@@ -1,4 +1,4 @@
-// Scene files (JSON, version 1; SPEC section 6) and --set overrides.
+// Scene files (JSON, version 1; docs/contract.md, Scene files) and --set overrides.
 #pragma once
 #include <string>
 #include <vector>

@@ -39,6 +39,7 @@ ViewerCore::~ViewerCore() {
 }
 
 void ViewerCore::set_scene(Scene scene) {
+  renderer_->collect_analysis();  // the last upload's analysis may still read scene_
   scene_ = std::move(scene);
   scene_camera_ = effective_camera(scene_);
   camera_.set(scene_camera_);

@@ -10,7 +10,9 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n' > "$tmp/badindex.obj"
 : > "$tmp/empty.obj"
 for f in "$tmp"/*; do
   err=$(timeout 10 "$bin" normals "$f" --json 2>&1 >/dev/null); rc=$?
-  if [ $rc -ne 2 ] || [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ]; then
+  # Exactly one line: non-empty, no newline inside, in phongview's error form.
+  if [ $rc -ne 2 ] || [ -z "$err" ] || [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ] ||
+     [[ "$err" != "phongview: error: "* ]]; then
     echo "FAIL: $f: rc=$rc: $err"; fail=1
   fi
 done

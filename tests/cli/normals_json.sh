@@ -13,7 +13,7 @@ check 'python3 -c "import json,sys; j=json.loads(sys.argv[1]); assert j[\"normal
 for f in "$d/points_only.obj" "$d/lines_only.obj" "$d/missing.obj"; do
   err=$("$bin" normals "$f" --json 2>&1 >/dev/null); rc=$?
   check "[ $rc -eq 2 ]"
-  check "[ $(printf '%s\n' "$err" | wc -l) -eq 1 ]"
+  check "[ -n \"\$err\" ] && [ \$(printf '%s\n' \"\$err\" | wc -l) -eq 1 ]"
   check "[[ \"$err\" == 'phongview: error: '* ]]"
 done
 "$bin" normals "$d/cube.off" >/dev/null || { echo "FAIL: summary"; fail=1; }

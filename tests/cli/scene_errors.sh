@@ -68,14 +68,14 @@ SETS = [
     ("eye at target", "camera.eye=[0,0,0]", "--set camera.eye: camera.eye equals camera.target"),
 ]
 
-def run(args):
-    return subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=60)
+def run(args, prefix=()):
+    return subprocess.run(list(prefix) + [exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=60)
 
 failures = []
 checked = [0]
-def check(name, shown_file, args, expect, line):
+def check(name, shown_file, args, expect, line, prefix=()):
     checked[0] += 1
-    p = run(args)
+    p = run(args, prefix)
     err = p.stderr.decode("utf-8", "replace")
     lines = err.splitlines()
     why = []
@@ -103,15 +103,19 @@ with open(good, "w") as f: f.write(GOOD)
 for name, arg, expect in SETS:
     check("--set " + name, "<command line>", ["render", good, "-o", out_png, "--set", arg], expect, None)
 
-# File-level faults: missing, a directory, unreadable (skipped as root), too big.
+# File-level faults: missing, a directory, unreadable, too big.
 check("missing file", os.path.join(tmp, "none.json"), ["render", os.path.join(tmp, "none.json"), "-o", out_png], "file not found", None)
 os.mkdir(os.path.join(tmp, "dir.json"))
 check("directory", os.path.join(tmp, "dir.json"), ["render", os.path.join(tmp, "dir.json"), "-o", out_png], "is a directory", None)
-if os.geteuid() != 0:
-    locked = os.path.join(tmp, "locked.json")
-    with open(locked, "w") as f: f.write(GOOD)
-    os.chmod(locked, 0)
-    check("unreadable", locked, ["render", locked, "-o", out_png], "cannot be read", None)
+locked = os.path.join(tmp, "locked.json")
+with open(locked, "w") as f: f.write(GOOD)
+os.chmod(locked, 0)
+# Root reads any file, so as root the binary runs as nobody for this case.
+as_nobody = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"] if os.geteuid() == 0 else []
+if as_nobody:
+    os.chmod(tmp, 0o777)
+check("unreadable", locked, ["render", locked, "-o", os.path.join(tmp, "locked.png")], "cannot be read", None,
+      prefix=as_nobody)
 big = os.path.join(tmp, "big.json")
 with open(big, "wb") as f: f.truncate((64 << 20) + 1)
 check("too big", big, ["render", big, "-o", out_png], "exceeds the limit of 67108864 bytes", None)

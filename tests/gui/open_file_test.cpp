@@ -47,5 +47,27 @@ TEST_F(GuiTest, GoodFileReplacesTheSceneAndClearsTheError) {
   EXPECT_EQ(core_->scene().objects[0].name, "chain");
 }
 
+// Two opens without a frame between them: the first upload's analysis (on a
+// helper thread) must be collected before its scene is freed. The sanitizer
+// build turns a read of the freed scene into a failure.
+TEST_F(GuiTest, OpeningTwiceWithoutAFrameBetween) {
+  std::string obj;
+  const int n = 120;  // an n x n grid of quads: the analysis outlives the second open
+  for (int y = 0; y <= n; ++y)
+    for (int x = 0; x <= n; ++x) obj += "v " + std::to_string(x) + " " + std::to_string(y) + " 0\n";
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int a = y * (n + 1) + x + 1;
+      obj += "f " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + n + 2) + " " +
+             std::to_string(a + n + 1) + "\n";
+    }
+  const std::string grid = write_temp("grid.obj", obj);
+  EXPECT_TRUE(core_->open(grid));
+  EXPECT_TRUE(core_->open(std::string(PV_ASSETS) + "/scenes/chain.json"));
+  frame(-1, -1, false);
+  EXPECT_EQ(scene_face_count(core_->scene()), 3u);
+  EXPECT_EQ(core_->scene().objects[0].name, "chain");
+}
+
 }  // namespace
 }  // namespace pv::test

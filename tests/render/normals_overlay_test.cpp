@@ -59,7 +59,7 @@ TEST_P(NormalsOverlayRender, DrawnOnlyWhenShownWithFacingColours) {
   EXPECT_EQ(count_near(off.rgb8, yellow), 0);
   EXPECT_GE(count_near(on.rgb8, green), 10) << "the quad's normal arrow faces the camera: green";
   EXPECT_GE(count_near(on.rgb8, yellow), 4) << "the degenerate face gets a yellow cross";
-  // Off the overlay's own pixels the two images are identical.
+  // The overlay only adds thin lines: under 2 % of the pixels may change.
   int changed = 0;
   for (std::size_t i = 0; i < on.rgb8.size(); i += 3)
     if (on.rgb8[i] != off.rgb8[i] || on.rgb8[i + 1] != off.rgb8[i + 1] || on.rgb8[i + 2] != off.rgb8[i + 2]) ++changed;

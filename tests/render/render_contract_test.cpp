@@ -73,7 +73,7 @@ class RenderContract : public ::testing::TestWithParam<OffscreenBackend> {
     EXPECT_TRUE(ok) << name << " on " << backend << ": max error " << cmp.max_error << " levels at ("
                     << cmp.worst_x << "," << cmp.worst_y << "), RMSE " << cmp.rmse << " over " << cmp.compared
                     << " pixels; images: " << where;
-    // The same image against the BVH reference renderer (issue 6's oracle).
+    // The same image against the BVH reference renderer (the independent double-precision oracle).
     const ReferenceImage bvh_ref = render_reference(scene, kW, kH);
     const ImageErrorStats vs_ref = compare_to_reference(bvh_ref, img.rgb8);
     EXPECT_GT(vs_ref.pixels, 1000u);

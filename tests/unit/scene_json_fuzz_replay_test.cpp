@@ -57,14 +57,22 @@ TEST(FuzzReplay, SceneJson) {
 
 TEST(FuzzReplay, MeshReaders) {
   for (const char* fmt : {"obj", "ply", "stl", "off"}) {
-    for (const auto& f : inputs(std::string("mesh_") + fmt)) {
+    const auto files = inputs(std::string("mesh_") + fmt);
+    // A missing or emptied corpus must fail, not pass on nothing; the seeds
+    // include valid meshes, so each reader must also accept at least one.
+    EXPECT_FALSE(files.empty()) << "no corpus for mesh_" << fmt;
+    int loaded = 0;
+    for (const auto& f : files) {
       SCOPED_TRACE(f.string());
       try {
         const PolygonMesh m = load_mesh_memory(read(f), fmt, f.filename().string());
         for (auto i : m.face_indices) EXPECT_LT(i, m.positions.size());
+        EXPECT_FALSE(m.face_indices.empty());
+        ++loaded;
       } catch (const InputError&) {
       }
     }
+    EXPECT_GT(loaded, 0) << "no mesh_" << fmt << " input loaded";
   }
 }
 

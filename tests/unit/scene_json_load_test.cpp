@@ -1,6 +1,12 @@
 // Scene JSON v1: every key, the defaults, colours and the mesh-file scene.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "scene/input_error.hpp"
 #include "scene/scene_json.hpp"
 #include "scene/scene_limits.hpp"
@@ -56,28 +62,99 @@ TEST(SceneJson, EveryKeyOfTheFormat) {
   EXPECT_EQ(s.file, "t.json");
 }
 
-TEST(SceneJson, DefaultsAreTheStructsDefaults) {
-  const Scene s = load(R"({"objects": [{"polygons": [[[0,0,0],[1,0,0],[0,1,0]]]}],
+// The defaults a file gets for every key it leaves out are the ones README.md's
+// scene table documents: the table is read and each row's default compared
+// with what the loader produced (not with the structs the loader also uses).
+std::map<std::string, std::string> readme_defaults() {
+  std::ifstream in(std::string(PV_ASSETS) + "/../README.md");
+  std::map<std::string, std::string> out;
+  std::string line;
+  bool in_table = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("## Scene files", 0) == 0) in_table = true;
+    else if (in_table && line.rfind("#", 0) == 0) break;
+    if (!in_table || line.rfind("| `", 0) != 0) continue;
+    for (std::size_t at; (at = line.find("\\|")) != std::string::npos;) line.replace(at, 2, "/");  // an escaped |
+    std::vector<std::string> cells;
+    std::stringstream row(line.substr(1));
+    for (std::string c; std::getline(row, c, '|');) cells.push_back(c.substr(1, c.size() - 2));
+    if (cells.size() < 3) continue;
+    std::string key = cells[0], def = cells[2];
+    std::erase(key, '`');
+    std::erase(def, '`');
+    out[key] = def;
+  }
+  return out;
+}
+
+// A README cell as numbers: "0.2" -> {0.2}, "[2,2,5]" -> {2, 2, 5}, "0.01 / 1000" -> {0.01, 1000}.
+std::vector<double> numbers(std::string cell) {
+  for (char& c : cell)
+    if (c == '[' || c == ']' || c == ',' || c == '/') c = ' ';
+  std::vector<double> v;
+  std::stringstream in(cell);
+  for (double x; in >> x;) v.push_back(x);
+  return v;
+}
+
+void expect_colour(const std::map<std::string, std::string>& table, const std::string& key, const rgb& got) {
+  ASSERT_TRUE(table.count(key)) << key << " missing from README's scene table";
+  const std::vector<double> v = numbers(table.at(key));
+  ASSERT_TRUE(v.size() == 1 || v.size() == 3) << key << ": " << table.at(key);
+  EXPECT_EQ(got, v.size() == 1 ? rgb(v[0]) : rgb(v[0], v[1], v[2])) << key;
+}
+
+void expect_vec(const std::map<std::string, std::string>& table, const std::string& key, const glm::dvec3& got) {
+  ASSERT_TRUE(table.count(key)) << key << " missing from README's scene table";
+  const std::vector<double> v = numbers(table.at(key));
+  ASSERT_EQ(v.size(), 3u) << key << ": " << table.at(key);
+  EXPECT_EQ(got, glm::dvec3(v[0], v[1], v[2])) << key;
+}
+
+void expect_text(const std::map<std::string, std::string>& table, const std::string& key, const std::string& got) {
+  ASSERT_TRUE(table.count(key)) << key << " missing from README's scene table";
+  std::string def = table.at(key);
+  std::erase(def, '"');
+  EXPECT_EQ(got, def) << key;
+}
+
+TEST(SceneJson, DefaultsAreTheReadmeTable) {
+  const auto t = readme_defaults();
+  ASSERT_GT(t.size(), 20u) << "README.md's scene table not found";
+  const Scene s = load(R"({"camera": {}, "objects": [{"polygons": [[[0,0,0],[1,0,0],[0,1,0]]]}],
                            "lights": [{}]})");
-  const PhongMaterial m;
-  const PhongLight l;
-  const RenderSettings r;
-  EXPECT_FALSE(s.has_camera);
-  EXPECT_EQ(s.background, rgb(0.1));
-  EXPECT_EQ(s.objects[0].name, "object0");
-  EXPECT_EQ(s.objects[0].material.ambient, m.ambient);
-  EXPECT_EQ(s.objects[0].material.diffuse, m.diffuse);
-  EXPECT_EQ(s.objects[0].material.specular, m.specular);
-  EXPECT_EQ(s.objects[0].material.shininess, m.shininess);
-  EXPECT_EQ(s.lights[0].position, l.position);
-  EXPECT_EQ(s.lights[0].ambient, l.ambient);
-  EXPECT_EQ(s.lights[0].diffuse, l.diffuse);
-  EXPECT_EQ(s.lights[0].specular, l.specular);
-  EXPECT_EQ(s.render.two_sided, r.two_sided);
-  EXPECT_EQ(s.render.show_normals, r.show_normals);
-  EXPECT_EQ(s.render.normals_length, r.normals_length);
-  EXPECT_EQ(s.render.shading, ShadingFrequency::Fragment);
-  EXPECT_EQ(s.render.msaa_samples, 0);
+  const auto number = [&](const std::string& key) {
+    const std::vector<double> v = numbers(t.count(key) ? t.at(key) : "");
+    EXPECT_EQ(v.size(), 1u) << key << " missing or not one number in README's scene table";
+    return v.empty() ? -1.0 : v[0];
+  };
+  EXPECT_EQ(number("version"), 1);
+  expect_vec(t, "camera.eye", s.camera.eye);
+  expect_vec(t, "camera.target", s.camera.target);
+  expect_vec(t, "camera.up", s.camera.up);
+  EXPECT_EQ(s.camera.fov_y_deg, number("camera.fov_y_deg"));
+  const std::vector<double> clip = numbers(t.count("camera.near / camera.far") ? t.at("camera.near / camera.far")
+                                                                                : "");
+  ASSERT_EQ(clip.size(), 2u) << "camera.near / camera.far row";
+  EXPECT_EQ(s.camera.near_plane, clip[0]);
+  EXPECT_EQ(s.camera.far_plane, clip[1]);
+  expect_colour(t, "background", s.background);
+  expect_vec(t, "lights[i].position", s.lights[0].position);
+  expect_colour(t, "lights[i].ambient", s.lights[0].ambient);
+  expect_colour(t, "lights[i].diffuse", s.lights[0].diffuse);
+  expect_colour(t, "lights[i].specular", s.lights[0].specular);
+  expect_text(t, "objects[i].name", s.objects[0].name == "object0" ? "object<i>" : s.objects[0].name);
+  expect_colour(t, "objects[i].material.ambient", s.objects[0].material.ambient);
+  expect_colour(t, "objects[i].material.diffuse", s.objects[0].material.diffuse);
+  expect_colour(t, "objects[i].material.specular", s.objects[0].material.specular);
+  EXPECT_EQ(s.objects[0].material.shininess, number("objects[i].material.shininess"));
+  expect_text(t, "render.two_sided", s.render.two_sided ? "true" : "false");
+  expect_text(t, "render.normals.show", s.render.show_normals ? "true" : "false");
+  EXPECT_EQ(s.render.normals_length, number("render.normals.length"));
+  expect_text(t, "render.shading", s.render.shading == ShadingFrequency::Fragment ? "fragment"
+                                   : s.render.shading == ShadingFrequency::Vertex ? "vertex" : "face");
+  EXPECT_EQ(s.render.msaa_samples, number("render.msaa"));
+  EXPECT_FALSE(load(R"({"objects": []})").has_camera) << "no camera key: framed automatically";
 }
 
 TEST(SceneJson, PartialCameraTakesCameraDefaults) {
