@@ -11,7 +11,9 @@ PACKAGES=(
   nlohmann-json3-dev libpng-dev zlib1g-dev libtinyobjloader-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev          # libFuzzer and sanitizers
+  clang-format                      # scripts/check-format.sh
   xvfb xauth                        # the window test runs under xvfb-run
+  util-linux                        # setpriv: a CLI test runs one case as nobody
 )
 
 missing=()

@@ -7,6 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
+scripts/check-layers.sh
 
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
