@@ -9,6 +9,7 @@
 
 #include "geometry/face_normals.hpp"
 #include "lighting/phong.hpp"
+#include "reference/image_compare.hpp"
 #include "render/png_write.hpp"
 
 namespace pv::test {
@@ -71,34 +72,28 @@ PlanarReference planar_reference(const Scene& scene, int width, int height) {
   return ref;
 }
 
+// The reference layer's mask and statistics (reference/image_compare), with
+// the border rows and columns left out and background-only pixels counted.
+static std::vector<std::uint8_t> interiors(const PlanarReference& ref) {
+  const std::vector<std::int64_t> ids(ref.face_id.begin(), ref.face_id.end());
+  std::vector<std::uint8_t> mask = interior_mask(ids, ref.width, ref.height, true);
+  for (int y = 0; y < ref.height; ++y)
+    for (int x = 0; x < ref.width; ++x)
+      if (x == 0 || y == 0 || x + 1 == ref.width || y + 1 == ref.height) mask[std::size_t(y) * ref.width + x] = 0;
+  return mask;
+}
+
 PixelComparison compare_interiors(const PlanarReference& ref, const std::vector<std::uint8_t>& actual) {
+  const std::vector<std::uint8_t> mask = interiors(ref);
+  const ImageErrorStats s = compare_rgb8(actual, ref.rgb8, mask, ref.width, ref.height);
   PixelComparison cmp;
-  double sum_sq = 0;
-  int channels = 0;
-  for (int y = 1; y + 1 < ref.height; ++y) {
-    for (int x = 1; x + 1 < ref.width; ++x) {
-      const int id = ref.face_id[std::size_t(y) * ref.width + x];
-      bool interior = true;
-      for (int dy = -1; dy <= 1 && interior; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-          if (ref.face_id[std::size_t(y + dy) * ref.width + x + dx] != id) interior = false;
-      if (!interior) continue;
-      ++cmp.compared;
-      if (id >= 0) ++cmp.face_pixels;
-      for (int c = 0; c < 3; ++c) {
-        const std::size_t i = (std::size_t(y) * ref.width + x) * 3 + c;
-        const int e = std::abs(int(actual[i]) - int(ref.rgb8[i]));
-        sum_sq += double(e) * e;
-        ++channels;
-        if (e > cmp.max_error) {
-          cmp.max_error = e;
-          cmp.worst_x = x;
-          cmp.worst_y = y;
-        }
-      }
-    }
-  }
-  cmp.rmse = channels ? std::sqrt(sum_sq / channels) : 0.0;
+  cmp.compared = int(s.pixels);
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (mask[i] && ref.face_id[i] >= 0) ++cmp.face_pixels;
+  cmp.max_error = s.max_error;
+  cmp.rmse = s.rmse;
+  cmp.worst_x = s.worst_x;
+  cmp.worst_y = s.worst_y;
   return cmp;
 }
 
@@ -106,11 +101,7 @@ std::string write_failure_images(const std::string& name, const PlanarReference&
                                  const std::vector<std::uint8_t>& actual) {
   const std::filesystem::path dir(PV_TEST_OUT);
   std::filesystem::create_directories(dir);
-  std::vector<std::uint8_t> diff(actual.size());
-  for (std::size_t i = 0; i < diff.size(); ++i) {
-    const int e = std::abs(int(actual[i]) - int(ref.rgb8[i]));
-    diff[i] = static_cast<std::uint8_t>(std::min(255, e * 32));  // 8 levels saturate
-  }
+  const std::vector<std::uint8_t> diff = diff_image_rgb8(actual, ref.rgb8, interiors(ref), ref.width, ref.height);
   const std::string base = (dir / name).string();
   write_png(base + "_actual.png", ref.width, ref.height, 3, actual.data());
   write_png(base + "_expected.png", ref.width, ref.height, 3, ref.rgb8.data());
