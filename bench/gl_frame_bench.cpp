@@ -11,7 +11,7 @@
 
 #include "gl_legacy.hpp"
 #include "render/png_write.hpp"
-#include "gl_sphere_mesh.hpp"
+#include "geometry/uv_sphere.hpp"
 #include "render/renderer.hpp"
 #include "gl/gl.hpp"
 
@@ -24,7 +24,7 @@ Scene sphere_scene(std::size_t triangles, double specular) {
   Scene s;
   SceneObject o;
   o.name = "sphere";
-  o.mesh = uv_sphere(triangles);
+  o.mesh = uv_sphere_of_about(triangles);
   o.material.ambient = rgb(0.1);
   o.material.diffuse = rgb(0.7, 0.5, 0.3);
   o.material.specular = rgb(specular);

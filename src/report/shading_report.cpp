@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "context/gl_context.hpp"
+#include "geometry/uv_sphere.hpp"
 #include "gl/framebuffer.hpp"
 #include "reference/image_compare.hpp"
 #include "reference/reference_renderer.hpp"
@@ -28,18 +29,8 @@ Scene bench_sphere_scene(int rings) {
   s.lights.push_back(l);
   SceneObject o;
   o.name = "sphere";
-  const int segs = 2 * rings;
-  auto P = [&](int i, int j) {
-    const double th = std::numbers::pi * i / rings, ph = 2 * std::numbers::pi * j / segs;
-    return glm::dvec3(std::sin(th) * std::cos(ph), std::cos(th), -std::sin(th) * std::sin(ph));
-  };
-  for (int i = 0; i < rings; ++i)
-    for (int j = 0; j < segs; ++j) {  // counter-clockwise seen from outside
-      const std::array<glm::dvec3, 3> a{P(i, j), P(i + 1, j), P(i + 1, j + 1)};
-      const std::array<glm::dvec3, 3> b{P(i, j), P(i + 1, j + 1), P(i, j + 1)};
-      if (i != rings - 1) o.mesh.add_polygon(a);
-      if (i != 0) o.mesh.add_polygon(b);
-    }
+  // Poles at theta = 0 and pi, rings - 1 circles between, 2 * rings points on each.
+  o.mesh = uv_sphere(std::size_t(rings - 1), std::size_t(2 * rings));
   o.material.diffuse = rgb(0.7, 0.45, 0.3);
   o.material.specular = rgb(0.6);
   s.objects.push_back(std::move(o));

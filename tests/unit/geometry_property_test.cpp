@@ -2,6 +2,7 @@
 // a long-double reference, cyclic invariance, reversal; ear clipping areas.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -9,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "geometry/face_normals.hpp"
+#include "geometry/orientation.hpp"
+#include "geometry/uv_sphere.hpp"
 #include "geometry/triangulate.hpp"
 
 namespace pv {
@@ -163,6 +166,29 @@ TEST(GeometryProperty, EarClippingInTiltedPlaneKeepsWinding) {
     area += 0.5 * glm::length(c);
   }
   EXPECT_DOUBLE_EQ(area, 3.0);  // 2x2 square less a 1x1 notch
+}
+
+// The benchmark sphere: 2*slices*rings triangles, closed, outward, one
+// component, and its volume approaches 4/3 pi from below as it is refined.
+TEST(GeometryProperty, UvSphereIsClosedAndOutward) {
+  for (auto [rings, slices] : {std::pair<std::size_t, std::size_t>{1, 3}, {5, 12}, {40, 80}}) {
+    const PolygonMesh m = uv_sphere(rings, slices);
+    EXPECT_EQ(m.face_count(), 2 * slices * rings);
+    EXPECT_EQ(m.positions.size(), rings * slices + 2);
+    const OrientationReport r = analyze_orientation(m);
+    EXPECT_EQ(r.boundary_edges, 0u);
+    EXPECT_EQ(r.inconsistent_edges, 0u);
+    EXPECT_EQ(r.components, 1u);
+    EXPECT_TRUE(r.closed_consistent_outward);
+    std::vector<std::uint32_t> all(m.face_count());
+    for (std::uint32_t f = 0; f < all.size(); ++f) all[f] = f;
+    const double volume = signed_volume6(m, all) / 6;
+    EXPECT_GT(volume, 0);
+    EXPECT_LT(volume, 4.0 / 3.0 * std::numbers::pi);
+    if (rings == 40) {
+      EXPECT_NEAR(volume, 4.0 / 3.0 * std::numbers::pi, 0.02);  // inscribed: error O(1/rings^2)
+    }
+  }
 }
 
 }  // namespace

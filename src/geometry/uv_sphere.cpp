@@ -1,16 +1,15 @@
-// The benchmark sphere: a closed, outward UV sphere of about N triangles (as make_sphere_obj.py writes it).
-#pragma once
+#include "geometry/uv_sphere.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 
-#include "geometry/polygon_mesh.hpp"
+namespace pv {
 
-namespace pv::bench {
-
-inline PolygonMesh uv_sphere(std::size_t triangles) {
-  const std::size_t rings = std::max<std::size_t>(2, std::size_t(std::lround(std::sqrt(double(triangles) / 4))));
-  const std::size_t slices = std::max<std::size_t>(3, triangles / (2 * rings));
+PolygonMesh uv_sphere(std::size_t rings, std::size_t slices) {
+  rings = std::max<std::size_t>(1, rings);
+  slices = std::max<std::size_t>(3, slices);
   PolygonMesh m;
   m.positions.push_back({0, 1, 0});
   for (std::size_t i = 1; i <= rings; ++i) {
@@ -37,4 +36,9 @@ inline PolygonMesh uv_sphere(std::size_t triangles) {
   return m;
 }
 
-}  // namespace pv::bench
+PolygonMesh uv_sphere_of_about(std::size_t triangles) {
+  const auto rings = std::max<std::size_t>(2, std::size_t(std::lround(std::sqrt(double(triangles) / 4))));
+  return uv_sphere(rings, std::max<std::size_t>(3, triangles / (2 * rings)));
+}
+
+}  // namespace pv
