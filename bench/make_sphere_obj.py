@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes a closed, outward-oriented UV sphere of about N triangles as OBJ (the benchmark meshes)."""
+"""Writes the benchmark sphere of about N triangles as OBJ: the mesh of src/geometry/uv_sphere.cpp."""
 import math
 import sys
 
