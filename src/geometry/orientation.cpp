@@ -3,6 +3,8 @@
 #include "geometry/orientation.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <deque>
 
 #include <glm/geometric.hpp>
@@ -16,14 +18,41 @@ struct EdgeUse {
   bool forward;  // traversed from the smaller index to the larger
 };
 
+// Vertices at exactly the same position are one vertex for topology: inline
+// polygons, STL facets and OBJ seams repeat positions under new indices.
+// canon[v] is the lowest index with v's position (-0 and +0 are one position).
+std::vector<std::uint32_t> welded_indices(const PolygonMesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  using Key = std::array<std::uint64_t, 3>;
+  auto key = [&](std::uint32_t v) {
+    Key k{};
+    for (int c = 0; c < 3; ++c) {
+      const double x = mesh.positions[v][c] + 0.0;  // -0 + 0 = +0
+      std::memcpy(&k[c], &x, sizeof x);
+    }
+    return k;
+  };
+  std::vector<std::pair<Key, std::uint32_t>> order(n);
+  for (std::uint32_t v = 0; v < n; ++v) order[v] = {key(v), v};
+  std::sort(order.begin(), order.end());
+  std::vector<std::uint32_t> canon(n);
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j < n && order[j].first == order[i].first) canon[order[j++].second] = order[i].second;
+    i = j;
+  }
+  return canon;
+}
+
 std::vector<EdgeUse> edge_uses(const PolygonMesh& mesh) {
+  const std::vector<std::uint32_t> canon = welded_indices(mesh);
   std::vector<EdgeUse> uses;
   uses.reserve(mesh.face_indices.size());
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     const auto idx = mesh.face(f);
     const std::size_t n = idx.size();
     for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t a = idx[i], b = idx[(i + 1) % n];
+      const std::uint32_t a = canon[idx[i]], b = canon[idx[(i + 1) % n]];
       if (a == b) continue;  // a repeated vertex makes no edge
       const std::uint64_t lo = std::min(a, b), hi = std::max(a, b);
       uses.push_back({lo << 32 | hi, static_cast<std::uint32_t>(f), a < b});

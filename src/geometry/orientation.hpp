@@ -9,8 +9,9 @@
 
 namespace pv {
 
-// Edges are pairs of distinct vertex indices taken from each face's cyclic
-// vertex list (consecutive repeats dropped). Two faces are neighbours when
+// Edges are pairs of distinct vertices taken from each face's cyclic vertex
+// list (consecutive repeats dropped); vertices are welded by exact position
+// first, so faces that repeat a position under another index still share it. Two faces are neighbours when
 // they share an edge; a component is a maximal set of faces connected by
 // shared edges.
 struct OrientationReport {

@@ -1,5 +1,7 @@
 // Orientation: a cube (consistent, one face flipped, inverted), a Moebius
 // strip (non-orientable), components and boundary edges.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -122,6 +124,43 @@ TEST(GeometryOrientation, OpenPatchKeepsMajority) {
   EXPECT_EQ(r.boundary_edges, 4u);
   EXPECT_EQ(reorient_components(m).flipped_faces, 1u);
   EXPECT_EQ(analyze_orientation(m).inconsistent_edges, 0u);
+}
+
+// The lecture's chain as inline polygons: every polygon brings its own copies
+// of the shared points C, D and E, F, so topology comes from exact positions.
+PolygonMesh inline_chain(bool flip_cdef) {
+  using P = glm::dvec3;
+  std::array<P, 4> abcd{P{-1, -1.5, 0.8}, {1, -1.5, 0.8}, {1, -0.5, 0}, {-1, -0.5, 0}};
+  std::array<P, 4> cdef{P{-1, -0.5, 0}, {1, -0.5, 0}, {1, 0.5, 0}, {-1, 0.5, 0}};
+  std::array<P, 4> efhg{P{-1, 0.5, 0}, {1, 0.5, 0}, {1, 1.5, 0.8}, {-1, 1.5, 0.8}};
+  if (flip_cdef) std::reverse(cdef.begin(), cdef.end());
+  PolygonMesh m;
+  m.add_polygon(abcd);
+  m.add_polygon(cdef);
+  m.add_polygon(efhg);
+  return m;
+}
+
+TEST(GeometryOrientation, InlinePolygonsShareEdgesByPosition) {
+  const OrientationReport r = analyze_orientation(inline_chain(false));
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_EQ(r.inconsistent_edges, 0u);
+  EXPECT_EQ(r.boundary_edges, 8u);  // 12 polygon edges, two of them (CD, EF) shared
+  const OrientationReport flipped = analyze_orientation(inline_chain(true));
+  EXPECT_EQ(flipped.components, 1u);
+  EXPECT_EQ(flipped.inconsistent_edges, 2u);  // CD and EF, each traversed the same way twice
+  PolygonMesh fixed = inline_chain(true);
+  EXPECT_EQ(reorient_components(fixed, OrientPolicy::Majority).flipped_faces, 1u);
+  EXPECT_EQ(analyze_orientation(fixed).inconsistent_edges, 0u);
+}
+
+TEST(GeometryOrientation, NegativeZeroIsTheSamePosition) {
+  PolygonMesh m;
+  const std::array<glm::dvec3, 3> a{glm::dvec3{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::array<glm::dvec3, 3> b{glm::dvec3{1, 0, -0.0}, {-0.0, 0, 0}, {0, -1, 0}};
+  m.add_polygon(a);
+  m.add_polygon(b);
+  EXPECT_EQ(analyze_orientation(m).components, 1u);
 }
 
 }  // namespace
