@@ -7,7 +7,8 @@
 namespace pv::ui {
 
 static void open_section(UiState& ui) {
-  ImGui::InputText("path##open", &ui.open_path);
+  const bool enter = ImGui::InputText("path##open", &ui.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
+  if (enter && !ui.open_path.empty()) ui.open_request = ui.open_path;  // Enter opens, like the button
   ImGui::SameLine();
   if (ImGui::Button("open") && !ui.open_path.empty()) ui.open_request = ui.open_path;
   if (!ui.recent.empty() && ImGui::BeginCombo("recent", "recent files...")) {
@@ -25,8 +26,8 @@ static void open_section(UiState& ui) {
 }
 
 static void save_section(UiState& ui) {
-  ImGui::InputText("scene file", &ui.scene_path);
-  if (ImGui::Button("save scene")) ui.save_scene_request = true;
+  const bool save_enter = ImGui::InputText("scene file", &ui.scene_path, ImGuiInputTextFlags_EnterReturnsTrue);
+  if (ImGui::Button("save scene") || save_enter) ui.save_scene_request = true;
   ImGui::InputText("PNG file", &ui.screenshot_path);
   if (ImGui::Button("screenshot with UI")) {
     ui.screenshot_request = true;

@@ -11,8 +11,11 @@ void stats_panel(const StatsView& view, UiState& ui) {
   const auto& h = ui.frame_ms;
   const float last = h[std::size_t((ui.frame_ms_next + int(h.size()) - 1) % int(h.size()))];
   const float top = std::max(1.0f, *std::max_element(h.begin(), h.end()));
+  // An explicit width: -1 resolves against a content width that a newly
+  // opened header may not have yet, which drew the plot 1 pixel wide.
+  const float plot_w = std::max(ImGui::GetContentRegionAvail().x, 240.0f);
   ImGui::PlotLines("##frame_ms", h.data(), int(h.size()), ui.frame_ms_next, "frame ms (drawn frames only)", 0.0f,
-                   top * 1.2f, ImVec2(-1, 50));
+                   top * 1.2f, ImVec2(plot_w, 50));
   ImGui::Text("last frame %.2f ms, %dx%d px", double(last), view.width, view.height);
   if (!view.stats) return;
   const RenderStats& s = *view.stats;

@@ -48,6 +48,7 @@ void ViewerCore::set_scene(Scene scene) {
   renderer_->upload(scene_);
   raycaster_.reset();
   probe_.reset();
+  ui_.reference_report.clear();  // it described the previous scene
   ui_.object = 0;
   ui_.view_light = 0;
   title_ = "phongview - " + (scene_.file.empty() ? std::string("default scene (chain ABCD, CDEF, EFHG)") : scene_.file);
@@ -131,6 +132,12 @@ void ViewerCore::compare_with_reference(int fb_w, int fb_h) {
   opt.terms = effective_terms(ui_);
   const ViewComparison c = compare_view_with_reference(*renderer_, scene_, scene_.camera, opt, fb_w, fb_h);
   static const char* kShading[] = {"per fragment", "per vertex", "per face"};
+  if (c.stats.pixels == 0) {  // a score over nothing would read as perfect
+    ui_.reference_report =
+        "nothing to compare: no pixel's 3x3 neighbourhood lies on a single face (faces smaller than a pixel, "
+        "or nothing in view); zoom in";
+    return;
+  }
   char text[256];
   std::snprintf(text, sizeof text,
                 "%s vs reference: max %d levels, RMSE %.3f, %.2f%% of %zu interior pixels above 1 level "
@@ -179,7 +186,7 @@ void ViewerCore::frame(int fb_w, int fb_h) {
   const Camera& c = scene_.camera;
   const bool camera_moved = c.eye != last_camera_.eye || c.target != last_camera_.target || c.up != last_camera_.up;
   last_camera_ = c;
-  redraw_ = ui_.scene_changed || camera_moved || dragging_ || probe_request_.has_value();
+  redraw_ = ui_.scene_changed || camera_moved || dragging_ || probe_request_.has_value() || settle_frames_ > 0;
 }
 
 }  // namespace pv

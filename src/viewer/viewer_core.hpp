@@ -81,6 +81,8 @@ class ViewerCore {
   std::optional<ViewerProbe> probe_;
   std::optional<std::array<int, 2>> probe_request_;
   bool redraw_ = true;
+  static constexpr int kSettleFrames = 3;  // frames drawn after any input (see handle_input)
+  int settle_frames_ = 0;
   bool dragging_ = false, drag_moved_ = false, drag_pan_ = false;
   float press_x_ = 0, press_y_ = 0;
   int capture_mode_ = 0;  // 0 none, 1 scene only, 2 with UI

@@ -1,6 +1,7 @@
 // Mouse and keys for the viewer's camera, read from ImGui's io so the UI never
 // fights the camera: LMB orbits, MMB or Shift+LMB pans, the wheel zooms towards
 // the cursor, a click without motion probes, F frames, R resets, H hides the UI.
+#include <algorithm>
 #include <cmath>
 
 #include <imgui.h>
@@ -63,7 +64,10 @@ void ViewerCore::handle_wheel(int fb_w, int fb_h, float scale_x, float scale_y) 
 }
 
 void ViewerCore::handle_keys() {
-  if (ImGui::GetIO().WantCaptureKeyboard) return;
+  // No shortcut while a text field (or any widget) has the keyboard, also in
+  // the frame where the field takes focus (WantCaptureKeyboard lags a frame).
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard || io.WantTextInput || ImGui::IsAnyItemActive()) return;
   if (key_pressed('F')) ui_.camera_frame_request = true;
   if (key_pressed('R')) ui_.camera_reset_request = true;
   if (key_pressed('H')) {
@@ -73,8 +77,22 @@ void ViewerCore::handle_keys() {
   if (ui_.camera_frame_request || ui_.camera_reset_request) ui_.scene_changed = true;
 }
 
+// Any input this frame: a button pressed or released, the wheel, a key, text.
+static bool input_this_frame() {
+  const ImGuiIO& io = ImGui::GetIO();
+  for (int b = 0; b < 5; ++b)
+    if (io.MouseClicked[b] || io.MouseReleased[b]) return true;
+  if (io.MouseWheel != 0.0f || io.MouseWheelH != 0.0f || !io.InputQueueCharacters.empty()) return true;
+  for (float d : io.KeysDownDuration)
+    if (d == 0.0f) return true;  // went down this frame
+  return false;
+}
+
 void ViewerCore::handle_input(int fb_w, int fb_h) {
   const ImGuiIO& io = ImGui::GetIO();
+  // ImGui lays out a popup or a new window over the frames after the input
+  // that opened it: keep drawing a few frames so it shows without another event.
+  settle_frames_ = input_this_frame() ? kSettleFrames : std::max(0, settle_frames_ - 1);
   const float sx = io.DisplaySize.x > 0 ? float(fb_w) / io.DisplaySize.x : 1.0f;
   const float sy = io.DisplaySize.y > 0 ? float(fb_h) / io.DisplaySize.y : 1.0f;
   handle_mouse_buttons(sx, sy);

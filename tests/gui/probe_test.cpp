@@ -71,5 +71,26 @@ TEST_F(GuiTest, DragDoesNotProbeButOrbits) {
   EXPECT_NEAR(glm::length(c.eye - c.target), 3.0, 1e-9) << "orbiting keeps the distance";
 }
 
+// Render on demand: after one press and one release, and no further event,
+// the window draws only while the viewer asks for it. Those frames must
+// include one drawn with the probe's result already known, so the panel
+// shows it without waiting for the next mouse move.
+TEST_F(GuiTest, ClickShowsTheWholeProbeWithoutAnotherEvent) {
+  const int px = kW / 2 + 40, py = kH / 2;
+  frame(px + 0.5f, py + 0.5f, true);   // the press event
+  frame(px + 0.5f, py + 0.5f, false);  // the release event: a click
+  int drawn_with_result = 0, frames = 0;
+  while (core_->wants_redraw() && frames < 20) {  // what the window loop does without events
+    const bool known = core_->probe() && core_->probe()->result.hit;
+    frame(px + 0.5f, py + 0.5f, false);
+    ++frames;
+    if (known) ++drawn_with_result;
+  }
+  ASSERT_TRUE(core_->probe());
+  EXPECT_TRUE(core_->probe()->result.hit);
+  EXPECT_GE(drawn_with_result, 1) << "the probe panel was never drawn with the result";
+  EXPECT_LT(frames, 20) << "the viewer never settles";
+}
+
 }  // namespace
 }  // namespace pv::test
