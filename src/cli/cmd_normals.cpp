@@ -1,5 +1,6 @@
 // phongview normals FILE [--json]: per-face flat normals, degenerate,
-// non-planar and concave faces, orientation (SPEC section 5). A scene's
+// non-planar and concave faces, orientation (docs/contract.md, Command line);
+// --explain [--face K] walks the lecture's construction per face. A scene's
 // objects are reported concatenated, faces numbered in object order.
 #include <charconv>
 #include <cstdio>
@@ -7,8 +8,10 @@
 
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
+#include "cli/normals_explain.hpp"
 #include "geometry/face_normals.hpp"
 #include "geometry/orientation.hpp"
+#include "scene/input_error.hpp"
 #include "scene/mesh_import.hpp"
 #include "scene/scene_json.hpp"
 
@@ -110,7 +113,7 @@ void print_summary(const std::string& file, const std::vector<FaceNormal>& n, co
 }  // namespace
 
 int run_normals(const Args& args) {
-  const CliArgs cli(args, {}, {"--json"});
+  const CliArgs cli(args, {"--face"}, {"--json", "--explain"});
   const std::string file = cli.required_file("normals");
   PolygonMesh mesh;
   std::vector<Part> parts;
@@ -123,6 +126,16 @@ int run_normals(const Args& args) {
       parts.push_back({obj.name, mesh.face_count(), obj.mesh.face_count()});
       append(mesh, obj.mesh);
     }
+  }
+  const auto face = cli.value("--face");
+  if (face && !cli.flag("--explain")) throw InputError("", "--face", "needs --explain");
+  if (cli.flag("--explain")) {
+    std::vector<ExplainObject> objects;
+    for (const auto& p : parts) objects.push_back({p.name, p.first_face});
+    const std::optional<std::size_t> k =
+        face ? std::optional<std::size_t>(parse_face_option(*face, mesh.face_count())) : std::nullopt;
+    print_normals_explain(mesh, objects, k, cli.flag("--json"));
+    return kExitOk;
   }
   const std::vector<FaceNormal> normals = face_normals(mesh);
   const FaceClassification cls = classify_faces(mesh, normals);

@@ -22,7 +22,7 @@ constexpr const char* kUsage =
     "  phongview render FILE -o OUT.png [--size WxH] [--backend auto|osmesa|egl]\n"
     "                   [--set PATH=VALUE]... [--stats]\n"
     "  phongview probe  FILE --pixel X,Y [--size WxH] [--set PATH=VALUE]...\n"
-    "  phongview normals FILE [--json]\n"
+    "  phongview normals FILE [--json] [--explain [--face K]]\n"
     "  phongview bench  [--quick] [--out DIR]\n"
     "FILE is a scene (.json) or a mesh (.obj .ply .stl .off); without FILE the\n"
     "built-in default scene (the chain of polygons ABCD, CDEF, EFHG) is shown.\n";

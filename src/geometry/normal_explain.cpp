@@ -1,0 +1,88 @@
+// The lecture's triangle construction of a face normal, compared with Newell's.
+#include "geometry/normal_explain.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "geometry/face_normals.hpp"
+
+namespace pv {
+
+const char* explain_verdict_name(ExplainVerdict v) {
+  switch (v) {
+    case ExplainVerdict::Ok: return "ok";
+    case ExplainVerdict::Collinear: return "collinear";
+    case ExplainVerdict::Reflex: return "reflex";
+    case ExplainVerdict::NonPlanar: return "non_planar";
+    case ExplainVerdict::Degenerate: return "degenerate";
+  }
+  return "?";
+}
+
+namespace {
+
+void set_verdict(NormalExplanation& e) {
+  if (!e.newell_defined) {
+    e.verdict = ExplainVerdict::Degenerate;
+    e.reason = "The polygon has no normal (fewer than three distinct points, zero area or a non-finite "
+               "coordinate), so no triangle of it can give one.";
+  } else if (!e.triangle_defined) {
+    e.verdict = ExplainVerdict::Collinear;
+    e.reason = "A, B and C lie on one line (or coincide), so BA x BC is zero and has no direction; "
+               "pick three vertices that are not collinear.";
+  } else if (e.angle_rad > std::acos(0.0)) {
+    e.verdict = ExplainVerdict::Reflex;
+    e.reason = "B is a reflex vertex of the concave polygon: the triangle ABC winds against the polygon, "
+               "so the right-hand rule along A, B, C points the normal the other way.";
+  } else if (e.non_planarity > kNonPlanarTolerance) {
+    e.verdict = ExplainVerdict::NonPlanar;
+    e.reason = "The polygon is not planar: the plane of ABC is not the plane of the whole polygon, so its "
+               "normal leans away from the polygon's vector-area normal.";
+  } else {
+    e.verdict = ExplainVerdict::Ok;
+    e.reason = "ABC spans the polygon's plane and winds like the polygon, so BC x BA, normalized, is the "
+               "polygon's normal.";
+  }
+}
+
+}  // namespace
+
+NormalExplanation explain_normal(std::span<const glm::dvec3> all) {
+  NormalExplanation e;
+  e.points = open_point_count(all);
+  const std::span<const glm::dvec3> pts = all.first(e.points);
+  const FaceNormal newell = polygon_normal(pts);
+  e.newell_defined = !newell.degenerate;
+  e.newell = newell.normal;
+  if (pts.size() >= 3) {
+    e.a = pts[0];
+    e.b = pts[1];
+    e.c = pts[2];
+    e.ba = e.a - e.b;
+    e.bc = e.c - e.b;
+    const glm::dvec3& u = e.ba;  // the lecture's a
+    const glm::dvec3& w = e.bc;  // the lecture's b
+    e.p = glm::dvec3(u.y * w.z, w.x * u.z, u.x * w.y);
+    e.q = glm::dvec3(w.y * u.z, u.x * w.z, w.x * u.y);
+    e.ba_x_bc = e.p - e.q;
+    e.bc_x_ba = -e.ba_x_bc;
+    e.length = glm::length(e.ba_x_bc);
+    // phongview's rule for a triangle's normal decides whether ABC has one.
+    e.triangle_defined = !triangle_normal(e.a, e.b, e.c).degenerate && e.length > 0.0;
+    if (e.triangle_defined) e.unit = e.ba_x_bc / e.length;
+  }
+  if (e.triangle_defined && e.newell_defined) {
+    const double d = glm::dot(e.ba_x_bc / e.length, e.newell);
+    e.agrees_with_winding = d > 0.0;
+    // acos is ill-conditioned near +-1; atan2 of |cross| and dot is not.
+    const double s = glm::length(glm::cross(-e.unit, e.newell));
+    e.angle_rad = std::atan2(s, -d);
+  }
+  if (e.newell_defined) e.non_planarity = polygon_non_planarity(pts, e.newell);
+  set_verdict(e);
+  return e;
+}
+
+}  // namespace pv
