@@ -12,6 +12,7 @@ int run_render(const Args& args);   // phongview render FILE -o OUT.png ...
 int run_probe(const Args& args);    // phongview probe FILE --pixel X,Y ...
 int run_normals(const Args& args);  // phongview normals FILE [--json]
 int run_bench(const Args& args);    // phongview bench [--quick] [--out DIR]
+int run_sweep(const Args& args);    // phongview sweep [FILE] --vary PATH=FROM:TO[:N][:log]... -o SHEET.png
 
 // Exit statuses.
 constexpr int kExitOk = 0;

@@ -24,6 +24,7 @@ constexpr const char* kUsage =
     "  phongview probe  FILE --pixel X,Y [--size WxH] [--set PATH=VALUE]...\n"
     "  phongview normals FILE [--json] [--explain [--face K]]\n"
     "  phongview bench  [--quick] [--out DIR]\n"
+    "  phongview sweep  [FILE] --vary PATH=FROM:TO[:N][:log] [--vary ...] -o SHEET.png [--size WxH]\n"
     "FILE is a scene (.json) or a mesh (.obj .ply .stl .off); without FILE the\n"
     "built-in default scene (the chain of polygons ABCD, CDEF, EFHG) is shown.\n";
 
@@ -39,6 +40,7 @@ int dispatch(const std::vector<std::string>& argv) {
     if (cmd == "probe") return pv::run_probe(rest);
     if (cmd == "normals") return pv::run_normals(rest);
     if (cmd == "bench") return pv::run_bench(rest);
+    if (cmd == "sweep") return pv::run_sweep(rest);
   }
   return pv::run_viewer(argv);
 }

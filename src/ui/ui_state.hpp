@@ -23,6 +23,8 @@ struct UiState {
   bool scene_changed = false;         // a parameter changed this frame: redraw
   bool geometry_changed = false;      // meshes changed (re-orient, open): upload again
   std::string normals_message;        // what the last re-orientation did
+  bool show_construction = false;     // draw BA, BC and the right-hand rule on the inspected face
+  std::vector<std::string> face_lines;  // what the face inspector shows this frame
 
   std::string open_path;              // the path field of the open panel
   std::vector<std::string> recent;    // most recent first

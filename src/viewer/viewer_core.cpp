@@ -101,6 +101,7 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
   }
   ImGui::End();
   probe_panel();
+  face_panel();
 }
 
 void ViewerCore::handle_requests() {

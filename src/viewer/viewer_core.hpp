@@ -47,6 +47,8 @@ class ViewerCore {
   OrbitCamera& camera() { return camera_; }
   Renderer& renderer() { return *renderer_; }
   const std::optional<ViewerProbe>& probe() const { return probe_; }
+  // The face the inspector explains ({object, face}): the probe's face.
+  std::optional<std::array<std::size_t, 2>> inspected_face() const;
   const std::string& title() const { return title_; }  // for the window
   // The last frame read back (rgb, rows from the top), when a screenshot was taken.
   const std::vector<std::uint8_t>& last_capture() const { return capture_; }
@@ -65,6 +67,9 @@ class ViewerCore {
   void draw_overlays();
   void probe_labels(float scale_x, float scale_y);
   void probe_panel();
+  void face_panel();  // viewer_face_inspector.cpp
+  void append_face_construction(std::vector<OverlayVertex>& lines);
+  void face_labels(float win_w, float win_h);
   void capture(int fb_w, int fb_h, bool with_ui);
   void compare_with_reference(int fb_w, int fb_h);
   const SceneRaycaster& raycaster();

@@ -80,9 +80,11 @@ void ViewerCore::draw_overlays() {
       append_arrow(lines, o, t.reflected, len, kColourR, origin);
     }
   }
+  append_face_construction(lines);
   lines_.draw(renderer_->programs(), renderer_->view_projection(), lines);
   const ImGuiIO& io = ImGui::GetIO();
   if (ui_.show_ui) probe_labels(io.DisplaySize.x, io.DisplaySize.y);  // ImGui draws in window coordinates
+  if (ui_.show_ui) face_labels(io.DisplaySize.x, io.DisplaySize.y);
 }
 
 void ViewerCore::probe_labels(float win_w, float win_h) {
