@@ -120,9 +120,7 @@ void face_text(const PolygonMesh& mesh, std::size_t f, const std::string& object
     print_vec("  C = ", e.c);
     print_vec("\n  a = BA = A - B = ", e.ba);
     print_vec("\n  b = BC = C - B = ", e.bc);
-    const char* rows[3] = {"n_x = a_y b_z - b_y a_z", "n_y = b_x a_z - a_x b_z", "n_z = a_x b_y - b_x a_y"};
-    for (int k = 0; k < 3; ++k)
-      std::printf("\n  %s = %.6g - %.6g = %.6g", rows[k], e.p[k] + 0.0, e.q[k] + 0.0, e.ba_x_bc[k] + 0.0);
+    for (int k = 0; k < 3; ++k) std::printf("\n  %s", determinant_row(e, k).c_str());
     print_vec("\n  BA x BC = ", e.ba_x_bc);
     std::printf(", length %.6g", e.length);
     if (e.triangle_defined) print_vec(", unit ", e.unit);

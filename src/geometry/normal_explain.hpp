@@ -4,6 +4,7 @@
 // compares with Newell's normal (the one phongview uses). GL-free.
 #pragma once
 #include <span>
+#include <string>
 
 #include <glm/vec3.hpp>
 
@@ -47,5 +48,9 @@ struct NormalExplanation {
 
 // A B C are pts[0], pts[1], pts[2] (the lecture's "first three vertices").
 NormalExplanation explain_normal(std::span<const glm::dvec3> pts);
+
+// One row of the determinant with its numbers (%.6g), axis 0..2, e.g.
+// "n_y = b_x a_z - a_x b_z = 0 - (-1.6) = 1.6".
+std::string determinant_row(const NormalExplanation& e, int axis);
 
 }  // namespace pv

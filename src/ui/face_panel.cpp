@@ -18,12 +18,6 @@ std::string v3(const glm::dvec3& v) {
   return b;
 }
 
-std::string fmt(const char* f, double a, double b, double c) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, f, a + 0.0, b + 0.0, c + 0.0);
-  return buf;
-}
-
 }  // namespace
 
 std::vector<std::string> face_normal_lines(const Scene& scene, std::size_t object, std::size_t face) {
@@ -42,9 +36,7 @@ std::vector<std::string> face_normal_lines(const Scene& scene, std::size_t objec
     out.push_back("A = " + v3(e.a) + "  B = " + v3(e.b) + "  C = " + v3(e.c));
     out.push_back("2. a = BA = A - B = " + v3(e.ba));
     out.push_back("   b = BC = C - B = " + v3(e.bc));
-    out.push_back(fmt("n_x = a_y b_z - b_y a_z = %.6g - %.6g = %.6g", e.p.x, e.q.x, e.ba_x_bc.x));
-    out.push_back(fmt("n_y = b_x a_z - a_x b_z = %.6g - %.6g = %.6g", e.p.y, e.q.y, e.ba_x_bc.y));
-    out.push_back(fmt("n_z = a_x b_y - b_x a_y = %.6g - %.6g = %.6g", e.p.z, e.q.z, e.ba_x_bc.z));
+    for (int k = 0; k < 3; ++k) out.push_back(determinant_row(e, k));
     const bool both = e.triangle_defined && e.newell_defined;
     const char* mark = "   <- agrees with the winding";
     out.push_back("BA x BC = " + v3(e.ba_x_bc) + (both && e.agrees_with_winding ? mark : ""));

@@ -49,6 +49,10 @@ TEST(NormalExplain, LectureChainStepByStep) {
     EXPECT_NEAR(e.angle_rad, 0.0, 1e-15);
     EXPECT_EQ(e.verdict, ExplainVerdict::Ok) << f;
   }
+  m.face_points(2, pts);  // EFHG: q_y = a_x b_z = (-2)(0.8)
+  const NormalExplanation e = explain_normal(pts);
+  EXPECT_EQ(determinant_row(e, 1), "n_y = b_x a_z - a_x b_z = 0 - (-1.6) = 1.6");
+  EXPECT_EQ(determinant_row(e, 2), "n_z = a_x b_y - b_x a_y = -2 - 0 = -2");
 }
 
 TEST(NormalExplain, CollinearStart) {
