@@ -60,7 +60,8 @@ std::vector<std::string> face_normal_lines(const Scene& scene, std::size_t objec
 
 void face_normal_panel(const Scene& scene, std::optional<std::array<std::size_t, 2>> face, UiState& ui) {
   const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, io.DisplaySize.y - 8), ImGuiCond_FirstUseEver, ImVec2(1, 1));
+  // Kept at the bottom-right corner as it grows (the probe's panel is above it); collapsible.
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, io.DisplaySize.y - 8), ImGuiCond_Always, ImVec2(1, 1));
   ImGui::SetNextWindowSize(ImVec2(std::min(520.0f, io.DisplaySize.x * 0.45f), 0.0f));
   ImGui::SetNextWindowBgAlpha(0.92f);
   ui.face_lines = face ? face_normal_lines(scene, (*face)[0], (*face)[1]) : std::vector<std::string>{};

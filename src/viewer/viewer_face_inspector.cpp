@@ -31,7 +31,7 @@ void ViewerCore::face_labels(float win_w, float win_h) {
   std::vector<glm::dvec3> pts;
   scene_.objects[(*f)[0]].mesh.face_points((*f)[1], pts);
   if (pts.size() < 3) return;
-  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();  // under the panels
   const char* names[3] = {"A", "B", "C"};
   for (int i = 0; i < 3; ++i) {
     const glm::vec4 clip = renderer_->view_projection() * glm::vec4(glm::vec3(pts[i] - renderer_->origin()), 1.0f);
