@@ -43,6 +43,18 @@ void OffscreenFramebuffer::bind_for_drawing() const {
   glViewport(0, 0, width_, height_);
 }
 
+FramebufferBindingScope::FramebufferBindingScope() {
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_);
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_);
+  glGetIntegerv(GL_VIEWPORT, viewport_);
+}
+
+FramebufferBindingScope::~FramebufferBindingScope() {
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw_));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read_));
+  glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
+}
+
 void OffscreenFramebuffer::resolve() {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
   if (samples_ > 0) {

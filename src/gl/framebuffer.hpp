@@ -28,6 +28,20 @@ class OffscreenFramebuffer {
   Renderbuffer color_, depth_, resolve_color_;
 };
 
+// Keeps the bound draw and read framebuffers and the viewport, and binds them
+// again when it goes out of scope (drawing elsewhere in the middle of a frame).
+class FramebufferBindingScope {
+ public:
+  FramebufferBindingScope();
+  ~FramebufferBindingScope();
+  FramebufferBindingScope(const FramebufferBindingScope&) = delete;
+  FramebufferBindingScope& operator=(const FramebufferBindingScope&) = delete;
+
+ private:
+  int draw_ = 0, read_ = 0;
+  int viewport_[4] = {0, 0, 0, 0};
+};
+
 // Reads the currently bound read framebuffer (e.g. a window's), rows from the top.
 std::vector<std::uint8_t> read_bound_rgb8(int width, int height);
 // One pixel of the bound read framebuffer; y counts from the top of a height-row image.

@@ -31,6 +31,16 @@ static void preset_selector(PhongMaterial& m, UiState& ui) {
   ImGui::EndCombo();
 }
 
+// A widget group whose hovering names the sweep that key S exports.
+template <class Widget>
+static bool sweepable(UiState& ui, const std::string& vary, Widget widget) {
+  ImGui::BeginGroup();
+  const bool changed = widget();
+  ImGui::EndGroup();
+  if (ImGui::IsItemHovered()) ui.sweep_hover = vary;
+  return changed;
+}
+
 void material_panel(Scene& scene, UiState& ui) {
   if (scene.objects.empty()) {
     ImGui::TextDisabled("no objects");
@@ -40,10 +50,13 @@ void material_panel(Scene& scene, UiState& ui) {
   PhongMaterial& m = scene.objects[std::size_t(ui.object)].material;
   preset_selector(m, ui);
   bool changed = false;
-  changed |= colour_with_grey("m_a (ambient)", m.ambient);
-  changed |= colour_with_grey("m_d (diffuse)", m.diffuse);
-  changed |= colour_with_grey("m_s (specular)", m.specular);
-  changed |= exponent_slider("a (shininess exponent)", m.shininess);
+  const std::string key = "objects[" + std::to_string(ui.object) + "].material.";
+  changed |= sweepable(ui, key + "ambient=0:1:5", [&] { return colour_with_grey("m_a (ambient)", m.ambient); });
+  changed |= sweepable(ui, key + "diffuse=0:1:5", [&] { return colour_with_grey("m_d (diffuse)", m.diffuse); });
+  changed |= sweepable(ui, key + "specular=0:1:5", [&] { return colour_with_grey("m_s (specular)", m.specular); });
+  changed |= sweepable(ui, key + "shininess=1:1000:5:log",
+                       [&] { return exponent_slider("a (shininess exponent)", m.shininess); });
+  ImGui::TextDisabled("S over a parameter: export its sweep sheet (%s)", ui.sweep_path.c_str());
   if (changed) ui.scene_changed = true;
 }
 

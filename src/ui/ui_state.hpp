@@ -25,6 +25,10 @@ struct UiState {
   std::string normals_message;        // what the last re-orientation did
   bool show_construction = false;     // draw BA, BC and the right-hand rule on the inspected face
   std::vector<std::string> face_lines;  // what the face inspector shows this frame
+  // Sweep export: the --vary of the material parameter under the mouse ("" for
+  // none), the one asked for (key S) and where the sheet goes.
+  std::string sweep_hover, sweep_request;
+  std::string sweep_path = "phongview_sweep.png";
 
   std::string open_path;              // the path field of the open panel
   std::vector<std::string> recent;    // most recent first

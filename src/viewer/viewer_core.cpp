@@ -85,6 +85,7 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(370, std::max(200.0f, io.DisplaySize.y - 16)), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.92f);
+  ui_.sweep_hover.clear();  // the panels name it again while hovered
   if (ImGui::Begin("phongview")) {
     ImGui::PushItemWidth(-150);
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) ui::material_panel(scene_, ui_);
@@ -105,6 +106,7 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
 }
 
 void ViewerCore::handle_requests() {
+  if (!ui_.sweep_request.empty()) export_sweep(std::exchange(ui_.sweep_request, std::string()));
   if (!ui_.open_request.empty()) {
     const std::string path = std::exchange(ui_.open_request, std::string());
     open(path);

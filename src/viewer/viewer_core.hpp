@@ -13,6 +13,7 @@
 #include "render/probe_pass.hpp"
 #include "render/renderer.hpp"
 #include "scene/orbit_camera.hpp"
+#include "ui/contact_sheet.hpp"
 #include "ui/ui_state.hpp"
 
 namespace pv {
@@ -47,6 +48,8 @@ class ViewerCore {
   OrbitCamera& camera() { return camera_; }
   Renderer& renderer() { return *renderer_; }
   const std::optional<ViewerProbe>& probe() const { return probe_; }
+  // The last sweep sheet exported (key S over a material parameter).
+  const ui::ContactSheet& last_sheet() const { return sheet_; }
   // The face the inspector explains ({object, face}): the probe's face.
   std::optional<std::array<std::size_t, 2>> inspected_face() const;
   const std::string& title() const { return title_; }  // for the window
@@ -70,6 +73,7 @@ class ViewerCore {
   void face_panel();  // viewer_face_inspector.cpp
   void append_face_construction(std::vector<OverlayVertex>& lines);
   void face_labels(float win_w, float win_h);
+  void export_sweep(const std::string& vary);  // viewer_sweep.cpp
   void capture(int fb_w, int fb_h, bool with_ui);
   void compare_with_reference(int fb_w, int fb_h);
   const SceneRaycaster& raycaster();
@@ -92,6 +96,7 @@ class ViewerCore {
   std::string capture_path_;
   std::vector<std::uint8_t> capture_;
   Camera last_camera_;
+  ui::ContactSheet sheet_;
 };
 
 }  // namespace pv

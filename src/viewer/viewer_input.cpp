@@ -66,6 +66,7 @@ void ViewerCore::handle_keys() {
   if (ImGui::GetIO().WantCaptureKeyboard) return;
   if (key_pressed('F')) ui_.camera_frame_request = true;
   if (key_pressed('R')) ui_.camera_reset_request = true;
+  if (key_pressed('S') && !ui_.sweep_hover.empty()) ui_.sweep_request = ui_.sweep_hover;
   if (key_pressed('H')) {
     ui_.show_ui = !ui_.show_ui;
     ui_.scene_changed = true;
