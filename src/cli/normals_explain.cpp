@@ -109,7 +109,8 @@ void print_vec(const char* label, const glm::dvec3& v) {
   std::printf("%s(%.6g, %.6g, %.6g)", label, v.x + 0.0, v.y + 0.0, v.z + 0.0);
 }
 
-void face_text(const PolygonMesh& mesh, std::size_t f, const std::string& object, const NormalExplanation& e) {
+void face_text(const PolygonMesh& mesh, std::size_t f, const std::string& object,
+               const NormalExplanation& e) {
   std::printf("face %zu (object %s, %zu points): %s\n", f, object.c_str(), e.points,
               explain_verdict_name(e.verdict));
   if (e.points >= 3) {

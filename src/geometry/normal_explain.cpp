@@ -87,11 +87,12 @@ NormalExplanation explain_normal(std::span<const glm::dvec3> all) {
 }
 
 std::string determinant_row(const NormalExplanation& e, int axis) {
-  static const char* kRows[3] = {"n_x = a_y b_z - b_y a_z", "n_y = b_x a_z - a_x b_z", "n_z = a_x b_y - b_x a_y"};
+  static const char* kRows[3] = {"n_x = a_y b_z - b_y a_z", "n_y = b_x a_z - a_x b_z",
+                                 "n_z = a_x b_y - b_x a_y"};
   const double q = e.q[axis] + 0.0;  // -0 prints as 0
   char buf[160];
-  std::snprintf(buf, sizeof buf, q < 0.0 ? "%s = %.6g - (%.6g) = %.6g" : "%s = %.6g - %.6g = %.6g", kRows[axis],
-                e.p[axis] + 0.0, q, e.ba_x_bc[axis] + 0.0);
+  const char* form = q < 0.0 ? "%s = %.6g - (%.6g) = %.6g" : "%s = %.6g - %.6g = %.6g";
+  std::snprintf(buf, sizeof buf, form, kRows[axis], e.p[axis] + 0.0, q, e.ba_x_bc[axis] + 0.0);
   return buf;
 }
 

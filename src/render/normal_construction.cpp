@@ -17,8 +17,8 @@ void push(std::vector<OverlayVertex>& out, const glm::dvec3& a, const glm::dvec3
 
 // A 300-degree arc about centre c in the plane normal to n, turning
 // counter-clockwise about n (the way the winding goes), with a head at its end.
-void append_curl(std::vector<OverlayVertex>& out, const glm::dvec3& c, const glm::dvec3& n, const glm::dvec3& u0,
-                 double r, const glm::dvec3& origin) {
+void append_curl(std::vector<OverlayVertex>& out, const glm::dvec3& c, const glm::dvec3& n,
+                 const glm::dvec3& u0, double r, const glm::dvec3& origin) {
   const glm::dvec3 in_plane = u0 - n * glm::dot(u0, n);
   if (!(glm::length(in_plane) > 0.0)) return;
   const glm::dvec3 u = glm::normalize(in_plane), v = glm::cross(n, u);  // u, v, n right-handed

@@ -50,7 +50,8 @@ SweepAxis parse_sweep_axis(const std::string& arg) {
     const auto r = std::from_chars(parts[2].data(), parts[2].data() + parts[2].size(), n);
     if (parts[2].empty() || r.ec != std::errc() || r.ptr != parts[2].data() + parts[2].size() || n < 1 ||
         n > kSweepMaxCount)
-      fail(arg, "N must be a whole number in [1, " + std::to_string(kSweepMaxCount) + "], got '" + parts[2] + "'");
+      fail(arg,
+           "N must be a whole number in [1, " + std::to_string(kSweepMaxCount) + "], got '" + parts[2] + "'");
   }
   if (axis.log && !(from > 0.0 && to > 0.0)) fail(arg, "a log sweep needs FROM > 0 and TO > 0");
   for (int i = 0; i < n; ++i) {

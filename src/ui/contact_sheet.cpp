@@ -43,14 +43,14 @@ void put_tile(ContactSheet& s, int c, int r, const std::vector<std::uint8_t>& ti
     for (int x = x0; x < x0 + s.tile_w; ++x)
       std::copy(kBand.begin(), kBand.end(), &s.rgb[(std::size_t(y) * sw + std::size_t(x)) * 3]);
   for (std::size_t i = 0; i < lines.size(); ++i)
-    draw_text_rgb8(s.rgb, sw, s.height(), x0 + 3, y0 + s.tile_h + 2 + int(i) * text_line_height(), lines[i], kInk,
-                   x0 + s.tile_w - 1);
+    draw_text_rgb8(s.rgb, sw, s.height(), x0 + 3, y0 + s.tile_h + 2 + int(i) * text_line_height(), lines[i],
+                   kInk, x0 + s.tile_w - 1);
 }
 
 }  // namespace
 
-ContactSheet render_contact_sheet(const Scene& base, const std::vector<SweepAxis>& axes, int tile_w, int tile_h,
-                                  const TileRenderer& render, bool geometry_uploaded) {
+ContactSheet render_contact_sheet(const Scene& base, const std::vector<SweepAxis>& axes, int tile_w,
+                                  int tile_h, const TileRenderer& render, bool geometry_uploaded) {
   ContactSheet s;
   s.tile_w = tile_w;
   s.tile_h = tile_h;

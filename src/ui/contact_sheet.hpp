@@ -29,7 +29,7 @@ inline constexpr int kMaxSheetSide = 16384;
 
 // One or two axes; throws InputError naming --size when a side would exceed
 // kMaxSheetSide. geometry_uploaded: the base scene's geometry is already on the GPU.
-ContactSheet render_contact_sheet(const Scene& base, const std::vector<SweepAxis>& axes, int tile_w, int tile_h,
-                                  const TileRenderer& render, bool geometry_uploaded = false);
+ContactSheet render_contact_sheet(const Scene& base, const std::vector<SweepAxis>& axes, int tile_w,
+                                  int tile_h, const TileRenderer& render, bool geometry_uploaded = false);
 
 }  // namespace pv::ui

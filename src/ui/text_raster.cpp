@@ -32,7 +32,8 @@ int text_line_height() { return int(std::ceil(atlas().font->FontSize)); }
 int text_width(const std::string& s) {
   float x = 0.0f;
   for (const char c : s)
-    if (const ImFontGlyph* g = atlas().font->FindGlyph(ImWchar(static_cast<unsigned char>(c)))) x += g->AdvanceX;
+    if (const ImFontGlyph* g = atlas().font->FindGlyph(ImWchar(static_cast<unsigned char>(c))))
+      x += g->AdvanceX;
   return int(std::ceil(x));
 }
 
@@ -54,7 +55,8 @@ void draw_text_rgb8(std::vector<std::uint8_t>& img, int w, int h, int x, int y, 
         if (px < 0 || py < 0 || px >= w || py >= h || u0 + i >= a.w || v0 + j >= a.h) continue;
         const int alpha = a.pixels[std::size_t(v0 + j) * std::size_t(a.w) + std::size_t(u0 + i)];
         std::uint8_t* p = &img[(std::size_t(py) * std::size_t(w) + std::size_t(px)) * 3];
-        for (int k = 0; k < 3; ++k) p[k] = std::uint8_t((colour[k] * alpha + p[k] * (255 - alpha) + 127) / 255);
+        for (int k = 0; k < 3; ++k)
+          p[k] = std::uint8_t((colour[k] * alpha + p[k] * (255 - alpha) + 127) / 255);  // blend, rounded
       }
     pen += g->AdvanceX;
   }

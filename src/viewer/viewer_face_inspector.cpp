@@ -11,7 +11,8 @@ namespace pv {
 std::optional<std::array<std::size_t, 2>> ViewerCore::inspected_face() const {
   if (!probe_ || !probe_->result.hit) return std::nullopt;
   const SurfaceHit& h = *probe_->result.hit;
-  if (h.object >= scene_.objects.size() || h.face >= scene_.objects[h.object].mesh.face_count()) return std::nullopt;
+  if (h.object >= scene_.objects.size() || h.face >= scene_.objects[h.object].mesh.face_count())
+    return std::nullopt;
   return std::array<std::size_t, 2>{h.object, h.face};
 }
 
@@ -22,7 +23,8 @@ void ViewerCore::append_face_construction(std::vector<OverlayVertex>& lines) {
   if (!f || !ui_.show_construction) return;
   std::vector<glm::dvec3> pts;
   scene_.objects[(*f)[0]].mesh.face_points((*f)[1], pts);
-  append_normal_construction(lines, pts, explain_normal(pts), 0.3 * renderer_->scene_radius(), renderer_->origin());
+  const double size = 0.3 * renderer_->scene_radius();
+  append_normal_construction(lines, pts, explain_normal(pts), size, renderer_->origin());
 }
 
 void ViewerCore::face_labels(float win_w, float win_h) {
@@ -34,7 +36,8 @@ void ViewerCore::face_labels(float win_w, float win_h) {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();  // under the panels
   const char* names[3] = {"A", "B", "C"};
   for (int i = 0; i < 3; ++i) {
-    const glm::vec4 clip = renderer_->view_projection() * glm::vec4(glm::vec3(pts[i] - renderer_->origin()), 1.0f);
+    const glm::vec3 p(pts[i] - renderer_->origin());
+    const glm::vec4 clip = renderer_->view_projection() * glm::vec4(p, 1.0f);
     if (clip.w <= 0.0f) continue;
     const ImVec2 s((clip.x / clip.w * 0.5f + 0.5f) * win_w, (0.5f - clip.y / clip.w * 0.5f) * win_h);
     dl->AddText(ImVec2(s.x + 3, s.y - 16), IM_COL32(255, 255, 255, 255), names[i]);

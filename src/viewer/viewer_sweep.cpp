@@ -34,7 +34,8 @@ void ViewerCore::export_sweep(const std::string& vary) {
         true);
     if (sheet_.uploads > 0) ui_.geometry_changed = true;  // put the scene's own geometry back
     write_png(ui_.sweep_path, sheet_.width(), sheet_.height(), 3, sheet_.rgb.data());
-    ui_.save_message = "wrote " + ui_.sweep_path + " (" + std::to_string(sheet_.cols) + " tiles of " + axis.path + ")";
+    ui_.save_message =
+        "wrote " + ui_.sweep_path + " (" + std::to_string(sheet_.cols) + " tiles of " + axis.path + ")";
   } catch (const std::exception& e) {
     ui_.save_message = std::string("sweep: ") + e.what();
   }

@@ -33,10 +33,12 @@ class FaceInspectorTest : public GuiTest {
   }
   int count_colour(const glm::vec3& c) {
     const auto px = fb_->read_rgb8();
-    const int want[3] = {int(std::lround(255 * c.r)), int(std::lround(255 * c.g)), int(std::lround(255 * c.b))};
+    const int want[3] = {int(std::lround(255 * c.r)), int(std::lround(255 * c.g)),
+                         int(std::lround(255 * c.b))};
     int n = 0;
     for (std::size_t i = 0; i + 2 < px.size(); i += 3)
-      n += std::abs(px[i] - want[0]) <= 2 && std::abs(px[i + 1] - want[1]) <= 2 && std::abs(px[i + 2] - want[2]) <= 2;
+      n += std::abs(px[i] - want[0]) <= 2 && std::abs(px[i + 1] - want[1]) <= 2 &&
+           std::abs(px[i + 2] - want[2]) <= 2;
     return n;
   }
 };

@@ -19,7 +19,8 @@ TEST_F(GuiTest, KeySOverTheExponentExportsItsSweep) {
   // The exponent slider of the material panel (left column, open by default).
   const float x = 110, y = 320;
   frame(x, y, false);
-  ASSERT_EQ(core_->ui().sweep_hover, "objects[0].material.shininess=1:1000:5:log") << "hovering names the sweep";
+  ASSERT_EQ(core_->ui().sweep_hover, "objects[0].material.shininess=1:1000:5:log")
+      << "hovering names the sweep";
   // The frame that exports still draws into the window's framebuffer: a change
   // of m_d made just before it shows there.
   const auto before = pixel(640, 360);

@@ -31,15 +31,16 @@ int count_near(const std::vector<std::uint8_t>& px, std::array<int, 3> c) {
 }
 
 // Whether a pixel within 1 of the projection of world point w has colour c.
-bool drawn_at(const std::vector<std::uint8_t>& px, const Renderer& r, const glm::dvec3& w, std::array<int, 3> c) {
+bool drawn_at(const std::vector<std::uint8_t>& px, const Renderer& r, const glm::dvec3& w,
+              std::array<int, 3> c) {
   const glm::vec4 clip = r.view_projection() * glm::vec4(glm::vec3(w - r.origin()), 1.0f);
   const int x = int(std::floor((clip.x / clip.w * 0.5f + 0.5f) * kW));
   const int y = int(std::floor((0.5f - clip.y / clip.w * 0.5f) * kH));
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       const int xx = x + dx, yy = y + dy;
-      if (xx >= 0 && yy >= 0 && xx < kW && yy < kH && near(px, (std::size_t(yy) * kW + std::size_t(xx)) * 3, c))
-        return true;
+      if (xx < 0 || yy < 0 || xx >= kW || yy >= kH) continue;
+      if (near(px, (std::size_t(yy) * kW + std::size_t(xx)) * 3, c)) return true;
     }
   return false;
 }
