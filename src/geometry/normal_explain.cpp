@@ -31,8 +31,8 @@ void set_verdict(NormalExplanation& e) {
                "coordinate), so no triangle of it can give one.";
   } else if (!e.triangle_defined) {
     e.verdict = ExplainVerdict::Collinear;
-    e.reason = "A, B and C lie on one line (or coincide), so BA x BC is zero and has no direction; "
-               "pick three vertices that are not collinear.";
+    e.reason = "A, B and C lie on one line or coincide (to within rounding, relative to the triangle's "
+               "size), so BA x BC is zero and has no direction; pick three vertices that are not collinear.";
   } else if (e.angle_rad > std::acos(0.0)) {
     e.verdict = ExplainVerdict::Reflex;
     e.reason = "B is a reflex vertex of the concave polygon: the triangle ABC winds against the polygon, "
@@ -69,7 +69,9 @@ NormalExplanation explain_normal(std::span<const glm::dvec3> all) {
     e.q = glm::dvec3(w.y * u.z, u.x * w.z, w.x * u.y);
     e.ba_x_bc = e.p - e.q;
     e.bc_x_ba = -e.ba_x_bc;
-    e.length = glm::length(e.ba_x_bc);
+    // |n| scaled by its largest component, so that it overflows only when that component does.
+    const double big = std::max({std::fabs(e.ba_x_bc.x), std::fabs(e.ba_x_bc.y), std::fabs(e.ba_x_bc.z)});
+    e.length = big > 0.0 && std::isfinite(big) ? big * glm::length(e.ba_x_bc / big) : glm::length(e.ba_x_bc);
     // phongview's rule for a triangle's normal decides whether ABC has one.
     e.triangle_defined = !triangle_normal(e.a, e.b, e.c).degenerate && e.length > 0.0;
     if (e.triangle_defined) e.unit = e.ba_x_bc / e.length;

@@ -111,6 +111,16 @@ TEST(NormalExplain, DegeneratePolygon) {
   EXPECT_EQ(n.unit, glm::dvec3(0.0));
 }
 
+TEST(NormalExplain, HugeCoordinatesKeepAFiniteLength) {
+  // Components of about 1e300 whose squares overflow a double.
+  const P pts = {{0, 0, 0}, {3e150, 4e150, 0}, {3e150, 4e150, 1e150}};
+  const NormalExplanation e = explain_normal(pts);
+  // BA = (-3e150, -4e150, 0), BC = (0, 0, 1e150): BA x BC = (-4e300, 3e300, 0), |.| = 5e300.
+  EXPECT_NEAR(e.length / 5e300, 1.0, 1e-15);
+  ASSERT_TRUE(e.triangle_defined);
+  expect_vec(e.unit, {-0.8, 0.6, 0}, 1e-15, "unit");
+}
+
 TEST(NormalExplain, ClosingPointIgnoredAndClockwiseTriangle) {
   // Clockwise seen from +z: the winding's normal is -z; BC x BA follows it.
   const P pts = {{0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 0, 0}};
