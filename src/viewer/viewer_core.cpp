@@ -85,7 +85,6 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(370, std::max(200.0f, io.DisplaySize.y - 16)), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.92f);
-  ui_.sweep_hover.clear();  // the panels name it again while hovered
   if (ImGui::Begin("phongview")) {
     ImGui::PushItemWidth(-150);
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) ui::material_panel(scene_, ui_);
@@ -159,7 +158,8 @@ void ViewerCore::frame(int fb_w, int fb_h) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   ui_.scene_changed = false;
-  handle_input(fb_w, fb_h);
+  handle_input(fb_w, fb_h);  // key S uses the last frame's sweep_hover
+  ui_.sweep_hover.clear();   // the panels name it again while it is hovered
   if (ui_.show_ui) draw_panels(fb_w, fb_h);
   handle_requests();
   scene_.camera = camera_.camera();
