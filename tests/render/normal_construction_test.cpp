@@ -45,6 +45,35 @@ bool drawn_at(const std::vector<std::uint8_t>& px, const Renderer& r, const glm:
   return false;
 }
 
+// The segments themselves (no GL): BA runs from B to A, BC from B to C, and
+// the curl turns counter-clockwise about Newell's normal, the way the polygon
+// winds (right-hand rule), for a polygon listed clockwise seen from +z too.
+TEST(NormalConstructionSegments, ArrowsFromBAndCurlAlongTheWinding) {
+  for (const double turn : {1.0, -1.0}) {  // counter-clockwise, then clockwise seen from +z
+    const std::vector<glm::dvec3> pts = {{0, 0, 0}, {2, 0, 0}, {2, 2 * turn, 0}, {0, 2 * turn, 0}};
+    const NormalExplanation e = explain_normal(pts);
+    std::vector<OverlayVertex> v;
+    append_normal_construction(v, pts, e, 1.0, glm::dvec3(0.0));
+    ASSERT_GE(v.size(), 6u);
+    EXPECT_EQ(v[0].position, glm::vec3(2, 0, 0)) << "BA starts at B";
+    EXPECT_EQ(v[1].position, glm::vec3(0, 0, 0)) << "and ends at A";
+    EXPECT_EQ(v[0].colour, kConstructionBA);
+    EXPECT_EQ(v[6].position, glm::vec3(2, 0, 0)) << "BC starts at B";
+    EXPECT_EQ(v[7].position, glm::vec3(2, 2 * turn, 0)) << "and ends at C";
+    const glm::vec3 c(1, turn, 0), n(e.newell);
+    EXPECT_EQ(n, glm::vec3(0, 0, turn));
+    int arc = 0, along = 0;
+    for (std::size_t i = 0; i + 1 < v.size(); i += 2) {
+      if (v[i].colour != kConstructionGlyph || std::abs(v[i].position.z) > 1e-6f) continue;  // the curl's plane
+      if (std::abs(glm::length(v[i].position - c) - glm::length(v[i + 1].position - c)) > 1e-4f) continue;
+      ++arc;  // a chord of the circle about the centroid: its turn about n
+      along += glm::dot(glm::cross(v[i].position - c, v[i + 1].position - c), n) > 0.0f;
+    }
+    EXPECT_GE(arc, 20);
+    EXPECT_EQ(along, arc) << "every chord of the curl turns the way the polygon winds";
+  }
+}
+
 class NormalConstructionRender : public ::testing::TestWithParam<OffscreenBackend> {};
 
 TEST_P(NormalConstructionRender, DrawnOnlyWhenAskedWhereThePointsProject) {
