@@ -64,9 +64,10 @@ TEST(NormalConstructionSegments, ArrowsFromBAndCurlAlongTheWinding) {
     EXPECT_EQ(n, glm::vec3(0, 0, turn));
     int arc = 0, along = 0;
     for (std::size_t i = 0; i + 1 < v.size(); i += 2) {
-      if (v[i].colour != kConstructionGlyph || std::abs(v[i].position.z) > 1e-6f) continue;  // the curl's plane
+      // Glyph segments in the curl's plane, at one radius from the centroid: the arc's chords.
+      if (v[i].colour != kConstructionGlyph || std::abs(v[i].position.z) > 1e-6f) continue;
       if (std::abs(glm::length(v[i].position - c) - glm::length(v[i + 1].position - c)) > 1e-4f) continue;
-      ++arc;  // a chord of the circle about the centroid: its turn about n
+      ++arc;
       along += glm::dot(glm::cross(v[i].position - c, v[i + 1].position - c), n) > 0.0f;
     }
     EXPECT_GE(arc, 20);
