@@ -7,7 +7,7 @@ bin=$1; root=$2; fail=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 check() { if ! eval "$1"; then echo "FAIL: $1"; fail=1; fi; }
 chain=$root/assets/scenes/chain.json
-export PYTHONPATH=$root/tests/cli
+export PYTHONPATH=$root/tests/cli PYTHONDONTWRITEBYTECODE=1  # nothing written into the source tree
 
 # One axis: four values of m_d (a number is a grey colour) in 64x48 tiles.
 out=$("$bin" sweep "$chain" --vary objects[0].material.diffuse=0:1:4 -o "$tmp/md.png" --size 64x48)
