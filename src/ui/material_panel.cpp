@@ -59,7 +59,8 @@ void material_panel(Scene& scene, UiState& ui) {
                        [&] { return colour_with_grey("m_s (specular)", m.specular); });
   changed |= sweepable(ui, key + "shininess=1:1000:5:log",
                        [&] { return exponent_slider("a (shininess exponent)", m.shininess); });
-  ImGui::TextDisabled("S over a parameter: export its sweep sheet (%s)", ui.sweep_path.c_str());
+  ImGui::TextDisabled("key S over a parameter: save its sweep sheet");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("writes %s: one tile per value", ui.sweep_path.c_str());
   if (changed) ui.scene_changed = true;
 }
 
