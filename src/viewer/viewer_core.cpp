@@ -103,9 +103,11 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
   }
   ImGui::End();
   probe_panel();
+  face_panel();
 }
 
 void ViewerCore::handle_requests() {
+  if (!ui_.sweep_request.empty()) export_sweep(std::exchange(ui_.sweep_request, std::string()));
   if (!ui_.open_request.empty()) {
     const std::string path = std::exchange(ui_.open_request, std::string());
     open(path);
@@ -164,7 +166,8 @@ void ViewerCore::frame(int fb_w, int fb_h) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   ui_.scene_changed = false;
-  handle_input(fb_w, fb_h);
+  handle_input(fb_w, fb_h);  // key S uses the last frame's sweep_hover
+  ui_.sweep_hover.clear();   // the panels name it again while it is hovered
   if (ui_.show_ui) draw_panels(fb_w, fb_h);
   handle_requests();
   scene_.camera = camera_.camera();
