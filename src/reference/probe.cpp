@@ -21,8 +21,8 @@ PixelProbe probe_pixel(const Scene& scene, const SceneRaycaster& raycaster, int 
   p.hit = hit;
   if (hit) {
     const SceneObject& o = scene.objects[hit->object];
-    p.total = phong_shade(o.material, scene.lights, hit->point, raycaster.face_normal(hit->object, hit->face),
-                          cam.eye, scene.render.two_sided, terms, &p.detail);
+    p.total = phong_shade(o.material, scene.lights, scene_lighting(scene), hit->point,
+                          raycaster.face_normal(hit->object, hit->face), cam.eye, terms, &p.detail);
   } else {
     p.total = scene.background;
   }
@@ -44,11 +44,24 @@ nlohmann::json probe_json(const Scene& scene, const PixelProbe& p) {
     j["normal"] = vec(p.detail.normal);
     j["to_viewer"] = vec(p.detail.to_viewer);
     nlohmann::json lights = nlohmann::json::array();
-    for (const auto& t : p.detail.lights)
-      lights.push_back({{"to_light", vec(t.to_light)}, {"reflected", vec(t.reflected)}, {"cos_nl", t.cos_nl},
-                        {"cos_vr", t.cos_vr}, {"ambient", vec(t.ambient)}, {"diffuse", vec(t.diffuse)},
-                        {"specular", vec(t.specular)}});
+    for (std::size_t i = 0; i < p.detail.lights.size(); ++i) {
+      const PhongLightTerms& t = p.detail.lights[i];
+      const LightType type = i < scene.lights.size() ? scene.lights[i].type : LightType::Point;
+      nlohmann::json l = {{"type", light_type_name(type)}, {"to_light", vec(t.to_light)},
+                          {"reflected", vec(t.reflected)}, {"half_vector", vec(t.half_vector)},
+                          {"cos_nl", t.cos_nl}, {"cos_vr", t.cos_vr}, {"cos_nh", t.cos_nh},
+                          {"distance", t.distance}, {"attenuation", t.attenuation}};
+      l["spot"] = t.spot;
+      if (type == LightType::Spot) l["spot_cos"] = t.spot_cos;  // s = dot(-L, axis)
+      l["ambient"] = vec(t.ambient);
+      l["diffuse"] = vec(t.diffuse);
+      l["specular"] = vec(t.specular);
+      lights.push_back(std::move(l));
+    }
     j["lights"] = lights;
+    j["emission"] = vec(p.detail.emission);
+    j["scene_ambient"] = vec(p.detail.scene_ambient);
+    j["specular_model"] = scene.render.specular_model == SpecularModel::Blinn ? "blinn" : "phong";
   } else {
     j["object"] = nullptr;
     j["face"] = nullptr;

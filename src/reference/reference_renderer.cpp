@@ -101,8 +101,8 @@ void shade_row(const Scene& scene, const SceneRaycaster& caster, const Camera& c
     rgb I = scene.background;
     if (hit) {
       const PhongMaterial& m = scene.objects[hit->object].material;
-      I = phong_shade(m, scene.lights, hit->point, caster.face_normal(hit->object, hit->face), cam.eye,
-                      scene.render.two_sided, opt.terms);
+      I = phong_shade(m, scene.lights, scene_lighting(scene), hit->point,
+                      caster.face_normal(hit->object, hit->face), cam.eye, opt.terms);
       img.face_id[p] = caster.global_face_id(hit->object, hit->face);
     }
     img.linear[p] = glm::vec3(I);

@@ -4,10 +4,12 @@
 #include "render/renderer.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <string_view>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "gl/gl.hpp"
 
@@ -42,6 +44,12 @@ gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view, bool nor
           {"PV_SPECULAR", b(e.specular)},
           {"PV_UNGATED_SPECULAR", b(e.ungated_specular)},
           {"PV_TWO_SIDED", b(e.two_sided)},
+          {"PV_EMISSION", b(e.emission)},
+          {"PV_SCENE_AMBIENT", b(e.scene_ambient)},
+          {"PV_ATTENUATION", b(e.attenuation)},
+          {"PV_SPOT", b(e.spot)},
+          {"PV_DIRECTIONAL", b(e.directional)},
+          {"PV_SPECULAR_MODEL", std::to_string(e.specular_model)},
           {"PV_SHADING", std::to_string(static_cast<int>(e.shading))},
           {"PV_NORMAL_BUFFER", b(normal_buffer)},
           {"PV_VIEW", std::to_string(static_cast<int>(view))}};
@@ -166,6 +174,8 @@ void Renderer::set_frame_uniforms(GLuint prog, const Scene& scene, const Camera&
   set_vec3(prog, "u_eye", camera.eye - origin_);
   glUniform1i(glGetUniformLocation(prog, "u_view_light"), opt.view_light);
   glUniform1i(glGetUniformLocation(prog, "u_face_normals"), 0);
+  set_vec3(prog, "u_scene_ambient", scene.ambient);
+  glUniform1i(glGetUniformLocation(prog, "u_blinn"), scene.render.specular_model == SpecularModel::Blinn);
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const std::string p = "u_lights[" + std::to_string(i) + "].";
     const PhongLight& l = scene.lights[i];
@@ -173,6 +183,12 @@ void Renderer::set_frame_uniforms(GLuint prog, const Scene& scene, const Camera&
     set_vec3(prog, p + "ambient", l.ambient);
     set_vec3(prog, p + "diffuse", l.diffuse);
     set_vec3(prog, p + "specular", l.specular);
+    glUniform1i(glGetUniformLocation(prog, (p + "type").c_str()), static_cast<int>(l.type));
+    const double len = glm::length(l.direction);  // nonzero (validated); the shader takes it unit
+    set_vec3(prog, p + "direction", len > 0.0 ? l.direction / len : glm::dvec3(0.0));
+    glUniform1f(glGetUniformLocation(prog, (p + "cos_cutoff").c_str()), float(std::cos(glm::radians(l.cutoff_deg))));
+    glUniform1f(glGetUniformLocation(prog, (p + "spot_exponent").c_str()), float(l.spot_exponent));
+    set_vec3(prog, p + "attenuation", l.attenuation);
   }
 }
 
@@ -187,6 +203,7 @@ void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOpt
     set_vec3(prog, "u_material.diffuse", m.diffuse);
     set_vec3(prog, "u_material.specular", m.specular);
     glUniform1f(glGetUniformLocation(prog, "u_material.shininess"), float(m.shininess));
+    set_vec3(prog, "u_material.emission", m.emission);
     meshes_[i].draw(scene.objects[i].mesh, stats_.effects.shading, max_triangles);
     if (max_triangles) return;  // the warm-up draws one triangle of the first mesh
   }

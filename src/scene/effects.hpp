@@ -33,6 +33,9 @@ GeometryFacts analyze_geometry(const Scene& scene);
 struct EffectSet {
   bool ambient = true, diffuse = true, specular = true;
   bool ungated_specular = false;
+  // docs/contract.md, Light casters and shadows: each compiled in only where used.
+  bool emission = false, scene_ambient = false, attenuation = false, spot = false, directional = false;
+  int specular_model = 0;               // 0 Phong's R.V, 1 Blinn's N.H, 2 either (full shader)
   int light_count = 0;
   bool two_sided = false;
   ShadingFrequency shading = ShadingFrequency::Fragment;
@@ -55,6 +58,11 @@ EffectSet analyze_effects(const Scene& scene, const PhongTerms& terms = {}, bool
 // (aspect = width / height) deciding depth test and back-face culling.
 EffectSet analyze_effects(const Scene& scene, const PhongTerms& terms, bool full_shader, const GeometryFacts& geometry,
                           const Camera& camera, double aspect);
+
+// Emission, scene ambient, attenuation, spot, directional and Blinn: needed
+// where some material or light uses them (all of them for the full shader).
+// Reads e's term decisions (ambient, specular), so it runs after them.
+void decide_lighting_effects(EffectSet& e, const Scene& scene, bool full_shader);
 
 struct CullDecision {
   bool cull = false;

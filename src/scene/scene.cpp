@@ -54,6 +54,18 @@ Camera effective_camera(const Scene& scene) {
   return scene.has_camera ? scene.camera : frame_bounds(scene_bounds(scene));
 }
 
+SceneLighting scene_lighting(const Scene& scene) {
+  return {scene.ambient, scene.render.specular_model, scene.render.two_sided};
+}
+
+const char* light_type_name(LightType type) {
+  switch (type) {
+    case LightType::Directional: return "directional";
+    case LightType::Spot: return "spot";
+    default: return "point";
+  }
+}
+
 std::size_t scene_face_count(const Scene& scene) {
   std::size_t n = 0;
   for (const auto& o : scene.objects) n += o.mesh.face_count();

@@ -35,12 +35,15 @@ struct RenderSettings {
   double normals_length = 0.1;  // fraction of the scene's bounding radius
   ShadingFrequency shading = ShadingFrequency::Fragment;
   int msaa_samples = 0;         // 0 or 1: none
+  SpecularModel specular_model = SpecularModel::Phong;
+  bool shadows = false;         // read and saved; not simulated yet
 };
 
 struct Scene {
   Camera camera;
   bool has_camera = false;    // false: framed automatically (SPEC section 3)
   rgb background{0.1};
+  rgb ambient{0.0};           // g_a: scene-wide ambient (version 2)
   std::vector<PhongLight> lights;
   std::vector<SceneObject> objects;
   RenderSettings render;
@@ -56,6 +59,12 @@ Bounds scene_bounds(const Scene& scene);
 
 // The camera the scene uses: its own, or one framing its bounds.
 Camera effective_camera(const Scene& scene);
+
+// What the lighting equation reads from the scene besides lights and materials.
+SceneLighting scene_lighting(const Scene& scene);
+
+// "point", "directional", "spot": as scene files spell them.
+const char* light_type_name(LightType type);
 
 // Total faces over all objects.
 std::size_t scene_face_count(const Scene& scene);

@@ -10,14 +10,14 @@
 namespace pv::scene_json {
 namespace {
 
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // version 1 files read as before: every version 2 key has a v1 default
 
 void check_version(const ErrorSite& site, const json& j) {
   const double v = read_number(site, j, "version");
   if (v > kVersion && v == std::floor(v))
     site.fail("version", "version " + format_number(v) + " is newer than this phongview reads (" +
                              std::to_string(kVersion) + "); upgrade phongview");
-  if (v != kVersion) site.fail("version", "must be " + std::to_string(kVersion) + ", got " + format_number(v));
+  if (v != 1 && v != kVersion) site.fail("version", "must be 1 or 2, got " + format_number(v));
 }
 
 Camera read_camera(const ErrorSite& site, const json& j) {
@@ -62,6 +62,7 @@ std::vector<PhongLight> read_lights(const ErrorSite& site, const json& j) {
     read_opt(site, j[i], path, "ambient", l.ambient, read_colour);
     read_opt(site, j[i], path, "diffuse", l.diffuse, read_colour);
     read_opt(site, j[i], path, "specular", l.specular, read_colour);
+    read_light_caster(site, j[i], path, l);
     lights.push_back(l);
   }
   return lights;
@@ -91,6 +92,8 @@ RenderSettings read_render(const ErrorSite& site, const json& j) {
   read_opt(site, j, "render", "two_sided", r.two_sided, read_bool);
   read_opt(site, j, "render", "shading", r.shading, read_shading);
   read_opt(site, j, "render", "msaa", r.msaa_samples, read_msaa);
+  read_opt(site, j, "render", "specular_model", r.specular_model, read_specular_model);
+  read_opt(site, j, "render", "shadows", r.shadows, read_bool);
   if (const json* n = member(j, "normals")) {
     check_object(site, *n, "render.normals", schema_normals());
     read_opt(site, *n, "render.normals", "show", r.show_normals, read_bool);
@@ -124,6 +127,7 @@ Scene build_scene(const ErrorSite& site, const json& root, const std::string& ba
     s.has_camera = true;
   }
   read_opt(site, root, "", "background", s.background, read_colour);
+  read_opt(site, root, "", "ambient", s.ambient, read_colour);
   if (const json* r = member(root, "render")) s.render = read_render(site, *r);
   if (const json* o = member(root, "objects")) s.objects = read_objects(site, *o, base_dir);
   if (const json* l = member(root, "lights"))

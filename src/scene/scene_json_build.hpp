@@ -21,6 +21,14 @@ Scene build_scene(const ErrorSite& site, const json& root, const std::string& ba
 SceneObject read_object(const ErrorSite& site, const json& j, const std::string& path,
                         std::size_t index, const std::string& base_dir, Budget& budget);
 
+// lights[i]'s version 2 keys (type, direction, cutoff_deg, spot_exponent,
+// attenuation) into l; a directional or spot light must give its direction,
+// a spot light its cutoff.
+void read_light_caster(const ErrorSite& site, const json& j, const std::string& path, PhongLight& l);
+
+// render.specular_model: "phong" or "blinn".
+SpecularModel read_specular_model(const ErrorSite& site, const json& j, const std::string& path);
+
 // Fails unless path names a regular file that can be opened for reading.
 // An empty key reports against file itself (a mesh given on the command line).
 void check_readable(const std::string& resolved, const std::string& file, const std::string& key,

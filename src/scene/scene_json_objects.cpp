@@ -31,6 +31,7 @@ PhongMaterial read_material(const ErrorSite& site, const json& j, const std::str
   read_opt(site, j, path, "diffuse", m.diffuse, read_colour);
   read_opt(site, j, path, "specular", m.specular, read_colour);
   if (const json* v = member(j, "shininess")) m.shininess = read_min(site, *v, path + ".shininess", 0, true);
+  read_opt(site, j, path, "emission", m.emission, read_colour);
   return m;
 }
 

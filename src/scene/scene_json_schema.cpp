@@ -1,4 +1,4 @@
-// The scene JSON v1 key tree and the edit-distance suggestions built on it.
+// The scene JSON key tree (version 2) and the edit-distance suggestions built on it.
 #include "scene/scene_json_schema.hpp"
 
 #include <algorithm>
@@ -35,12 +35,13 @@ const SchemaNode& schema_camera() {
 }
 const SchemaNode& schema_light() {
   static const SchemaNode n = object_of(
-      {{"position", &kLeaf}, {"ambient", &kLeaf}, {"diffuse", &kLeaf}, {"specular", &kLeaf}});
+      {{"position", &kLeaf}, {"ambient", &kLeaf}, {"diffuse", &kLeaf}, {"specular", &kLeaf}, {"type", &kLeaf},
+       {"direction", &kLeaf}, {"cutoff_deg", &kLeaf}, {"spot_exponent", &kLeaf}, {"attenuation", &kLeaf}});
   return n;
 }
 const SchemaNode& schema_material() {
   static const SchemaNode n = object_of(
-      {{"ambient", &kLeaf}, {"diffuse", &kLeaf}, {"specular", &kLeaf}, {"shininess", &kLeaf}});
+      {{"ambient", &kLeaf}, {"diffuse", &kLeaf}, {"specular", &kLeaf}, {"shininess", &kLeaf}, {"emission", &kLeaf}});
   return n;
 }
 const SchemaNode& schema_transform() {
@@ -60,7 +61,8 @@ const SchemaNode& schema_normals() {
 }
 const SchemaNode& schema_render() {
   static const SchemaNode n = object_of({{"two_sided", &kLeaf}, {"normals", &schema_normals()},
-                                         {"shading", &kLeaf}, {"msaa", &kLeaf}});
+                                         {"shading", &kLeaf}, {"msaa", &kLeaf},
+                                         {"specular_model", &kLeaf}, {"shadows", &kLeaf}});
   return n;
 }
 const SchemaNode& schema_root() {
@@ -68,7 +70,7 @@ const SchemaNode& schema_root() {
   static const SchemaNode objects{Kind::List, {}, &schema_object()};
   static const SchemaNode n =
       object_of({{"version", &kLeaf}, {"camera", &schema_camera()}, {"background", &kLeaf},
-                 {"lights", &lights}, {"objects", &objects}, {"render", &schema_render()}});
+                 {"ambient", &kLeaf}, {"lights", &lights}, {"objects", &objects}, {"render", &schema_render()}});
   return n;
 }
 

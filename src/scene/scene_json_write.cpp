@@ -1,4 +1,4 @@
-// Scene -> JSON v1 text that the loader reads back to the same scene.
+// Scene -> JSON (version 2) text that the loader reads back to the same scene.
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -15,7 +15,23 @@ ojson vec(const glm::dvec3& v) { return ojson::array({v.x, v.y, v.z}); }
 
 ojson material_json(const PhongMaterial& m) {
   return {{"ambient", vec(m.ambient)}, {"diffuse", vec(m.diffuse)},
-          {"specular", vec(m.specular)}, {"shininess", m.shininess}};
+          {"specular", vec(m.specular)}, {"shininess", m.shininess}, {"emission", vec(m.emission)}};
+}
+
+// The keys its type uses (the others are kept in memory only).
+ojson light_json(const PhongLight& l) {
+  ojson j = {{"type", light_type_name(l.type)}};
+  if (l.type != LightType::Directional) j["position"] = vec(l.position);
+  j["ambient"] = vec(l.ambient);
+  j["diffuse"] = vec(l.diffuse);
+  j["specular"] = vec(l.specular);
+  if (l.type != LightType::Point) j["direction"] = vec(l.direction);
+  if (l.type == LightType::Spot) {
+    j["cutoff_deg"] = l.cutoff_deg;
+    j["spot_exponent"] = l.spot_exponent;
+  }
+  if (l.type != LightType::Directional) j["attenuation"] = vec(l.attenuation);
+  return j;
 }
 
 // Polygons in world space, one point list per face.
@@ -64,7 +80,7 @@ const char* shading_name(ShadingFrequency s) {
 
 std::string scene_to_json(const Scene& scene, const std::string& save_dir) {
   ojson j;
-  j["version"] = 1;
+  j["version"] = 2;
   if (scene.has_camera) {
     const Camera& c = scene.camera;
     j["camera"] = {{"eye", vec(c.eye)},           {"target", vec(c.target)},
@@ -72,17 +88,18 @@ std::string scene_to_json(const Scene& scene, const std::string& save_dir) {
                    {"near", c.near_plane},        {"far", c.far_plane}};
   }
   j["background"] = vec(scene.background);
+  j["ambient"] = vec(scene.ambient);
   j["lights"] = ojson::array();
-  for (const auto& l : scene.lights)
-    j["lights"].push_back({{"position", vec(l.position)}, {"ambient", vec(l.ambient)},
-                           {"diffuse", vec(l.diffuse)}, {"specular", vec(l.specular)}});
+  for (const auto& l : scene.lights) j["lights"].push_back(light_json(l));
   j["objects"] = ojson::array();
   for (const auto& o : scene.objects) j["objects"].push_back(object_json(o, save_dir));
   const RenderSettings& r = scene.render;
   j["render"] = {{"two_sided", r.two_sided},
                  {"normals", {{"show", r.show_normals}, {"length", r.normals_length}}},
                  {"shading", shading_name(r.shading)},
-                 {"msaa", r.msaa_samples}};
+                 {"msaa", r.msaa_samples},
+                 {"specular_model", r.specular_model == SpecularModel::Blinn ? "blinn" : "phong"},
+                 {"shadows", r.shadows}};
   return j.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
 }
 

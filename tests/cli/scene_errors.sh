@@ -40,7 +40,7 @@ CASES = [
     ("mesh missing", obj('"mesh": "nope/missing.obj"'), "objects[1].mesh: file not found", 1),
     ("mesh is dir", None, "is a directory", 1),  # content written below
     ("mesh wrong type", obj('"mesh": "scene.txt"'), "objects[1].mesh: 'scene.txt' is not a mesh file", 1),
-    ("version 2", '{"version": 2}', "version: version 2 is newer than this phongview reads (1)", 1),
+    ("version 3", '{"version": 3}', "version: version 3 is newer than this phongview reads (2)", 1),
     ("scale 0", obj('"polygons": [], "transform": {"scale": 0}'), "objects[1].transform.scale: must be nonzero", 1),
     ("shading", '{"render": {"shading": "phong"}}', "render.shading: expected 'fragment', 'vertex' or 'face'", 1),
     ("msaa 3", '{"render": {"msaa": 3}}', "render.msaa: must be one of 0, 1, 2, 4, 8", 1),
