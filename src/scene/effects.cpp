@@ -68,7 +68,7 @@ EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_sha
          term_can_be_nonzero(s, [](auto& m) { return m.specular; }, [](auto& l) { return l.specular; }), full_shader,
          why);
   e.ungated_specular = e.specular && terms.ungated_specular;
-  decide_lighting_effects(e, s, full_shader);
+  decide_lighting_effects(e, s, terms, full_shader);
   e.two_sided = s.render.two_sided;
   if (e.two_sided) e.needed.push_back("two-sided");
   else e.skipped.push_back({"two-sided", "one-sided lighting: back faces keep their own normal"});

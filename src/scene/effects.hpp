@@ -61,8 +61,8 @@ EffectSet analyze_effects(const Scene& scene, const PhongTerms& terms, bool full
 
 // Emission, scene ambient, attenuation, spot, directional and Blinn: needed
 // where some material or light uses them (all of them for the full shader).
-// Reads e's term decisions (ambient, specular), so it runs after them.
-void decide_lighting_effects(EffectSet& e, const Scene& scene, bool full_shader);
+// Reads e's specular decision, so it runs after the terms'.
+void decide_lighting_effects(EffectSet& e, const Scene& scene, const PhongTerms& terms, bool full_shader);
 
 struct CullDecision {
   bool cull = false;

@@ -32,15 +32,15 @@ std::string attenuation_unused(const Scene& s) {
 
 }  // namespace
 
-void decide_lighting_effects(EffectSet& e, const Scene& s, bool full_shader) {
+void decide_lighting_effects(EffectSet& e, const Scene& s, const PhongTerms& terms, bool full_shader) {
   const bool emissive = std::any_of(s.objects.begin(), s.objects.end(),
                                     [](const SceneObject& o) { return nonzero(o.material.emission); });
   record(e, e.emission, "emission", emissive, full_shader, "every material has emission 0");
 
   bool ambient_lit = false;  // m_a * g_a nonzero in a channel for some material
   for (const auto& o : s.objects) ambient_lit = ambient_lit || nonzero(o.material.ambient * s.ambient);
-  record(e, e.scene_ambient, "scene-ambient", e.ambient && ambient_lit, full_shader,
-         !e.ambient ? "no ambient term" : !nonzero(s.ambient) ? "scene ambient is 0"
+  record(e, e.scene_ambient, "scene-ambient", terms.ambient && ambient_lit, full_shader,
+         !terms.ambient ? "switched off (ambient)" : !nonzero(s.ambient) ? "scene ambient is 0"
                                                               : "every material ambient is 0 where g_a is not");
 
   const std::string att = attenuation_unused(s);
