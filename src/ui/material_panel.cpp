@@ -1,4 +1,4 @@
-// Material panel: m_a, m_d, m_s and the exponent a of one object, and presets.
+// Material panel: m_a, m_d, m_s, the exponent a and m_e of one object, and presets.
 #include <string>
 
 #include <imgui.h>
@@ -24,7 +24,9 @@ static void preset_selector(PhongMaterial& m, UiState& ui) {
   if (!ImGui::BeginCombo("preset", "choose...")) return;
   for (const MaterialPreset& p : material_presets()) {
     if (ImGui::Selectable(p.name)) {
+      const rgb emission = m.emission;  // presets set the reflectances only
       m = p.material;
+      m.emission = emission;
       ui.scene_changed = true;
     }
   }
@@ -44,6 +46,7 @@ void material_panel(Scene& scene, UiState& ui) {
   changed |= colour_with_grey("m_d (diffuse)", m.diffuse);
   changed |= colour_with_grey("m_s (specular)", m.specular);
   changed |= exponent_slider("a (shininess exponent)", m.shininess);
+  changed |= colour_with_grey("m_e (emission)", m.emission);
   if (changed) ui.scene_changed = true;
 }
 

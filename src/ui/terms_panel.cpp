@@ -56,8 +56,23 @@ static bool shading_selector(Scene& scene) {
   return changed;
 }
 
+// Phong's R.V or Blinn's N.H, and the scene ambient g_a (docs/contract.md, Light casters and shadows).
+static bool model_selector(Scene& scene) {
+  int model = int(scene.render.specular_model);
+  ImGui::TextUnformatted("specular model");
+  bool changed = ImGui::RadioButton("Phong: cos^a(V,R)", &model, int(SpecularModel::Phong));
+  note_item("phong");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("Blinn: cos^a(N,H)", &model, int(SpecularModel::Blinn));
+  note_item("blinn");
+  scene.render.specular_model = SpecularModel(model);
+  changed |= colour_with_grey("g_a (scene ambient)", scene.ambient);
+  return changed;
+}
+
 void terms_panel(Scene& scene, UiState& ui) {
   bool changed = term_switches(ui);
+  changed |= model_selector(scene);
   changed |= view_selector(scene, ui);
   ImGui::Separator();
   changed |= shading_selector(scene);

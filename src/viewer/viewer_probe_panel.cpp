@@ -31,21 +31,55 @@ const glm::vec3 kColourN(0.95f, 0.95f, 0.95f), kColourV(0.3f, 0.85f, 1.0f), kCol
 
 ImU32 im_colour(const glm::vec3& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
 
+// The light's own factors: d and att, the spot cone; "" prefix when both are 1 by construction.
+std::string caster_factors_text(const PhongLight& l, const PhongLightTerms& t) {
+  const bool attenuated = l.type != LightType::Directional && l.attenuation != glm::dvec3(1, 0, 0);
+  if (l.type == LightType::Directional) ImGui::Text("directional: L = -normalize(direction), att = 1");
+  if (attenuated) {
+    const glm::dvec3 k = l.attenuation;
+    ImGui::TextWrapped("d = %.4f, att = 1/(k_c + k_l*d + k_q*d^2) = 1/(%g + %g*%.4f + %g*%.4f^2) = %.4g", t.distance,
+                       k.x, k.y, t.distance, k.z, t.distance, t.attenuation);
+  }
+  if (l.type == LightType::Spot) {
+    const double off_axis = glm::degrees(std::acos(std::clamp(t.spot_cos, -1.0, 1.0)));
+    if (t.spot > 0 || t.spot_cos >= std::cos(glm::radians(l.cutoff_deg)))
+      ImGui::TextWrapped("spot: s = dot(-L, axis) = %.4f (%.1f deg off the axis, cutoff %.1f): s^e = %.4f^%g = %.4f",
+                         t.spot_cos, off_axis, l.cutoff_deg, t.spot_cos, l.spot_exponent, t.spot);
+    else
+      ImGui::TextWrapped("spot: s = %.4f (%.1f deg off the axis) is outside the %.1f deg cone: spot = 0", t.spot_cos,
+                         off_axis, l.cutoff_deg);
+  }
+  if (!attenuated && l.type != LightType::Spot) return "";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.4g * ", t.attenuation * t.spot);
+  return b;
+}
+
 void light_terms_text(const PhongMaterial& m, const PhongLight& l, const PhongLightTerms& t, const PhongDetail& d,
-                      const PhongTerms& terms) {
-  ImGui::Text("L = %s   R = %s", v3(t.to_light).c_str(), v3(t.reflected).c_str());
+                      const PhongTerms& terms, bool blinn) {
+  ImGui::Text("L = %s   %s = %s", v3(t.to_light).c_str(), blinn ? "H" : "R",
+              v3(blinn ? t.half_vector : t.reflected).c_str());
   ImGui::Text("angle(N,L) = %.1f deg, cos(N,L) = %.4f", angle_deg(d.normal, t.to_light), t.cos_nl);
-  ImGui::Text("angle(V,R) = %.1f deg, cos(V,R) = %.4f (clamped at 0)", angle_deg(t.reflected, d.to_viewer), t.cos_vr);
-  const bool lit = t.cos_nl > 0 || terms.ungated_specular;
-  const double spec_factor = lit ? specular_power(t.cos_vr, m.shininess) : 0.0;
+  if (blinn)
+    ImGui::Text("angle(N,H) = %.1f deg, cos(N,H) = %.4f (clamped at 0)", angle_deg(d.normal, t.half_vector), t.cos_nh);
+  else
+    ImGui::Text("angle(V,R) = %.1f deg, cos(V,R) = %.4f (clamped at 0)", angle_deg(t.reflected, d.to_viewer),
+                t.cos_vr);
+  const std::string k = caster_factors_text(l, t);  // "att*spot * " in numbers, or ""
+  const char* ks = k.empty() ? "" : "att*spot*";
+  const double cos_s = blinn ? t.cos_nh : t.cos_vr;
+  const bool has_h = !blinn || glm::dot(t.half_vector, t.half_vector) > 0;
+  const bool lit = (t.cos_nl > 0 || terms.ungated_specular) && has_h;
+  const double spec_factor = lit ? specular_power(cos_s, m.shininess) : 0.0;
   const char* off = " (switched off)";
-  ImGui::TextWrapped("I_a = m_a*l_a = %s * %s = %s%s", v3(m.ambient).c_str(), v3(l.ambient).c_str(),
+  ImGui::TextWrapped("I_a = %sm_a*l_a = %s%s * %s = %s%s", ks, k.c_str(), v3(m.ambient).c_str(), v3(l.ambient).c_str(),
                      v3(t.ambient).c_str(), terms.ambient ? "" : off);
-  ImGui::TextWrapped("I_d = m_d*l_d*cos(N,L) = %s * %s * %.4f = %s%s", v3(m.diffuse).c_str(), v3(l.diffuse).c_str(),
-                     std::max(t.cos_nl, 0.0), v3(t.diffuse).c_str(), terms.diffuse ? "" : off);
-  ImGui::TextWrapped("I_s = m_s*l_s*cos^a(V,R) = %s * %s * %.4f^%g = %s * %.4g = %s%s", v3(m.specular).c_str(),
-                     v3(l.specular).c_str(), t.cos_vr, m.shininess, v3(m.specular * l.specular).c_str(), spec_factor,
-                     v3(t.specular).c_str(), terms.specular ? "" : off);
+  ImGui::TextWrapped("I_d = %sm_d*l_d*cos(N,L) = %s%s * %s * %.4f = %s%s", ks, k.c_str(), v3(m.diffuse).c_str(),
+                     v3(l.diffuse).c_str(), std::max(t.cos_nl, 0.0), v3(t.diffuse).c_str(), terms.diffuse ? "" : off);
+  ImGui::TextWrapped("I_s = %sm_s*l_s*cos^a(%s) = %s%s * %s * %.4f^%g = %s * %.4g = %s%s", ks, blinn ? "N,H" : "V,R",
+                     k.c_str(), v3(m.specular).c_str(), v3(l.specular).c_str(), cos_s, m.shininess,
+                     v3(m.specular * l.specular).c_str(), spec_factor, v3(t.specular).c_str(), terms.specular ? "" : off);
+  if (!has_h) ImGui::TextDisabled("L + V = 0: no half vector, I_s = 0");
   if (!(t.cos_nl > 0)) ImGui::TextDisabled(terms.ungated_specular ? "light behind the face: ungated, I_s kept"
                                                                    : "light behind the face: I_d = I_s = 0 (gated)");
 }
@@ -69,15 +103,17 @@ void ViewerCore::draw_overlays() {
   const glm::dvec3 origin = renderer_->origin();
   const double radius = renderer_->scene_radius();
   append_light_markers(lines, scene_.lights, 0.04 * radius, origin);
+  append_light_directions(lines, scene_.lights, scene_bounds(scene_).centre(), radius, origin);
   if (probe_ && probe_->result.hit) {
     const PixelProbe& p = probe_->result;
     const glm::dvec3 o = p.hit->point;
     const double len = 0.5 * radius;
     append_arrow(lines, o, p.detail.normal, len, kColourN, origin);
     append_arrow(lines, o, p.detail.to_viewer, len, kColourV, origin);
+    const bool blinn = scene_.render.specular_model == SpecularModel::Blinn;
     for (const auto& t : p.detail.lights) {
       append_arrow(lines, o, t.to_light, len, kColourL, origin);
-      append_arrow(lines, o, t.reflected, len, kColourR, origin);
+      append_arrow(lines, o, blinn ? t.half_vector : t.reflected, len, kColourR, origin);
     }
   }
   lines_.draw(renderer_->programs(), renderer_->view_projection(), lines);
@@ -104,7 +140,9 @@ void ViewerCore::probe_labels(float win_w, float win_h) {
   for (std::size_t i = 0; i < p.detail.lights.size(); ++i) {
     const std::string n = many ? std::to_string(i) : "";
     label(o + p.detail.lights[i].to_light * len, kColourL, "L" + n);
-    label(o + p.detail.lights[i].reflected * len, kColourR, "R" + n);
+    const bool blinn = scene_.render.specular_model == SpecularModel::Blinn;
+    label(o + (blinn ? p.detail.lights[i].half_vector : p.detail.lights[i].reflected) * len, kColourR,
+          (blinn ? "H" : "R") + n);
   }
 }
 
@@ -132,11 +170,16 @@ void ViewerCore::probe_panel() {
       ImGui::Text("N = %s   V = %s", v3(p.detail.normal).c_str(), v3(p.detail.to_viewer).c_str());
       for (std::size_t i = 0; i < p.detail.lights.size() && i < scene_.lights.size(); ++i) {
         ImGui::Separator();
-        ImGui::Text("light %zu", i);
-        light_terms_text(obj.material, scene_.lights[i], p.detail.lights[i], p.detail, effective_terms(ui_));
+        ImGui::Text("light %zu (%s)", i, light_type_name(scene_.lights[i].type));
+        light_terms_text(obj.material, scene_.lights[i], p.detail.lights[i], p.detail, effective_terms(ui_),
+                         scene_.render.specular_model == SpecularModel::Blinn);
       }
       ImGui::Separator();
-      ImGui::Text("I = sum over lights = %s", v3(p.total).c_str());
+      const bool extra = p.detail.emission != rgb(0.0) || p.detail.scene_ambient != rgb(0.0);
+      if (extra)
+        ImGui::TextWrapped("m_e = %s   m_a*g_a = %s * %s = %s", v3(p.detail.emission).c_str(), v3(obj.material.ambient).c_str(),
+                           v3(scene_.ambient).c_str(), v3(p.detail.scene_ambient).c_str());
+      ImGui::Text("I = %ssum over lights = %s", extra ? "m_e + m_a*g_a + " : "", v3(p.total).c_str());
     }
     ImGui::Text("predicted 8-bit: (%d, %d, %d)", p.expected_rgb8[0], p.expected_rgb8[1], p.expected_rgb8[2]);
     if (p.rendered_rgb8)

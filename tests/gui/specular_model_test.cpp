@@ -1,0 +1,33 @@
+// The Phong/Blinn switch under synthetic input: a click sets render.specular_model
+// and the rendered face pixel follows the contract's Blinn value.
+#include "gui_fixture.hpp"
+#include "lighting/phong.hpp"
+#include "ui/widgets.hpp"
+
+namespace pv::test {
+namespace {
+
+// The contract's 8-bit value at pixel (x, y) of the quad scene (O on z = 0, N = +Z).
+std::array<int, 3> contract_pixel(const Scene& s, int x, int y) {
+  const Ray ray = pixel_ray(s.camera, kW, kH, x + 0.5, y + 0.5);
+  const glm::dvec3 o = ray.origin + ray.direction * (-ray.origin.z / ray.direction.z);
+  const rgb i = phong_shade(s.objects[0].material, s.lights, scene_lighting(s), o, {0, 0, 1}, s.camera.eye);
+  return {to_rgb8(i.r), to_rgb8(i.g), to_rgb8(i.b)};
+}
+
+TEST_F(GuiTest, ClickingBlinnSwitchesTheSpecularModel) {
+  const auto rect = ui::item_rect("blinn");
+  ASSERT_TRUE(rect) << "the Blinn switch was not drawn";
+  const int hx = 660, hy = 300;  // near the Phong highlight (see panels_test.cpp)
+  Scene blinn = core_->scene();
+  blinn.render.specular_model = SpecularModel::Blinn;
+  const auto phong_px = contract_pixel(core_->scene(), hx, hy), blinn_px = contract_pixel(blinn, hx, hy);
+  ASSERT_NE(phong_px, blinn_px) << "the two models give the same pixel there";
+  click(rect->x0 + (rect->y1 - rect->y0) * 0.5f, (rect->y0 + rect->y1) * 0.5f);
+  EXPECT_EQ(core_->scene().render.specular_model, SpecularModel::Blinn);
+  const auto got = pixel(hx, hy);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], blinn_px[c], 1) << "channel " << c;
+}
+
+}  // namespace
+}  // namespace pv::test
