@@ -46,6 +46,25 @@ assert j['hit'] is True and j['face']==1, j
 for k in ('to_light','reflected','cos_nl','cos_vr','ambient','diffuse','specular'): assert k in j['lights'][0],k
 assert max(abs(a-b) for a,b in zip(j['expected_rgb8'],j['rendered_rgb8']))<=1, j"
 
+# probe with a spot light, attenuation and Blinn: att, spot and H recomputed here from O, P and E.
+"$PV" probe "$ROOT/assets/scenes/chain.json" --pixel 64,40 --size 128x96 --set 'lights[0].type="spot"' \
+  --set 'lights[0].direction=[-0.3,-0.4,-1]' --set lights[0].cutoff_deg=60 --set lights[0].spot_exponent=3 \
+  --set 'lights[0].attenuation=[0.5,0.1,0.02]' --set 'render.specular_model="blinn"' >"$tmp/probe2.json" 2>/dev/null
+check "probe JSON gives type, attenuation, spot and half_vector by the formula" python3 -c "
+import json, math
+j=json.load(open('$tmp/probe2.json')); s=json.load(open('$ROOT/assets/scenes/chain.json'))
+l=j['lights'][0]; P=s['lights'][0]['position']; O=j['point']; E=s['camera']['eye']
+sub=lambda a,b:[x-y for x,y in zip(a,b)]; dot=lambda a,b:sum(x*y for x,y in zip(a,b))
+unit=lambda a:[x/math.sqrt(dot(a,a)) for x in a]
+d=math.sqrt(dot(sub(P,O),sub(P,O))); L=unit(sub(P,O)); V=unit(sub(E,O))
+att=1/(0.5+0.1*d+0.02*d*d); sc=dot([-x for x in L],unit([-0.3,-0.4,-1]))
+assert l['type']=='spot' and j['specular_model']=='blinn', j
+assert abs(l['attenuation']-att)<1e-12 and abs(l['distance']-d)<1e-12, (l, att, d)
+assert sc>=math.cos(math.radians(60)) and abs(l['spot']-sc**3)<1e-12, (l, sc)
+H=unit([a+b for a,b in zip(L,V)])
+assert max(abs(a-b) for a,b in zip(l['half_vector'],H))<1e-12, (l, H)
+assert max(abs(a-b) for a,b in zip(j['expected_rgb8'],j['rendered_rgb8']))<=1, j"
+
 # Bad input: exit 2 and one line naming the problem.
 "$PV" render "$tmp/missing.json" -o "$tmp/x.png" 2>"$tmp/err"; rc=$?
 check "missing file: exit 2" [ $rc -eq 2 ]

@@ -55,6 +55,12 @@ CASES = [
     ("10 MB string", '{"objects": [{"name": "' + "a" * (10 << 20) + '"}]}', "objects[0].name: string of 10485760 bytes is longer than the limit", 1),
     ("bad utf-8", b'{"objects": [{"name": "\xc3\x28"}]}', "UTF-8", 1),
     ("both kinds", obj('"polygons": [], "mesh": "a.obj"'), "objects[1]: has both 'polygons' and 'mesh'", 1),
+    # Scene version 2's lighting keys.
+    ("cutoff 120", '{"lights": [{},\n {"type": "spot", "direction": [0,0,-1], "cutoff_deg": 120}]}',
+     "lights[1].cutoff_deg: must be in (0, 90], got 120", 2),
+    ("spot without cutoff", '{"lights": [{"type": "spot", "direction": [0,0,-1]}]}', "lights[0]: a spot light needs \"cutoff_deg\"", 1),
+    ("attenuation 0", '{"lights": [{"attenuation": [0, 0, 0]}]}', "lights[0].attenuation: must not be [0, 0, 0]", 1),
+    ("specular model", '{"render": {"specular_model": "blin"}}', "render.specular_model: expected 'phong' or 'blinn', got \"blin\" (did you mean 'blinn'?)", 1),
 ]
 
 # (name, --set argument, expected text) against a good scene; errors name <command line>.
@@ -66,6 +72,8 @@ SETS = [
     ("no equals", "render.two_sided", "<command line>: --set: expected PATH=VALUE"),
     ("bad path", "objects[x]=1", "bad path at character 9"),
     ("eye at target", "camera.eye=[0,0,0]", "--set camera.eye: camera.eye equals camera.target"),
+    ("light type", 'lights[0].type="sun"', "--set lights[0].type: expected 'point', 'directional' or 'spot', got \"sun\""),
+    ("zero direction", "lights[0].direction=[0,0,0]", "--set lights[0].direction: must be a nonzero vector"),
 ]
 
 def run(args):
