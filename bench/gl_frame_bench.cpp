@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include "gl_legacy.hpp"
+#include "gl_pv_frame.hpp"
 #include "render/png_write.hpp"
 #include "gl_sphere_mesh.hpp"
 #include "render/renderer.hpp"
@@ -17,55 +18,6 @@
 
 namespace pv::bench {
 namespace {
-
-constexpr int kW = 1280, kH = 720;
-
-Scene sphere_scene(std::size_t triangles, double specular) {
-  Scene s;
-  SceneObject o;
-  o.name = "sphere";
-  o.mesh = uv_sphere(triangles);
-  o.material.ambient = rgb(0.1);
-  o.material.diffuse = rgb(0.7, 0.5, 0.3);
-  o.material.specular = rgb(specular);
-  o.material.shininess = 32;
-  s.objects.push_back(std::move(o));
-  PhongLight l;
-  l.position = {2, 3, 4};
-  l.ambient = rgb(0.2);
-  l.diffuse = rgb(1);
-  l.specular = rgb(1);
-  s.lights.push_back(l);
-  return s;  // auto-framed camera, outside the sphere
-}
-
-// phongview's renderer on its own offscreen context and framebuffer.
-class PvFrame {
- public:
-  PvFrame(OffscreenBackend backend, const Scene& scene)
-      : context_(create_offscreen_context(backend, 16, 16)), renderer_(context_->loader()), fb_(kW, kH) {
-    renderer_.upload(scene);
-  }
-  double draw(const Scene& scene, const FrameOptions& opt) {
-    context_->make_current();
-    fb_.bind_for_drawing();
-    const auto t0 = std::chrono::steady_clock::now();
-    renderer_.draw(scene, effective_camera(scene), kW, kH, opt);
-    glFinish();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  }
-  const RenderStats& stats() const { return renderer_.stats(); }
-
- private:
-  std::unique_ptr<GlContext> context_;
-  Renderer renderer_;
-  gl::OffscreenFramebuffer fb_;
-};
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 FrameOptions full() {
   FrameOptions o;

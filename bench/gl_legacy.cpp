@@ -20,7 +20,8 @@ struct LegacyRenderer::State {
   OSMesaContext ctx = nullptr;
   int width = 0, height = 0;
   std::vector<unsigned char> pixels;
-  std::vector<std::vector<FaceNormal>> normals;  // per object, computed once like the seed's load step
+  std::vector<std::vector<FaceNormal>> normals;
+  bool local_viewer = true;  // per object, computed once like the seed's load step
 };
 
 LegacyRenderer::LegacyRenderer(int width, int height) : state_(std::make_unique<State>()) {
@@ -38,9 +39,11 @@ static void set_colour(GLenum face, GLenum what, const rgb& c) {
   glMaterialfv(face, what, v);
 }
 
-static void set_lights(const Scene& scene) {
+static void set_lights(const Scene& scene, bool local_viewer) {
   glEnable(GL_LIGHTING);
-  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, local_viewer ? GL_TRUE : GL_FALSE);
+  const GLfloat g_a[4] = {GLfloat(scene.ambient.r), GLfloat(scene.ambient.g), GLfloat(scene.ambient.b), 1.0f};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, g_a);  // GL's default is 0.2; the scene's g_a is 0 unless set
   for (std::size_t i = 0; i < scene.lights.size() && i < 8; ++i) {
     const PhongLight& l = scene.lights[i];
     const GLenum id = GLenum(GL_LIGHT0 + i);
@@ -57,6 +60,8 @@ static void set_lights(const Scene& scene) {
 }
 
 const std::vector<unsigned char>& LegacyRenderer::rgba() const { return state_->pixels; }
+
+void LegacyRenderer::set_local_viewer(bool local) { state_->local_viewer = local; }
 
 double LegacyRenderer::draw(const Scene& scene) {
   State& st = *state_;
@@ -77,7 +82,7 @@ double LegacyRenderer::draw(const Scene& scene) {
   glLoadMatrixd(glm::value_ptr(projection_matrix(cam, double(st.width) / st.height)));
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixd(glm::value_ptr(view_matrix(cam, glm::dvec3(0.0))));
-  set_lights(scene);
+  set_lights(scene, st.local_viewer);
   for (std::size_t k = 0; k < scene.objects.size(); ++k) {
     const SceneObject& o = scene.objects[k];
     set_colour(GL_FRONT_AND_BACK, GL_AMBIENT, o.material.ambient);

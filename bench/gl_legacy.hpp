@@ -19,6 +19,8 @@ class LegacyRenderer {
   double draw(const Scene& scene);
   // The last frame, RGBA, rows from the bottom (as OSMesa keeps them).
   const std::vector<unsigned char>& rgba() const;
+  // GL_LIGHT_MODEL_LOCAL_VIEWER: false is the fixed-function default, V = (0,0,1) in eye space.
+  void set_local_viewer(bool local);
 
  private:
   struct State;
