@@ -109,10 +109,11 @@ void BM_FixedFunctionApproximations(benchmark::State& state) {
     state.counters[n + "_rmse"] = e.rmse;
     state.counters[n + "_ms"] = median(ms[k]);
     state.counters[n + "_over_formula"] = median(ms[k]) / median(ms[0]);
+    state.counters["compared_pixels"] = double(e.pixels);  // face interiors: few when triangles are small
   }
   state.SetLabel("levels against the reference renderer; legacy = immediate mode, fixed-function (Blinn, per vertex)");
 }
-BENCHMARK(BM_FixedFunctionApproximations)->Arg(10000)->Arg(100000)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FixedFunctionApproximations)->Arg(2000)->Arg(10000)->Iterations(5)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace pv::bench
