@@ -51,6 +51,7 @@ namespace {
 struct ShadingConfig {
   ShadingFrequency freq;
   int msaa;
+  SpecularModel model = SpecularModel::Phong;  // Blinn: the fixed-function pipeline's half vector
 };
 
 const char* freq_name(ShadingFrequency f) {
@@ -120,7 +121,8 @@ BenchRow measure(Renderer& renderer, const Scene& scene, const ReferenceImage& r
                  std::vector<std::string>& notes) {
   using clock = std::chrono::steady_clock;
   gl::OffscreenFramebuffer fb(cfg.width, cfg.height, sc.msaa);
-  BenchRow row = bench_row("shading", std::string(freq_name(sc.freq)) + (sc.msaa ? " msaa4x" : ""), "");
+  BenchRow row = bench_row("shading", std::string(freq_name(sc.freq)) + (sc.msaa ? " msaa4x" : "") +
+                                         (sc.model == SpecularModel::Blinn ? " blinn" : ""), "");
   if (sc.msaa && fb.samples() < 2) {
     notes.push_back("MSAA 4x unavailable on this context (got " + std::to_string(fb.samples()) + " samples)");
     row.note = "msaa unavailable";
@@ -165,7 +167,9 @@ ShadingBenchResult run_shading_bench(const BenchConfig& cfg) {
       {"default", default_scene(), false}};
   const ShadingConfig configs[] = {{ShadingFrequency::Face, 0},   {ShadingFrequency::Vertex, 0},
                                    {ShadingFrequency::Fragment, 0}, {ShadingFrequency::Face, 4},
-                                   {ShadingFrequency::Vertex, 4},   {ShadingFrequency::Fragment, 4}};
+                                   {ShadingFrequency::Vertex, 4},   {ShadingFrequency::Fragment, 4},
+                                   {ShadingFrequency::Vertex, 0, SpecularModel::Blinn},
+                                   {ShadingFrequency::Fragment, 0, SpecularModel::Blinn}};
   for (const auto& [name, base, by_object] : scenes) {
     const SceneRaycaster caster(base);
     context->make_current();
@@ -178,6 +182,7 @@ ShadingBenchResult run_shading_bench(const BenchConfig& cfg) {
       for (const ShadingConfig& sc : configs) {
         scene.render.shading = sc.freq;
         scene.render.msaa_samples = sc.msaa;
+        scene.render.specular_model = sc.model;  // the reference stays the lecture's R.V
         BenchRow row = measure(*renderer, scene, ref, mask, cfg, sc, out.notes);
         row.input = name + " " + exponent_label(a);
         out.rows.push_back(row);

@@ -1,5 +1,6 @@
 // The shading part of the report: per-face, per-vertex and per-fragment
-// Phong with and without MSAA, timed on the GPU path, against the reference.
+// Phong with and without MSAA, and Blinn per vertex and per fragment (the
+// fixed-function approximation), timed on the GPU path, against the reference (R.V).
 #pragma once
 #include <string>
 #include <vector>
