@@ -41,6 +41,7 @@ std::string caster_factors_text(const PhongLight& l, const PhongLightTerms& t) {
                        k.x, k.y, t.distance, k.z, t.distance, t.attenuation);
   }
   if (l.type == LightType::Spot) {
+    ImGui::Text("spot axis = %s, P = %s", v3(glm::normalize(l.direction)).c_str(), v3(l.position).c_str());
     const double off_axis = glm::degrees(std::acos(std::clamp(t.spot_cos, -1.0, 1.0)));
     if (t.spot > 0 || t.spot_cos >= std::cos(glm::radians(l.cutoff_deg)))
       ImGui::TextWrapped("spot: s = dot(-L, axis) = %.4f (%.1f deg off the axis, cutoff %.1f): s^e = %.4f^%g = %.4f",

@@ -202,6 +202,29 @@ TEST_P(LightCasters, BlinnWithLPlusVZeroAtTheCentre) {
   EXPECT_EQ(at(img, kW / 2, kH / 2), (std::array<int, 3>{214, 153, 97}));
 }
 
+TEST_P(LightCasters, PerVertexSpecialisedEqualsFullShader) {
+  // Gouraud evaluates the same function in the vertex shader; the reference is per
+  // fragment, so here only the specialised and the full variant are compared.
+  Scene s = base_scene();
+  s.render.shading = ShadingFrequency::Vertex;
+  s.render.specular_model = SpecularModel::Blinn;
+  s.objects[0].material.emission = rgb(0.05);
+  s.lights.push_back(light(LightType::Spot, {0.2, 0.1, 1.5}, {-0.2, 0.1, -1}));
+  s.lights[0].cutoff_deg = 40;
+  s.lights[0].attenuation = {1, 0.3, 0.1};
+  s.lights.push_back(light(LightType::Directional, {}, {0.5, -0.2, -1}));
+  OffscreenSession session(GetParam(), kW, kH);
+  const OffscreenImage img = session.render(s);
+  FrameOptions full;
+  full.full_shader = true;
+  const OffscreenImage f = session.render(s, full);
+  const ReferenceImage ref = render_reference(s, kW, kH);
+  const ImageErrorStats e = compare_rgb8(img.rgb8, f.rgb8, interior_mask(ref.face_id, kW, kH), kW, kH);
+  EXPECT_GT(e.pixels, std::size_t(kW * kH / 4));
+  EXPECT_LE(e.max_error, 1) << "at (" << e.worst_x << "," << e.worst_y << ")";
+  EXPECT_TRUE(has(img, "PV_SHADING=1") && has(img, "PV_SPOT=1") && has(img, "PV_DIRECTIONAL=1"));
+}
+
 PV_INSTANTIATE_ON_BOTH_BACKENDS(LightCasters);
 
 }  // namespace
