@@ -34,7 +34,8 @@ Scene with_caster(Scene s, int which) {
   }
   return s;
 }
-const char* const kCasterNames[] = {"point", "attenuation", "spot", "directional", "emission_ambient", "blinn"};
+const char* const kCasterNames[] = {"point",       "attenuation",      "spot",
+                                    "directional", "emission_ambient", "blinn"};
 
 void BM_LightCasterCost(benchmark::State& state) {
   const Scene base = sphere_scene(std::size_t(state.range(0)), 0.5);

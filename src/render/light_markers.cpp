@@ -40,7 +40,8 @@ void append_light_directions(std::vector<OverlayVertex>& out, std::span<const Ph
     }
     append_arrow(out, l.position, d, 0.6 * radius, colour, origin);
     // Two unit vectors across the axis span the cone's rim.
-    const glm::dvec3 a = glm::normalize(glm::cross(d, std::abs(d.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+    const glm::dvec3 a =
+        glm::normalize(glm::cross(d, std::abs(d.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
     const glm::dvec3 b = glm::cross(d, a);
     const double c = std::cos(glm::radians(l.cutoff_deg)), s = std::sin(glm::radians(l.cutoff_deg));
     for (const glm::dvec3& side : {a, -a, b, -b}) {

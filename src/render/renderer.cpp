@@ -186,7 +186,8 @@ void Renderer::set_frame_uniforms(GLuint prog, const Scene& scene, const Camera&
     glUniform1i(glGetUniformLocation(prog, (p + "type").c_str()), static_cast<int>(l.type));
     const double len = glm::length(l.direction);  // nonzero (validated); the shader takes it unit
     set_vec3(prog, p + "direction", len > 0.0 ? l.direction / len : glm::dvec3(0.0));
-    glUniform1f(glGetUniformLocation(prog, (p + "cos_cutoff").c_str()), float(std::cos(glm::radians(l.cutoff_deg))));
+    glUniform1f(glGetUniformLocation(prog, (p + "cos_cutoff").c_str()),
+                float(std::cos(glm::radians(l.cutoff_deg))));
     glUniform1f(glGetUniformLocation(prog, (p + "spot_exponent").c_str()), float(l.spot_exponent));
     set_vec3(prog, p + "attenuation", l.attenuation);
   }

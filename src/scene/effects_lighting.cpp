@@ -9,7 +9,8 @@ namespace {
 
 bool nonzero(const rgb& c) { return c.r > 0.0 || c.g > 0.0 || c.b > 0.0; }
 
-void record(EffectSet& e, bool& flag, const char* name, bool used, bool full_shader, const std::string& why_not) {
+void record(EffectSet& e, bool& flag, const char* name, bool used, bool full_shader,
+            const std::string& why_not) {
   flag = full_shader || used;
   if (flag) e.needed.push_back(name);
   else e.skipped.push_back({name, why_not});
@@ -40,8 +41,9 @@ void decide_lighting_effects(EffectSet& e, const Scene& s, const PhongTerms& ter
   bool ambient_lit = false;  // m_a * g_a nonzero in a channel for some material
   for (const auto& o : s.objects) ambient_lit = ambient_lit || nonzero(o.material.ambient * s.ambient);
   record(e, e.scene_ambient, "scene-ambient", terms.ambient && ambient_lit, full_shader,
-         !terms.ambient ? "switched off (ambient)" : !nonzero(s.ambient) ? "scene ambient is 0"
-                                                              : "every material ambient is 0 where g_a is not");
+         !terms.ambient        ? "switched off (ambient)"
+         : !nonzero(s.ambient) ? "scene ambient is 0"
+                               : "every material ambient is 0 where g_a is not");
 
   const std::string att = attenuation_unused(s);
   record(e, e.attenuation, "attenuation", att.empty() && !s.lights.empty(), full_shader,

@@ -57,7 +57,8 @@ void read_light_caster(const ErrorSite& site, const json& j, const std::string& 
     l.type = static_cast<LightType>(read_choice(site, *t, path + ".type", type_names()));
   read_opt(site, j, path, "direction", l.direction, read_direction);
   read_opt(site, j, path, "cutoff_deg", l.cutoff_deg, read_cutoff);
-  if (const json* e = member(j, "spot_exponent")) l.spot_exponent = read_min(site, *e, path + ".spot_exponent", 0, true);
+  if (const json* e = member(j, "spot_exponent"))
+    l.spot_exponent = read_min(site, *e, path + ".spot_exponent", 0, true);
   read_opt(site, j, path, "attenuation", l.attenuation, read_attenuation);
   // Keys another type uses are accepted and kept (the viewer switches types);
   // the keys this type cannot do without are required.

@@ -40,8 +40,8 @@ const SchemaNode& schema_light() {
   return n;
 }
 const SchemaNode& schema_material() {
-  static const SchemaNode n = object_of(
-      {{"ambient", &kLeaf}, {"diffuse", &kLeaf}, {"specular", &kLeaf}, {"shininess", &kLeaf}, {"emission", &kLeaf}});
+  static const SchemaNode n = object_of({{"ambient", &kLeaf}, {"diffuse", &kLeaf}, {"specular", &kLeaf},
+                                         {"shininess", &kLeaf}, {"emission", &kLeaf}});
   return n;
 }
 const SchemaNode& schema_transform() {
@@ -70,7 +70,8 @@ const SchemaNode& schema_root() {
   static const SchemaNode objects{Kind::List, {}, &schema_object()};
   static const SchemaNode n =
       object_of({{"version", &kLeaf}, {"camera", &schema_camera()}, {"background", &kLeaf},
-                 {"ambient", &kLeaf}, {"lights", &lights}, {"objects", &objects}, {"render", &schema_render()}});
+                 {"ambient", &kLeaf}, {"lights", &lights}, {"objects", &objects},
+                 {"render", &schema_render()}});
   return n;
 }
 

@@ -34,7 +34,8 @@ static bool term_switches(UiState& ui) {
 }
 
 static bool view_selector(const Scene& scene, UiState& ui) {
-  static const char* kViews[] = {"lit image", "false colour: cos(N,L)", "false colour: cos(V,R) (Blinn: cos(N,H))",
+  static const char* kViews[] = {"lit image", "false colour: cos(N,L)",
+                                 "false colour: cos(V,R) (Blinn: cos(N,H))",
                                  "false colour: cos^a(V,R) (Blinn: cos^a(N,H))", "saturation (I > 1 marked)"};
   int v = int(ui.view);
   bool changed = ImGui::Combo("view", &v, kViews, IM_ARRAYSIZE(kViews));

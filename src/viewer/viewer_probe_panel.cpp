@@ -37,15 +37,16 @@ std::string caster_factors_text(const PhongLight& l, const PhongLightTerms& t) {
   if (l.type == LightType::Directional) ImGui::Text("directional: L = -normalize(direction), att = 1");
   if (attenuated) {
     const glm::dvec3 k = l.attenuation;
-    ImGui::TextWrapped("d = %.4f, att = 1/(k_c + k_l*d + k_q*d^2) = 1/(%g + %g*%.4f + %g*%.4f^2) = %.4g", t.distance,
-                       k.x, k.y, t.distance, k.z, t.distance, t.attenuation);
+    ImGui::TextWrapped("d = %.4f, att = 1/(k_c + k_l*d + k_q*d^2) = 1/(%g + %g*%.4f + %g*%.4f^2) = %.4g",
+                       t.distance, k.x, k.y, t.distance, k.z, t.distance, t.attenuation);
   }
   if (l.type == LightType::Spot) {
     ImGui::Text("spot axis = %s, P = %s", v3(glm::normalize(l.direction)).c_str(), v3(l.position).c_str());
     const double off_axis = glm::degrees(std::acos(std::clamp(t.spot_cos, -1.0, 1.0)));
     if (t.spot > 0 || t.spot_cos >= std::cos(glm::radians(l.cutoff_deg)))
-      ImGui::TextWrapped("spot: s = dot(-L, axis) = %.4f (%.1f deg off the axis, cutoff %.1f): s^e = %.4f^%g = %.4f",
-                         t.spot_cos, off_axis, l.cutoff_deg, t.spot_cos, l.spot_exponent, t.spot);
+      ImGui::TextWrapped(
+          "spot: s = dot(-L, axis) = %.4f (%.1f deg off the axis, cutoff %.1f): s^e = %.4f^%g = %.4f",
+          t.spot_cos, off_axis, l.cutoff_deg, t.spot_cos, l.spot_exponent, t.spot);
     else
       ImGui::TextWrapped("spot: s = %.4f (%.1f deg off the axis) is outside the %.1f deg cone: spot = 0", t.spot_cos,
                          off_axis, l.cutoff_deg);
@@ -73,13 +74,15 @@ void light_terms_text(const PhongMaterial& m, const PhongLight& l, const PhongLi
   const bool lit = (t.cos_nl > 0 || terms.ungated_specular) && has_h;
   const double spec_factor = lit ? specular_power(cos_s, m.shininess) : 0.0;
   const char* off = " (switched off)";
-  ImGui::TextWrapped("I_a = %sm_a*l_a = %s%s * %s = %s%s", ks, k.c_str(), v3(m.ambient).c_str(), v3(l.ambient).c_str(),
-                     v3(t.ambient).c_str(), terms.ambient ? "" : off);
-  ImGui::TextWrapped("I_d = %sm_d*l_d*cos(N,L) = %s%s * %s * %.4f = %s%s", ks, k.c_str(), v3(m.diffuse).c_str(),
-                     v3(l.diffuse).c_str(), std::max(t.cos_nl, 0.0), v3(t.diffuse).c_str(), terms.diffuse ? "" : off);
-  ImGui::TextWrapped("I_s = %sm_s*l_s*cos^a(%s) = %s%s * %s * %.4f^%g = %s * %.4g = %s%s", ks, blinn ? "N,H" : "V,R",
-                     k.c_str(), v3(m.specular).c_str(), v3(l.specular).c_str(), cos_s, m.shininess,
-                     v3(m.specular * l.specular).c_str(), spec_factor, v3(t.specular).c_str(), terms.specular ? "" : off);
+  ImGui::TextWrapped("I_a = %sm_a*l_a = %s%s * %s = %s%s", ks, k.c_str(), v3(m.ambient).c_str(),
+                     v3(l.ambient).c_str(), v3(t.ambient).c_str(), terms.ambient ? "" : off);
+  ImGui::TextWrapped("I_d = %sm_d*l_d*cos(N,L) = %s%s * %s * %.4f = %s%s", ks, k.c_str(),
+                     v3(m.diffuse).c_str(), v3(l.diffuse).c_str(), std::max(t.cos_nl, 0.0),
+                     v3(t.diffuse).c_str(), terms.diffuse ? "" : off);
+  ImGui::TextWrapped("I_s = %sm_s*l_s*cos^a(%s) = %s%s * %s * %.4f^%g = %s * %.4g = %s%s", ks,
+                     blinn ? "N,H" : "V,R", k.c_str(), v3(m.specular).c_str(), v3(l.specular).c_str(), cos_s,
+                     m.shininess, v3(m.specular * l.specular).c_str(), spec_factor, v3(t.specular).c_str(),
+                     terms.specular ? "" : off);
   if (!has_h) ImGui::TextDisabled("L + V = 0: no half vector, I_s = 0");
   if (!(t.cos_nl > 0)) ImGui::TextDisabled(terms.ungated_specular ? "light behind the face: ungated, I_s kept"
                                                                    : "light behind the face: I_d = I_s = 0 (gated)");

@@ -62,8 +62,8 @@ PlanarReference planar_reference(const Scene& scene, int width, int height) {
       const std::size_t i = std::size_t(y) * width + x;
       rgb I = scene.background;
       if (best_obj)
-        I = phong_shade(best_obj->material, scene.lights, scene_lighting(scene), r.origin + best_t * r.direction,
-                        best_n, cam.eye);
+        I = phong_shade(best_obj->material, scene.lights, scene_lighting(scene),
+                        r.origin + best_t * r.direction, best_n, cam.eye);
       ref.face_id[i] = best_id;
       for (int c = 0; c < 3; ++c) ref.rgb8[i * 3 + c] = to_rgb8(I[c]);
     }
