@@ -15,8 +15,12 @@ namespace pv::ui {
 // Type, direction, cone and attenuation (docs/contract.md, Light casters and shadows).
 static bool caster_controls(PhongLight& l) {
   int type = int(l.type);
-  bool changed = ImGui::Combo("type", &type, "point\0directional\0spot\0");
-  note_item("light type");
+  bool changed = false;
+  for (LightType t : {LightType::Point, LightType::Directional, LightType::Spot}) {
+    if (t != LightType::Point) ImGui::SameLine();
+    changed |= ImGui::RadioButton(light_type_name(t), &type, int(t));
+    note_item(std::string("light type/") + light_type_name(t));
+  }
   l.type = LightType(type);
   if (l.type != LightType::Point) {
     glm::dvec3 d = l.direction;

@@ -12,6 +12,7 @@
 #include "scene/scene_input.hpp"
 #include "gl/framebuffer.hpp"
 #include "render/png_write.hpp"
+#include "ui/widgets.hpp"
 #include "render/view_compare.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_json.hpp"
@@ -88,7 +89,9 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
   if (ImGui::Begin("phongview")) {
     ImGui::PushItemWidth(-150);
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) ui::material_panel(scene_, ui_);
-    if (ImGui::CollapsingHeader("Lights")) ui::light_panel(scene_, ui_, renderer_->scene_radius());
+    const bool lights_open = ImGui::CollapsingHeader("Lights");
+    ui::note_item("Lights header");
+    if (lights_open) ui::light_panel(scene_, ui_, renderer_->scene_radius());
     if (ImGui::CollapsingHeader("Terms, views, shading", ImGuiTreeNodeFlags_DefaultOpen)) ui::terms_panel(scene_, ui_);
     if (ImGui::CollapsingHeader("Normals")) ui::normals_panel(scene_, ui_);
     if (ImGui::CollapsingHeader("Stats")) {
