@@ -63,10 +63,11 @@ void read_light_caster(const ErrorSite& site, const json& j, const std::string& 
   // Keys another type uses are accepted and kept (the viewer switches types);
   // the keys this type cannot do without are required.
   const std::string name = type_names()[static_cast<std::size_t>(l.type)];
+  const std::string at = site.is_overridden(path + ".type") ? path + ".type" : path;  // blame --set's type
   if (l.type != LightType::Point && !member(j, "direction"))
-    site.fail(path, "a " + name + " light needs \"direction\": the way the light travels, e.g. [0, 0, -1]");
+    site.fail(at, "a " + name + " light needs \"direction\": the way the light travels, e.g. [0, 0, -1]");
   if (l.type == LightType::Spot && !member(j, "cutoff_deg"))
-    site.fail(path, "a spot light needs \"cutoff_deg\": the cone's half-angle in (0, 90] degrees");
+    site.fail(at, "a spot light needs \"cutoff_deg\": the cone's half-angle in (0, 90] degrees");
 }
 
 SpecularModel read_specular_model(const ErrorSite& site, const json& j, const std::string& path) {

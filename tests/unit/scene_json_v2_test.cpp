@@ -108,6 +108,9 @@ TEST(SceneJsonV2, SetReachesEveryNewKey) {
   EXPECT_EQ(s.ambient, rgb(0.3));
   EXPECT_EQ(s.render.specular_model, SpecularModel::Blinn);
   EXPECT_TRUE(s.render.shadows);
+  const InputError t = error_of(R"({"lights": [{}]})", {"lights[0].type=\"spot\""});
+  EXPECT_EQ(t.key_path, "--set lights[0].type") << "the command line made it a spot light";
+  EXPECT_NE(t.what_is_wrong.find("needs \"direction\""), std::string::npos) << t.what();
   const InputError e = error_of(R"({"lights": [{}]})", {"lights[0].cutoff_deg=91"});
   EXPECT_EQ(e.key_path, "--set lights[0].cutoff_deg");
   EXPECT_NE(e.what_is_wrong.find("must be in (0, 90], got 91"), std::string::npos) << e.what();
