@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+
+#include <nlohmann/json.hpp>
 #include <map>
 #include <sstream>
 #include <string>
@@ -128,7 +130,8 @@ TEST(SceneJson, DefaultsAreTheReadmeTable) {
     EXPECT_EQ(v.size(), 1u) << key << " missing or not one number in README's scene table";
     return v.empty() ? -1.0 : v[0];
   };
-  EXPECT_EQ(number("version"), 1);
+  // version: what a saved scene declares.
+  EXPECT_EQ(nlohmann::json::parse(scene_to_json(s, "."))["version"].get<double>(), number("version"));
   expect_vec(t, "camera.eye", s.camera.eye);
   expect_vec(t, "camera.target", s.camera.target);
   expect_vec(t, "camera.up", s.camera.up);
@@ -154,6 +157,14 @@ TEST(SceneJson, DefaultsAreTheReadmeTable) {
   expect_text(t, "render.shading", s.render.shading == ShadingFrequency::Fragment ? "fragment"
                                    : s.render.shading == ShadingFrequency::Vertex ? "vertex" : "face");
   EXPECT_EQ(s.render.msaa_samples, number("render.msaa"));
+  // Version 2's keys.
+  expect_colour(t, "ambient", s.ambient);
+  expect_text(t, "lights[i].type", s.lights[0].type == LightType::Point ? "point" : "not point");
+  EXPECT_EQ(s.lights[0].spot_exponent, number("lights[i].spot_exponent"));
+  expect_vec(t, "lights[i].attenuation", s.lights[0].attenuation);
+  expect_colour(t, "objects[i].material.emission", s.objects[0].material.emission);
+  expect_text(t, "render.specular_model", s.render.specular_model == SpecularModel::Phong ? "phong" : "blinn");
+  expect_text(t, "render.shadows", s.render.shadows ? "true" : "false");
   EXPECT_FALSE(load(R"({"objects": []})").has_camera) << "no camera key: framed automatically";
 }
 
