@@ -2,6 +2,10 @@
 // written as round(255 * clamp(I, 0, 1)) by the RGBA8 target.
 // PV_VIEW: 0 lit, 1 cos(N,L), 2 cos(V,R), 3 cos^a(V,R) of light u_view_light
 // in false colour, 4 lit with pixels where I is clamped above 1 marked magenta.
+// PV_PRIORITY: the coincident-faces pass (docs/contract.md, Visibility): only
+// fragments within a tolerance of the nearest depth (u_nearest_depth, from a
+// depth-only pass) are kept, and their depth becomes the drawing priority, so
+// the depth test lets the lowest (object, face) win among coincident surfaces.
 in vec3 v_position;
 #if PV_NORMAL_BUFFER
 uniform samplerBuffer u_face_normals;   // one unit (or zero) normal per triangle, texture unit 0
@@ -20,12 +24,31 @@ uniform int u_view_light;
 
 out vec4 frag_color;
 
+#if PV_PRIORITY
+uniform sampler2D u_nearest_depth;
+uniform float u_depth_sign;         // +1 reversed (nearer is larger), -1 classic
+uniform float u_depth_at_infinity;  // window depth = a + b / d; this is a
+uniform float u_tie_rel, u_tie_abs;
+uniform int u_priority_base;        // triangles of the objects before this one
+
+void keep_coincident_only() {
+  float nearest = texelFetch(u_nearest_depth, ivec2(gl_FragCoord.xy), 0).r;
+  float z = gl_FragCoord.z;
+  if (u_depth_sign * (z - nearest) < -(u_tie_rel * abs(z - u_depth_at_infinity) + u_tie_abs)) discard;
+  // Triangles are drawn in (object, face) order: a lower priority is a lower face.
+  gl_FragDepth = float(u_priority_base + gl_PrimitiveID + 1) / 16777215.0;
+}
+#endif
+
 // Signed false colour: -1 blue, 0 black, +1 white-yellow.
 vec3 false_colour(float v) {
   return v < 0.0 ? vec3(0.1, 0.3, 1.0) * min(-v, 1.0) : mix(vec3(0.0), vec3(1.0, 0.95, 0.6), min(v, 1.0));
 }
 
 void main() {
+#if PV_PRIORITY
+  keep_coincident_only();
+#endif
 #if PV_NORMAL_BUFFER
   vec3 v_normal = texelFetch(u_face_normals, gl_PrimitiveID).xyz;
 #endif

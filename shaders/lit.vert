@@ -12,6 +12,7 @@ uniform mat4 u_view_projection;
 uniform PhongMaterial u_material;
 uniform vec3 u_eye;
 
+invariant gl_Position;  // the depth-only and priority passes must rasterise the same depth
 out vec3 v_position;
 #if !PV_NORMAL_BUFFER
 flat out vec3 v_normal;

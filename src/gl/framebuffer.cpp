@@ -8,8 +8,9 @@
 
 namespace pv::gl {
 
-OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples, bool float_color)
-    : width_(width), height_(height), samples_(samples > 1 ? samples : 0), float_color_(float_color) {
+OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples, bool float_color, DepthFormat depth)
+    : width_(width), height_(height), samples_(samples > 1 ? samples : 0), float_color_(float_color),
+      depth_format_(depth) {
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples_ = std::min(samples_, static_cast<int>(max_samples));
@@ -22,7 +23,8 @@ OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples, b
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, width, height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.get());
   glBindRenderbuffer(GL_RENDERBUFFER, depth_.get());
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
+  const GLenum depth_format = depth == DepthFormat::Float32 ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24;
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, depth_format, width, height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("offscreen framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
@@ -50,6 +52,34 @@ void OffscreenFramebuffer::resolve() {
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
   }
+}
+
+void OffscreenFramebuffer::blit_color_to(Id target) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+}
+
+BoundDepth bound_depth() {
+  BoundDepth d;
+  GLint fb = 0, type = 0, bits = 0, samples = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fb);
+  d.framebuffer = static_cast<Id>(fb);
+  const GLenum attachment = fb == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
+  GLint object = GL_NONE;
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE,
+                                        &object);
+  if (object == GL_NONE) return d;
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE,
+                                        &type);
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  glGetIntegerv(GL_SAMPLES, &samples);
+  d.bits = bits;
+  d.samples = samples;
+  d.present = bits > 0;
+  d.format = type == GL_FLOAT ? DepthFormat::Float32 : DepthFormat::Fixed24;
+  return d;
 }
 
 template <typename T>

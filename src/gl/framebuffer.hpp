@@ -6,27 +6,44 @@
 #include <vector>
 
 #include "gl/handles.hpp"
+#include "scene/depth_precision.hpp"
 
 namespace pv::gl {
 
 class OffscreenFramebuffer {
  public:
   // samples <= 1: no multisampling. float_color: GL_RGBA32F instead of RGBA8.
-  OffscreenFramebuffer(int width, int height, int samples = 0, bool float_color = false);
+  // depth: GL_DEPTH_COMPONENT32F (what reverse-Z needs) or GL_DEPTH_COMPONENT24.
+  OffscreenFramebuffer(int width, int height, int samples = 0, bool float_color = false,
+                       DepthFormat depth = DepthFormat::Float32);
   void bind_for_drawing() const;                 // binds and sets the viewport
   std::vector<std::uint8_t> read_rgb8();         // 3 bytes per pixel, rows from the top
   std::vector<float> read_rgb_float();           // 3 floats per pixel, rows from the top
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }
+  DepthFormat depth_format() const { return depth_format_; }
+  // Copies the colour (resolving samples) into framebuffer target (0: the window's).
+  void blit_color_to(Id target);
 
  private:
   void resolve();  // multisampled -> single-sampled, before reading
   int width_, height_, samples_;
   bool float_color_;
+  DepthFormat depth_format_;
   Framebuffer fbo_, resolve_fbo_;
   Renderbuffer color_, depth_, resolve_color_;
 };
+
+// The depth buffer of the bound draw framebuffer: its format (nothing when it has
+// none, or a format other than 24-bit fixed or 32-bit float) and sample count.
+struct BoundDepth {
+  bool present = false;
+  DepthFormat format = DepthFormat::Fixed24;
+  int bits = 0, samples = 0;
+  Id framebuffer = 0;
+};
+BoundDepth bound_depth();
 
 // Reads the currently bound read framebuffer (e.g. a window's), rows from the top.
 std::vector<std::uint8_t> read_bound_rgb8(int width, int height);

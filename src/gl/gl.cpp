@@ -8,6 +8,15 @@ namespace pv::gl {
 
 bool load(GLADloadfunc loader) { return gladLoadGL(loader) != 0; }
 
+bool has_clip_control() {
+  // A 4.5 context offers it in core, which glad 3.3 does not check; Mesa lists the extension in both cases.
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  const bool core = major > 4 || (major == 4 && minor >= 5);
+  return (GLAD_GL_ARB_clip_control || core) && glad_glClipControl != nullptr;
+}
+
 std::string describe_context() {
   auto str = [](GLenum e) {
     const auto* s = reinterpret_cast<const char*>(glGetString(e));

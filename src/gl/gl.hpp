@@ -1,4 +1,4 @@
-// The one include of the glad GL 3.3 core loader, plus GL error checking.
+// The one include of the glad GL 3.3 core loader (with ARB_clip_control), plus GL error checking.
 #pragma once
 #include <glad/gl.h>
 
@@ -8,6 +8,9 @@ namespace pv::gl {
 
 // Loads GL entry points through the context's loader; returns false on failure.
 bool load(GLADloadfunc loader);
+
+// Whether glClipControl can be called: GL 4.5, or GL_ARB_clip_control (after load()).
+bool has_clip_control();
 
 // "OpenGL 3.3 core: llvmpipe (LLVM 15.0.6, 256 bits)" style description.
 std::string describe_context();

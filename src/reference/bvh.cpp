@@ -140,18 +140,26 @@ std::optional<BvhHit> TriangleBvh::intersect(const Ray& ray, double t_min, doubl
   const ShearedRay s(ray);
   const glm::dvec3 inv_d = 1.0 / ray.direction;
   std::optional<BvhHit> best;
+  // Hits within kCoincidentRelative of each other are one coincident surface
+  // (two triangulations of one plane differ by rounding): the lower (object, face)
+  // wins (docs/contract.md, Visibility). Otherwise the nearer hit wins.
   auto better = [&](std::size_t i, double t) {
-    if (!best || t < best->t) return true;
-    if (t > best->t) return false;
+    if (!best) return true;
+    const double tie = kCoincidentRelative * std::max(t, best->t);
+    if (t < best->t - tie) return true;
+    if (t > best->t + tie) return false;
     const BvhTriangle &x = tris_[i], &y = tris_[best->triangle];
-    return std::pair(x.object, x.face) < std::pair(y.object, y.face);
+    const auto kx = std::pair(x.object, x.face), ky = std::pair(y.object, y.face);
+    return kx < ky || (kx == ky && t < best->t);
   };
+  // Candidates may lie up to the tie distance behind the best hit.
+  auto limit_of = [&] { return best ? best->t * (1.0 + kCoincidentRelative) : t_max; };
   std::array<std::uint32_t, 128> stack{};
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& n = nodes_[stack[--top]];
-    const double limit = best ? best->t : t_max;
+    const double limit = std::min(limit_of(), t_max);
     if (box_entry(n.lo, n.hi, ray.origin, inv_d, t_min, limit) == INFINITY) continue;
     if (n.count > 0) {
       for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {

@@ -10,6 +10,11 @@
 
 namespace pv {
 
+// Relative gap along a ray below which two hits are one coincident surface: far
+// above double rounding of two triangulations of one plane, far below the 1e-5
+// that docs/contract.md, Visibility asks the GPU to separate.
+inline constexpr double kCoincidentRelative = 1e-9;
+
 struct BvhTriangle {
   glm::dvec3 a, b, c;        // corners, in the polygon's winding
   std::uint32_t object = 0;  // index into scene.objects
@@ -28,8 +33,9 @@ class TriangleBvh {
   TriangleBvh() = default;
   explicit TriangleBvh(std::vector<BvhTriangle> triangles);
 
-  // Nearest hit with t in [t_min, t_max]; equal t goes to the lower
-  // (object, face) so the answer does not depend on traversal order.
+  // Nearest hit with t in [t_min, t_max]; hits within kCoincidentRelative * t
+  // of each other go to the lower (object, face), so coincident surfaces follow
+  // the contract's rule and the answer does not depend on traversal order.
   std::optional<BvhHit> intersect(const Ray& ray, double t_min, double t_max) const;
 
   const std::vector<BvhTriangle>& triangles() const { return tris_; }

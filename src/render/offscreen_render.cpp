@@ -25,8 +25,8 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   context_->make_current();
   if (upload) renderer_->upload(scene);
   const int samples = scene.render.msaa_samples > 1 ? scene.render.msaa_samples : 0;
-  if (!framebuffer_ || framebuffer_->samples() != samples)
-    framebuffer_ = std::make_unique<gl::OffscreenFramebuffer>(width_, height_, samples);
+  if (!framebuffer_ || framebuffer_->samples() != samples || framebuffer_->depth_format() != depth_format_)
+    framebuffer_ = std::make_unique<gl::OffscreenFramebuffer>(width_, height_, samples, false, depth_format_);
   gl::OffscreenFramebuffer& fb = *framebuffer_;
   fb.bind_for_drawing();
   const auto t0 = clock::now();

@@ -31,11 +31,14 @@ class OffscreenSession {
   // frame up to glFinish, less the waits that stats report on their own
   // (analysis_wait_ms, program_ms, jit_ms).
   OffscreenImage render(const Scene& scene, const FrameOptions& opt = {}, bool upload = true);
+  // The depth buffer of later renders (32-bit float unless asked otherwise; the bench compares).
+  void set_depth_format(DepthFormat format) { depth_format_ = format; }
 
  private:
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<Renderer> renderer_;
   int width_, height_;
+  DepthFormat depth_format_ = DepthFormat::Float32;
   std::unique_ptr<gl::OffscreenFramebuffer> framebuffer_;  // kept between renders of the same sample count
 };
 

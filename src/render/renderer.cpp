@@ -1,6 +1,7 @@
 // The renderer's passes: lit geometry with the Phong variant the scene needs
-// (depth test and back-face culling only where the effect analysis allows), then
-// the normals overlay when it is shown.
+// (depth test and back-face culling only where the effect analysis allows; the
+// coincident-faces pass only where coplanar faces overlap), then the normals
+// overlay when it is shown. Depth is reversed-Z wherever glClipControl exists.
 #include "render/renderer.hpp"
 
 #include <chrono>
@@ -9,7 +10,9 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gl/framebuffer.hpp"
 #include "gl/gl.hpp"
+#include "lighting/phong.hpp"
 
 namespace pv::shaders {
 extern const std::string_view phong_glsl, lit_vert, lit_frag;
@@ -34,7 +37,7 @@ void set_vec3(GLuint prog, const std::string& name, const glm::dvec3& v) {
 
 }  // namespace
 
-gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view, bool normal_buffer) {
+gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view, bool normal_buffer, int priority) {
   auto b = [](bool v) { return std::string(v ? "1" : "0"); };
   return {{"PV_LIGHT_COUNT", std::to_string(e.light_count)},
           {"PV_AMBIENT", b(e.ambient)},
@@ -44,13 +47,15 @@ gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view, bool nor
           {"PV_TWO_SIDED", b(e.two_sided)},
           {"PV_SHADING", std::to_string(static_cast<int>(e.shading))},
           {"PV_NORMAL_BUFFER", b(normal_buffer)},
-          {"PV_VIEW", std::to_string(static_cast<int>(view))}};
+          {"PV_VIEW", std::to_string(static_cast<int>(view))},
+          {"PV_PRIORITY", std::to_string(priority)}};
 }
 
 Renderer::Renderer(GlLoader loader) {
   if (!gl::load(reinterpret_cast<GLADloadfunc>(loader)))
     throw GlContextError("could not load GL 3.3 core entry points");
   gl_description_ = gl::describe_context();
+  clip_control_ = gl::has_clip_control();
 }
 
 Renderer::~Renderer() = default;
@@ -92,7 +97,7 @@ void Renderer::set_state(const EffectSet& e) {
   glDisable(GL_BLEND);
   if (e.depth_test) {
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthFunc(mapping_ == DepthMapping::Reversed ? GL_GREATER : GL_LESS);
   } else {
     glDisable(GL_DEPTH_TEST);
   }
@@ -105,10 +110,33 @@ void Renderer::set_state(const EffectSet& e) {
   }
 }
 
+// Reversed-Z where the context can clip to [0, 1]; what the bound depth buffer resolves.
+void Renderer::choose_depth(const Scene& scene, const Camera& camera) {
+  const gl::BoundDepth bound = gl::bound_depth();
+  DepthReport& r = stats_.depth;
+  r = {};
+  mapping_ = wanted_mapping_ == DepthMapping::Reversed && clip_control_ ? DepthMapping::Reversed
+                                                                        : DepthMapping::Classic;
+  if (wanted_mapping_ == DepthMapping::Reversed && !clip_control_)
+    r.note = "no glClipControl (GL 4.5 or ARB_clip_control) in this context: classic mapping";
+  if (clip_control_) glClipControl(GL_LOWER_LEFT, mapping_ == DepthMapping::Reversed ? GL_ZERO_TO_ONE
+                                                                                      : GL_NEGATIVE_ONE_TO_ONE);
+  r.buffer = bound.present;
+  r.setup = {bound.format, mapping_};
+  if (bound.present && bound.format == DepthFormat::Fixed24 && mapping_ == DepthMapping::Reversed)
+    r.note = "24-bit fixed depth: reversed mapping gains nothing without a float buffer";
+  const auto [lo, hi] = visible_depth_range(camera, scene_bounds(scene));
+  if (!(lo <= hi)) return;
+  r.nearest = lo, r.farthest = hi;
+  r.nearest_resolution = depth_resolution(camera, r.setup, lo);
+  r.farthest_resolution = depth_resolution(camera, r.setup, hi);
+}
+
 void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt) {
   glViewport(0, 0, width, height);
   const double aspect = double(width) / double(height);
-  view_projection_ = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera, origin_));
+  choose_depth(scene, camera);
+  view_projection_ = glm::mat4(projection_matrix(camera, aspect, mapping_) * view_matrix(camera, origin_));
   if (geometry_job_.valid()) {
     const auto t0 = std::chrono::steady_clock::now();
     auto [facts, ms] = geometry_job_.get();
@@ -117,6 +145,19 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     stats_.analysis_wait_ms = ms_since(t0);
   }
   stats_.effects = analyze_effects(scene, opt.terms, opt.full_shader, geometry_, camera, aspect);
+  EffectSet& e = stats_.effects;
+  const gl::BoundDepth bound = gl::bound_depth();
+  std::string why_not;
+  if (!bound.present) why_not = "no depth buffer";
+  else if (bound.framebuffer == 0) why_not = "the window's own depth buffer cannot be copied";
+  else if (bound.samples > 0) why_not = "multisampled: the pass compares pixels, not samples";
+  else if (stats_.triangles >= kMaxPriorityTriangles) why_not = "too many triangles for the priority encoding";
+  if (e.coincident_priority && !why_not.empty()) {
+    e.coincident_priority = false;
+    e.coincident_reason = why_not;
+    std::erase(e.needed, std::string("coincident-faces"));
+    e.skipped.push_back({"coincident-faces", e.coincident_reason});
+  }
   set_state(stats_.effects);
   stats_.program_ms = stats_.jit_ms = 0;
   const int compiled_before = programs_.compile_count();
@@ -124,11 +165,15 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
   for (const auto& m : meshes_) program_for(m, opt);  // compile (or fetch) every variant this frame uses
   if (programs_.compile_count() != compiled_before && opt.clear) warm_up(scene, camera, opt);
   if (opt.clear) {
-    glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b), 1.0f);
-    glClearDepth(1.0);
+    // k / 255 for k = round(255 c): the driver's own float-to-unorm rounding (llvmpipe's
+    // rounds 0.3 down to 76) then cannot differ from the contract's round(255 c).
+    auto level = [](double c) { return float(to_rgb8(c)) / 255.0f; };
+    glClearColor(level(scene.background.r), level(scene.background.g), level(scene.background.b), 1.0f);
+    glClearDepth(mapping_ == DepthMapping::Reversed ? 0.0 : 1.0);
     glClear(stats_.effects.depth_test ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT);
   }
-  draw_lit(scene, camera, opt);
+  if (stats_.effects.coincident_priority) draw_coincident(scene, camera, opt, width, height);
+  else draw_lit(scene, camera, opt);
   if (stats_.effects.normals_overlay) {
     for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
       meshes_[i].ensure_face_data(scene.objects[i].mesh);
@@ -139,10 +184,10 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
   PV_GL_CHECK("Renderer::draw");
 }
 
-GLuint Renderer::program_for(const GpuMesh& mesh, const FrameOptions& opt) {
+GLuint Renderer::program_for(const GpuMesh& mesh, const FrameOptions& opt, int priority) {
   const EffectSet& e = stats_.effects;
-  const gl::ShaderVariantKey key = lit_variant_key(e, opt.view, mesh.uses_normal_buffer(e.shading));
-  if (&mesh == &meshes_.front()) stats_.variant = gl::describe_key(key);
+  const gl::ShaderVariantKey key = lit_variant_key(e, opt.view, mesh.uses_normal_buffer(e.shading), priority);
+  if (&mesh == &meshes_.front() && priority == 0) stats_.variant = gl::describe_key(key);
   const auto t0 = std::chrono::steady_clock::now();
   const GLuint prog = programs_.get(lit_source(), key);
   stats_.program_ms += ms_since(t0);
@@ -176,12 +221,37 @@ void Renderer::set_frame_uniforms(GLuint prog, const Scene& scene, const Camera&
   }
 }
 
-void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt, std::size_t max_triangles) {
+// Coincident faces: depth alone, then only fragments tied with the nearest depth,
+// the lowest (object, face) winning a depth test on priority; then the surfaces'
+// depth comes back for the overlays.
+void Renderer::draw_coincident(const Scene& scene, const Camera& camera, const FrameOptions& opt, int width,
+                               int height) {
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  draw_lit(scene, camera, opt);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  const gl::BoundDepth bound = gl::bound_depth();
+  coincident_pass_.capture_depth(bound, width, height);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glDepthFunc(GL_LESS);
+  draw_lit(scene, camera, opt, 0, 1);
+  coincident_pass_.restore_depth();
+  glDepthFunc(mapping_ == DepthMapping::Reversed ? GL_GREATER : GL_LESS);
+}
+
+void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt, std::size_t max_triangles,
+                        int priority) {
   GLuint current = 0;
+  GLint priority_base = 0;
   for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i) {
-    const GLuint prog = program_for(meshes_[i], opt);
-    if (prog != current) set_frame_uniforms(prog, scene, camera, opt);
+    const GLuint prog = program_for(meshes_[i], opt, priority);
+    if (prog != current) {
+      set_frame_uniforms(prog, scene, camera, opt);
+      if (priority) coincident_pass_.use(prog, 1, camera, mapping_);
+    }
     current = prog;
+    if (priority) glUniform1i(glGetUniformLocation(prog, "u_priority_base"), priority_base);
+    priority_base += static_cast<GLint>(meshes_[i].triangle_count());
     const PhongMaterial& m = scene.objects[i].material;
     set_vec3(prog, "u_material.ambient", m.ambient);
     set_vec3(prog, "u_material.diffuse", m.diffuse);

@@ -14,8 +14,10 @@
 
 #include "context/gl_context.hpp"
 #include "gl/program_cache.hpp"
+#include "render/coincident_pass.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/normals_overlay.hpp"
+#include "scene/depth_precision.hpp"
 #include "scene/effects.hpp"
 #include "scene/scene.hpp"
 
@@ -32,8 +34,18 @@ struct FrameOptions {
   bool clear = true;          // clear to the scene's background first
 };
 
+// What decides visibility in this frame (docs/contract.md, Visibility).
+struct DepthReport {
+  bool buffer = false;          // the bound framebuffer has a depth buffer
+  DepthSetup setup;             // its format and the mapping in use
+  std::string note;             // why the mapping is classic, when it is
+  double nearest = 0, farthest = 0;                        // view depth of the scene's box within [near, far]
+  double nearest_resolution = 0, farthest_resolution = 0;  // world units there (depth_resolution)
+};
+
 struct RenderStats {
   EffectSet effects;
+  DepthReport depth;
   std::string variant;        // the lit program's define set
   std::size_t faces = 0, triangles = 0;
   double normals_ms = 0;      // face normals, triangulation, expansion (CPU, at upload)
@@ -64,6 +76,9 @@ class Renderer {
   // Above this many faces upload() does not run the orientation analysis, so
   // nothing is culled: for a single frame the proof costs more than culling saves.
   void set_cull_proof_limit(std::size_t faces) { cull_proof_limit_ = faces; }
+  // Reversed (the default) needs glClipControl; without it draws fall back to Classic.
+  void set_depth_mapping(DepthMapping wanted) { wanted_mapping_ = wanted; }
+  bool has_clip_control() const { return clip_control_; }
   const RenderStats& stats() const { return stats_; }
   const std::string& gl_description() const { return gl_description_; }
   gl::ProgramCache& programs() { return programs_; }
@@ -76,11 +91,15 @@ class Renderer {
 
  private:
   void set_state(const EffectSet& e);
-  gl::Id program_for(const GpuMesh& mesh, const FrameOptions& opt);
+  void choose_depth(const Scene& scene, const Camera& camera);
+  void draw_coincident(const Scene& scene, const Camera& camera, const FrameOptions& opt, int width, int height);
+  gl::Id program_for(const GpuMesh& mesh, const FrameOptions& opt, int priority = 0);
   void set_frame_uniforms(gl::Id prog, const Scene& scene, const Camera& camera, const FrameOptions& opt);
   void warm_up(const Scene& scene, const Camera& camera, const FrameOptions& opt);
   // max_triangles: 0 draws everything; otherwise that many triangles of the first mesh.
-  void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt, std::size_t max_triangles = 0);
+  // priority: 0 the lit pass, 1 the coincident-faces pass.
+  void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt, std::size_t max_triangles = 0,
+                int priority = 0);
 
   std::string gl_description_;
   gl::ProgramCache programs_;
@@ -95,11 +114,15 @@ class Renderer {
   glm::mat4 view_projection_{1.0f};
   RenderStats stats_;
   NormalsOverlay normals_overlay_;
+  CoincidentPass coincident_pass_;
+  bool clip_control_ = false;
+  DepthMapping wanted_mapping_ = DepthMapping::Reversed, mapping_ = DepthMapping::Classic;
 };
 
 // The lit program's define set for an effect set (also shown by --stats).
 // normal_buffer: the mesh is indexed and its normals come from a buffer texture.
+// priority: 1 for the coincident-faces pass.
 gl::ShaderVariantKey lit_variant_key(const EffectSet& effects, ViewMode view = ViewMode::Lit,
-                                     bool normal_buffer = false);
+                                     bool normal_buffer = false, int priority = 0);
 
 }  // namespace pv

@@ -24,8 +24,25 @@ glm::dmat4 view_matrix(const Camera& cam, const glm::dvec3& origin) {
   return glm::lookAtRH(cam.eye - origin, cam.target - origin, cam.up);
 }
 
-glm::dmat4 projection_matrix(const Camera& cam, double aspect) {
-  return glm::perspectiveRH_NO(glm::radians(cam.fov_y_deg), aspect, cam.near_plane, cam.far_plane);
+glm::dmat4 projection_matrix(const Camera& cam, double aspect, DepthMapping mapping) {
+  if (mapping == DepthMapping::Classic)
+    return glm::perspectiveRH_NO(glm::radians(cam.fov_y_deg), aspect, cam.near_plane, cam.far_plane);
+  // Clip (x, y) as glm::perspective; clip w = d = -z_eye; clip z = n(f - d) / (f - n), so
+  // z / w is 1 at d = n and 0 at d = f (ZERO_TO_ONE: window depth = z / w).
+  const double n = cam.near_plane, f = cam.far_plane;
+  const double t = std::tan(glm::radians(cam.fov_y_deg) * 0.5);
+  glm::dmat4 p(0.0);  // column-major: p[column][row]
+  p[0][0] = 1.0 / (aspect * t);
+  p[1][1] = 1.0 / t;
+  p[2][2] = n / (f - n);       // z_clip = n z_eye / (f - n) + n f / (f - n)
+  p[3][2] = n * f / (f - n);
+  p[2][3] = -1.0;              // w_clip = -z_eye
+  return p;
+}
+
+double window_depth(const Camera& cam, DepthMapping mapping, double d) {
+  const double n = cam.near_plane, f = cam.far_plane;
+  return mapping == DepthMapping::Classic ? f * (d - n) / (d * (f - n)) : n * (f - d) / (d * (f - n));
 }
 
 Camera frame_bounds(const Bounds& b, double fov_y_deg) {

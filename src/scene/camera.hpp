@@ -21,10 +21,20 @@ struct Camera {
 // x from the left, y from the top, sample at (x + 0.5, y + 0.5).
 Ray pixel_ray(const Camera& cam, int width, int height, double x, double y);
 
+// How view depth d in [near, far] becomes window depth (docs/contract.md, Visibility).
+// Classic: glm::perspective's mapping, clip z in [-w, w], window depth f(d - n) / (d(f - n)),
+// near -> 0, far -> 1, tested with GL_LESS. Reversed: for glClipControl(GL_LOWER_LEFT,
+// GL_ZERO_TO_ONE), window depth n(f - d) / (d(f - n)), near -> 1, far -> 0, tested with GL_GREATER:
+// a float depth buffer then resolves every distance to about the same relative precision.
+enum class DepthMapping { Classic, Reversed };
+
 // Right-handed view and projection matrices (as glm::lookAt / glm::perspective),
 // with the eye and target taken relative to origin.
 glm::dmat4 view_matrix(const Camera& cam, const glm::dvec3& origin);
-glm::dmat4 projection_matrix(const Camera& cam, double aspect);
+glm::dmat4 projection_matrix(const Camera& cam, double aspect, DepthMapping mapping = DepthMapping::Classic);
+
+// Window depth in [0, 1] of view depth d under a mapping (the formulas above, in double).
+double window_depth(const Camera& cam, DepthMapping mapping, double d);
 
 // A camera looking down -Z at the bounding box, the whole box in view.
 Camera frame_bounds(const Bounds& b, double fov_y_deg = 45.0);

@@ -54,6 +54,24 @@ static void decide_depth(EffectSet& e, const Scene& s, const GeometryFacts& g, b
   }
 }
 
+// Coincident faces need their own pass only where the analysis found coplanar overlaps.
+static void decide_coincident(EffectSet& e, const Scene& s, const GeometryFacts& g) {
+  if (!e.depth_test) e.coincident_reason = "no depth test";
+  else if (g.meshes.size() != s.objects.size())
+    e.coincident_reason = g.not_analysed.empty() ? "no geometry analysed" : g.not_analysed;
+  else if (!g.coincident.any()) e.coincident_reason = "no coplanar overlapping faces";
+  else if (g.triangles >= kMaxPriorityTriangles)
+    e.coincident_reason = std::to_string(g.triangles) + " triangles: too many for the priority encoding";
+  else e.coincident_priority = true;
+  if (!e.coincident_priority) {
+    e.skipped.push_back({"coincident-faces", e.coincident_reason});
+    return;
+  }
+  e.coincident_reason = std::to_string(g.coincident.pairs) + " coplanar overlapping triangle pairs (" +
+                        describe_object_pairs(s, g.coincident) + "): the object listed first wins, then the lower face";
+  e.needed.push_back("coincident-faces");
+}
+
 EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_shader, const GeometryFacts& geometry,
                           const Camera& camera, double aspect) {
   EffectSet e;
@@ -82,6 +100,7 @@ EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_sha
   if (e.normals_overlay) e.needed.push_back("normals-overlay");
   else e.skipped.push_back({"normals-overlay", "not shown"});
   decide_depth(e, s, geometry, full_shader);
+  decide_coincident(e, s, geometry);
   const CullDecision c = full_shader ? CullDecision{false, "full shader"} : decide_culling(s, geometry, camera, aspect);
   e.cull_back_faces = c.cull;
   e.cull_reason = c.reason;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/coincident_faces.hpp"
 #include "scene/material.hpp"
 #include "scene/scene.hpp"
 
@@ -26,8 +27,14 @@ struct MeshFacts {
 
 struct GeometryFacts {
   std::vector<MeshFacts> meshes;  // one per scene object, in order
+  CoincidentFaces coincident;     // coplanar overlapping faces (docs/contract.md, Visibility)
+  std::size_t triangles = 0;      // drawn triangles over every object
   std::string not_analysed;       // when meshes is empty on purpose: why
 };
+
+// The coincident-faces pass encodes a priority per triangle in 32-bit float depth:
+// exact and distinct below this many triangles.
+inline constexpr std::size_t kMaxPriorityTriangles = std::size_t{1} << 22;
 GeometryFacts analyze_geometry(const Scene& scene);
 
 struct EffectSet {
@@ -40,6 +47,8 @@ struct EffectSet {
   int msaa_samples = 0;
   bool depth_test = true;
   std::string depth_reason;             // why the depth buffer is (not) used
+  bool coincident_priority = false;     // simulate the first-listed-wins rule for coincident faces
+  std::string coincident_reason;
   bool cull_back_faces = false;
   std::string cull_reason;              // why culling is (not) safe
   std::vector<std::string> needed;      // names of the effects simulated

@@ -35,6 +35,7 @@ GeometryFacts analyze_geometry(const Scene& scene) {
     m.bounds = mesh_bounds(o.mesh);
     g.meshes.push_back(m);
   }
+  g.coincident = find_coincident_faces(scene, &g.triangles);
   return g;
 }
 

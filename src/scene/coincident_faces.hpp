@@ -1,0 +1,37 @@
+// Finding exactly coincident surfaces: coplanar faces whose interiors overlap.
+// Where there are none, the depth test alone decides visibility; where there are,
+// the renderer simulates the tie-break of docs/contract.md, Visibility. No GL here.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace pv {
+
+struct FaceRef {
+  std::uint32_t object = 0, face = 0;
+  auto operator<=>(const FaceRef&) const = default;
+};
+
+struct CoincidentFaces {
+  std::size_t pairs = 0;                                   // overlapping coplanar triangle pairs of different faces
+  std::vector<std::pair<FaceRef, FaceRef>> examples;       // the first few, lower face first
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> object_pairs;  // distinct (a <= b), sorted
+  bool any() const { return pairs > 0; }
+};
+
+// Two drawn triangles count as coincident when they lie in one plane (normals
+// within about 1e-6 rad, every vertex within 1e-12 of the largest coordinate
+// magnitude from the other's plane) and their interiors overlap by more than
+// 1e-9 of their size (triangles that only share an edge do not). Cost: a sort of
+// the triangles by plane, then a sweep over the triangles of each plane.
+// triangles, when given, receives the number of drawn (non-degenerate) triangles.
+CoincidentFaces find_coincident_faces(const Scene& scene, std::size_t* triangles = nullptr);
+
+// "objects 0 (floor) and 1 (decal)" style list of the object pairs.
+std::string describe_object_pairs(const Scene& scene, const CoincidentFaces& c, std::size_t max_pairs = 4);
+
+}  // namespace pv
