@@ -42,6 +42,20 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
       {"depth_reason", s.effects.depth_reason},
       {"cull_back_faces", s.effects.cull_back_faces},
       {"cull_reason", s.effects.cull_reason},
+      {"coincident_faces", s.effects.coincident_priority},
+      {"coincident_reason", s.effects.coincident_reason},
+      // docs/contract.md, Visibility: the depth buffer, its mapping and what it resolves in world units.
+      {"depth",
+       {{"buffer", s.depth.buffer},
+        {"format", s.depth.setup.format == DepthFormat::Float32 ? "float32" : "fixed24"},
+        {"mapping", s.depth.setup.mapping == DepthMapping::Reversed ? "reversed" : "classic"},
+        {"summary", depth_summary(s.depth)},
+        {"note", s.depth.note},
+        {"nearest", s.depth.nearest},
+        {"farthest", s.depth.farthest},
+        {"nearest_resolution", s.depth.nearest_resolution},
+        {"farthest_resolution", s.depth.farthest_resolution},
+        {"warnings", s.depth.warnings}}},
       {"faces", s.faces},
       {"triangles", s.triangles},
       {"programs_compiled", s.programs_compiled},
@@ -81,6 +95,7 @@ int run_render(const Args& args) {
     throw InputError(*out, "", "cannot write the PNG (" + std::string(e.what()) + ")");
   }
   const auto t3 = clock::now();
+  for (const auto& w : img.stats.depth.warnings) std::fprintf(stderr, "phongview: warning: %s\n", w.c_str());
   if (cli.flag("--stats")) {
     const CommandTimings t{ms_between(t0, t1), ms_between(t1, t1b), ms_between(t2, t3), ms_between(t0, t3)};
     std::printf("%s\n", stats_json(img, t).dump(2).c_str());

@@ -111,7 +111,7 @@ void Renderer::set_state(const EffectSet& e) {
 }
 
 // Reversed-Z where the context can clip to [0, 1]; what the bound depth buffer resolves.
-void Renderer::choose_depth(const Scene& scene, const Camera& camera) {
+void Renderer::choose_depth() {
   const gl::BoundDepth bound = gl::bound_depth();
   DepthReport& r = stats_.depth;
   r = {};
@@ -125,17 +125,12 @@ void Renderer::choose_depth(const Scene& scene, const Camera& camera) {
   r.setup = {bound.format, mapping_};
   if (bound.present && bound.format == DepthFormat::Fixed24 && mapping_ == DepthMapping::Reversed)
     r.note = "24-bit fixed depth: reversed mapping gains nothing without a float buffer";
-  const auto [lo, hi] = visible_depth_range(camera, scene_bounds(scene));
-  if (!(lo <= hi)) return;
-  r.nearest = lo, r.farthest = hi;
-  r.nearest_resolution = depth_resolution(camera, r.setup, lo);
-  r.farthest_resolution = depth_resolution(camera, r.setup, hi);
 }
 
 void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt) {
   glViewport(0, 0, width, height);
   const double aspect = double(width) / double(height);
-  choose_depth(scene, camera);
+  choose_depth();
   view_projection_ = glm::mat4(projection_matrix(camera, aspect, mapping_) * view_matrix(camera, origin_));
   if (geometry_job_.valid()) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -145,6 +140,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     stats_.analysis_wait_ms = ms_since(t0);
   }
   stats_.effects = analyze_effects(scene, opt.terms, opt.full_shader, geometry_, camera, aspect);
+  fill_depth_report(stats_.depth, scene, camera, geometry_.coincident.close_pairs);
   EffectSet& e = stats_.effects;
   const gl::BoundDepth bound = gl::bound_depth();
   std::string why_not;

@@ -34,15 +34,6 @@ struct FrameOptions {
   bool clear = true;          // clear to the scene's background first
 };
 
-// What decides visibility in this frame (docs/contract.md, Visibility).
-struct DepthReport {
-  bool buffer = false;          // the bound framebuffer has a depth buffer
-  DepthSetup setup;             // its format and the mapping in use
-  std::string note;             // why the mapping is classic, when it is
-  double nearest = 0, farthest = 0;                        // view depth of the scene's box within [near, far]
-  double nearest_resolution = 0, farthest_resolution = 0;  // world units there (depth_resolution)
-};
-
 struct RenderStats {
   EffectSet effects;
   DepthReport depth;
@@ -91,7 +82,7 @@ class Renderer {
 
  private:
   void set_state(const EffectSet& e);
-  void choose_depth(const Scene& scene, const Camera& camera);
+  void choose_depth();
   void draw_coincident(const Scene& scene, const Camera& camera, const FrameOptions& opt, int width, int height);
   gl::Id program_for(const GpuMesh& mesh, const FrameOptions& opt, int priority = 0);
   void set_frame_uniforms(gl::Id prog, const Scene& scene, const Camera& camera, const FrameOptions& opt);

@@ -124,7 +124,71 @@ void sweep_plane(const std::vector<PlaneTriangle>& tris, std::span<const std::si
   }
 }
 
+struct ObjectPlane {
+  std::uint32_t object = 0;
+  glm::dvec3 n{0.0};
+  double d = 0;
+  Bounds box;
+  std::array<std::int64_t, 3> coarse;  // n quantized to 2^-10
+};
+
+// Each object's triangles merged into its distinct planes (a tessellated floor is one plane).
+std::vector<ObjectPlane> object_planes(const std::vector<PlaneTriangle>& tris, double tol) {
+  std::vector<std::size_t> order(tris.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) {
+    const auto& a = tris[l];
+    const auto& b = tris[r];
+    if (a.face.object != b.face.object) return a.face.object < b.face.object;
+    return a.key != b.key ? a.key < b.key : a.d < b.d;
+  });
+  std::vector<ObjectPlane> planes;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const PlaneTriangle& t = tris[order[k]];
+    const PlaneTriangle* prev = k ? &tris[order[k - 1]] : nullptr;
+    if (!prev || prev->face.object != t.face.object || prev->key != t.key || t.d - prev->d > tol) {
+      ObjectPlane p;
+      p.object = t.face.object;
+      p.n = t.n;
+      p.d = t.d;
+      for (int c = 0; c < 3; ++c) p.coarse[c] = std::llround(t.n[c] * 1024.0);
+      planes.push_back(p);
+    }
+    for (const auto& q : t.p) planes.back().box.add(q);
+  }
+  return planes;
+}
+
+std::vector<ClosePair> close_pairs_of(const std::vector<PlaneTriangle>& tris, double max_abs) {
+  const double tol = 1e-12 * max_abs, max_gap = 1e-2 * max_abs;
+  std::vector<ObjectPlane> planes = object_planes(tris, tol);
+  std::sort(planes.begin(), planes.end(), [](const ObjectPlane& l, const ObjectPlane& r) {
+    return l.coarse != r.coarse ? l.coarse < r.coarse : l.d < r.d;
+  });
+  std::vector<ClosePair> out;
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    for (std::size_t j = i + 1; j < planes.size() && planes[j].coarse == planes[i].coarse; ++j) {
+      const ObjectPlane &p = planes[i], &q = planes[j];
+      const double gap = q.d - p.d;
+      if (gap > max_gap) break;
+      if (p.object == q.object || gap <= tol) continue;
+      const glm::dvec3 lo = glm::max(p.box.lo, q.box.lo) - gap, hi = glm::min(p.box.hi, q.box.hi) + gap;
+      if (lo.x >= hi.x || lo.y >= hi.y || lo.z >= hi.z) continue;
+      ClosePair c{std::min(p.object, q.object), std::max(p.object, q.object), gap, (lo + hi) * 0.5};
+      auto it = std::find_if(out.begin(), out.end(), [&](const ClosePair& e) { return e.a == c.a && e.b == c.b; });
+      if (it == out.end()) out.push_back(c);
+      else if (gap < it->gap) *it = c;
+    }
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<ClosePair> find_close_pairs(const Scene& scene) {
+  double max_abs = 0;
+  return close_pairs_of(plane_triangles(scene, max_abs), max_abs);
+}
 
 CoincidentFaces find_coincident_faces(const Scene& scene, std::size_t* triangles) {
   CoincidentFaces out;
@@ -146,6 +210,7 @@ CoincidentFaces find_coincident_faces(const Scene& scene, std::size_t* triangles
     begin = end;
   }
   std::sort(out.object_pairs.begin(), out.object_pairs.end());
+  out.close_pairs = close_pairs_of(tris, max_abs);
   return out;
 }
 

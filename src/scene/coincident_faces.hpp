@@ -16,10 +16,19 @@ struct FaceRef {
   auto operator<=>(const FaceRef&) const = default;
 };
 
+// Near-parallel planes of two objects that overlap (bounding boxes) a small gap apart:
+// the pair with the smallest gap per object pair.
+struct ClosePair {
+  std::uint32_t a = 0, b = 0;  // objects, a < b
+  double gap = 0;              // along the normal, world units
+  glm::dvec3 point{0.0};       // the middle of where their boxes overlap
+};
+
 struct CoincidentFaces {
   std::size_t pairs = 0;                                   // overlapping coplanar triangle pairs of different faces
   std::vector<std::pair<FaceRef, FaceRef>> examples;       // the first few, lower face first
   std::vector<std::pair<std::uint32_t, std::uint32_t>> object_pairs;  // distinct (a <= b), sorted
+  std::vector<ClosePair> close_pairs;  // not coincident, but closer than 1e-2 of the scene's size
   bool any() const { return pairs > 0; }
 };
 
@@ -30,6 +39,10 @@ struct CoincidentFaces {
 // the triangles by plane, then a sweep over the triangles of each plane.
 // triangles, when given, receives the number of drawn (non-degenerate) triangles.
 CoincidentFaces find_coincident_faces(const Scene& scene, std::size_t* triangles = nullptr);
+
+// Near-parallel (normals within about 1e-3 rad) planes of different objects with overlapping boxes,
+// less than 1e-2 of the largest coordinate magnitude apart. Found on the distinct planes of each object.
+std::vector<ClosePair> find_close_pairs(const Scene& scene);
 
 // "objects 0 (floor) and 1 (decal)" style list of the object pairs.
 std::string describe_object_pairs(const Scene& scene, const CoincidentFaces& c, std::size_t max_pairs = 4);

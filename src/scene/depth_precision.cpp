@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/geometric.hpp>
 
@@ -36,6 +37,43 @@ std::pair<double, double> visible_depth_range(const Camera& cam, const Bounds& b
     hi = std::max(hi, d);
   }
   return {std::max(lo, cam.near_plane), std::min(hi, cam.far_plane)};
+}
+
+static std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+void fill_depth_report(DepthReport& r, const Scene& scene, const Camera& cam, const std::vector<ClosePair>& close) {
+  const auto [lo, hi] = visible_depth_range(cam, scene_bounds(scene));
+  if (!(lo <= hi)) return;
+  r.nearest = lo, r.farthest = hi;
+  r.nearest_resolution = depth_resolution(cam, r.setup, lo);
+  r.farthest_resolution = depth_resolution(cam, r.setup, hi);
+  const glm::dvec3 fwd = glm::normalize(cam.target - cam.eye);
+  for (const ClosePair& c : close) {
+    const double d = glm::dot(c.point - cam.eye, fwd);
+    if (!(d >= cam.near_plane && d <= cam.far_plane)) continue;
+    const double res = depth_resolution(cam, r.setup, d);
+    if (c.gap >= res && c.gap >= 1e-5 * d) continue;
+    auto name = [&](std::uint32_t o) { return std::to_string(o) + " (" + scene.objects.at(o).name + ")"; };
+    r.warnings.push_back("objects " + name(c.a) + " and " + name(c.b) + ": near-parallel faces " + num(c.gap) +
+                         " apart at depth " + num(d) + ", below " +
+                         (c.gap < res ? "the depth resolution " + num(res) + " there"
+                                      : "1e-5 of their distance (the contract's limit)") +
+                         ": the nearer one may be drawn behind");
+  }
+}
+
+std::string depth_summary(const DepthReport& r) {
+  if (!r.buffer) return "no depth buffer";
+  std::string s = describe_depth(r.setup);
+  if (r.nearest > 0)
+    s += ": resolves " + num(r.nearest_resolution) + " at depth " + num(r.nearest) + ", " +
+         num(r.farthest_resolution) + " at " + num(r.farthest);
+  if (!r.note.empty()) s += " (" + r.note + ")";
+  return s;
 }
 
 }  // namespace pv

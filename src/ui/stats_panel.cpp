@@ -1,4 +1,4 @@
-// Stats panel: frame-time plot, faces and triangles, shader variant, skipped effects, GL.
+// Stats panel: frame-time plot, faces and triangles, shader variant, depth precision, skipped effects, GL.
 #include <algorithm>
 
 #include <imgui.h>
@@ -21,6 +21,10 @@ void stats_panel(const StatsView& view, UiState& ui) {
   ImGui::Text("programs compiled: %d", s.programs_compiled);
   ImGui::TextWrapped("back-face culling: %s (%s)", s.effects.cull_back_faces ? "on" : "off",
                      s.effects.cull_reason.c_str());
+  ImGui::TextWrapped("depth: %s", depth_summary(s.depth).c_str());
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.7f, 0.2f, 1.0f));
+  for (const auto& w : s.depth.warnings) ImGui::TextWrapped("warning: %s", w.c_str());
+  ImGui::PopStyleColor();
   if (s.effects.skipped.empty()) ImGui::TextDisabled("nothing skipped");
   for (const auto& k : s.effects.skipped) ImGui::TextWrapped("skipped %s: %s", k.effect.c_str(), k.reason.c_str());
   ImGui::TextWrapped("backend %s; %s", view.backend.c_str(), view.gl_description.c_str());
