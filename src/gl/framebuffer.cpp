@@ -61,6 +61,12 @@ void OffscreenFramebuffer::blit_color_to(Id target) {
   glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 
+Id bound_draw_framebuffer() {
+  GLint fb = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fb);
+  return static_cast<Id>(fb);
+}
+
 BoundDepth bound_depth() {
   BoundDepth d;
   GLint fb = 0, type = 0, bits = 0, samples = 0;

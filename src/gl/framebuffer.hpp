@@ -44,6 +44,8 @@ struct BoundDepth {
   Id framebuffer = 0;
 };
 BoundDepth bound_depth();
+// The framebuffer bound for drawing (0: the window's).
+Id bound_draw_framebuffer();
 
 // Reads the currently bound read framebuffer (e.g. a window's), rows from the top.
 std::vector<std::uint8_t> read_bound_rgb8(int width, int height);

@@ -34,6 +34,7 @@ ViewerCore::ViewerCore(GlLoader loader, Scene scene, std::string backend_name)
 }
 
 ViewerCore::~ViewerCore() {
+  scene_fb_.reset();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext();
 }
@@ -152,6 +153,18 @@ void ViewerCore::capture(int fb_w, int fb_h, bool with_ui) {
   }
 }
 
+void ViewerCore::draw_scene(int fb_w, int fb_h, const FrameOptions& opt) {
+  const gl::Id target = gl::bound_draw_framebuffer();
+  const int samples = scene_.render.msaa_samples > 1 ? scene_.render.msaa_samples : 0;
+  if (!scene_fb_ || scene_fb_->width() != fb_w || scene_fb_->height() != fb_h || scene_fb_samples_ != samples) {
+    scene_fb_ = std::make_unique<gl::OffscreenFramebuffer>(fb_w, fb_h, samples);
+    scene_fb_samples_ = samples;
+  }
+  scene_fb_->bind_for_drawing();
+  renderer_->draw(scene_, scene_.camera, fb_w, fb_h, opt);
+  scene_fb_->blit_color_to(target);  // leaves target bound; overlays and UI draw there without depth
+}
+
 void ViewerCore::frame(int fb_w, int fb_h) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
@@ -167,7 +180,7 @@ void ViewerCore::frame(int fb_w, int fb_h) {
   opt.terms = effective_terms(ui_);
   opt.view = ui_.view;
   opt.view_light = std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1));
-  renderer_->draw(scene_, scene_.camera, fb_w, fb_h, opt);
+  draw_scene(fb_w, fb_h, opt);
   update_probe(fb_w, fb_h);
   draw_overlays();
   if (capture_mode_ == 1) capture(fb_w, fb_h, false);

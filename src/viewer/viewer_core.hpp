@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gl/framebuffer.hpp"
 #include "reference/probe.hpp"
 #include "render/probe_pass.hpp"
 #include "render/renderer.hpp"
@@ -62,6 +63,7 @@ class ViewerCore {
   void draw_panels(int fb_w, int fb_h);
   void handle_requests();
   void update_probe(int fb_w, int fb_h);
+  void draw_scene(int fb_w, int fb_h, const FrameOptions& opt);
   void draw_overlays();
   void probe_labels(float scale_x, float scale_y);
   void probe_panel();
@@ -76,6 +78,10 @@ class ViewerCore {
   UiState ui_;
   std::string backend_, title_;
   std::unique_ptr<Renderer> renderer_;
+  // The scene pass draws here (32-bit float depth for reverse-Z, the scene's samples),
+  // then its colour goes to the bound framebuffer, whose own depth buffer may be 24-bit.
+  std::unique_ptr<gl::OffscreenFramebuffer> scene_fb_;
+  int scene_fb_samples_ = -1;  // asked for (the framebuffer may clamp it)
   std::unique_ptr<SceneRaycaster> raycaster_;
   LinePass lines_;
   std::optional<ViewerProbe> probe_;
