@@ -8,6 +8,7 @@
 #include "report/normals_report.hpp"
 #include "report/report_writer.hpp"
 #include "report/shading_report.hpp"
+#include "report/visibility_report.hpp"
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
 #include "context/gl_context.hpp"
@@ -49,6 +50,8 @@ int run_bench(const Args& args) {
     report.shading = std::move(s.rows);
     report.gl = s.gl_description + " (" + s.backend + ")";
     report.notes = std::move(s.notes);
+    std::fprintf(stderr, "phongview bench: visibility...\n");
+    report.visibility = run_visibility_bench(cfg);
   } catch (const GlContextError& e) {
     report.gl = std::string("no GL context: ") + e.what();
     std::fprintf(stderr, "phongview: error: shading part skipped, %s\n", e.what());

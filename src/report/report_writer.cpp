@@ -74,6 +74,15 @@ void shading_table(std::ostringstream& o, const BenchReport& r) {
   }
 }
 
+void visibility_table(std::ostringstream& o, const BenchReport& r) {
+  o << "\n| scene | depth | frame ms median [min–max] | wrong-face pixels | max levels | |\n|---|---|---|---|---|---|\n";
+  for (const auto& x : r.visibility) {
+    o << "| " << x.input << " | " << x.config << " | " << time_cell(x, 1e6, "%.2f") << " | "
+      << fmt("%.2f%%", 100.0 * x.share_above_1) << " | " << fmt("%.0f", x.err_max) << " | "
+      << (x.note.empty() ? (x.dominated ? "dominated" : "**Pareto**") : x.note) << " |\n";
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& bench_csv_columns() {
@@ -87,7 +96,7 @@ std::string bench_csv(const BenchReport& r) {
   std::ostringstream o;
   for (std::size_t i = 0; i < bench_csv_columns().size(); ++i) o << (i ? "," : "") << bench_csv_columns()[i];
   o << '\n';
-  for (const auto* rows : {&r.normals, &r.shading})
+  for (const auto* rows : {&r.normals, &r.shading, &r.visibility})
     for (const auto& x : *rows) {
       const bool normals = x.part == "normals";
       o << x.part << ',' << x.config << ',' << x.input << ',' << x.samples << ',' << fmt("%.6g", x.time_ns) << ','
@@ -118,12 +127,19 @@ std::string bench_markdown(const BenchReport& r) {
        "sphere is compared on object interiors, because its faces are only a pixel or two wide.\n";
   if (r.shading.empty()) o << "\nNot measured: " << r.gl << "\n";
   else shading_table(o, r);
+  o << "\n## Visibility\n\nTwo squares tilted 35 degrees, the smaller one in front by 1e-4 of the distance d "
+       "(near 1e-3, far 4d), and two coincident squares (the one listed first must win). Wrong-face pixels: "
+       "face-interior pixels more than 1 level off the reference renderer (the two faces differ by far more). "
+       "Frame time as above; the coincident pass (depth-only pass, depth copy, priority pass) runs only "
+       "where coplanar faces overlap.\n";
+  if (r.visibility.empty()) o << "\nNot measured: " << r.gl << "\n";
+  else visibility_table(o, r);
   std::set<std::string> seen;
   for (const auto& n : r.notes)
     if (seen.insert(n).second) o << "\nNote: " << n << "\n";
   o << "\n## Columns of accuracy.csv\n\n";
   for (const auto& c : bench_csv_columns()) o << '`' << c << "` ";
-  o << "\n\npart = normals | shading; time in ns (per face, or per frame) with the fastest and slowest run; "
+  o << "\n\npart = normals | shading | visibility (share_above_1: wrong-face pixels); time in ns (per face, or per frame) with the fastest and slowest run; "
        "errors in radians (normals) or 8-bit levels (shading: median/p99/max over interior pixels of the "
        "worst channel, RMSE over channels; err_rms_float: the same RMSE from a float read-back, which shows errors below one level; 0 for normals); dominated = 1 when another configuration of the same input "
        "is no slower and no less accurate.\n";

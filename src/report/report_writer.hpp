@@ -12,7 +12,7 @@ struct BenchReport {
   std::string machine;       // CPU model and cores
   std::string gl;            // the GL context timed (or why there was none)
   double seconds = 0;        // wall time of the whole run
-  std::vector<BenchRow> normals, shading;
+  std::vector<BenchRow> normals, shading, visibility;
   std::vector<std::string> notes;
 };
 

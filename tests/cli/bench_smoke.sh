@@ -24,7 +24,7 @@ awk -F, -v cols=18 '
   function num(s) { return s ~ /^-?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?$/ }
   NR == 1 { next }
   NF != cols { print "row " NR ": " NF " fields"; bad = 1; next }
-  $1 != "normals" && $1 != "shading" { print "row " NR ": part " $1; bad = 1 }
+  $1 != "normals" && $1 != "shading" && $1 != "visibility" { print "row " NR ": part " $1; bad = 1 }
   { parts[$1]++ }
   !num($4) || $4 <= 0 { print "row " NR ": samples " $4; bad = 1 }
   { for (i = 5; i <= 7; i++) if (!num($i) || $i <= 0) { print "row " NR ": time column " i " = " $i; bad = 1 } }
@@ -33,7 +33,11 @@ awk -F, -v cols=18 '
   $13 != "rad" && $13 != "levels" { print "row " NR ": unit " $13; bad = 1 }
   !num($14) || $14 < 0 || $14 > 1 { print "row " NR ": share " $14; bad = 1 }
   !num($15) || !num($16) || ($17 != 0 && $17 != 1) { print "row " NR ": counts"; bad = 1 }
+  $1 == "visibility" && $2 == "float32 reversed" && $14 != 0 { print "row " NR ": reverse-Z drew a wrong face"; bad = 1 }
+  $1 == "visibility" && $2 == "fixed24 classic" && $3 == "gap 1e-4 at d=10000" && $14 == 0 {
+    print "row " NR ": 24-bit classic resolved a gap it cannot"; bad = 1 }
   END {
+    if (parts["visibility"] < 18) { print "fewer than 18 visibility rows"; bad = 1 }
     if (parts["normals"] < 5) { print "fewer than 5 normals rows"; bad = 1 }
     if (parts["shading"] < 6) { print "fewer than 6 shading rows"; bad = 1 }
     exit bad
