@@ -128,9 +128,10 @@ std::string bench_markdown(const BenchReport& r) {
   if (r.shading.empty()) o << "\nNot measured: " << r.gl << "\n";
   else shading_table(o, r);
   o << "\n## Visibility\n\nTwo squares tilted 35 degrees, the smaller one in front by 1e-4 of the distance d "
-       "(near 1e-3, far 4d), and two coincident squares (the one listed first must win). Wrong-face pixels: "
+       "(near 1e-3, far 4d), the issue's case, and two coincident squares (the one listed first must win). Wrong-face pixels: "
        "face-interior pixels more than 1 level off the reference renderer (the two faces differ by far more). "
-       "Frame time as above; the coincident pass (depth-only pass, depth copy, priority pass) runs only "
+       "Below the resolution of a buffer, which face wins is decided by rounding, so the share of wrong pixels "
+       "varies from scene to scene (0 to all of the front square). Frame time as above; the coincident pass (depth-only pass, depth copy, priority pass) runs only "
        "where coplanar faces overlap.\n";
   if (r.visibility.empty()) o << "\nNot measured: " << r.gl << "\n";
   else visibility_table(o, r);

@@ -37,7 +37,7 @@ awk -F, -v cols=18 '
   $1 == "visibility" && $2 == "fixed24 classic" && $3 == "gap 1e-4 at d=10000" && $14 == 0 {
     print "row " NR ": 24-bit classic resolved a gap it cannot"; bad = 1 }
   END {
-    if (parts["visibility"] < 18) { print "fewer than 18 visibility rows"; bad = 1 }
+    if (parts["visibility"] < 21) { print "fewer than 21 visibility rows"; bad = 1 }
     if (parts["normals"] < 5) { print "fewer than 5 normals rows"; bad = 1 }
     if (parts["shading"] < 6) { print "fewer than 6 shading rows"; bad = 1 }
     exit bad

@@ -220,7 +220,10 @@ TEST_P(Visibility, ClassicFixedDepthLosesTheThinGap) {
   EXPECT_EQ(img.stats.depth.setup.format, DepthFormat::Fixed24);
   EXPECT_EQ(img.stats.depth.setup.mapping, DepthMapping::Classic);
   const ImageErrorStats st = compare_to_reference(render_reference(s, kW, kH), img.rgb8);
+  // Below the buffer's resolution rounding decides: in this scene llvmpipe loses most of the front square.
   EXPECT_GT(st.above_1, std::size_t(kW * kH / 20)) << "the front square should fall behind at 24-bit classic";
+  std::printf("[ stats    ] 24-bit classic, 0.005 apart at 50, near 0.01: %zu of %zu interior pixels wrong\n",
+              st.above_1, st.pixels);
 }
 
 TEST_P(Visibility, BackgroundIsRound255TimesTheColour) {
