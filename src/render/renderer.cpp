@@ -60,6 +60,11 @@ Renderer::Renderer(GlLoader loader) {
 
 Renderer::~Renderer() = default;
 
+void Renderer::assume_no_clip_control() {
+  if (clip_control_) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // GL's default
+  clip_control_ = false;
+}
+
 void Renderer::upload(const Scene& scene) {
   const Bounds b = scene_bounds(scene);
   origin_ = b.centre();  // double; every float position is relative to it
@@ -119,8 +124,8 @@ void Renderer::choose_depth() {
                                                                         : DepthMapping::Classic;
   if (wanted_mapping_ == DepthMapping::Reversed && !clip_control_)
     r.note = "no glClipControl (GL 4.5 or ARB_clip_control) in this context: classic mapping";
-  if (clip_control_) glClipControl(GL_LOWER_LEFT, mapping_ == DepthMapping::Reversed ? GL_ZERO_TO_ONE
-                                                                                      : GL_NEGATIVE_ONE_TO_ONE);
+  const bool reversed = mapping_ == DepthMapping::Reversed;
+  if (clip_control_) glClipControl(GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
   r.buffer = bound.present;
   r.setup = {bound.format, mapping_};
   if (bound.present && bound.format == DepthFormat::Fixed24 && mapping_ == DepthMapping::Reversed)
@@ -147,7 +152,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
   if (!bound.present) why_not = "no depth buffer";
   else if (bound.framebuffer == 0) why_not = "the window's own depth buffer cannot be copied";
   else if (bound.samples > 0) why_not = "multisampled: the pass compares pixels, not samples";
-  else if (stats_.triangles >= kMaxPriorityTriangles) why_not = "too many triangles for the priority encoding";
+  else if (stats_.triangles >= kMaxPriorityTriangles) why_not = "too many triangles to encode priorities";
   if (e.coincident_priority && !why_not.empty()) {
     e.coincident_priority = false;
     e.coincident_reason = why_not;
@@ -235,8 +240,8 @@ void Renderer::draw_coincident(const Scene& scene, const Camera& camera, const F
   glDepthFunc(mapping_ == DepthMapping::Reversed ? GL_GREATER : GL_LESS);
 }
 
-void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt, std::size_t max_triangles,
-                        int priority) {
+void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt,
+                        std::size_t max_triangles, int priority) {
   GLuint current = 0;
   GLint priority_base = 0;
   for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i) {

@@ -70,6 +70,9 @@ class Renderer {
   // Reversed (the default) needs glClipControl; without it draws fall back to Classic.
   void set_depth_mapping(DepthMapping wanted) { wanted_mapping_ = wanted; }
   bool has_clip_control() const { return clip_control_; }
+  // Draws from now on as in a context without glClipControl (GL 3.3 without the
+  // extension): the default clip depth and the classic mapping. For tests of the fallback.
+  void assume_no_clip_control();
   const RenderStats& stats() const { return stats_; }
   const std::string& gl_description() const { return gl_description_; }
   gl::ProgramCache& programs() { return programs_; }

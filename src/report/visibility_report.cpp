@@ -43,14 +43,20 @@ Scene pair_scene(double d, double gap) {
   const double a = 35.0 * std::numbers::pi / 180.0;
   const glm::dvec3 u{std::cos(a), 0, -std::sin(a)}, v{0, 1, 0}, n = glm::cross(u, v);
   s.objects.push_back(square("back", glm::dvec3(0), u, v, 0.45 * d, rgb(0.1, 0.8, 0.2)));
-  s.objects.push_back(square("front", gap * n + glm::dvec3(0.05 * d, 0, 0), u, v, 0.22 * d, rgb(0.9, 0.1, 0.1)));
+  s.objects.push_back(
+      square("front", gap * n + glm::dvec3(0.05 * d, 0, 0), u, v, 0.22 * d, rgb(0.9, 0.1, 0.1)));
   if (gap == 0.0) std::swap(s.objects[0], s.objects[1]);  // coincident: the small square listed first wins
   return s;
 }
 
-struct Setup { const char* name; DepthFormat format; DepthMapping mapping; };
+struct Setup {
+  const char* name;
+  DepthFormat format;
+  DepthMapping mapping;
+};
 
-BenchRow measure(Renderer& r, const Scene& s, const ReferenceImage& ref, const BenchConfig& cfg, const Setup& setup) {
+BenchRow measure(Renderer& r, const Scene& s, const ReferenceImage& ref, const BenchConfig& cfg,
+                 const Setup& setup) {
   using clock = std::chrono::steady_clock;
   gl::OffscreenFramebuffer fb(cfg.width, cfg.height, 0, false, setup.format);
   r.set_depth_mapping(setup.mapping);
@@ -74,7 +80,8 @@ BenchRow measure(Renderer& r, const Scene& s, const ReferenceImage& ref, const B
   row.err_rms = st.rmse;
   row.share_above_1 = st.share_above_1;
   const RenderStats& rs = r.stats();
-  if (rs.depth.setup.mapping != setup.mapping || rs.depth.setup.format != setup.format) row.note = "not available";
+  if (rs.depth.setup.mapping != setup.mapping || rs.depth.setup.format != setup.format)
+    row.note = "not available";
   return row;
 }
 
@@ -109,7 +116,8 @@ std::vector<BenchRow> run_visibility_bench(const BenchConfig& cfg) {
     }
   }
   renderer.reset();  // GL objects go before the context
-  mark_dominated(rows, [](const BenchRow& r) { return r.input; }, [](const BenchRow& r) { return r.share_above_1; });
+  mark_dominated(
+      rows, [](const BenchRow& r) { return r.input; }, [](const BenchRow& r) { return r.share_above_1; });
   return rows;
 }
 

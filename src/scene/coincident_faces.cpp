@@ -101,12 +101,18 @@ void record(CoincidentFaces& out, FaceRef x, FaceRef y) {
 void sweep_plane(const std::vector<PlaneTriangle>& tris, std::span<const std::size_t> group, double tol,
                  CoincidentFaces& out) {
   const int axis = tris[group[0]].axis;
-  struct Item { std::array<P2, 3> q; double ulo, uhi, vlo, vhi; std::size_t t; };
+  struct Item {
+    std::array<P2, 3> q;
+    double ulo, uhi, vlo, vhi;
+    std::size_t t;
+  };
   std::vector<Item> items;
   for (std::size_t i : group) {
     Item it{project(tris[i], axis), 0, 0, 0, 0, i};
-    it.ulo = std::min({it.q[0][0], it.q[1][0], it.q[2][0]}), it.uhi = std::max({it.q[0][0], it.q[1][0], it.q[2][0]});
-    it.vlo = std::min({it.q[0][1], it.q[1][1], it.q[2][1]}), it.vhi = std::max({it.q[0][1], it.q[1][1], it.q[2][1]});
+    it.ulo = std::min({it.q[0][0], it.q[1][0], it.q[2][0]}),
+    it.uhi = std::max({it.q[0][0], it.q[1][0], it.q[2][0]});
+    it.vlo = std::min({it.q[0][1], it.q[1][1], it.q[2][1]}),
+    it.vhi = std::max({it.q[0][1], it.q[1][1], it.q[2][1]});
     items.push_back(it);
   }
   std::sort(items.begin(), items.end(), [](const Item& l, const Item& r) { return l.ulo < r.ulo; });
@@ -119,7 +125,8 @@ void sweep_plane(const std::vector<PlaneTriangle>& tris, std::span<const std::si
       bool coplanar = true;
       for (const auto& p : tb.p) coplanar = coplanar && std::abs(glm::dot(ta.n, p) - ta.d) <= tol;
       if (!coplanar) continue;
-      if (interiors_overlap(a.q, b.q, 1e-9 * std::max(extent(a.q), extent(b.q)))) record(out, ta.face, tb.face);
+      if (interiors_overlap(a.q, b.q, 1e-9 * std::max(extent(a.q), extent(b.q))))
+        record(out, ta.face, tb.face);
     }
   }
 }
@@ -175,9 +182,12 @@ std::vector<ClosePair> close_pairs_of(const std::vector<PlaneTriangle>& tris, do
       const glm::dvec3 lo = glm::max(p.box.lo, q.box.lo) - gap, hi = glm::min(p.box.hi, q.box.hi) + gap;
       if (lo.x >= hi.x || lo.y >= hi.y || lo.z >= hi.z) continue;
       ClosePair c{std::min(p.object, q.object), std::max(p.object, q.object), gap, (lo + hi) * 0.5};
-      auto it = std::find_if(out.begin(), out.end(), [&](const ClosePair& e) { return e.a == c.a && e.b == c.b; });
-      if (it == out.end()) out.push_back(c);
-      else if (gap < it->gap) *it = c;
+      auto it =
+          std::find_if(out.begin(), out.end(), [&](const ClosePair& e) { return e.a == c.a && e.b == c.b; });
+      if (it == out.end())
+        out.push_back(c);
+      else if (gap < it->gap)
+        *it = c;
     }
   }
   return out;
@@ -222,7 +232,8 @@ std::string describe_object_pairs(const Scene& scene, const CoincidentFaces& c, 
     if (!s.empty()) s += ", ";
     s += a == b ? "object " + name(a) + " with itself" : "objects " + name(a) + " and " + name(b);
   }
-  if (c.object_pairs.size() > max_pairs) s += " and " + std::to_string(c.object_pairs.size() - max_pairs) + " more";
+  if (c.object_pairs.size() > max_pairs)
+    s += " and " + std::to_string(c.object_pairs.size() - max_pairs) + " more";
   return s;
 }
 

@@ -25,8 +25,8 @@ struct ClosePair {
 };
 
 struct CoincidentFaces {
-  std::size_t pairs = 0;                                   // overlapping coplanar triangle pairs of different faces
-  std::vector<std::pair<FaceRef, FaceRef>> examples;       // the first few, lower face first
+  std::size_t pairs = 0;  // overlapping coplanar triangle pairs of different faces
+  std::vector<std::pair<FaceRef, FaceRef>> examples;                  // the first few, lower face first
   std::vector<std::pair<std::uint32_t, std::uint32_t>> object_pairs;  // distinct (a <= b), sorted
   std::vector<ClosePair> close_pairs;  // not coincident, but closer than 1e-2 of the scene's size
   bool any() const { return pairs > 0; }

@@ -11,7 +11,8 @@ namespace pv {
 
 std::string describe_depth(const DepthSetup& s) {
   const std::string format = s.format == DepthFormat::Float32 ? "32-bit float" : "24-bit fixed";
-  return format + (s.mapping == DepthMapping::Reversed ? ", reversed (near 1, far 0)" : ", classic (near 0, far 1)");
+  return format +
+         (s.mapping == DepthMapping::Reversed ? ", reversed (near 1, far 0)" : ", classic (near 0, far 1)");
 }
 
 double depth_step(DepthFormat format, double w) {
@@ -45,7 +46,8 @@ static std::string num(double v) {
   return b;
 }
 
-void fill_depth_report(DepthReport& r, const Scene& scene, const Camera& cam, const std::vector<ClosePair>& close) {
+void fill_depth_report(DepthReport& r, const Scene& scene, const Camera& cam,
+                       const std::vector<ClosePair>& close) {
   const auto [lo, hi] = visible_depth_range(cam, scene_bounds(scene));
   if (!(lo <= hi)) return;
   r.nearest = lo, r.farthest = hi;
@@ -58,8 +60,8 @@ void fill_depth_report(DepthReport& r, const Scene& scene, const Camera& cam, co
     const double res = depth_resolution(cam, r.setup, d);
     if (c.gap >= res && c.gap >= 1e-5 * d) continue;
     auto name = [&](std::uint32_t o) { return std::to_string(o) + " (" + scene.objects.at(o).name + ")"; };
-    r.warnings.push_back("objects " + name(c.a) + " and " + name(c.b) + ": near-parallel faces " + num(c.gap) +
-                         " apart at depth " + num(d) + ", below " +
+    r.warnings.push_back("objects " + name(c.a) + " and " + name(c.b) + ": near-parallel faces " +
+                         num(c.gap) + " apart at depth " + num(d) + ", below " +
                          (c.gap < res ? "the depth resolution " + num(res) + " there"
                                       : "1e-5 of their distance (the contract's limit)") +
                          ": the nearer one may be drawn behind");

@@ -37,9 +37,9 @@ std::pair<double, double> visible_depth_range(const Camera& cam, const Bounds& b
 
 // What decides visibility in a frame, as --stats and the stats panel show it.
 struct DepthReport {
-  bool buffer = false;          // the target has a depth buffer
-  DepthSetup setup;             // its format and the mapping in use
-  std::string note;             // why the mapping is classic, when it is
+  bool buffer = false;                                     // the target has a depth buffer
+  DepthSetup setup;                                        // its format and the mapping in use
+  std::string note;                                        // why the mapping is classic, when it is
   double nearest = 0, farthest = 0;                        // view depth of the scene's box within [near, far]
   double nearest_resolution = 0, farthest_resolution = 0;  // world units there (depth_resolution)
   std::vector<std::string> warnings;  // near-parallel faces of two objects closer than can be told apart
@@ -48,7 +48,8 @@ struct DepthReport {
 // Fills the depth range and resolutions from the scene's box, and a warning for each
 // close pair whose gap is below the resolution at its depth or below 1e-5 of it
 // (what the contract separates).
-void fill_depth_report(DepthReport& r, const Scene& scene, const Camera& cam, const std::vector<ClosePair>& close);
+void fill_depth_report(DepthReport& r, const Scene& scene, const Camera& cam,
+                       const std::vector<ClosePair>& close);
 
 // "32-bit float, reversed (near 1, far 0): resolves 3.6e-06 at depth 50, 0.0012 at 1e+04" style.
 std::string depth_summary(const DepthReport& r);

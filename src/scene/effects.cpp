@@ -68,7 +68,8 @@ static void decide_coincident(EffectSet& e, const Scene& s, const GeometryFacts&
     return;
   }
   e.coincident_reason = std::to_string(g.coincident.pairs) + " coplanar overlapping triangle pairs (" +
-                        describe_object_pairs(s, g.coincident) + "): the object listed first wins, then the lower face";
+                        describe_object_pairs(s, g.coincident) +
+                        "): the object listed first wins, then the lower face";
   e.needed.push_back("coincident-faces");
 }
 

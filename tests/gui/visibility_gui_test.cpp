@@ -16,16 +16,22 @@ std::string write_coincident_scene() {
   auto at = [](double x, double y) { return nlohmann::json::array({x, y, 0.3 * x + 0.2 * y}); };
   nlohmann::json green = nlohmann::json::array();
   const double ring[5][2] = {{-1.3, -0.7}, {0.9, -1.2}, {1.2, 0.8}, {-0.4, 1.3}, {-1.3, -0.7}};
-  for (int k = 0; k < 4; ++k) green.push_back({at(0.13, -0.21), at(ring[k][0], ring[k][1]), at(ring[k + 1][0], ring[k + 1][1])});
+  for (int k = 0; k < 4; ++k)
+    green.push_back({at(0.13, -0.21), at(ring[k][0], ring[k][1]), at(ring[k + 1][0], ring[k + 1][1])});
   const nlohmann::json scene = {
       {"version", 1},
-      {"camera", {{"eye", {0, 0, 3}}, {"target", {0, 0, 0}}, {"fov_y_deg", 60}, {"near", 0.01}, {"far", 100}}},
+      {"camera",
+       {{"eye", {0, 0, 3}}, {"target", {0, 0, 0}}, {"fov_y_deg", 60}, {"near", 0.01}, {"far", 100}}},
       {"lights", {{{"position", {1, 1, 3}}, {"ambient", 0.3}, {"diffuse", 1}, {"specular", 1}}}},
       {"objects",
-       {{{"name", "red"}, {"polygons", {{at(-1, -1), at(1, -1), at(1, 1), at(-1, 1)}}},
-         {"material", {{"ambient", 0.1}, {"diffuse", {0.9, 0.1, 0.1}}, {"specular", 0.3}, {"shininess", 16}}}},
-        {{"name", "green"}, {"polygons", green},
-         {"material", {{"ambient", 0.1}, {"diffuse", {0.1, 0.8, 0.2}}, {"specular", 0.3}, {"shininess", 16}}}}}}};
+       {{{"name", "red"},
+         {"polygons", {{at(-1, -1), at(1, -1), at(1, 1), at(-1, 1)}}},
+         {"material",
+          {{"ambient", 0.1}, {"diffuse", {0.9, 0.1, 0.1}}, {"specular", 0.3}, {"shininess", 16}}}},
+        {{"name", "green"},
+         {"polygons", green},
+         {"material",
+          {{"ambient", 0.1}, {"diffuse", {0.1, 0.8, 0.2}}, {"specular", 0.3}, {"shininess", 16}}}}}}};
   const std::string path = std::string(PV_TEST_OUT) + "/coincident_viewer.json";
   std::filesystem::create_directories(PV_TEST_OUT);
   std::ofstream(path) << scene.dump();

@@ -35,7 +35,8 @@ PhongMaterial matte(rgb diffuse) {
 SceneObject square(const std::string& name, glm::dvec3 c, glm::dvec3 u, glm::dvec3 v, double h, rgb colour) {
   SceneObject o;
   o.name = name;
-  const std::array<glm::dvec3, 4> p{c - h * u - h * v, c + h * u - h * v, c + h * u + h * v, c - h * u + h * v};
+  const std::array<glm::dvec3, 4> p{c - h * u - h * v, c + h * u - h * v, c + h * u + h * v,
+                                    c - h * u + h * v};
   o.mesh.add_polygon(p);
   o.material = matte(colour);
   return o;
@@ -84,15 +85,18 @@ class Visibility : public ::testing::TestWithParam<OffscreenBackend> {
     }
     std::string where;
     if (st.above_1 > 0) {
-      test::PlanarReference as_planar{kW, kH, ref.rgb8, std::vector<int>(ref.face_id.begin(), ref.face_id.end())};
+      test::PlanarReference as_planar{kW, kH, ref.rgb8,
+                                      std::vector<int>(ref.face_id.begin(), ref.face_id.end())};
       where = test::write_failure_images(name + "_" + img.backend, as_planar, img.rgb8);
     }
     EXPECT_GT(st.pixels, std::size_t(kW * kH / 5)) << name << ": too few face-interior pixels";
-    EXPECT_EQ(st.above_1, 0u) << name << " on " << img.backend << ": " << st.above_1 << " face-interior pixels more "
+    EXPECT_EQ(st.above_1, 0u) << name << " on " << img.backend << ": " << st.above_1
+                              << " face-interior pixels more "
                               << "than 1 level off (worst " << st.max_error << " at " << st.worst_x << ","
                               << st.worst_y << "); images: " << where;
-    std::printf("[ stats    ] %s on %s: %zu interior pixels, max error %d, %s\n", name.c_str(), img.backend.c_str(),
-                st.pixels, st.max_error, img.stats.depth.setup.mapping == DepthMapping::Reversed ? "reversed" : "classic");
+    std::printf("[ stats    ] %s on %s: %zu interior pixels, max error %d, %s\n", name.c_str(),
+                img.backend.c_str(), st.pixels, st.max_error,
+                img.stats.depth.setup.mapping == DepthMapping::Reversed ? "reversed" : "classic");
     return img;
   }
 };
@@ -134,7 +138,8 @@ struct TiltedPlane {
 TiltedPlane tilted() {
   const double a = 35.0 * std::numbers::pi / 180.0, b = 25.0 * std::numbers::pi / 180.0;
   const glm::dvec3 u{std::cos(a), 0, -std::sin(a)};
-  const glm::dvec3 v = glm::normalize(glm::dvec3{std::sin(a) * std::sin(b), std::cos(b), std::cos(a) * std::sin(b)});
+  const glm::dvec3 v =
+      glm::normalize(glm::dvec3{std::sin(a) * std::sin(b), std::cos(b), std::cos(a) * std::sin(b)});
   return {u, glm::normalize(v - glm::dot(v, u) * u)};
 }
 
@@ -155,8 +160,8 @@ TEST_P(Visibility, CoincidentSquaresListedInEitherOrder) {
     SceneObject green;
     green.name = "green";
     green.material = matte(rgb(0.1, 0.8, 0.2));
-    const std::array<glm::dvec3, 5> ring{pl.at(-1.3, -0.7), pl.at(0.9, -1.2), pl.at(1.2, 0.8), pl.at(-0.4, 1.3),
-                                         pl.at(-1.3, -0.7)};
+    const std::array<glm::dvec3, 5> ring{pl.at(-1.3, -0.7), pl.at(0.9, -1.2), pl.at(1.2, 0.8),
+                                         pl.at(-0.4, 1.3), pl.at(-1.3, -0.7)};
     for (int k = 0; k < 4; ++k) green.mesh.add_polygon(std::array{pl.at(0.13, -0.21), ring[k], ring[k + 1]});
     s.objects = red_first ? std::vector{red, green} : std::vector{green, red};
     if (run == 2) {
@@ -165,7 +170,8 @@ TEST_P(Visibility, CoincidentSquaresListedInEitherOrder) {
       EXPECT_NE(img.stats.effects.coincident_reason.find("multisampled"), std::string::npos);
       continue;
     }
-    const OffscreenImage img = expect_exact(s, red_first ? "coincident_red_first" : "coincident_green_first", true);
+    const OffscreenImage img =
+        expect_exact(s, red_first ? "coincident_red_first" : "coincident_green_first", true);
     EXPECT_TRUE(img.stats.effects.coincident_priority) << img.stats.effects.coincident_reason;
     // The probe (and picking, which is the probe at a click) names object 0 where both overlap.
     const SceneRaycaster rc(s);
@@ -203,7 +209,8 @@ TEST_P(Visibility, DuplicatedTrianglesWithRotatedVertexOrder) {
   EXPECT_TRUE(img.stats.effects.coincident_priority);
   // Reversed winding first: the face seen from behind (ambient only) wins.
   s.objects[0].mesh = PolygonMesh();
-  for (const auto& t : {std::array{c, b, a}, std::array{a, b, c}, std::array{b, c, a}}) s.objects[0].mesh.add_polygon(t);
+  for (const auto& t : {std::array{c, b, a}, std::array{a, b, c}, std::array{b, c, a}})
+    s.objects[0].mesh.add_polygon(t);
   img = expect_exact(s, "duplicated_triangles_back_first", true);
   const ReferenceImage ref = render_reference(s, kW, kH);
   EXPECT_EQ(ref.face_id[48 * kW + 48], 0) << "face 0 (seen from behind) wins in the reference";
@@ -224,6 +231,20 @@ TEST_P(Visibility, ClassicFixedDepthLosesTheThinGap) {
   EXPECT_GT(st.above_1, std::size_t(kW * kH / 20)) << "the front square should fall behind at 24-bit classic";
   std::printf("[ stats    ] 24-bit classic, 0.005 apart at 50, near 0.01: %zu of %zu interior pixels wrong\n",
               st.above_1, st.pixels);
+}
+
+TEST_P(Visibility, WithoutClipControlFallsBackToClassicAndSaysSo) {
+  Scene s = scene_at(glm::dvec3(0), 3.0, 0.01, 100.0);
+  add_parallel_pair(s, glm::dvec3(0), 3.0, 0.1);
+  OffscreenSession session(GetParam(), kW, kH);
+  session.renderer().assume_no_clip_control();
+  const OffscreenImage img = session.render(s);
+  EXPECT_EQ(img.stats.depth.setup.mapping, DepthMapping::Classic);
+  EXPECT_NE(img.stats.depth.note.find("glClipControl"), std::string::npos) << img.stats.depth.note;
+  EXPECT_NE(depth_summary(img.stats.depth).find("classic"), std::string::npos);
+  const ImageErrorStats st = compare_to_reference(render_reference(s, kW, kH), img.rgb8);
+  EXPECT_GT(st.pixels, std::size_t(kW * kH / 5));
+  EXPECT_EQ(st.above_1, 0u) << "a gap the classic mapping resolves still draws right";
 }
 
 TEST_P(Visibility, BackgroundIsRound255TimesTheColour) {

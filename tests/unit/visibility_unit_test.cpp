@@ -47,7 +47,8 @@ TEST(ReversedProjection, EqualsGlmZeroToOneWithNearAndFarSwapped) {
   const glm::dmat4 glm_reversed = glm::perspectiveRH_ZO(glm::radians(50.0), 1.5, 1000.0, 0.01);
   const glm::dmat4 ours = projection_matrix(c, 1.5, DepthMapping::Reversed);
   for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) EXPECT_NEAR(ours[i][j], glm_reversed[i][j], 1e-12 * (1 + std::abs(ours[i][j])));
+    for (int j = 0; j < 4; ++j)
+      EXPECT_NEAR(ours[i][j], glm_reversed[i][j], 1e-12 * (1 + std::abs(ours[i][j])));
   // x and y as the classic matrix: the same pixels, only depth differs.
   const glm::dmat4 classic = projection_matrix(c, 1.5, DepthMapping::Classic);
   for (int i = 0; i < 4; ++i) {
@@ -104,7 +105,8 @@ SceneObject polygon_object(const std::string& name, std::initializer_list<glm::d
 TEST(CoincidentFaces, FindsOverlapsAcrossObjectsAndWindings) {
   Scene s;
   s.objects.push_back(polygon_object("floor", {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}}));
-  s.objects.push_back(polygon_object("decal", {{1.5, 1.5, 0}, {1.5, 3, 0}, {3, 3, 0}, {3, 1.5, 0}}));  // reversed
+  s.objects.push_back(
+      polygon_object("decal", {{1.5, 1.5, 0}, {1.5, 3, 0}, {3, 3, 0}, {3, 1.5, 0}}));  // reversed
   const CoincidentFaces c = find_coincident_faces(s);
   ASSERT_TRUE(c.any());
   ASSERT_EQ(c.object_pairs.size(), 1u);
@@ -115,9 +117,10 @@ TEST(CoincidentFaces, FindsOverlapsAcrossObjectsAndWindings) {
 TEST(CoincidentFaces, NeighboursAndParallelPlanesAreNotCoincident) {
   Scene s;
   s.objects.push_back(polygon_object("a", {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}));
-  s.objects.push_back(polygon_object("b", {{1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}}));      // shares an edge
-  s.objects.push_back(polygon_object("c", {{0, 0, 1e-6}, {1, 0, 1e-6}, {1, 1, 1e-6}}));        // 1e-6 above a
-  s.objects.push_back(polygon_object("d", {{0, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}}));      // shares a's top edge
+  s.objects.push_back(polygon_object("b", {{1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}}));  // shares an edge
+  s.objects.push_back(polygon_object("c", {{0, 0, 1e-6}, {1, 0, 1e-6}, {1, 1, 1e-6}}));    // 1e-6 above a
+  s.objects.push_back(
+      polygon_object("d", {{0, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}}));  // shares a's top edge
   EXPECT_FALSE(find_coincident_faces(s).any());
 }
 
@@ -126,8 +129,10 @@ TEST(CoincidentFaces, DifferentTriangulationsFarFromTheOriginWithinOneObject) {
   Scene s;
   SceneObject m;
   m.name = "tiles";
-  const std::vector<glm::dvec3> quad{o, o + glm::dvec3(1, 0, 0.5), o + glm::dvec3(1, 1, 0.5), o + glm::dvec3(0, 1, 0)};
-  const std::vector<glm::dvec3> tri{o + glm::dvec3(1, 0, 0.5), o + glm::dvec3(1, 1, 0.5), o + glm::dvec3(0, 1, 0)};
+  const std::vector<glm::dvec3> quad{o, o + glm::dvec3(1, 0, 0.5), o + glm::dvec3(1, 1, 0.5),
+                                     o + glm::dvec3(0, 1, 0)};
+  const std::vector<glm::dvec3> tri{o + glm::dvec3(1, 0, 0.5), o + glm::dvec3(1, 1, 0.5),
+                                    o + glm::dvec3(0, 1, 0)};
   m.mesh.add_polygon(quad);
   m.mesh.add_polygon(tri);
   s.objects.push_back(m);
