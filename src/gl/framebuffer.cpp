@@ -72,6 +72,8 @@ BoundDepth bound_depth() {
   GLint fb = 0, type = 0, bits = 0, samples = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fb);
   d.framebuffer = static_cast<Id>(fb);
+  // A surfaceless context has no default framebuffer to ask about.
+  if (glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return d;
   const GLenum attachment = fb == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
   GLint object = GL_NONE;
   glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE,
