@@ -14,8 +14,10 @@
 
 #include "context/gl_context.hpp"
 #include "gl/program_cache.hpp"
+#include "render/coincident_pass.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/normals_overlay.hpp"
+#include "scene/depth_precision.hpp"
 #include "scene/effects.hpp"
 #include "scene/scene.hpp"
 
@@ -34,6 +36,7 @@ struct FrameOptions {
 
 struct RenderStats {
   EffectSet effects;
+  DepthReport depth;
   std::string variant;        // the lit program's define set
   std::size_t faces = 0, triangles = 0;
   double normals_ms = 0;      // face normals, triangulation, expansion (CPU, at upload)
@@ -68,6 +71,12 @@ class Renderer {
   // Above this many faces upload() does not run the orientation analysis, so
   // nothing is culled: for a single frame the proof costs more than culling saves.
   void set_cull_proof_limit(std::size_t faces) { cull_proof_limit_ = faces; }
+  // Reversed (the default) needs glClipControl; without it draws fall back to Classic.
+  void set_depth_mapping(DepthMapping wanted) { wanted_mapping_ = wanted; }
+  bool has_clip_control() const { return clip_control_; }
+  // Draws from now on as in a context without glClipControl (GL 3.3 without the
+  // extension): the default clip depth and the classic mapping. For tests of the fallback.
+  void assume_no_clip_control();
   const RenderStats& stats() const { return stats_; }
   const std::string& gl_description() const { return gl_description_; }
   gl::ProgramCache& programs() { return programs_; }
@@ -80,11 +89,15 @@ class Renderer {
 
  private:
   void set_state(const EffectSet& e);
-  gl::Id program_for(const GpuMesh& mesh, const FrameOptions& opt);
+  void choose_depth();
+  void draw_coincident(const Scene& scene, const Camera& camera, const FrameOptions& opt, int width, int height);
+  gl::Id program_for(const GpuMesh& mesh, const FrameOptions& opt, int priority = 0);
   void set_frame_uniforms(gl::Id prog, const Scene& scene, const Camera& camera, const FrameOptions& opt);
   void warm_up(const Scene& scene, const Camera& camera, const FrameOptions& opt);
   // max_triangles: 0 draws everything; otherwise that many triangles of the first mesh.
-  void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt, std::size_t max_triangles = 0);
+  // priority: 0 the lit pass, 1 the coincident-faces pass.
+  void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt, std::size_t max_triangles = 0,
+                int priority = 0);
 
   std::string gl_description_;
   gl::ProgramCache programs_;
@@ -99,11 +112,15 @@ class Renderer {
   glm::mat4 view_projection_{1.0f};
   RenderStats stats_;
   NormalsOverlay normals_overlay_;
+  CoincidentPass coincident_pass_;
+  bool clip_control_ = false;
+  DepthMapping wanted_mapping_ = DepthMapping::Reversed, mapping_ = DepthMapping::Classic;
 };
 
 // The lit program's define set for an effect set (also shown by --stats).
 // normal_buffer: the mesh is indexed and its normals come from a buffer texture.
+// priority: 1 for the coincident-faces pass.
 gl::ShaderVariantKey lit_variant_key(const EffectSet& effects, ViewMode view = ViewMode::Lit,
-                                     bool normal_buffer = false);
+                                     bool normal_buffer = false, int priority = 0);
 
 }  // namespace pv
