@@ -57,6 +57,16 @@ std::vector<std::string> CliArgs::values(const std::string& name) const {
   return out;
 }
 
+long long parse_int_in(const std::string& text, long long lo, long long hi, const std::string& what) {
+  long long v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  const bool whole = r.ec == std::errc() && r.ptr == text.data() + text.size() && !text.empty();
+  if (!whole || v < lo || v > hi)
+    throw InputError("", what, "expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                   "], got '" + text + "'");
+  return v;
+}
+
 void parse_int_pair(const std::string& text, char sep, const std::string& what, int& a, int& b) {
   const auto p = text.find(sep);
   auto parse = [&](std::string_view s, int& out) {

@@ -36,6 +36,10 @@ class CliArgs {
   std::vector<std::string> positionals_;
 };
 
+// A decimal integer in [lo, hi], nothing else ("1e3", "inf", "2.5", "+1", " 1"
+// and out-of-range values are refused); throws InputError naming what.
+long long parse_int_in(const std::string& text, long long lo, long long hi, const std::string& what);
+
 // Parses "X,Y" or "WxH" style pairs of integers; throws InputError naming what.
 void parse_int_pair(const std::string& text, char sep, const std::string& what, int& a, int& b);
 

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "report/normals_report.hpp"
 #include "report/report_writer.hpp"
@@ -12,14 +11,13 @@
 #include "cli/commands.hpp"
 #include "context/gl_context.hpp"
 #include "scene/input_error.hpp"
+#include "scene/output_file.hpp"
 
 namespace pv {
 namespace {
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw InputError(path.string(), "", "cannot write the report file");
+  write_file_atomically(path.string(), text);
 }
 
 }  // namespace

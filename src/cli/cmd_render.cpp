@@ -10,6 +10,7 @@
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
 #include "scene/input_error.hpp"
+#include "scene/quote.hpp"
 
 namespace pv {
 
@@ -73,19 +74,14 @@ int run_render(const Args& args) {
   OffscreenSession session(backend, width, height);
   session.renderer().set_cull_proof_limit(kSingleFrameCullProofFaces);
   const auto t1b = clock::now();
-  const OffscreenImage img = session.render(scene);
-  const auto t2 = clock::now();
-  try {
-    write_png(*out, img.width, img.height, 3, img.rgb8.data());
-  } catch (const std::runtime_error& e) {
-    throw InputError(*out, "", "cannot write the PNG (" + std::string(e.what()) + ")");
-  }
+  double encode_ms = 0;
+  const OffscreenImage img = render_png(session, scene, *out, encode_ms);  // large images: in bands
   const auto t3 = clock::now();
   if (cli.flag("--stats")) {
-    const CommandTimings t{ms_between(t0, t1), ms_between(t1, t1b), ms_between(t2, t3), ms_between(t0, t3)};
+    const CommandTimings t{ms_between(t0, t1), ms_between(t1, t1b), encode_ms, ms_between(t0, t3)};
     std::printf("%s\n", stats_json(img, t).dump(2).c_str());
   } else {
-    std::fprintf(stderr, "phongview: rendered %s (%dx%d, %s)\n", out->c_str(), width, height, img.backend.c_str());
+    std::fprintf(stderr, "phongview: rendered %s (%dx%d, %s)\n", quote_input(*out).c_str(), width, height, img.backend.c_str());
   }
   return kExitOk;
 }

@@ -19,11 +19,14 @@
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
 #include "scene/input_error.hpp"
+#include "scene/quote.hpp"
 
 namespace pv {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr long long kMaxFrames = 1'000'000;        // --frames N
+constexpr long long kMaxQuitAfterS = 86'400;       // --quit-after SECONDS (a day)
 
 struct ViewerRun {
   int width = 1280, height = 720;
@@ -34,21 +37,18 @@ struct ViewerRun {
   std::optional<std::array<int, 2>> probe;  // --probe X,Y: as if that pixel were clicked
 };
 
+// Bad output is bad input: an InputError naming the path and the reason (exit 2).
 void write_png_or_throw(const std::string& path, int w, int h, const std::vector<std::uint8_t>& rgb) {
-  try {
-    write_png(path, w, h, 3, rgb.data());
-  } catch (const std::runtime_error& e) {
-    throw InputError(path, "", "cannot write the PNG (" + std::string(e.what()) + ")");
-  }
+  write_png(path, w, h, 3, rgb.data());
 }
 
 int render_offscreen_instead(const Scene& scene, const ViewerRun& run, const std::string& why) {
   OffscreenSession session(OffscreenBackend::Auto, run.width, run.height);
-  const OffscreenImage img = session.render(scene);
   const std::string path = (std::filesystem::current_path() / "phongview.png").string();
-  write_png_or_throw(path, img.width, img.height, img.rgb8);
-  std::fprintf(stderr, "phongview: %s; rendered the scene offscreen (%s) to %s\n", why.c_str(), img.backend.c_str(),
-               path.c_str());
+  double encode_ms = 0;
+  const OffscreenImage img = render_png(session, scene, path, encode_ms);
+  std::fprintf(stderr, "phongview: %s; rendered the scene offscreen (%s) to %s\n", quote_input(why, 1000).c_str(), img.backend.c_str(),
+               quote_input(path).c_str());
   return kExitOk;
 }
 
@@ -98,15 +98,10 @@ int window_loop(GlfwWindow& window, ViewerCore& core, const ViewerRun& run) {
 ViewerRun parse_run(const CliArgs& cli) {
   ViewerRun run;
   cli.size(run.width, run.height);
-  const auto number = [](const std::string& opt, const std::string& v, double lo) {
-    std::size_t used = 0;
-    double d = 0;
-    try { d = std::stod(v, &used); } catch (const std::exception&) { used = 0; }
-    if (used != v.size() || !(d >= lo)) throw InputError("", opt, "expects a number >= " + std::to_string(int(lo)) + ", got '" + v + "'");
-    return d;
-  };
-  if (auto v = cli.value("--frames")) run.frames = long(number("--frames", *v, 1));
-  if (auto v = cli.value("--quit-after")) run.quit_after_s = number("--quit-after", *v, 0);
+  // Whole numbers in documented ranges (docs/contract.md, Command line): a
+  // --frames of 1e300 or inf would never return.
+  if (auto v = cli.value("--frames")) run.frames = long(parse_int_in(*v, 1, kMaxFrames, "--frames"));
+  if (auto v = cli.value("--quit-after")) run.quit_after_s = double(parse_int_in(*v, 0, kMaxQuitAfterS, "--quit-after"));
   run.screenshot = cli.value("--screenshot").value_or("");
   run.report_frames = cli.flag("--report-frames");
   if (auto v = cli.value("--probe")) {

@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "context/gl_context.hpp"
 #include "scene/input_error.hpp"
+#include "scene/quote.hpp"
 
 namespace {
 
@@ -88,17 +89,17 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
     return dispatch(args);
-  } catch (const pv::InputError& e) {
-    std::fprintf(stderr, "phongview: error: %s\n", e.what());
+  } catch (const pv::InputError& e) {  // what() is quoted already; quoting again changes nothing
+    std::fprintf(stderr, "phongview: error: %s\n", pv::quote_input(e.what(), 2000).c_str());
     return pv::kExitBadInput;
   } catch (const pv::GlContextError& e) {
-    std::fprintf(stderr, "phongview: error: %s\n", e.what());
+    std::fprintf(stderr, "phongview: error: %s\n", pv::quote_input(e.what(), 2000).c_str());
     return pv::kExitNoContext;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "phongview: error: out of memory\n");
     return pv::kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "phongview: error: %s\n", e.what());
+    std::fprintf(stderr, "phongview: error: %s\n", pv::quote_input(e.what(), 2000).c_str());
     return 1;
   }
 }

@@ -1,10 +1,12 @@
 // Offscreen rendering into a framebuffer object and reading it back.
 #include "render/offscreen_render.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "gl/framebuffer.hpp"
 #include "gl/gl.hpp"
+#include "render/png_write.hpp"
 
 namespace pv {
 
@@ -24,11 +26,7 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   using clock = std::chrono::steady_clock;
   context_->make_current();
   if (upload) renderer_->upload(scene);
-  const int samples = scene.render.msaa_samples > 1 ? scene.render.msaa_samples : 0;
-  if (!framebuffer_ || framebuffer_->samples() != samples)
-    framebuffer_ = std::make_unique<gl::OffscreenFramebuffer>(width_, height_, samples);
-  gl::OffscreenFramebuffer& fb = *framebuffer_;
-  fb.bind_for_drawing();
+  gl::OffscreenFramebuffer& fb = bind_framebuffer(scene, height_);
   const auto t0 = clock::now();
   renderer_->draw(scene, effective_camera(scene), width_, height_, opt);
   glFinish();
@@ -46,6 +44,76 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   img.draw_ms = std::chrono::duration<double, std::milli>(t1 - t0).count() - img.stats.analysis_wait_ms -
                 img.stats.program_ms - img.stats.jit_ms;
   img.readback_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  return img;
+}
+
+gl::OffscreenFramebuffer& OffscreenSession::bind_framebuffer(const Scene& scene, int rows) {
+  const int samples = scene.render.msaa_samples > 1 ? scene.render.msaa_samples : 0;
+  if (!framebuffer_ || framebuffer_->samples() != samples || framebuffer_->height() != rows) {
+    framebuffer_.reset();  // the old one goes first: never two large targets at once
+    framebuffer_ = std::make_unique<gl::OffscreenFramebuffer>(width_, rows, samples);
+  }
+  framebuffer_->bind_for_drawing();
+  return *framebuffer_;
+}
+
+OffscreenImage OffscreenSession::render_bands(const Scene& scene, int band_rows, const BandSink& sink,
+                                              const FrameOptions& opt) {
+  using clock = std::chrono::steady_clock;
+  band_rows = std::clamp(band_rows, 1, height_);
+  OffscreenImage img;
+  img.width = width_;
+  img.height = height_;
+  context_->make_current();
+  renderer_->upload(scene);
+  // Every band has band_rows rows (the last reaches past the image; its extra
+  // rows are dropped), so the framebuffer is made once.
+  gl::OffscreenFramebuffer& fb = bind_framebuffer(scene, band_rows);
+  for (int y = 0; y < height_; y += band_rows) {
+    FrameOptions band = opt;
+    band.tile = {width_, height_, 0, y};
+    const auto t0 = clock::now();
+    renderer_->draw(scene, effective_camera(scene), width_, band_rows, band);
+    glFinish();
+    const auto t1 = clock::now();
+    const std::vector<std::uint8_t> pixels = fb.read_rgb8();
+    const auto t2 = clock::now();
+    if (y == 0) img.stats = renderer_->stats();
+    img.draw_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    img.readback_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    sink(pixels.data(), y, std::min(band_rows, height_ - y));
+  }
+  img.draw_ms -= img.stats.analysis_wait_ms + img.stats.program_ms + img.stats.jit_ms;
+  img.backend = context_->backend_name();
+  img.gl_description = renderer_->gl_description();
+  return img;
+}
+
+int band_rows_for(int width) { return int(std::max(1ll, kBandedImagePixels / std::max(1, width))); }
+
+OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const std::string& path,
+                          double& encode_ms, int band_rows) {
+  using clock = std::chrono::steady_clock;
+  const int w = session.width(), h = session.height();
+  if (band_rows <= 0 && static_cast<long long>(w) * h <= kBandedImagePixels) {
+    OffscreenImage img = session.render(scene);
+    const auto t0 = clock::now();
+    write_png(path, img.width, img.height, 3, img.rgb8.data());
+    encode_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+    return img;
+  }
+  PngStreamWriter png(path, w, h, 3);  // a temporary file until finish()
+  encode_ms = 0;
+  OffscreenImage img = session.render_bands(scene, band_rows > 0 ? band_rows : band_rows_for(w),
+                                            [&](const std::uint8_t* band, int, int rows) {
+                                              const auto t0 = clock::now();
+                                              png.write_rows(band, rows);
+                                              encode_ms += std::chrono::duration<double, std::milli>(
+                                                               clock::now() - t0).count();
+                                            });
+  const auto t0 = clock::now();
+  png.finish();
+  encode_ms += std::chrono::duration<double, std::milli>(clock::now() - t0).count();
   return img;
 }
 

@@ -1,6 +1,7 @@
 // One offscreen render of a scene: context, renderer, framebuffer, read-back.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,16 +28,39 @@ class OffscreenSession {
   ~OffscreenSession();
   Renderer& renderer() { return *renderer_; }
   GlContext& context() { return *context_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
   // Uploads (when upload is true), draws and reads back. draw_ms covers the
   // frame up to glFinish, less the waits that stats report on their own
   // (analysis_wait_ms, program_ms, jit_ms).
   OffscreenImage render(const Scene& scene, const FrameOptions& opt = {}, bool upload = true);
+
+  // The same image drawn in bands of band_rows full-width rows, each handed to
+  // sink (3 bytes per pixel, rows from the top) as soon as it is read back:
+  // memory holds one band, never the whole image. The result has no pixels;
+  // its stats are the first band's, draw_ms and readback_ms the sums.
+  using BandSink = std::function<void(const std::uint8_t* pixels, int first_row, int rows)>;
+  OffscreenImage render_bands(const Scene& scene, int band_rows, const BandSink& sink,
+                              const FrameOptions& opt = {});
 
  private:
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<Renderer> renderer_;
   int width_, height_;
   std::unique_ptr<gl::OffscreenFramebuffer> framebuffer_;  // kept between renders of the same sample count
+  // Binds a width_ x rows framebuffer of the scene's sample count.
+  gl::OffscreenFramebuffer& bind_framebuffer(const Scene& scene, int rows);
 };
+
+// Images above this many pixels are rendered and encoded in bands.
+inline constexpr long long kBandedImagePixels = 4ll << 20;
+// Rows per band for a width-pixel-wide image: about 4 MPixel per band.
+int band_rows_for(int width);
+
+// Renders scene and writes it as a PNG at path (scene/output_file.hpp: the old
+// file survives any failure); in bands of band_rows rows when band_rows > 0,
+// else when the image exceeds kBandedImagePixels. encode_ms: PNG time.
+OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const std::string& path,
+                          double& encode_ms, int band_rows = 0);
 
 }  // namespace pv

@@ -1,46 +1,95 @@
-// PNG encoding and decoding with libpng.
+// PNG encoding and decoding with libpng. libpng reports errors through
+// callbacks and longjmp: each entry point below sets its own jump target and
+// turns a failure into an exception once back in C++.
 #include "render/png_write.hpp"
 
 #include <png.h>
 
-#include <cstdio>
-#include <memory>
+#include <csetjmp>
 #include <stdexcept>
+
+#include "scene/input_error.hpp"
+#include "scene/output_file.hpp"
 
 namespace pv {
 
-namespace {
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
+struct PngStreamWriter::State {
+  OutputFile out;
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  std::string message;  // libpng's own error text, or the write's
+  std::size_t stride = 0;
+  int rows_left = 0;
+  explicit State(const std::string& path) : out(path) {}
 };
-using File = std::unique_ptr<std::FILE, FileCloser>;
+
+namespace {
+
+void on_error(png_structp png, png_const_charp msg) {
+  auto* s = static_cast<PngStreamWriter::State*>(png_get_error_ptr(png));
+  if (s->message.empty()) s->message = msg ? msg : "libpng error";
+  png_longjmp(png, 1);
+}
+void on_warning(png_structp, png_const_charp) {}  // nothing reaches stderr
+
+void on_write(png_structp png, png_bytep data, png_size_t n) {
+  auto* s = static_cast<PngStreamWriter::State*>(png_get_io_ptr(png));
+  if (!s->out.write(data, n)) {
+    s->message = s->out.error();
+    png_error(png, s->message.c_str());
+  }
+}
+void on_flush(png_structp) {}
+
+[[noreturn]] void fail(PngStreamWriter::State& s) {
+  throw InputError(s.out.path(), "", "cannot write the PNG: " + (s.message.empty() ? "libpng failed" : s.message));
+}
+
 }  // namespace
+
+PngStreamWriter::PngStreamWriter(const std::string& path, int width, int height, int channels, int zlib_level)
+    : s_(std::make_unique<State>(path)) {
+  State& s = *s_;
+  s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s, on_error, on_warning);
+  s.info = s.png ? png_create_info_struct(s.png) : nullptr;
+  if (!s.png || !s.info) fail(s);
+  s.stride = std::size_t(width) * std::size_t(channels);
+  s.rows_left = height;
+  if (setjmp(png_jmpbuf(s.png))) fail(s);
+  png_set_write_fn(s.png, &s, on_write, on_flush);
+  png_set_compression_level(s.png, zlib_level);
+  png_set_filter(s.png, 0, zlib_level <= 1 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
+  png_set_IHDR(s.png, s.info, png_uint_32(width), png_uint_32(height), 8,
+               channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(s.png, s.info);
+}
+
+PngStreamWriter::~PngStreamWriter() {
+  if (s_) png_destroy_write_struct(&s_->png, &s_->info);
+}
+
+void PngStreamWriter::write_rows(const std::uint8_t* pixels, int rows) {
+  State& s = *s_;
+  if (rows > s.rows_left) throw std::logic_error("PngStreamWriter: more rows than the image has");
+  if (setjmp(png_jmpbuf(s.png))) fail(s);
+  for (int y = 0; y < rows; ++y) png_write_row(s.png, pixels + s.stride * std::size_t(y));
+  s.rows_left -= rows;
+}
+
+void PngStreamWriter::finish() {
+  State& s = *s_;
+  if (s.rows_left != 0) throw std::logic_error("PngStreamWriter: finish() before the last row");
+  if (setjmp(png_jmpbuf(s.png))) fail(s);
+  png_write_end(s.png, nullptr);
+  s.out.commit();
+}
 
 void write_png(const std::string& path, int width, int height, int channels, const std::uint8_t* pixels,
                int zlib_level) {
-  File f(std::fopen(path.c_str(), "wb"));
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info) {
-    png_destroy_write_struct(&png, &info);
-    throw std::runtime_error(path + ": libpng could not start");
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw std::runtime_error(path + ": writing the PNG failed");
-  }
-  png_init_io(png, f.get());
-  png_set_compression_level(png, zlib_level);
-  png_set_filter(png, 0, zlib_level <= 1 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
-  png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8,
-               channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  const std::size_t stride = std::size_t(width) * channels;
-  for (int y = 0; y < height; ++y) png_write_row(png, pixels + stride * y);
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
+  PngStreamWriter w(path, width, height, channels, zlib_level);
+  w.write_rows(pixels, height);
+  w.finish();
 }
 
 PngImage read_png_rgb(const std::string& path) {

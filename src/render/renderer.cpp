@@ -107,8 +107,11 @@ void Renderer::set_state(const EffectSet& e) {
 
 void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt) {
   glViewport(0, 0, width, height);
-  const double aspect = double(width) / double(height);
-  view_projection_ = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera, origin_));
+  const bool tiled = opt.tile.full_width > 0;
+  const double aspect = tiled ? double(opt.tile.full_width) / double(opt.tile.full_height)
+                              : double(width) / double(height);
+  view_projection_ = glm::mat4(tile_matrix(opt.tile, width, height) * projection_matrix(camera, aspect) *
+                               view_matrix(camera, origin_));
   if (geometry_job_.valid()) {
     const auto t0 = std::chrono::steady_clock::now();
     auto [facts, ms] = geometry_job_.get();

@@ -26,6 +26,18 @@ Ray pixel_ray(const Camera& cam, int width, int height, double x, double y);
 glm::dmat4 view_matrix(const Camera& cam, const glm::dvec3& origin);
 glm::dmat4 projection_matrix(const Camera& cam, double aspect);
 
+// A rectangle of a larger image, rows from the top (tiled rendering).
+struct ImageTile {
+  int full_width = 0, full_height = 0;  // the whole image; 0: the frame is the whole image
+  int x = 0, y = 0;                     // the tile's top-left pixel in the whole image
+};
+
+// Maps the whole image's clip space to that of the width x height tile at
+// (tile.x, tile.y), applied after projection_matrix(cam, full aspect): pixel
+// (px, py) of the whole image lands on pixel (px - x, py - y) of the tile,
+// sample points included, so tiles put together are the whole image.
+glm::dmat4 tile_matrix(const ImageTile& tile, int width, int height);
+
 // A camera looking down -Z at the bounding box, the whole box in view.
 Camera frame_bounds(const Bounds& b, double fov_y_deg = 45.0);
 

@@ -1,18 +1,22 @@
 // Formatting of bad-input errors.
 #include "scene/input_error.hpp"
 
+#include "scene/quote.hpp"
+
 namespace pv {
 
 static std::string compose(const std::string& file, const std::string& key, const std::string& msg,
                            int line, int col) {
-  std::string s = file.empty() ? std::string("<command line>") : file;
+  // Everything from input goes through quote_input, so the message stays one
+  // line that cannot drive the terminal (docs/contract.md, Errors and limits).
+  std::string s = file.empty() ? std::string("<command line>") : quote_input(file, 200);
   if (line > 0) {
     s += ":" + std::to_string(line);
     if (col > 0) s += ":" + std::to_string(col);
   }
   s += ": ";
-  if (!key.empty()) s += key + ": ";
-  s += msg;
+  if (!key.empty()) s += quote_input(key, 200) + ": ";
+  s += quote_input(msg, 1000);
   return s;
 }
 

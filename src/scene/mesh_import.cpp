@@ -10,7 +10,9 @@
 #include <unordered_map>
 
 #include "scene/input_error.hpp"
+#include "scene/input_file.hpp"
 #include "scene/mesh_import_detail.hpp"
+#include "scene/quote.hpp"
 
 namespace pv {
 namespace {
@@ -22,19 +24,13 @@ std::string lower_ext(const std::string& path_or_ext) {
   return e;
 }
 
+// A PLY header states its counts: they are checked on the first bytes, before
+// the whole file is read (a 21M-face file is refused without reading it).
 std::string read_file(const std::string& path) {
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  std::string out;
-  char buf[1 << 16];
-  if (std::fseek(f.get(), 0, SEEK_END) == 0) {
-    const long size = std::ftell(f.get());
-    if (size > 0) out.reserve(static_cast<std::size_t>(size));
-    std::fseek(f.get(), 0, SEEK_SET);
-  }
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) out.append(buf, n);
-  if (std::ferror(f.get())) throw InputError(path, "", "read error (is it a directory?)");
-  return out;
+  const InputFile file(path, kMaxMeshFileBytes, "mesh files");
+  if (lower_ext(path) == "ply" && file.size() > mesh_detail::kPlyHeaderProbeBytes)
+    mesh_detail::check_ply_header(file.read_prefix(mesh_detail::kPlyHeaderProbeBytes), path);
+  return file.read_all();
 }
 
 }  // namespace
@@ -66,7 +62,7 @@ PolygonMesh load_mesh_file(const std::string& path) {
   const std::string bytes = read_file(path);
   std::vector<std::string> warnings;
   PolygonMesh m = load_mesh_memory(bytes, path, path, &warnings);
-  for (const auto& w : warnings) std::fprintf(stderr, "phongview: warning: %s\n", w.c_str());
+  for (const auto& w : warnings) std::fprintf(stderr, "phongview: warning: %s\n", quote_input(w, 1000).c_str());
   return m;
 }
 

@@ -9,6 +9,7 @@
 
 #include "geometry/polygon_mesh.hpp"
 #include "scene/input_error.hpp"
+#include "scene/scene_limits.hpp"
 
 namespace pv::mesh_detail {
 
@@ -27,6 +28,7 @@ class TextCursor {
   const char* pos() const { return p_; }
   std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
   [[noreturn]] void fail(const std::string& msg) const { mesh_detail::fail(file_, line_, msg); }
+  const std::string& file() const { return file_; }
 
   // Skips spaces, tabs and carriage returns on the current line.
   void skip_blanks() {
@@ -93,6 +95,27 @@ class TextCursor {
   const std::string& file_;
   int line_ = 1;
 };
+
+// Counts a reader is about to store, against the limits (scene_limits.hpp);
+// called before the allocation they size. line 0: no line to name.
+inline void check_counts(const std::string& file, int line, std::uint64_t vertices, std::uint64_t faces,
+                         std::uint64_t corners = 0) {
+  if (vertices > kMaxSceneVertices)
+    fail(file, line, "more than " + std::to_string(kMaxSceneVertices) + " vertices (the limit)");
+  if (faces > kMaxSceneFaces) fail(file, line, "more than " + std::to_string(kMaxSceneFaces) + " faces (the limit)");
+  if (corners > kMaxMeshCorners)
+    fail(file, line, "more than " + std::to_string(kMaxMeshCorners) + " face corners (the limit)");
+}
+inline void check_face_size(const std::string& file, int line, std::uint64_t n) {
+  if (n > kMaxFaceVertices)
+    fail(file, line, "a face of more than " + std::to_string(kMaxFaceVertices) + " vertices (the limit)");
+}
+
+// How much of a PLY file is read first to check its header's counts.
+inline constexpr std::size_t kPlyHeaderProbeBytes = 64 << 10;
+// Checks the element counts of a PLY header found in prefix (the first bytes
+// of the file); does nothing when the header does not end within prefix.
+void check_ply_header(std::string_view prefix, const std::string& name);
 
 // The readers: bytes in, polygon mesh out (indices validated), or InputError.
 PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings);

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "scene/mesh_import_detail.hpp"
+#include "scene/quote.hpp"
 
 namespace pv::mesh_detail {
 namespace {
@@ -26,6 +27,7 @@ struct ObjReader {
 
   void vertex() {
     const double x = cur.number("v x"), y = cur.number("v y"), z = cur.number("v z");
+    check_counts(cur.file(), cur.line(), mesh.positions.size() + 1, 0);
     mesh.positions.emplace_back(x, y, z);
   }
 
@@ -38,6 +40,7 @@ struct ObjReader {
                                   std::to_string(nv) + " vertices so far)");
     if (i > 0xfffffffell) cur.fail("face vertex index " + std::to_string(v) + " is too large");
     if (i >= nv) forward_refs.emplace_back(mesh.face_indices.size(), cur.line());
+    check_counts(cur.file(), cur.line(), 0, 0, mesh.face_indices.size() + 1);
     mesh.face_indices.push_back(static_cast<std::uint32_t>(i));
     for (int k = 0; k < 2 && !cur.at_end() && *cur.pos() == '/'; ++k) {
       cur.set_pos(cur.pos() + 1);
@@ -49,8 +52,12 @@ struct ObjReader {
 
   void face() {
     const std::size_t first = mesh.face_indices.size();
-    while (!cur.at_line_end()) corner();
+    while (!cur.at_line_end()) {
+      check_face_size(cur.file(), cur.line(), mesh.face_indices.size() - first + 1);
+      corner();
+    }
     const std::size_t n = mesh.face_indices.size() - first;
+    check_counts(cur.file(), cur.line(), 0, mesh.face_offsets.size());  // offsets hold faces + 1
     if (n < 3) cur.fail("a face needs at least 3 vertices, got " + std::to_string(n));
     mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.face_indices.size()));
   }
@@ -70,7 +77,6 @@ struct ObjReader {
       const char c = *cur.pos();
       if (c == '\n' || c == '#') cur.next_line();
       else statement();
-      if (mesh.face_indices.size() > 0xffffffffull) cur.fail("too many face vertices");
     }
   }
 };
@@ -85,8 +91,8 @@ PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vect
       fail(name, line, "face vertex index " + std::to_string(r.mesh.face_indices[at] + 1ull) +
                            " is out of range (" + std::to_string(r.mesh.positions.size()) + " vertices)");
   if (warnings && !r.ignored.empty()) {
-    std::string w = name + ": ignored statements that are not polygons:";
-    for (const auto& [k, n] : r.ignored) w += " " + k + " (" + std::to_string(n) + ")";
+    std::string w = quote_input(name) + ": ignored statements that are not polygons:";
+    for (const auto& [k, n] : r.ignored) w += " " + quote_input(k, 40) + " (" + std::to_string(n) + ")";
     warnings->push_back(w);
   }
   return std::move(r.mesh);

@@ -19,6 +19,7 @@ PolygonMesh parse_off(std::string_view bytes, const std::string& name) {
   if (nv < 0 || nf < 0 || static_cast<double>(nv) * 6 + static_cast<double>(nf) * 8 > double(cur.remaining()))
     cur.fail("the header's counts (" + std::to_string(nv) + " vertices, " + std::to_string(nf) +
              " faces) do not fit in the file's " + std::to_string(bytes.size()) + " bytes");
+  check_counts(name, cur.line(), static_cast<std::uint64_t>(nv), static_cast<std::uint64_t>(nf));
   PolygonMesh m;
   m.positions.reserve(static_cast<std::size_t>(nv));
   for (long long i = 0; i < nv; ++i) {
@@ -34,6 +35,8 @@ PolygonMesh parse_off(std::string_view bytes, const std::string& name) {
     const long long n = cur.integer("a face's vertex count");
     if (n < 3 || static_cast<std::size_t>(n) > cur.remaining() / 2)
       cur.fail("face " + std::to_string(f) + " has an impossible vertex count " + std::to_string(n));
+    check_face_size(name, cur.line(), static_cast<std::uint64_t>(n));
+    check_counts(name, cur.line(), 0, 0, m.face_indices.size() + static_cast<std::uint64_t>(n));
     for (long long k = 0; k < n; ++k) {
       const long long i = cur.integer("a face vertex index");
       if (i < 0 || i >= nv)

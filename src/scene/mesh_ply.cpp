@@ -142,6 +142,14 @@ std::uint64_t min_element_bytes(const Element& e, Format f) {
   return b;
 }
 
+// The vertex and face counts against the limits, before anything is allocated.
+void check_header_counts(const Header& h, const TextCursor& cur) {
+  for (const auto& e : h.elements) {
+    if (e.name == "vertex") check_counts(cur.file(), 0, e.count, 0);
+    if (e.name == "face") check_counts(cur.file(), 0, 0, e.count);
+  }
+}
+
 struct PlyReader {
   TextCursor cur;
   PolygonMesh mesh;
@@ -174,6 +182,12 @@ struct PlyReader {
         const double n = body.value(p.count_size, p.count_kind);
         if (n < 0 || n > double(body.bytes.size())) body.fail_here("impossible list length " + std::to_string(n));
         if (i == face_list && is_face && n < 3) body.fail_here("face " + std::to_string(k) + " has fewer than 3 vertices");
+        if (i == face_list && is_face) {
+          if (n > double(kMaxFaceVertices)) body.fail_here("face " + std::to_string(k) + " has more than " +
+                                                            std::to_string(kMaxFaceVertices) + " vertices (the limit)");
+          if (double(mesh.face_indices.size()) + n > double(kMaxMeshCorners))
+            body.fail_here("more than " + std::to_string(kMaxMeshCorners) + " face corners (the limit)");
+        }
         for (std::uint64_t j = 0; j < std::uint64_t(n); ++j) {
           const double idx = body.value(p.size, p.kind);
           if (i != face_list || !is_face) continue;
@@ -190,6 +204,7 @@ struct PlyReader {
 
   void run() {
     const Header h = parse_header(cur);
+    check_header_counts(h, cur);
     // The binary body starts right after "end_header\n", where the cursor is.
     Body body{cur, h.format, bytes, static_cast<std::size_t>(cur.pos() - bytes.data()), name};
     bool have_vertices = false;
@@ -209,6 +224,12 @@ struct PlyReader {
 };
 
 }  // namespace
+
+void check_ply_header(std::string_view prefix, const std::string& name) {
+  if (prefix.find("end_header") == std::string_view::npos) return;
+  TextCursor cur(prefix, name);
+  check_header_counts(parse_header(cur), cur);
+}
 
 PolygonMesh parse_ply(std::string_view bytes, const std::string& name) {
   PlyReader r(bytes, name);

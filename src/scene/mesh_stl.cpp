@@ -20,7 +20,9 @@ float lef32(const char* p) {
   return f;
 }
 
-PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n) {
+// Corners are stored apart before welding: 3 vertices per triangle count.
+PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::string& name) {
+  check_counts(name, 0, 3ull * n, n, 3ull * n);
   PolygonMesh m;
   m.positions.reserve(3 * std::size_t(n));
   m.face_indices.reserve(3 * std::size_t(n));
@@ -65,6 +67,8 @@ PolygonMesh parse_ascii(std::string_view bytes, const std::string& name) {
       if (v == "endloop") break;
       if (v != "vertex") cur.fail("expected 'vertex' or 'endloop', got '" + std::string(v.substr(0, 40)) + "'");
       const double x = cur.number("vertex x"), y = cur.number("vertex y"), z = cur.number("vertex z");
+      check_face_size(name, cur.line(), corners + 1);
+      check_counts(name, cur.line(), m.positions.size() + 1, m.face_offsets.size(), m.positions.size() + 1);
       m.face_indices.push_back(static_cast<std::uint32_t>(m.positions.size()));
       m.positions.emplace_back(x, y, z);
       ++corners;
@@ -85,7 +89,7 @@ PolygonMesh parse_stl(std::string_view bytes, const std::string& name) {
   while (b < bytes.size() && (bytes[b] == ' ' || bytes[b] == '\t' || bytes[b] == '\r' || bytes[b] == '\n')) ++b;
   const bool says_solid = bytes.substr(b, 5) == "solid";
   if (sized_binary) {
-    m = parse_binary(bytes, le32(bytes.data() + 80));
+    m = parse_binary(bytes, le32(bytes.data() + 80), name);
   } else if (says_solid && bytes.find('\0') == std::string_view::npos) {
     m = parse_ascii(bytes, name);
   } else if (bytes.size() >= 84) {

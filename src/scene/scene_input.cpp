@@ -1,11 +1,15 @@
 // Loading the scene a subcommand works on.
 #include "scene/scene_input.hpp"
 
+#include "scene/render_limits.hpp"
+
 namespace pv {
 
 Scene load_input_scene(const std::string& file, const std::vector<SceneOverride>& overrides) {
-  if (file.empty()) return overrides.empty() ? default_scene() : apply_overrides(default_scene(), overrides);
-  return load_scene_file(file, overrides);
+  Scene s = file.empty() ? (overrides.empty() ? default_scene() : apply_overrides(default_scene(), overrides))
+                         : load_scene_file(file, overrides);
+  check_render_ranges(s);  // what the GPU's float arithmetic can take
+  return s;
 }
 
 }  // namespace pv

@@ -10,7 +10,8 @@
 
 namespace pv {
 
-// file empty: the built-in default scene.
+// file empty: the built-in default scene. The scene is checked against the
+// ranges that drawing supports (scene/render_limits.hpp).
 Scene load_input_scene(const std::string& file, const std::vector<SceneOverride>& overrides);
 
 }  // namespace pv

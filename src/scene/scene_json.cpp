@@ -3,10 +3,9 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "scene/input_error.hpp"
+#include "scene/input_file.hpp"
 #include "scene/mesh_import.hpp"
 #include "scene/scene_json_build.hpp"
 #include "scene/scene_json_overrides.hpp"
@@ -24,6 +23,12 @@ Scene load_text(const std::string& text, const std::string& file, const std::str
     throw InputError(file, "", "scene of " + std::to_string(text.size()) +
                                    " bytes exceeds the limit of " +
                                    std::to_string(kMaxSceneFileBytes) + " bytes");
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {  // JSON text never holds one
+    const auto line_start = text.rfind('\n', nul);
+    const int line = 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(nul), '\n'));
+    const int col = int(nul - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
+    throw InputError(file, "", "a NUL byte in the scene text", with_positions ? line : 0, with_positions ? col : 0);
+  }
   JsonDocument doc = parse_json_text(text, file, "", with_positions);
   ErrorSite site{file, &doc, {}};
   for (const auto& ov : overrides) site.overridden.push_back(apply_override(doc.root, ov));
@@ -57,17 +62,7 @@ Scene mesh_scene(const std::string& path) {
 }
 
 std::string read_scene_text(const std::string& path) {
-  check_readable(path, path, "", nullptr);
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (!ec && size > kMaxSceneFileBytes)
-    throw InputError(path, "", "file of " + std::to_string(size) + " bytes exceeds the limit of " +
-                                   std::to_string(kMaxSceneFileBytes) + " bytes for scene files");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "read error");
-  return buf.str();
+  return read_input_file(path, kMaxSceneFileBytes, "scene files");
 }
 
 }  // namespace
@@ -81,7 +76,6 @@ SceneOverride parse_override(const std::string& arg) {
 
 Scene load_scene_file(const std::string& path, const std::vector<SceneOverride>& overrides) {
   if (is_mesh_path(path)) {
-    check_readable(path, path, "", nullptr);
     Scene s = mesh_scene(path);
     return overrides.empty() ? s : apply_overrides(s, overrides);
   }

@@ -1,8 +1,8 @@
 // Scene objects: inline polygons or mesh files, with transform and material.
 #include <filesystem>
-#include <fstream>
 
 #include "scene/input_error.hpp"
+#include "scene/input_file.hpp"
 #include "scene/mesh_import.hpp"
 #include "scene/scene_json_build.hpp"
 #include "scene/scene_limits.hpp"
@@ -113,13 +113,7 @@ void check_readable(const std::string& resolved, const std::string& file, const 
     if (site && !key.empty()) site->fail(key, msg);
     throw InputError(file, key, msg);
   };
-  std::error_code ec;
-  const fs::file_status st = fs::status(resolved, ec);
-  const std::string shown = printable(resolved, 200);
-  if (ec || !fs::exists(st)) fail("file not found: " + shown);
-  if (fs::is_directory(st)) fail(shown + " is a directory, not a file");
-  std::ifstream in(resolved, std::ios::binary);
-  if (!in) fail(shown + " cannot be read (permission denied?)");
+  if (const std::string why = input_file_problem(resolved); !why.empty()) fail(why);
 }
 
 SceneObject read_object(const ErrorSite& site, const json& j, const std::string& path,

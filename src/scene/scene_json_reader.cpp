@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scene/input_error.hpp"
+#include "scene/quote.hpp"
 #include "scene/scene_limits.hpp"
 
 namespace pv::scene_json {
@@ -145,6 +146,8 @@ class DomBuilder {
   JsonDocument& doc_;
   std::vector<Frame> stack_;
   std::string pending_;  // the key whose value comes next
+  std::size_t values_ = 0;
+  void check_growth();
 };
 
 bool DomBuilder::key(std::string& k) {
@@ -165,7 +168,21 @@ bool DomBuilder::key(std::string& k) {
   return true;
 }
 
+// Counts are refused as they grow, before the values they would allocate
+// (docs/contract.md, Errors and limits): the values of the whole document and
+// the entries of "objects".
+void DomBuilder::check_growth() {
+  if (++values_ > kMaxJsonValues)
+    fail(key_path(), "more than " + std::to_string(kMaxJsonValues) +
+                         " values in the scene (the limit; put large geometry in mesh files)");
+  const Frame& f = stack_.back();
+  if (stack_.size() == 2 && f.path == "objects" && f.node->is_array() && f.node->size() >= kMaxObjects)
+    fail("objects", "more than " + std::to_string(kMaxObjects) + " objects; the limit is " +
+                        std::to_string(kMaxObjects));
+}
+
 json* DomBuilder::insert(json&& v) {
+  if (!stack_.empty()) check_growth();
   if (stack_.empty()) {
     doc_.root = std::move(v);
     return &doc_.root;
@@ -221,19 +238,6 @@ std::string index_path(const std::string& parent, std::size_t index) {
   return parent + "[" + std::to_string(index) + "]";
 }
 
-std::string printable(std::string_view s, std::size_t max_len) {
-  std::string out;
-  for (unsigned char c : s) {
-    if (out.size() >= max_len) return out + "...";
-    if (c >= 0x20 && c < 0x7f) {
-      out += static_cast<char>(c);
-    } else {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
-    }
-  }
-  return out;
-}
+std::string printable(std::string_view s, std::size_t max_len) { return quote_input(s, max_len); }
 
 }  // namespace pv::scene_json

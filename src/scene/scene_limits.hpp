@@ -14,5 +14,9 @@ inline constexpr std::size_t kMaxObjects = 4096;                    // objects i
 inline constexpr std::size_t kMaxSceneVertices = 20'000'000;        // over all objects
 inline constexpr std::size_t kMaxSceneFaces = 20'000'000;           // over all objects
 inline constexpr std::size_t kMaxPolygonVertices = 4096;            // points of one inline polygon
+inline constexpr std::size_t kMaxJsonValues = 4'000'000;            // values in one scene document
+// Mesh files, each checked while reading, before the allocation it sizes:
+inline constexpr std::size_t kMaxFaceVertices = 65'536;             // corners of one face
+inline constexpr std::size_t kMaxMeshCorners = 80'000'000;          // face corners in one mesh
 
 }  // namespace pv

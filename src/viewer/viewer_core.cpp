@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
@@ -14,6 +13,7 @@
 #include "render/png_write.hpp"
 #include "render/view_compare.hpp"
 #include "scene/input_error.hpp"
+#include "scene/output_file.hpp"
 #include "scene/scene_json.hpp"
 #include "ui/panels.hpp"
 
@@ -118,9 +118,13 @@ void ViewerCore::handle_requests() {
   if (std::exchange(ui_.camera_frame_request, false)) camera_.frame(scene_bounds(scene_));
   if (std::exchange(ui_.save_scene_request, false)) {
     const std::filesystem::path p(ui_.scene_path);
-    std::ofstream out(p);
-    out << scene_to_json(scene_, p.parent_path().empty() ? std::string(".") : p.parent_path().string());
-    ui_.save_message = out ? "saved " + ui_.scene_path : "could not write " + ui_.scene_path;
+    try {
+      write_file_atomically(ui_.scene_path,
+                            scene_to_json(scene_, p.parent_path().empty() ? std::string(".") : p.parent_path().string()));
+      ui_.save_message = "saved " + ui_.scene_path;
+    } catch (const std::exception& e) {
+      ui_.save_message = e.what();
+    }
   }
   if (std::exchange(ui_.screenshot_request, false)) request_capture(ui_.screenshot_with_ui, ui_.screenshot_path);
 }

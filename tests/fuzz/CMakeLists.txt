@@ -1,4 +1,5 @@
-# libFuzzer targets (clang only): the scene loader and each mesh reader.
+# libFuzzer targets (clang only): the scene loader, each mesh reader, the
+# command line's argument reader and the GL-free render pipeline.
 # Built when PHONGVIEW_FUZZ=ON; scripts/fuzz.sh configures and runs them.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "PHONGVIEW_FUZZ needs clang (CXX=clang++-14)")
@@ -22,4 +23,14 @@ foreach(fmt obj ply stl off)
   target_compile_definitions(fuzz_mesh_${fmt} PRIVATE PV_FUZZ_MESH_EXT="${fmt}")
   target_compile_options(fuzz_mesh_${fmt} PRIVATE ${PV_FUZZ_FLAGS})
   target_link_options(fuzz_mesh_${fmt} PRIVATE ${PV_FUZZ_FLAGS})
+endforeach()
+
+# The argument reader is compiled in from cli/ (the rest of that layer needs GL).
+add_executable(fuzz_cli_args fuzz_cli_args.cpp ${PROJECT_SOURCE_DIR}/src/cli/cli_args.cpp)
+target_include_directories(fuzz_cli_args PRIVATE ${PROJECT_SOURCE_DIR}/src)
+add_executable(fuzz_pipeline fuzz_pipeline.cpp)
+foreach(t fuzz_cli_args fuzz_pipeline)
+  target_link_libraries(${t} PRIVATE phongview_core pv_warnings)
+  target_compile_options(${t} PRIVATE ${PV_FUZZ_FLAGS})
+  target_link_options(${t} PRIVATE ${PV_FUZZ_FLAGS})
 endforeach()
