@@ -106,12 +106,14 @@ void Renderer::set_state(const EffectSet& e) {
 }
 
 void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt) {
-  glViewport(0, 0, width, height);
-  const bool tiled = opt.tile.full_width > 0;
-  const double aspect = tiled ? double(opt.tile.full_width) / double(opt.tile.full_height)
-                              : double(width) / double(height);
-  view_projection_ = glm::mat4(tile_matrix(opt.tile, width, height) * projection_matrix(camera, aspect) *
-                               view_matrix(camera, origin_));
+  // A tile keeps the whole image's viewport, shifted by whole pixels so the
+  // tile's rectangle falls on the framebuffer (GL clips the rest): every
+  // sample point and edge is the whole image's, bit for bit.
+  const ImageTile& t = opt.tile;
+  if (t.full_width > 0) glViewport(-t.x, -(t.full_height - t.y - height), t.full_width, t.full_height);
+  else glViewport(0, 0, width, height);
+  const double aspect = t.full_width > 0 ? double(t.full_width) / double(t.full_height) : double(width) / double(height);
+  view_projection_ = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera, origin_));
   if (geometry_job_.valid()) {
     const auto t0 = std::chrono::steady_clock::now();
     auto [facts, ms] = geometry_job_.get();

@@ -30,7 +30,7 @@ struct FrameOptions {
   int view_light = 0;         // the light whose cosines the false-colour views show
   bool full_shader = false;   // compile every term in (the unspecialised reference)
   bool clear = true;          // clear to the scene's background first
-  ImageTile tile{};           // draw one tile of a larger image (width, height: the tile's)
+  ImageTile tile{};           // draw one tile of a larger image (draw's width, height: the tile's)
 };
 
 struct RenderStats {

@@ -28,21 +28,6 @@ glm::dmat4 projection_matrix(const Camera& cam, double aspect) {
   return glm::perspectiveRH_NO(glm::radians(cam.fov_y_deg), aspect, cam.near_plane, cam.far_plane);
 }
 
-glm::dmat4 tile_matrix(const ImageTile& t, int width, int height) {
-  if (t.full_width <= 0) return glm::dmat4(1.0);
-  const double W = t.full_width, H = t.full_height;
-  // NDC of the whole image: x_ndc = 2 px / W - 1; GL counts rows from the bottom.
-  const double sx = W / width, sy = H / height;
-  const double cx = (2.0 * t.x + width) / W - 1.0;                 // the tile's centre
-  const double cy = (2.0 * (H - t.y - height) + height) / H - 1.0;
-  glm::dmat4 m(1.0);
-  m[0][0] = sx;
-  m[1][1] = sy;
-  m[3][0] = -sx * cx;  // times w_c: x'_ndc = sx (x_ndc - cx)
-  m[3][1] = -sy * cy;
-  return m;
-}
-
 Camera frame_bounds(const Bounds& b, double fov_y_deg) {
   Camera cam;
   cam.fov_y_deg = fov_y_deg;

@@ -32,12 +32,6 @@ struct ImageTile {
   int x = 0, y = 0;                     // the tile's top-left pixel in the whole image
 };
 
-// Maps the whole image's clip space to that of the width x height tile at
-// (tile.x, tile.y), applied after projection_matrix(cam, full aspect): pixel
-// (px, py) of the whole image lands on pixel (px - x, py - y) of the tile,
-// sample points included, so tiles put together are the whole image.
-glm::dmat4 tile_matrix(const ImageTile& tile, int width, int height);
-
 // A camera looking down -Z at the bounding box, the whole box in view.
 Camera frame_bounds(const Bounds& b, double fov_y_deg = 45.0);
 

@@ -143,7 +143,14 @@ TEST(MeshImport, MalformedAndHostileFilesAreRefused) {
   expect_refused("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "off", "do not fit");
   expect_refused("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n#        \n", "off", "truncated");
   expect_refused("ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nend_header\n", "ply",
+                 "more than 20000000 vertices");  // the limit comes before the size check
+  expect_refused("ply\nformat ascii 1.0\nelement vertex 1000000\nproperty float x\nend_header\n", "ply",
                  "only");
+  expect_refused("v 0 0 0\nv 1 0 0\nv 0 1 0\nf" + [] {
+    std::string f;
+    for (int i = 0; i < 65537; ++i) f += " 1";
+    return f;
+  }() + "\n", "obj", "bad:4: a face of more than 65536 vertices");
   expect_refused("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "ply", "end_header");
   expect_refused("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +

@@ -40,7 +40,9 @@ Scene scene_at_bounds(double shininess, double light_z) {
 
 // Every number in the probe's JSON, recursively.
 void expect_finite(const nlohmann::json& j, const std::string& where) {
-  if (j.is_number()) EXPECT_TRUE(std::isfinite(j.get<double>())) << where << " = " << j.dump();
+  if (j.is_number()) {
+    EXPECT_TRUE(std::isfinite(j.get<double>())) << where << " = " << j.dump();
+  }
   for (auto it = j.begin(); j.is_structured() && it != j.end(); ++it)
     expect_finite(*it, where + "/" + (j.is_object() ? it.key() : "[]"));
 }

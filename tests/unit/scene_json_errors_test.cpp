@@ -86,7 +86,7 @@ std::vector<BadCase> bad_cases() {
       {"duplicate key", "{\"background\": 1,\n \"background\": 2}", "background", "duplicate key", 2, 2},
       {"truncated", "{\"objects\": [\n{\"polygons\": [[", "", "unexpected end of input", 2, 0},
       {"empty", "", "", "unexpected end of input", 1, 1},
-      {"garbage", std::string("\x00\xff\xfe{", 4), "", "syntax error", 1, 1},
+      {"garbage", std::string("\x00\xff\xfe{", 4), "", "a NUL byte in the scene text", 1, 1},
       {"top-level array", "[1, 2]", "", "must be a JSON object"},
       {"top-level number", "3", "", "must be a JSON object"},
       {"trailing text", "{} x", "", "syntax error", 1, 4},
