@@ -21,6 +21,7 @@ struct PngStreamWriter::State {
   std::size_t stride = 0;
   int rows_left = 0;
   explicit State(const std::string& path) : out(path) {}
+  ~State() { png_destroy_write_struct(&png, &info); }  // also when the constructor throws
 };
 
 namespace {
@@ -65,9 +66,7 @@ PngStreamWriter::PngStreamWriter(const std::string& path, int width, int height,
   png_write_info(s.png, s.info);
 }
 
-PngStreamWriter::~PngStreamWriter() {
-  if (s_) png_destroy_write_struct(&s_->png, &s_->info);
-}
+PngStreamWriter::~PngStreamWriter() = default;
 
 void PngStreamWriter::write_rows(const std::uint8_t* pixels, int rows) {
   State& s = *s_;

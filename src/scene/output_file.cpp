@@ -110,6 +110,11 @@ void OutputFile::commit() {
     fail(path_, error_);
   }
   temp_.clear();
+  // The rename itself reaches the disk with the folder's entry.
+  if (const int dir = ::open(folder_of(target_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
 }
 
 void write_file_atomically(const std::string& path, std::string_view bytes) {
