@@ -18,7 +18,7 @@ def write(name, data):
 failures, count = [], [0]
 
 def run(args, limit_fsize=None, timeout=20):
-    """Runs phongview; returns (exit status, stdout, stderr, peak RSS in MiB). A hang fails the case."""
+    """Runs phongview; returns (exit status or None after a hang, stdout, stderr, 0)."""
     def pre():
         if limit_fsize is not None:
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # writes past the limit fail with EFBIG
@@ -30,11 +30,10 @@ def run(args, limit_fsize=None, timeout=20):
     except subprocess.TimeoutExpired:
         p.kill(); p.communicate()
         return None, b"", b"", 0
-    # communicate() reaped the child; its peak RSS comes from the rusage of children.
     return p.returncode, out, err, 0
 
 def run_measured(args, timeout=20):
-    """As run(), with the child's own peak RSS (wait4)."""
+    """As run(), with the child's own peak RSS in MiB (wait4)."""
     env = dict(os.environ, PHONGVIEW_NO_HUGEPAGES="1")
     p = subprocess.Popen([exe] + args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env)
     t0 = time.time()
