@@ -1,8 +1,8 @@
 // Range checks for drawing: every colour, exponent and coordinate.
 #include "scene/render_limits.hpp"
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "scene/input_error.hpp"
@@ -10,10 +10,10 @@
 namespace pv {
 namespace {
 
-std::string num(double v) {
+std::string num(double v) {  // the shortest text that reads back as v
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 void check_colour(const Scene& s, const glm::dvec3& c, const std::string& key) {
