@@ -63,10 +63,15 @@ def check(name, args, names_file, expect, rss_mib=None, **kw):
         why.append("does not name %r" % names_file)
     if expect not in first: why.append("lacks %r" % expect)
     if any(b < 0x20 or b == 0x7f for b in lines[0]): why.append("raw control byte on stderr")
-    if rss_mib and rss > rss_mib: why.append("peak RSS %.1f MiB, limit %d" % (rss, rss_mib))
+    if rss_mib and rss > rss_mib + overhead[0]:
+        why.append("peak RSS %.1f MiB, limit %d + %.1f" % (rss, rss_mib, overhead[0]))
     if why: failures.append("%s: %s\n    got: %r" % (name, "; ".join(why), text[:300]))
 
 out_png = P("out.png")
+# What the binary itself takes beyond a release build's ~6 MiB (ASan's shadow
+# memory, about 35 MiB): measured on a refusal that allocates nothing, and
+# added to the limits, so the release build is held to the limits as stated.
+overhead = [max(0.0, run_measured(["render", P("missing.obj"), "-o", out_png])[3] - 10.0)]
 
 # Special files as inputs: a FIFO (no writer: opening must not block), devices, a directory.
 os.mkfifo(P("pipe.json")); os.mkfifo(P("pipe.obj"))
