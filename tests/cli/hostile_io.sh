@@ -5,7 +5,7 @@
 # stated peak memory where a limit guards an allocation. $1 = phongview, $2 = repo root.
 set -euo pipefail
 exec python3 - "$@" <<'PYEOF'
-import json, os, resource, signal, subprocess, sys, tempfile, time
+import json, os, resource, shutil, signal, subprocess, sys, tempfile, time
 
 exe, root = sys.argv[1], sys.argv[2]
 tmp = tempfile.mkdtemp(prefix="pv_hostile_")
@@ -154,6 +154,7 @@ count[0] += 1
 code, _, err, _ = run(["render", "-o", "/dev/null", "--size", "16x16"])
 if code != 0: failures.append("/dev/null as output: exit %s, %r" % (code, err[:200]))
 
+shutil.rmtree(tmp, ignore_errors=True)
 if failures:
     print("%d of %d hostile cases failed:" % (len(failures), count[0]))
     for f in failures: print("  " + f)
