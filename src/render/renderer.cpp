@@ -150,8 +150,13 @@ void Renderer::choose_depth() {
 }
 
 void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt) {
-  glViewport(0, 0, width, height);
-  const double aspect = double(width) / double(height);
+  // A tile keeps the whole image's viewport, shifted by whole pixels so the
+  // tile's rectangle falls on the framebuffer (GL clips the rest): every
+  // sample point and edge is the whole image's, bit for bit.
+  const ImageTile& t = opt.tile;
+  if (t.full_width > 0) glViewport(-t.x, -(t.full_height - t.y - height), t.full_width, t.full_height);
+  else glViewport(0, 0, width, height);
+  const double aspect = t.full_width > 0 ? double(t.full_width) / double(t.full_height) : double(width) / double(height);
   choose_depth();
   view_projection_ = glm::mat4(projection_matrix(camera, aspect, mapping_) * view_matrix(camera, origin_));
   collect_analysis();

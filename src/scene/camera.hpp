@@ -36,6 +36,12 @@ glm::dmat4 projection_matrix(const Camera& cam, double aspect, DepthMapping mapp
 // Window depth in [0, 1] of view depth d under a mapping (the formulas above, in double).
 double window_depth(const Camera& cam, DepthMapping mapping, double d);
 
+// A rectangle of a larger image, rows from the top (tiled rendering).
+struct ImageTile {
+  int full_width = 0, full_height = 0;  // the whole image; 0: the frame is the whole image
+  int x = 0, y = 0;                     // the tile's top-left pixel in the whole image
+};
+
 // A camera looking down -Z at the bounding box, the whole box in view.
 Camera frame_bounds(const Bounds& b, double fov_y_deg = 45.0);
 
