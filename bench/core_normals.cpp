@@ -58,7 +58,8 @@ const PolygonMesh& triangles_1m() {
 
 void BM_FaceNormals(benchmark::State& st, const PolygonMesh& m, NormalMethod method) {
   for (auto _ : st) benchmark::DoNotOptimize(face_normals(m, method));
-  st.counters["faces/s"] = benchmark::Counter(double(m.face_count()) * double(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["faces/s"] =
+      benchmark::Counter(double(m.face_count()) * double(st.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_FlatBuffer(benchmark::State& st, const PolygonMesh& m) {
@@ -78,8 +79,8 @@ void BM_FlatBufferCold(benchmark::State& st) {
     build_flat_vertex_buffer(triangles_1m(), {100, 0, 0}, buf);
     benchmark::DoNotOptimize(buf.vertices.data());
   }
-  st.counters["triangles/s"] = benchmark::Counter(double(triangles_1m().face_count()) * double(st.iterations()),
-                                                  benchmark::Counter::kIsRate);
+  st.counters["triangles/s"] = benchmark::Counter(
+      double(triangles_1m().face_count()) * double(st.iterations()), benchmark::Counter::kIsRate);
 }
 
 // A 1M-triangle OBJ written like common exporters: "v %.6f" lines, "f a b c".
@@ -88,7 +89,8 @@ const std::string& obj_1m() {
     const PolygonMesh& m = triangles_1m();
     std::string s;
     char line[96];
-    for (const auto& p : m.positions) s.append(line, std::snprintf(line, sizeof line, "v %.6f %.6f %.6f\n", p.x, p.y, p.z));
+    for (const auto& p : m.positions)
+      s.append(line, std::snprintf(line, sizeof line, "v %.6f %.6f %.6f\n", p.x, p.y, p.z));
     for (std::size_t f = 0; f < m.face_count(); ++f) {
       const auto i = m.face(f);
       s.append(line, std::snprintf(line, sizeof line, "f %u %u %u\n", i[0] + 1, i[1] + 1, i[2] + 1));

@@ -89,7 +89,12 @@ void BM_Specialisation(benchmark::State& state) {
   state.counters["full_over_specialised"] = median(f) / median(s);
   state.SetLabel(open_mesh ? "terms only (open mesh, no culling)" : "terms and culling");
 }
-BENCHMARK(BM_Specialisation)->Args({1000000, 0})->Args({1000000, 1})->Args({2000, 1})->Iterations(15)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Specialisation)
+    ->Args({1000000, 0})
+    ->Args({1000000, 1})
+    ->Args({2000, 1})
+    ->Iterations(15)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace pv::bench

@@ -25,12 +25,23 @@ Scene with_caster(Scene s, int which) {
   PhongLight& l = s.lights[0];
   const glm::dvec3 at_sphere = -l.position;  // the light looks at the sphere's centre
   switch (which) {
-    case 1: l.attenuation = {1, 0.05, 0.01}; break;
-    case 2: l.type = LightType::Spot, l.direction = at_sphere, l.cutoff_deg = 8, l.spot_exponent = 8; break;
-    case 3: l.type = LightType::Directional, l.direction = at_sphere; break;
-    case 4: s.objects[0].material.emission = rgb(0.1), s.ambient = rgb(0.2); break;
-    case 5: s.render.specular_model = SpecularModel::Blinn; break;
-    default: break;
+    case 1:
+      l.attenuation = {1, 0.05, 0.01};
+      break;
+    case 2:
+      l.type = LightType::Spot, l.direction = at_sphere, l.cutoff_deg = 8, l.spot_exponent = 8;
+      break;
+    case 3:
+      l.type = LightType::Directional, l.direction = at_sphere;
+      break;
+    case 4:
+      s.objects[0].material.emission = rgb(0.1), s.ambient = rgb(0.2);
+      break;
+    case 5:
+      s.render.specular_model = SpecularModel::Blinn;
+      break;
+    default:
+      break;
   }
   return s;
 }
@@ -63,7 +74,12 @@ void BM_LightCasterCost(benchmark::State& state) {
   }
   state.SetLabel("1280x720, OSMesa; _over_point: the specialised frame against the version 1 point light");
 }
-BENCHMARK(BM_LightCasterCost)->Arg(10000)->Arg(100000)->Arg(1000000)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LightCasterCost)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
 
 // Each approximation's image against the reference renderer (double, the
 // lecture's R.V per fragment, viewer at E), on face interiors, and its frame time.
@@ -100,9 +116,11 @@ void BM_FixedFunctionApproximations(benchmark::State& state) {
     out.resize(std::size_t(kW) * kH * 3);
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x)
-        for (int c = 0; c < 3; ++c) out[(std::size_t(y) * kW + x) * 3 + c] = px[(std::size_t(kH - 1 - y) * kW + x) * 4 + c];
+        for (int c = 0; c < 3; ++c)
+          out[(std::size_t(y) * kW + x) * 3 + c] = px[(std::size_t(kH - 1 - y) * kW + x) * 4 + c];
   }
-  const char* names[] = {"formula", "blinn", "per_vertex", "blinn_per_vertex", "legacy_local", "legacy_infinite"};
+  const char* names[] = {"formula",          "blinn",        "per_vertex",
+                         "blinn_per_vertex", "legacy_local", "legacy_infinite"};
   for (std::size_t k = 0; k < images.size(); ++k) {
     const ImageErrorStats e = compare_rgb8(images[k], ref.rgb8, mask, kW, kH);
     const std::string n = names[k];
@@ -112,9 +130,14 @@ void BM_FixedFunctionApproximations(benchmark::State& state) {
     state.counters[n + "_over_formula"] = median(ms[k]) / median(ms[0]);
     state.counters["compared_pixels"] = double(e.pixels);  // face interiors: few when triangles are small
   }
-  state.SetLabel("levels against the reference renderer; legacy = immediate mode, fixed-function (Blinn, per vertex)");
+  state.SetLabel(
+      "levels against the reference renderer; legacy = immediate mode, fixed-function (Blinn, per vertex)");
 }
-BENCHMARK(BM_FixedFunctionApproximations)->Arg(2000)->Arg(10000)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FixedFunctionApproximations)
+    ->Arg(2000)
+    ->Arg(10000)
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace pv::bench

@@ -62,8 +62,9 @@ long long parse_int_in(const std::string& text, long long lo, long long hi, cons
   const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
   const bool whole = r.ec == std::errc() && r.ptr == text.data() + text.size() && !text.empty();
   if (!whole || v < lo || v > hi)
-    throw InputError("", what, "expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                                   "], got '" + text + "'");
+    throw InputError(
+        "", what,
+        "expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text + "'");
   return v;
 }
 

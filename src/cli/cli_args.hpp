@@ -18,7 +18,7 @@ class CliArgs {
 
   bool flag(const std::string& name) const;
   std::optional<std::string> value(const std::string& name) const;  // the last one given
-  std::vector<std::string> values(const std::string& name) const;    // every one, in order
+  std::vector<std::string> values(const std::string& name) const;   // every one, in order
   const std::vector<std::string>& positionals() const { return positionals_; }
 
   // --size WxH (default given); both in [1, 16384].

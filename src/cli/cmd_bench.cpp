@@ -27,7 +27,9 @@ int run_bench(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const CliArgs cli(args, {"--out", "--backend"}, {"--quick", "--smoke"});
   if (!cli.positionals().empty()) throw InputError("", cli.positionals()[0], "bench takes no FILE");
-  const BenchMode mode = cli.flag("--smoke") ? BenchMode::Smoke : cli.flag("--quick") ? BenchMode::Quick : BenchMode::Full;
+  const BenchMode mode = cli.flag("--smoke")   ? BenchMode::Smoke
+                         : cli.flag("--quick") ? BenchMode::Quick
+                                               : BenchMode::Full;
   BenchConfig cfg = bench_config(mode);
   cfg.backend = cli.value("--backend").value_or("auto");
   parse_backend(cfg.backend);  // bad input before any work

@@ -83,7 +83,8 @@ void print_json(const std::vector<FaceNormal>& n, const FaceClassification& c, c
   out += ",\"objects\":[";
   for (std::size_t i = 0; i < parts.size(); ++i) {
     out += i ? ",{" : "{";
-    out += "\"name\":" + json_string(parts[i].name) + ",\"first_face\":" + std::to_string(parts[i].first_face) +
+    out += "\"name\":" + json_string(parts[i].name) +
+           ",\"first_face\":" + std::to_string(parts[i].first_face) +
            ",\"faces\":" + std::to_string(parts[i].faces) + "}";
   }
   out += "]}\n";

@@ -19,8 +19,9 @@ int run_probe(const Args& args) {
   parse_int_pair(*pixel, ',', "--pixel", x, y);
   cli.size(width, height);
   if (x < 0 || y < 0 || x >= width || y >= height)
-    throw InputError("", "--pixel", "(" + *pixel + ") is outside the " + std::to_string(width) + "x" +
-                                        std::to_string(height) + " image");
+    throw InputError(
+        "", "--pixel",
+        "(" + *pixel + ") is outside the " + std::to_string(width) + "x" + std::to_string(height) + " image");
   const OffscreenBackend backend = parse_backend(cli.value("--backend").value_or("auto"));
   const Scene scene = load_input_scene(file, cli.overrides());
 

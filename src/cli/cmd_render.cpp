@@ -65,9 +65,18 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
       // first_frame: the frame itself up to glFinish. analysis (orientation, for the
       // culling proof) runs beside normals and upload; analysis_wait is what the frame waited.
       {"timings_ms",
-       {{"load", t.load_ms}, {"context", t.context_ms}, {"normals", s.normals_ms}, {"upload", s.upload_ms},
-        {"analysis", s.analysis_ms}, {"analysis_wait", s.analysis_wait_ms}, {"compile", s.program_ms}, {"jit", s.jit_ms}, {"first_frame", img.draw_ms},
-        {"readback", img.readback_ms}, {"encode", t.encode_ms}, {"total", t.total_ms}}},
+       {{"load", t.load_ms},
+        {"context", t.context_ms},
+        {"normals", s.normals_ms},
+        {"upload", s.upload_ms},
+        {"analysis", s.analysis_ms},
+        {"analysis_wait", s.analysis_wait_ms},
+        {"compile", s.program_ms},
+        {"jit", s.jit_ms},
+        {"first_frame", img.draw_ms},
+        {"readback", img.readback_ms},
+        {"encode", t.encode_ms},
+        {"total", t.total_ms}}},
   };
 }
 
@@ -96,7 +105,8 @@ int run_render(const Args& args) {
     const CommandTimings t{ms_between(t0, t1), ms_between(t1, t1b), encode_ms, ms_between(t0, t3)};
     std::printf("%s\n", stats_json(img, t).dump(2).c_str());
   } else {
-    std::fprintf(stderr, "phongview: rendered %s (%dx%d, %s)\n", quote_input(*out).c_str(), width, height, img.backend.c_str());
+    std::fprintf(stderr, "phongview: rendered %s (%dx%d, %s)\n", quote_input(*out).c_str(), width, height,
+                 img.backend.c_str());
   }
   return kExitOk;
 }

@@ -23,8 +23,9 @@ std::vector<SweepAxis> parse_axes(const CliArgs& cli) {
   std::vector<SweepAxis> axes;
   for (const auto& v : cli.values("--vary")) axes.push_back(parse_sweep_axis(v));
   if (axes.empty() || axes.size() > 2)
-    throw InputError("", "--vary", "sweep takes one or two --vary PATH=FROM:TO[:N][:log], got " +
-                                       std::to_string(axes.size()));
+    throw InputError(
+        "", "--vary",
+        "sweep takes one or two --vary PATH=FROM:TO[:N][:log], got " + std::to_string(axes.size()));
   return axes;
 }
 
@@ -55,9 +56,15 @@ int run_sweep(const Args& args) {
   } catch (const std::runtime_error& e) {
     throw InputError(*out, "", "cannot write the PNG (" + std::string(e.what()) + ")");
   }
-  nlohmann::json j{{"sheet", *out},        {"size", {sheet.width(), sheet.height()}}, {"columns", sheet.cols},
-                   {"rows", sheet.rows},   {"tile", {w, h}}, {"label_height", sheet.band},
-                   {"uploads", sheet.uploads}, {"backend", backend_name}, {"labels", sheet.labels}};
+  nlohmann::json j{{"sheet", *out},
+                   {"size", {sheet.width(), sheet.height()}},
+                   {"columns", sheet.cols},
+                   {"rows", sheet.rows},
+                   {"tile", {w, h}},
+                   {"label_height", sheet.band},
+                   {"uploads", sheet.uploads},
+                   {"backend", backend_name},
+                   {"labels", sheet.labels}};
   for (const auto& a : axes) j["axes"].push_back({{"path", a.path}, {"values", a.values}, {"log", a.log}});
   j["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%s\n", j.dump().c_str());

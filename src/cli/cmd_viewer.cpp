@@ -25,15 +25,15 @@ namespace pv {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr long long kMaxFrames = 1'000'000;        // --frames N
-constexpr long long kMaxQuitAfterS = 86'400;       // --quit-after SECONDS (a day)
+constexpr long long kMaxFrames = 1'000'000;   // --frames N
+constexpr long long kMaxQuitAfterS = 86'400;  // --quit-after SECONDS (a day)
 
 struct ViewerRun {
   int width = 1280, height = 720;
-  long frames = 0;            // 0: until the window closes
-  double quit_after_s = 0;    // 0: never (for tests of the idle behaviour)
-  std::string screenshot;     // written from the last frame, UI included
-  bool report_frames = false; // one line on stderr at exit: frames drawn and their rate
+  long frames = 0;                          // 0: until the window closes
+  double quit_after_s = 0;                  // 0: never (for tests of the idle behaviour)
+  std::string screenshot;                   // written from the last frame, UI included
+  bool report_frames = false;               // one line on stderr at exit: frames drawn and their rate
   std::optional<std::array<int, 2>> probe;  // --probe X,Y: as if that pixel were clicked
 };
 
@@ -47,12 +47,14 @@ int render_offscreen_instead(const Scene& scene, const ViewerRun& run, const std
   const std::string path = (std::filesystem::current_path() / "phongview.png").string();
   double encode_ms = 0;
   const OffscreenImage img = render_png(session, scene, path, encode_ms);
-  std::fprintf(stderr, "phongview: %s; rendered the scene offscreen (%s) to %s\n", quote_input(why, 1000).c_str(), img.backend.c_str(),
-               quote_input(path).c_str());
+  std::fprintf(stderr, "phongview: %s; rendered the scene offscreen (%s) to %s\n",
+               quote_input(why, 1000).c_str(), img.backend.c_str(), quote_input(path).c_str());
   return kExitOk;
 }
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // Waits for input unless a frame is due: an idle window draws nothing.
 void wait_or_poll(GlfwWindow& window, const ViewerRun& run, bool frame_due, Clock::time_point start) {
@@ -70,7 +72,8 @@ int window_loop(GlfwWindow& window, ViewerCore& core, const ViewerRun& run) {
   while (!window.should_close()) {
     wait_or_poll(window, run, pending > 0, start);
     if (run.quit_after_s > 0 && seconds_since(start) >= run.quit_after_s) break;
-    if (window.event_count() != seen_events) pending = std::max(pending, 2);  // input: this frame and the next
+    if (window.event_count() != seen_events)
+      pending = std::max(pending, 2);  // input: this frame and the next
     seen_events = window.event_count();
     const int fb_w = window.framebuffer_width(), fb_h = window.framebuffer_height();
     if ((pending <= 0 && run.frames == 0) || fb_w <= 0 || fb_h <= 0) continue;
@@ -90,7 +93,8 @@ int window_loop(GlfwWindow& window, ViewerCore& core, const ViewerRun& run) {
   if (run.report_frames) {
     const double steady_s = seconds_since(steady_start);
     std::fprintf(stderr, "phongview: drew %ld frames in %.2f s; frames 11..%ld at %.1f fps\n", frames,
-                 seconds_since(start), frames, frames > 10 && steady_s > 0 ? double(frames - 10) / steady_s : 0.0);
+                 seconds_since(start), frames,
+                 frames > 10 && steady_s > 0 ? double(frames - 10) / steady_s : 0.0);
   }
   return kExitOk;
 }
@@ -101,7 +105,8 @@ ViewerRun parse_run(const CliArgs& cli) {
   // Whole numbers in documented ranges (docs/contract.md, Command line): a
   // --frames of 1e300 or inf would never return.
   if (auto v = cli.value("--frames")) run.frames = long(parse_int_in(*v, 1, kMaxFrames, "--frames"));
-  if (auto v = cli.value("--quit-after")) run.quit_after_s = double(parse_int_in(*v, 0, kMaxQuitAfterS, "--quit-after"));
+  if (auto v = cli.value("--quit-after"))
+    run.quit_after_s = double(parse_int_in(*v, 0, kMaxQuitAfterS, "--quit-after"));
   run.screenshot = cli.value("--screenshot").value_or("");
   run.report_frames = cli.flag("--report-frames");
   if (auto v = cli.value("--probe")) {
@@ -116,11 +121,13 @@ ViewerRun parse_run(const CliArgs& cli) {
 }  // namespace
 
 int run_viewer(const Args& args) {
-  const CliArgs cli(args, {"--size", "--frames", "--screenshot", "--set", "--quit-after", "--probe"}, {"--report-frames"});
+  const CliArgs cli(args, {"--size", "--frames", "--screenshot", "--set", "--quit-after", "--probe"},
+                    {"--report-frames"});
   const std::string file = cli.optional_file("phongview");
   const ViewerRun run = parse_run(cli);
   Scene scene = load_input_scene(file, cli.overrides());  // bad input: exit 2 before any window
-  if (!display_available()) return render_offscreen_instead(scene, run, "no display (DISPLAY and WAYLAND_DISPLAY are unset)");
+  if (!display_available())
+    return render_offscreen_instead(scene, run, "no display (DISPLAY and WAYLAND_DISPLAY are unset)");
   std::unique_ptr<GlfwWindow> window;
   try {
     window = std::make_unique<GlfwWindow>(GlfwWindowDesc{run.width, run.height, "phongview", true, true});

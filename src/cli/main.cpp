@@ -61,7 +61,8 @@ constexpr std::uintmax_t kHugePageInputBytes = 8u << 20;
 bool has_large_input(int argc, char** argv) {
   std::error_code ec;
   for (int i = 1; i < argc; ++i)
-    if (std::filesystem::is_regular_file(argv[i], ec) && std::filesystem::file_size(argv[i], ec) >= kHugePageInputBytes)
+    if (std::filesystem::is_regular_file(argv[i], ec) &&
+        std::filesystem::file_size(argv[i], ec) >= kHugePageInputBytes)
       return true;
   return false;
 }
@@ -70,7 +71,8 @@ bool has_large_input(int argc, char** argv) {
 void reexec_with_huge_pages(int argc, char** argv) {
 #if !defined(__SANITIZE_ADDRESS__)
   const char* tunables = std::getenv("GLIBC_TUNABLES");
-  if (std::getenv("PHONGVIEW_NO_HUGEPAGES") || (tunables && std::strstr(tunables, "glibc.malloc.hugetlb"))) return;
+  if (std::getenv("PHONGVIEW_NO_HUGEPAGES") || (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")))
+    return;
   if (!has_large_input(argc, argv)) return;
   const std::string value = tunables && *tunables ? std::string(tunables) + ":glibc.malloc.hugetlb=1"
                                                   : std::string("glibc.malloc.hugetlb=1");

@@ -62,11 +62,14 @@ void face_json(std::string& out, const PolygonMesh& mesh, std::size_t f, const s
   put_key(out, "triangle");
   if (e.points >= 3)
     out += "[" + std::to_string(idx[0]) + "," + std::to_string(idx[1]) + "," + std::to_string(idx[2]) + "]";
-  else
-    out += "null";
-  const std::pair<const char*, const glm::dvec3*> vecs[] = {
-      {"a", &e.a}, {"b", &e.b}, {"c", &e.c}, {"ba", &e.ba}, {"bc", &e.bc}, {"ba_x_bc", &e.ba_x_bc},
-      {"bc_x_ba", &e.bc_x_ba}};
+  else out += "null";
+  const std::pair<const char*, const glm::dvec3*> vecs[] = {{"a", &e.a},
+                                                            {"b", &e.b},
+                                                            {"c", &e.c},
+                                                            {"ba", &e.ba},
+                                                            {"bc", &e.bc},
+                                                            {"ba_x_bc", &e.ba_x_bc},
+                                                            {"bc_x_ba", &e.bc_x_ba}};
   for (const auto& [key, v] : vecs) {
     put_key(out, key);
     put_vec(out, *v);

@@ -21,8 +21,8 @@ class GlContext {
   virtual const char* backend_name() const = 0;  // "osmesa", "egl", "glfw"
   virtual GlLoader loader() const = 0;           // for gladLoadGL
   virtual void make_current() = 0;
-  virtual int framebuffer_width() const = 0;     // the default framebuffer (offscreen: the
-  virtual int framebuffer_height() const = 0;    // renderer draws into its own FBO anyway)
+  virtual int framebuffer_width() const = 0;   // the default framebuffer (offscreen: the
+  virtual int framebuffer_height() const = 0;  // renderer draws into its own FBO anyway)
 };
 
 enum class OffscreenBackend { Auto, OSMesa, EGL };
@@ -35,6 +35,6 @@ OffscreenBackend parse_backend(const std::string& name);
 std::unique_ptr<GlContext> create_offscreen_context(OffscreenBackend which, int width, int height);
 
 std::unique_ptr<GlContext> create_osmesa_context(int width, int height);  // throws GlContextError
-std::unique_ptr<GlContext> create_egl_context();                           // throws GlContextError
+std::unique_ptr<GlContext> create_egl_context();                          // throws GlContextError
 
 }  // namespace pv

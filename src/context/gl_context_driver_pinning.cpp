@@ -15,8 +15,9 @@ void pin_driver_libraries() {
   dl_iterate_phdr(
       [](dl_phdr_info* info, std::size_t, void*) {
         const char* name = info->dlpi_name;
-        if (name && (std::strstr(name, "EGL_mesa") || std::strstr(name, "GLX_mesa") || std::strstr(name, "_dri.so") ||
-                     std::strstr(name, "gallium") || std::strstr(name, "glapi")))
+        if (name &&
+            (std::strstr(name, "EGL_mesa") || std::strstr(name, "GLX_mesa") || std::strstr(name, "_dri.so") ||
+             std::strstr(name, "gallium") || std::strstr(name, "glapi")))
           dlopen(name, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
         return 0;
       },

@@ -13,7 +13,9 @@ namespace {
 
 std::string g_last_error;  // GLFW reports errors through a callback
 
-void record_error(int code, const char* what) { g_last_error = std::to_string(code) + " " + (what ? what : ""); }
+void record_error(int code, const char* what) {
+  g_last_error = std::to_string(code) + " " + (what ? what : "");
+}
 
 GlfwWindow* owner(GLFWwindow* w) { return static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w)); }
 

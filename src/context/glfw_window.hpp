@@ -28,9 +28,9 @@ class GlfwWindow final : public GlContext {
   const char* backend_name() const override { return "glfw"; }
   GlLoader loader() const override;
   void make_current() override;
-  int framebuffer_width() const override;   // pixels (larger than the window on high-DPI screens)
+  int framebuffer_width() const override;  // pixels (larger than the window on high-DPI screens)
   int framebuffer_height() const override;
-  int window_width() const;                 // screen coordinates (mouse positions use these)
+  int window_width() const;  // screen coordinates (mouse positions use these)
   int window_height() const;
 
   GLFWwindow* handle() const { return window_; }

@@ -38,9 +38,19 @@ const OSMesaApi& osmesa_api() {
 class OSMesaContextImpl final : public GlContext {
  public:
   OSMesaContextImpl(int w, int h) : width_(w), height_(h), buffer_(std::size_t(w) * h * 4) {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                           OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_STENCIL_BITS,
+                           8,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           3,
+                           0};
     const OSMesaApi& api = osmesa_api();
     if (!api.create || !api.destroy || !api.make_current || !api.get_proc)
       throw GlContextError(std::string("osmesa: libOSMesa.so.8 could not be loaded: ") +

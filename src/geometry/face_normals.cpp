@@ -104,11 +104,16 @@ FaceNormal newell_float(std::span<const glm::dvec3> pts) {
 
 const char* normal_method_name(NormalMethod m) {
   switch (m) {
-    case NormalMethod::TriangleFloat: return "triangle-float";
-    case NormalMethod::TriangleDouble: return "triangle-double";
-    case NormalMethod::TriangleKahan: return "triangle-kahan";
-    case NormalMethod::NewellFloat: return "newell-float";
-    case NormalMethod::NewellDouble: return "newell-double";
+    case NormalMethod::TriangleFloat:
+      return "triangle-float";
+    case NormalMethod::TriangleDouble:
+      return "triangle-double";
+    case NormalMethod::TriangleKahan:
+      return "triangle-kahan";
+    case NormalMethod::NewellFloat:
+      return "newell-float";
+    case NormalMethod::NewellDouble:
+      return "newell-double";
   }
   return "?";
 }
@@ -146,11 +151,16 @@ FaceNormal polygon_normal(std::span<const glm::dvec3> all, NormalMethod method) 
   if (!std::all_of(pts.begin(), pts.end(), finite3)) return non_finite_face();
   if (pts.size() < 3) return FaceNormal{};
   switch (method) {
-    case NormalMethod::TriangleFloat: return triangle_float(pts[0], pts[1], pts[2]);
-    case NormalMethod::TriangleDouble: return triangle_double(pts[0], pts[1], pts[2], false);
-    case NormalMethod::TriangleKahan: return triangle_double(pts[0], pts[1], pts[2], true);
-    case NormalMethod::NewellFloat: return newell_float(pts);
-    case NormalMethod::NewellDouble: break;
+    case NormalMethod::TriangleFloat:
+      return triangle_float(pts[0], pts[1], pts[2]);
+    case NormalMethod::TriangleDouble:
+      return triangle_double(pts[0], pts[1], pts[2], false);
+    case NormalMethod::TriangleKahan:
+      return triangle_double(pts[0], pts[1], pts[2], true);
+    case NormalMethod::NewellFloat:
+      return newell_float(pts);
+    case NormalMethod::NewellDouble:
+      break;
   }
   if (pts.size() == 3) return triangle_normal(pts[0], pts[1], pts[2]);
   return newell_double(pts);

@@ -40,8 +40,7 @@ constexpr double kNonPlanarTolerance = 1e-5;
 
 // The normal of one polygon given by its points, in winding order. A last
 // point equal to the first is ignored (the same polygon, closed explicitly).
-FaceNormal polygon_normal(std::span<const glm::dvec3> pts,
-                          NormalMethod method = NormalMethod::NewellDouble);
+FaceNormal polygon_normal(std::span<const glm::dvec3> pts, NormalMethod method = NormalMethod::NewellDouble);
 
 // Newell's normal of a triangle in double: the fast path that polygon_normal
 // and the flat vertex buffer share. About A, Newell's sum reduces to (B-A)x(C-A).

@@ -64,8 +64,8 @@ void build_polygons(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVerte
   out.vertices.clear();
   out.triangle_face.clear();
   out.face_normals = face_normals(mesh, method);
-  out.vertices.reserve(3 * (mesh.face_indices.size() - 2 * std::min(mesh.face_indices.size() / 2,
-                                                                      mesh.face_count())));
+  out.vertices.reserve(
+      3 * (mesh.face_indices.size() - 2 * std::min(mesh.face_indices.size() / 2, mesh.face_count())));
   std::vector<glm::dvec3> pts;
   std::vector<std::uint32_t> tris;
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
@@ -86,10 +86,8 @@ void build_polygons(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVerte
 
 void build_flat_vertex_buffer(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out,
                               NormalMethod method) {
-  if (method == NormalMethod::NewellDouble && all_triangles(mesh))
-    build_triangles(mesh, origin, out);
-  else
-    build_polygons(mesh, origin, out, method);
+  if (method == NormalMethod::NewellDouble && all_triangles(mesh)) build_triangles(mesh, origin, out);
+  else build_polygons(mesh, origin, out, method);
 }
 
 }  // namespace pv

@@ -13,11 +13,16 @@ namespace pv {
 
 const char* explain_verdict_name(ExplainVerdict v) {
   switch (v) {
-    case ExplainVerdict::Ok: return "ok";
-    case ExplainVerdict::Collinear: return "collinear";
-    case ExplainVerdict::Reflex: return "reflex";
-    case ExplainVerdict::NonPlanar: return "non_planar";
-    case ExplainVerdict::Degenerate: return "degenerate";
+    case ExplainVerdict::Ok:
+      return "ok";
+    case ExplainVerdict::Collinear:
+      return "collinear";
+    case ExplainVerdict::Reflex:
+      return "reflex";
+    case ExplainVerdict::NonPlanar:
+      return "non_planar";
+    case ExplainVerdict::Degenerate:
+      return "degenerate";
   }
   return "?";
 }
@@ -27,24 +32,29 @@ namespace {
 void set_verdict(NormalExplanation& e) {
   if (!e.newell_defined) {
     e.verdict = ExplainVerdict::Degenerate;
-    e.reason = "The polygon has no normal (fewer than three distinct points, zero area or a non-finite "
-               "coordinate), so no triangle of it can give one.";
+    e.reason =
+        "The polygon has no normal (fewer than three distinct points, zero area or a non-finite "
+        "coordinate), so no triangle of it can give one.";
   } else if (!e.triangle_defined) {
     e.verdict = ExplainVerdict::Collinear;
-    e.reason = "A, B and C lie on one line or coincide (to within rounding, relative to the triangle's "
-               "size), so BA x BC is zero and has no direction; pick three vertices that are not collinear.";
+    e.reason =
+        "A, B and C lie on one line or coincide (to within rounding, relative to the triangle's "
+        "size), so BA x BC is zero and has no direction; pick three vertices that are not collinear.";
   } else if (e.angle_rad > std::acos(0.0)) {
     e.verdict = ExplainVerdict::Reflex;
-    e.reason = "B is a reflex vertex of the concave polygon: the triangle ABC winds against the polygon, "
-               "so the right-hand rule along A, B, C points the normal the other way.";
+    e.reason =
+        "B is a reflex vertex of the concave polygon: the triangle ABC winds against the polygon, "
+        "so the right-hand rule along A, B, C points the normal the other way.";
   } else if (e.non_planarity > kNonPlanarTolerance) {
     e.verdict = ExplainVerdict::NonPlanar;
-    e.reason = "The polygon is not planar: the plane of ABC is not the plane of the whole polygon, so its "
-               "normal leans away from the polygon's vector-area normal.";
+    e.reason =
+        "The polygon is not planar: the plane of ABC is not the plane of the whole polygon, so its "
+        "normal leans away from the polygon's vector-area normal.";
   } else {
     e.verdict = ExplainVerdict::Ok;
-    e.reason = "ABC spans the polygon's plane and winds like the polygon, so BC x BA, normalized, is the "
-               "polygon's normal.";
+    e.reason =
+        "ABC spans the polygon's plane and winds like the polygon, so BC x BA, normalized, is the "
+        "polygon's normal.";
   }
 }
 

@@ -22,19 +22,19 @@ enum class ExplainVerdict {
 const char* explain_verdict_name(ExplainVerdict v);  // "ok", "collinear", ...
 
 struct NormalExplanation {
-  std::size_t points = 0;      // polygon points, a closing repeat of the first dropped
+  std::size_t points = 0;             // polygon points, a closing repeat of the first dropped
   glm::dvec3 a{0.0}, b{0.0}, c{0.0};  // the first three points (zero when fewer)
   glm::dvec3 ba{0.0}, bc{0.0};        // A - B and C - B: the lecture's vectors a and b
   // The determinant expansion n = p - q per axis, with a = BA, b = BC:
   // n_x = a_y b_z - b_y a_z,  n_y = b_x a_z - a_x b_z,  n_z = a_x b_y - b_x a_y.
   glm::dvec3 p{0.0}, q{0.0};
-  glm::dvec3 ba_x_bc{0.0};       // p - q
-  glm::dvec3 bc_x_ba{0.0};       // -(ba_x_bc): the right-hand normal of A -> B -> C
-  double length = 0.0;           // |ba_x_bc|
+  glm::dvec3 ba_x_bc{0.0};        // p - q
+  glm::dvec3 bc_x_ba{0.0};        // -(ba_x_bc): the right-hand normal of A -> B -> C
+  double length = 0.0;            // |ba_x_bc|
   bool triangle_defined = false;  // ABC has a normal (not collinear, finite)
-  glm::dvec3 unit{0.0};          // ba_x_bc / length, when defined
-  bool newell_defined = false;   // the polygon has a normal
-  glm::dvec3 newell{0.0};        // Newell's unit normal, oriented by the winding
+  glm::dvec3 unit{0.0};           // ba_x_bc / length, when defined
+  bool newell_defined = false;    // the polygon has a normal
+  glm::dvec3 newell{0.0};         // Newell's unit normal, oriented by the winding
   // Angle between the right-hand normal of A -> B -> C (BC x BA) and Newell's,
   // in [0, pi]; defined when both are.
   double angle_rad = 0.0;
@@ -43,7 +43,7 @@ struct NormalExplanation {
   bool agrees_with_winding = false;
   double non_planarity = 0.0;  // as polygon_non_planarity: distance / diameter
   ExplainVerdict verdict = ExplainVerdict::Degenerate;
-  const char* reason = "";     // one sentence
+  const char* reason = "";  // one sentence
 };
 
 // A B C are pts[0], pts[1], pts[2] (the lecture's "first three vertices").

@@ -187,16 +187,16 @@ OrientationReport analyze_orientation(const PolygonMesh& mesh) {
   const Adjacency adj = build_adjacency(mesh, edge_uses(mesh), r);
   const Labels l = label_faces(adj, mesh.face_count());
   r.components = l.orientable.size();
-  r.non_orientable_components = static_cast<std::size_t>(std::count(l.orientable.begin(), l.orientable.end(), 0));
+  r.non_orientable_components =
+      static_cast<std::size_t>(std::count(l.orientable.begin(), l.orientable.end(), 0));
   r.face_component = l.component;
   r.closed_and_consistent = mesh.face_count() > 0 && r.boundary_edges == 0 && r.non_manifold_edges == 0 &&
                             r.inconsistent_edges == 0;
   if (r.closed_and_consistent) {
     std::vector<std::vector<std::uint32_t>> members(r.components);
     for (std::uint32_t f = 0; f < mesh.face_count(); ++f) members[l.component[f]].push_back(f);
-    r.closed_consistent_outward = std::all_of(members.begin(), members.end(), [&](const auto& m) {
-      return signed_volume6(mesh, m) > 0.0;
-    });
+    r.closed_consistent_outward = std::all_of(members.begin(), members.end(),
+                                              [&](const auto& m) { return signed_volume6(mesh, m) > 0.0; });
   }
   return r;
 }
@@ -218,7 +218,8 @@ ReorientResult reorient_components(PolygonMesh& mesh, OrientPolicy policy,
       continue;
     }
     const auto& m = members[c];
-    const auto flipped = static_cast<std::size_t>(std::count_if(m.begin(), m.end(), [&](auto f) { return l.flip[f]; }));
+    const auto flipped =
+        static_cast<std::size_t>(std::count_if(m.begin(), m.end(), [&](auto f) { return l.flip[f]; }));
     std::uint8_t invert = 2 * flipped > m.size();  // keep the majority's winding
     const bool closed = std::none_of(m.begin(), m.end(), [&](auto f) { return open_face[f]; });
     if (policy == OrientPolicy::Outward && closed) {

@@ -9,7 +9,7 @@
 namespace pv {
 
 struct PolygonMesh {
-  std::vector<glm::dvec3> positions;          // world or object space, double
+  std::vector<glm::dvec3> positions;           // world or object space, double
   std::vector<std::uint32_t> face_offsets{0};  // face f is indices[offsets[f] .. offsets[f+1])
   std::vector<std::uint32_t> face_indices;
 

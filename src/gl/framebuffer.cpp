@@ -8,8 +8,12 @@
 
 namespace pv::gl {
 
-OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples, bool float_color, DepthFormat depth)
-    : width_(width), height_(height), samples_(samples > 1 ? samples : 0), float_color_(float_color),
+OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples, bool float_color,
+                                           DepthFormat depth)
+    : width_(width),
+      height_(height),
+      samples_(samples > 1 ? samples : 0),
+      float_color_(float_color),
       depth_format_(depth) {
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -88,12 +92,13 @@ BoundDepth bound_depth() {
   if (glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return d;
   const GLenum attachment = fb == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
   GLint object = GL_NONE;
-  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE,
-                                        &object);
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment,
+                                        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &object);
   if (object == GL_NONE) return d;
-  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE,
-                                        &type);
-  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment,
+                                        GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &type);
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
+                                        &bits);
   glGetIntegerv(GL_SAMPLES, &samples);
   d.bits = bits;
   d.samples = samples;

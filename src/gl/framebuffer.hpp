@@ -16,9 +16,9 @@ class OffscreenFramebuffer {
   // depth: GL_DEPTH_COMPONENT32F (what reverse-Z needs) or GL_DEPTH_COMPONENT24.
   OffscreenFramebuffer(int width, int height, int samples = 0, bool float_color = false,
                        DepthFormat depth = DepthFormat::Float32);
-  void bind_for_drawing() const;                 // binds and sets the viewport
-  std::vector<std::uint8_t> read_rgb8();         // 3 bytes per pixel, rows from the top
-  std::vector<float> read_rgb_float();           // 3 floats per pixel, rows from the top
+  void bind_for_drawing() const;          // binds and sets the viewport
+  std::vector<std::uint8_t> read_rgb8();  // 3 bytes per pixel, rows from the top
+  std::vector<float> read_rgb_float();    // 3 floats per pixel, rows from the top
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }

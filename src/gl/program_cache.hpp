@@ -22,8 +22,8 @@ struct ShaderError : std::runtime_error {
 };
 
 struct ProgramSource {
-  std::string name;                          // for messages and the cache
-  std::vector<std::string_view> vertex;      // files, in order, without #version
+  std::string name;                      // for messages and the cache
+  std::vector<std::string_view> vertex;  // files, in order, without #version
   std::vector<std::string_view> fragment;
 };
 

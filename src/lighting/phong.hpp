@@ -16,16 +16,16 @@ namespace pv {
 
 // Everything one light contributes at point O, for the probe and the tests.
 struct PhongLightTerms {
-  glm::dvec3 to_light{0.0};   // L = normalize(P - O), or -normalize(direction); zero when the light is at O
-  glm::dvec3 reflected{0.0};  // R = 2 cos_nl N - L
+  glm::dvec3 to_light{0.0};     // L = normalize(P - O), or -normalize(direction); zero when the light is at O
+  glm::dvec3 reflected{0.0};    // R = 2 cos_nl N - L
   glm::dvec3 half_vector{0.0};  // H = normalize(L + V) (Blinn); zero when L + V = 0
-  double cos_nl = 0;          // dot(N, L), unclamped
-  double cos_vr = 0;          // max(dot(R, V), 0)
-  double cos_nh = 0;          // max(dot(N, H), 0) (Blinn)
-  double distance = 0;        // d = |P - O| (0 for a directional light)
-  double attenuation = 1;     // att = 1 / (k_c + k_l d + k_q d^2); 1 for a directional light
-  double spot_cos = 0;        // s = dot(-L, normalize(direction)) (spot lights)
-  double spot = 1;            // s >= cos(cutoff) ? s^e : 0 for a spot light, else 1
+  double cos_nl = 0;            // dot(N, L), unclamped
+  double cos_vr = 0;            // max(dot(R, V), 0)
+  double cos_nh = 0;            // max(dot(N, H), 0) (Blinn)
+  double distance = 0;          // d = |P - O| (0 for a directional light)
+  double attenuation = 1;       // att = 1 / (k_c + k_l d + k_q d^2); 1 for a directional light
+  double spot_cos = 0;          // s = dot(-L, normalize(direction)) (spot lights)
+  double spot = 1;              // s >= cos(cutoff) ? s^e : 0 for a spot light, else 1
   rgb ambient{0.0}, diffuse{0.0}, specular{0.0};  // att*spot*I_a, att*spot*I_d, att*spot*I_s
 };
 

@@ -56,8 +56,8 @@ std::optional<double> sheared_hit(const ShearedRay& s, const glm::dvec3& a, cons
 }
 
 // Entry distance of the ray into the box, or +inf when it misses.
-double box_entry(const glm::dvec3& lo, const glm::dvec3& hi, const glm::dvec3& o,
-                 const glm::dvec3& inv_d, double t_min, double t_max) {
+double box_entry(const glm::dvec3& lo, const glm::dvec3& hi, const glm::dvec3& o, const glm::dvec3& inv_d,
+                 double t_min, double t_max) {
   double t0 = t_min, t1 = t_max;
   for (int k = 0; k < 3; ++k) {
     const double ta = (lo[k] - o[k]) * inv_d[k], tb = (hi[k] - o[k]) * inv_d[k];
@@ -77,8 +77,7 @@ std::optional<double> intersect_triangle(const Ray& ray, const glm::dvec3& a, co
 TriangleBvh::TriangleBvh(std::vector<BvhTriangle> triangles) : tris_(std::move(triangles)) {
   if (tris_.empty()) return;
   std::vector<glm::dvec3> centroids(tris_.size());
-  for (std::size_t i = 0; i < tris_.size(); ++i)
-    centroids[i] = (tris_[i].a + tris_[i].b + tris_[i].c) / 3.0;
+  for (std::size_t i = 0; i < tris_.size(); ++i) centroids[i] = (tris_[i].a + tris_[i].b + tris_[i].c) / 3.0;
   nodes_.reserve(2 * tris_.size() / kLeafSize + 2);
   nodes_.emplace_back();
   build(centroids);
@@ -87,7 +86,9 @@ TriangleBvh::TriangleBvh(std::vector<BvhTriangle> triangles) : tris_(std::move(t
 // Splits at the median centroid of the widest axis until leaves are small;
 // children of a node are adjacent, so a node stores only its first child.
 void TriangleBvh::build(std::vector<glm::dvec3>& centroids) {
-  struct Task { std::uint32_t node, begin, end; };
+  struct Task {
+    std::uint32_t node, begin, end;
+  };
   std::vector<Task> todo{{0, 0, static_cast<std::uint32_t>(tris_.size())}};
   while (!todo.empty()) {
     const Task t = todo.back();
@@ -115,8 +116,9 @@ void TriangleBvh::build(std::vector<glm::dvec3>& centroids) {
     const std::uint32_t mid = t.begin + (t.end - t.begin) / 2;
     std::vector<std::uint32_t> order(t.end - t.begin);
     std::iota(order.begin(), order.end(), t.begin);
-    std::nth_element(order.begin(), order.begin() + (mid - t.begin), order.end(),
-                     [&](std::uint32_t l, std::uint32_t r) { return centroids[l][axis] < centroids[r][axis]; });
+    std::nth_element(
+        order.begin(), order.begin() + (mid - t.begin), order.end(),
+        [&](std::uint32_t l, std::uint32_t r) { return centroids[l][axis] < centroids[r][axis]; });
     std::vector<BvhTriangle> tri_tmp(order.size());
     std::vector<glm::dvec3> cen_tmp(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) {
@@ -169,7 +171,8 @@ std::optional<BvhHit> TriangleBvh::intersect(const Ray& ray, double t_min, doubl
       continue;
     }
     const double dl = box_entry(nodes_[n.first].lo, nodes_[n.first].hi, ray.origin, inv_d, t_min, limit);
-    const double dr = box_entry(nodes_[n.first + 1].lo, nodes_[n.first + 1].hi, ray.origin, inv_d, t_min, limit);
+    const double dr =
+        box_entry(nodes_[n.first + 1].lo, nodes_[n.first + 1].hi, ray.origin, inv_d, t_min, limit);
     const std::uint32_t near_child = dl <= dr ? n.first : n.first + 1;
     if (std::max(dl, dr) != INFINITY) stack[top++] = near_child == n.first ? n.first + 1 : n.first;
     if (std::min(dl, dr) != INFINITY) stack[top++] = near_child;

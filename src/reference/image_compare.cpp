@@ -99,7 +99,8 @@ FloatErrorStats compare_linear(std::span<const glm::vec3> actual, std::span<cons
 
 std::vector<std::uint8_t> diff_image_rgb8(std::span<const std::uint8_t> actual,
                                           std::span<const std::uint8_t> expected,
-                                          std::span<const std::uint8_t> mask, int width, int height, int gain) {
+                                          std::span<const std::uint8_t> mask, int width, int height,
+                                          int gain) {
   const std::size_t n = static_cast<std::size_t>(width) * height;
   assert(actual.size() == 3 * n && expected.size() == 3 * n && "images must be width*height RGB8");
   std::vector<std::uint8_t> out(3 * n, 0);
@@ -110,7 +111,8 @@ std::vector<std::uint8_t> diff_image_rgb8(std::span<const std::uint8_t> actual,
       continue;
     }
     int worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(actual[3 * p + c]) - int(expected[3 * p + c])));
+    for (int c = 0; c < 3; ++c)
+      worst = std::max(worst, std::abs(int(actual[3 * p + c]) - int(expected[3 * p + c])));
     if (worst == 1) o[2] = 255;
     if (worst > 1) o[0] = static_cast<std::uint8_t>(std::min(255, 64 + gain * worst));
   }

@@ -20,13 +20,13 @@ std::vector<std::uint8_t> interior_mask(std::span<const std::int64_t> face_id, i
                                         bool include_background = false);
 
 struct ImageErrorStats {
-  std::size_t pixels = 0;      // pixels compared (mask == 1)
-  int max_error = 0;           // levels: worst channel of the worst pixel
-  double mean_error = 0;       // levels: mean |difference| over pixels and channels
-  double rmse = 0;             // levels: sqrt(mean difference^2) over pixels and channels
-  double psnr_db = 0;          // 20 log10(255 / rmse); +inf when rmse == 0
-  std::size_t above_1 = 0;     // pixels whose worst channel differs by more than 1 level
-  double share_above_1 = 0;    // above_1 / pixels (0 when nothing was compared)
+  std::size_t pixels = 0;          // pixels compared (mask == 1)
+  int max_error = 0;               // levels: worst channel of the worst pixel
+  double mean_error = 0;           // levels: mean |difference| over pixels and channels
+  double rmse = 0;                 // levels: sqrt(mean difference^2) over pixels and channels
+  double psnr_db = 0;              // 20 log10(255 / rmse); +inf when rmse == 0
+  std::size_t above_1 = 0;         // pixels whose worst channel differs by more than 1 level
+  double share_above_1 = 0;        // above_1 / pixels (0 when nothing was compared)
   int worst_x = -1, worst_y = -1;  // where max_error occurs first (row-major), -1 if none
 };
 

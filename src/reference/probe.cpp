@@ -5,8 +5,8 @@
 
 namespace pv {
 
-PixelProbe probe_pixel(const Scene& scene, const SceneRaycaster& raycaster, int width, int height, int x, int y,
-                       const PhongTerms& terms) {
+PixelProbe probe_pixel(const Scene& scene, const SceneRaycaster& raycaster, int width, int height, int x,
+                       int y, const PhongTerms& terms) {
   PixelProbe p;
   p.x = x;
   p.y = y;
@@ -47,10 +47,15 @@ nlohmann::json probe_json(const Scene& scene, const PixelProbe& p) {
     for (std::size_t i = 0; i < p.detail.lights.size(); ++i) {
       const PhongLightTerms& t = p.detail.lights[i];
       const LightType type = i < scene.lights.size() ? scene.lights[i].type : LightType::Point;
-      nlohmann::json l = {{"type", light_type_name(type)}, {"to_light", vec(t.to_light)},
-                          {"reflected", vec(t.reflected)}, {"half_vector", vec(t.half_vector)},
-                          {"cos_nl", t.cos_nl}, {"cos_vr", t.cos_vr}, {"cos_nh", t.cos_nh},
-                          {"distance", t.distance}, {"attenuation", t.attenuation}};
+      nlohmann::json l = {{"type", light_type_name(type)},
+                          {"to_light", vec(t.to_light)},
+                          {"reflected", vec(t.reflected)},
+                          {"half_vector", vec(t.half_vector)},
+                          {"cos_nl", t.cos_nl},
+                          {"cos_vr", t.cos_vr},
+                          {"cos_nh", t.cos_nh},
+                          {"distance", t.distance},
+                          {"attenuation", t.attenuation}};
       l["spot"] = t.spot;
       if (type == LightType::Spot) l["spot_cos"] = t.spot_cos;  // s = dot(-L, axis)
       l["ambient"] = vec(t.ambient);
@@ -72,7 +77,8 @@ nlohmann::json probe_json(const Scene& scene, const PixelProbe& p) {
   }
   j["total"] = vec(p.total);
   j["expected_rgb8"] = {p.expected_rgb8[0], p.expected_rgb8[1], p.expected_rgb8[2]};
-  if (p.rendered_rgb8) j["rendered_rgb8"] = {(*p.rendered_rgb8)[0], (*p.rendered_rgb8)[1], (*p.rendered_rgb8)[2]};
+  if (p.rendered_rgb8)
+    j["rendered_rgb8"] = {(*p.rendered_rgb8)[0], (*p.rendered_rgb8)[1], (*p.rendered_rgb8)[2]};
   else j["rendered_rgb8"] = nullptr;
   return j;
 }

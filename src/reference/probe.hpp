@@ -16,16 +16,16 @@ namespace pv {
 
 struct PixelProbe {
   int x = 0, y = 0;
-  std::optional<SurfaceHit> hit;           // nothing: background
-  PhongDetail detail;                       // N, V and per-light terms (when hit)
-  rgb total{0.0};                           // unclamped I (background colour when no hit)
+  std::optional<SurfaceHit> hit;  // nothing: background
+  PhongDetail detail;             // N, V and per-light terms (when hit)
+  rgb total{0.0};                 // unclamped I (background colour when no hit)
   std::array<std::uint8_t, 3> expected_rgb8{};
   std::optional<std::array<std::uint8_t, 3>> rendered_rgb8;  // read back from the GPU image
 };
 
 // Evaluates pixel (x, y) of a width x height image on the CPU.
-PixelProbe probe_pixel(const Scene& scene, const SceneRaycaster& raycaster, int width, int height, int x, int y,
-                       const PhongTerms& terms = {});
+PixelProbe probe_pixel(const Scene& scene, const SceneRaycaster& raycaster, int width, int height, int x,
+                       int y, const PhongTerms& terms = {});
 
 // The JSON of docs/contract.md, Command line.
 nlohmann::json probe_json(const Scene& scene, const PixelProbe& p);

@@ -22,7 +22,8 @@ struct SceneRaycaster::Impl {
 namespace {
 
 // Every face cut into the triangles that the GL path draws.
-std::vector<BvhTriangle> scene_triangles(const Scene& scene, const std::vector<std::vector<glm::dvec3>>& normals) {
+std::vector<BvhTriangle> scene_triangles(const Scene& scene,
+                                         const std::vector<std::vector<glm::dvec3>>& normals) {
   std::vector<BvhTriangle> tris;
   std::vector<glm::dvec3> pts;
   std::vector<std::uint32_t> idx;

@@ -44,9 +44,9 @@ class SceneRaycaster {
 
 struct ReferenceImage {
   int width = 0, height = 0;
-  std::vector<glm::vec3> linear;     // unclamped I per pixel, row-major from the top
-  std::vector<std::uint8_t> rgb8;    // 3 bytes per pixel
-  std::vector<std::int64_t> face_id; // global face id (object offset + face), -1 for background
+  std::vector<glm::vec3> linear;      // unclamped I per pixel, row-major from the top
+  std::vector<std::uint8_t> rgb8;     // 3 bytes per pixel
+  std::vector<std::int64_t> face_id;  // global face id (object offset + face), -1 for background
 };
 
 struct ReferenceOptions {

@@ -57,8 +57,8 @@ std::vector<glm::vec4> triangle_normals(const PolygonMesh& mesh) {
   const glm::dvec3* pos = mesh.positions.data();
   parallel_range(n.size(), [&](std::size_t b, std::size_t e) {
     for (std::size_t f = b; f < e; ++f)
-      n[f] = glm::vec4(glm::vec3(triangle_normal(pos[idx[3 * f]], pos[idx[3 * f + 1]], pos[idx[3 * f + 2]]).normal),
-                       0.0f);
+      n[f] = glm::vec4(
+          glm::vec3(triangle_normal(pos[idx[3 * f]], pos[idx[3 * f + 1]], pos[idx[3 * f + 2]]).normal), 0.0f);
   });
   return n;
 }
@@ -73,7 +73,8 @@ GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTiming
 bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   GLint max_texels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
-  if (!all_triangles(mesh) || mesh.face_count() == 0 || mesh.face_count() > std::size_t(max_texels)) return false;
+  if (!all_triangles(mesh) || mesh.face_count() == 0 || mesh.face_count() > std::size_t(max_texels))
+    return false;
   auto t0 = std::chrono::steady_clock::now();
   std::vector<glm::vec3> positions;
   if (!relative_positions(mesh, origin_, positions)) return false;  // the flat path collapses such faces
@@ -86,7 +87,8 @@ bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   indices_ = gl::make_buffer();
   glBindVertexArray(indexed_vao_.get());
   glBindBuffer(GL_ARRAY_BUFFER, positions_.get());
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(glm::vec3)), positions.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(glm::vec3)), positions.data(),
+               GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
@@ -95,7 +97,8 @@ bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   glBindVertexArray(0);
   normal_buffer_ = gl::make_buffer();
   glBindBuffer(GL_TEXTURE_BUFFER, normal_buffer_.get());
-  glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(normals.size() * sizeof(glm::vec4)), normals.data(), GL_STATIC_DRAW);
+  glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(normals.size() * sizeof(glm::vec4)), normals.data(),
+               GL_STATIC_DRAW);
   GLuint tex = 0;
   glGenTextures(1, &tex);
   normal_texture_ = gl::Texture(tex);

@@ -11,11 +11,11 @@
 namespace pv {
 
 // The overlay's colours, also used by the panel and the labels.
-inline constexpr glm::vec3 kConstructionBA{1.0f, 0.55f, 0.1f};    // orange
-inline constexpr glm::vec3 kConstructionBC{0.2f, 0.8f, 1.0f};     // sky blue
+inline constexpr glm::vec3 kConstructionBA{1.0f, 0.55f, 0.1f};     // orange
+inline constexpr glm::vec3 kConstructionBC{0.2f, 0.8f, 1.0f};      // sky blue
 inline constexpr glm::vec3 kConstructionAgrees{0.3f, 1.0f, 0.3f};  // the order that follows the winding
 inline constexpr glm::vec3 kConstructionAgainst{1.0f, 0.25f, 0.25f};
-inline constexpr glm::vec3 kConstructionGlyph{1.0f, 1.0f, 0.3f};   // curled arrow and normal
+inline constexpr glm::vec3 kConstructionGlyph{1.0f, 1.0f, 0.3f};  // curled arrow and normal
 
 // Appends the segments for the face whose points are pts (winding order) and
 // whose explanation is e; size is the normal arrows' length in world units.

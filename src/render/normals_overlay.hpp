@@ -17,7 +17,10 @@ class NormalsOverlay {
   // Draws into the bound framebuffer with the renderer's last view-projection.
   void draw(Renderer& renderer, const Scene& scene, const Camera& camera);
   // Forget the cached orientation analysis (the meshes' windings changed).
-  void invalidate() { inconsistent_.clear(); analysed_ = false; }
+  void invalidate() {
+    inconsistent_.clear();
+    analysed_ = false;
+  }
 
  private:
   void analyse(const Scene& scene);
@@ -25,7 +28,7 @@ class NormalsOverlay {
 
   LinePass pass_;
   bool analysed_ = false;
-  std::size_t analysed_faces_ = 0;                       // cheap check that the scene is the analysed one
+  std::size_t analysed_faces_ = 0;                        // cheap check that the scene is the analysed one
   std::vector<std::vector<std::uint32_t>> inconsistent_;  // per object: faces on an inconsistent edge
 };
 

@@ -105,13 +105,12 @@ OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const s
   }
   PngStreamWriter png(path, w, h, 3);  // a temporary file until finish()
   encode_ms = 0;
-  OffscreenImage img = session.render_bands(scene, band_rows > 0 ? band_rows : band_rows_for(w),
-                                            [&](const std::uint8_t* band, int, int rows) {
-                                              const auto t0 = clock::now();
-                                              png.write_rows(band, rows);
-                                              encode_ms += std::chrono::duration<double, std::milli>(
-                                                               clock::now() - t0).count();
-                                            });
+  OffscreenImage img = session.render_bands(
+      scene, band_rows > 0 ? band_rows : band_rows_for(w), [&](const std::uint8_t* band, int, int rows) {
+        const auto t0 = clock::now();
+        png.write_rows(band, rows);
+        encode_ms += std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+      });
   const auto t0 = clock::now();
   png.finish();
   encode_ms += std::chrono::duration<double, std::milli>(clock::now() - t0).count();

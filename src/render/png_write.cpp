@@ -43,7 +43,8 @@ void on_write(png_structp png, png_bytep data, png_size_t n) {
 void on_flush(png_structp) {}
 
 [[noreturn]] void fail(PngStreamWriter::State& s) {
-  throw InputError(s.out.path(), "", "cannot write the PNG: " + (s.message.empty() ? "libpng failed" : s.message));
+  throw InputError(s.out.path(), "",
+                   "cannot write the PNG: " + (s.message.empty() ? "libpng failed" : s.message));
 }
 
 }  // namespace

@@ -52,7 +52,8 @@ void LinePass::draw(gl::ProgramCache& programs, const glm::mat4& view_projection
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size_bytes()), lines.data(), GL_STREAM_DRAW);
   const GLuint prog = programs.get(src, {});
   glUseProgram(prog);
-  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection));
   if (!depth_test) glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size()));

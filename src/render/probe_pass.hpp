@@ -26,8 +26,8 @@ class LinePass {
   // Draws pairs of vertices as lines into the bound framebuffer with the
   // renderer's view-projection: on top of everything, or (depth_test) hidden
   // where the surface is in front of them.
-  void draw(gl::ProgramCache& programs, const glm::mat4& view_projection, std::span<const OverlayVertex> lines,
-            bool depth_test = false);
+  void draw(gl::ProgramCache& programs, const glm::mat4& view_projection,
+            std::span<const OverlayVertex> lines, bool depth_test = false);
 
  private:
   gl::VertexArray vao_;

@@ -28,8 +28,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 const gl::ProgramSource& lit_source() {
-  static const gl::ProgramSource src{"lit", {shaders::phong_glsl, shaders::lit_vert},
-                                     {shaders::phong_glsl, shaders::lit_frag}};
+  static const gl::ProgramSource src{
+      "lit", {shaders::phong_glsl, shaders::lit_vert}, {shaders::phong_glsl, shaders::lit_frag}};
   return src;
 }
 
@@ -149,14 +149,16 @@ void Renderer::choose_depth() {
     r.note = "24-bit fixed depth: reversed mapping gains nothing without a float buffer";
 }
 
-void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt) {
+void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height,
+                    const FrameOptions& opt) {
   // A tile keeps the whole image's viewport, shifted by whole pixels so the
   // tile's rectangle falls on the framebuffer (GL clips the rest): every
   // sample point and edge is the whole image's, bit for bit.
   const ImageTile& t = opt.tile;
   if (t.full_width > 0) glViewport(-t.x, -(t.full_height - t.y - height), t.full_width, t.full_height);
   else glViewport(0, 0, width, height);
-  const double aspect = t.full_width > 0 ? double(t.full_width) / double(t.full_height) : double(width) / double(height);
+  const double aspect =
+      t.full_width > 0 ? double(t.full_width) / double(t.full_height) : double(width) / double(height);
   choose_depth();
   view_projection_ = glm::mat4(projection_matrix(camera, aspect, mapping_) * view_matrix(camera, origin_));
   collect_analysis();
@@ -222,9 +224,11 @@ void Renderer::warm_up(const Scene& scene, const Camera& camera, const FrameOpti
   stats_.jit_ms = ms_since(t0);
 }
 
-void Renderer::set_frame_uniforms(GLuint prog, const Scene& scene, const Camera& camera, const FrameOptions& opt) {
+void Renderer::set_frame_uniforms(GLuint prog, const Scene& scene, const Camera& camera,
+                                  const FrameOptions& opt) {
   glUseProgram(prog);
-  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
+  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection_));
   set_vec3(prog, "u_eye", camera.eye - origin_);
   glUniform1i(glGetUniformLocation(prog, "u_view_light"), opt.view_light);
   glUniform1i(glGetUniformLocation(prog, "u_face_normals"), 0);

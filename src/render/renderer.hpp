@@ -27,26 +27,26 @@ namespace pv {
 enum class ViewMode { Lit = 0, CosNL = 1, CosVR = 2, SpecularFactor = 3, Saturation = 4 };
 
 struct FrameOptions {
-  PhongTerms terms{};         // the UI's term switches
+  PhongTerms terms{};  // the UI's term switches
   ViewMode view = ViewMode::Lit;
-  int view_light = 0;         // the light whose cosines the false-colour views show
-  bool full_shader = false;   // compile every term in (the unspecialised reference)
-  bool clear = true;          // clear to the scene's background first
-  ImageTile tile{};           // draw one tile of a larger image (draw's width, height: the tile's)
+  int view_light = 0;        // the light whose cosines the false-colour views show
+  bool full_shader = false;  // compile every term in (the unspecialised reference)
+  bool clear = true;         // clear to the scene's background first
+  ImageTile tile{};          // draw one tile of a larger image (draw's width, height: the tile's)
 };
 
 struct RenderStats {
   EffectSet effects;
   DepthReport depth;
-  std::string variant;        // the lit program's define set
+  std::string variant;  // the lit program's define set
   std::size_t faces = 0, triangles = 0;
-  double normals_ms = 0;      // face normals, triangulation, expansion (CPU, at upload)
-  double upload_ms = 0;       // GL buffer creation and transfer, glFinish-bounded
-  double analysis_ms = 0;     // orientation analysis for the culling proof (once per upload, on a helper thread)
+  double normals_ms = 0;   // face normals, triangulation, expansion (CPU, at upload)
+  double upload_ms = 0;    // GL buffer creation and transfer, glFinish-bounded
+  double analysis_ms = 0;  // orientation analysis for the culling proof (once per upload, on a helper thread)
   double analysis_wait_ms = 0;  // how long the first draw waited for it
-  double program_ms = 0;      // fetching (compiling and linking on first use) the variants of this frame
-  double jit_ms = 0;          // llvmpipe's lazy code generation: a one-triangle draw with a new variant
-  int programs_compiled = 0;  // over the renderer's life
+  double program_ms = 0;        // fetching (compiling and linking on first use) the variants of this frame
+  double jit_ms = 0;            // llvmpipe's lazy code generation: a one-triangle draw with a new variant
+  int programs_compiled = 0;    // over the renderer's life
 };
 
 class Renderer {
@@ -91,14 +91,15 @@ class Renderer {
  private:
   void set_state(const EffectSet& e);
   void choose_depth();
-  void draw_coincident(const Scene& scene, const Camera& camera, const FrameOptions& opt, int width, int height);
+  void draw_coincident(const Scene& scene, const Camera& camera, const FrameOptions& opt, int width,
+                       int height);
   gl::Id program_for(const GpuMesh& mesh, const FrameOptions& opt, int priority = 0);
   void set_frame_uniforms(gl::Id prog, const Scene& scene, const Camera& camera, const FrameOptions& opt);
   void warm_up(const Scene& scene, const Camera& camera, const FrameOptions& opt);
   // max_triangles: 0 draws everything; otherwise that many triangles of the first mesh.
   // priority: 0 the lit pass, 1 the coincident-faces pass.
-  void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt, std::size_t max_triangles = 0,
-                int priority = 0);
+  void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt,
+                std::size_t max_triangles = 0, int priority = 0);
 
   std::string gl_description_;
   gl::ProgramCache programs_;

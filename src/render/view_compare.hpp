@@ -7,8 +7,8 @@
 namespace pv {
 
 struct ViewComparison {
-  ImageErrorStats stats;   // 8-bit levels on face interiors
-  double reference_ms = 0; // time the CPU reference took
+  ImageErrorStats stats;    // 8-bit levels on face interiors
+  double reference_ms = 0;  // time the CPU reference took
 };
 
 // Draws the scene's lit pass (no overlays, view forced to Lit) into its own

@@ -106,11 +106,11 @@ std::vector<FaceSet> normal_bench_inputs(int n) {
   };
   make("triangles", true, [&] { return well_shaped(g, g.frame(g.near_origin())); });
   make("ngons", true, [&] { return convex_ngon(g, g.frame(g.near_origin()), g.integer(4, 12), 0.0); });
-  make("collinear-start", true, [&] { return collinear_start(g, g.frame(g.near_origin())); }, false);
+  make(
+      "collinear-start", true, [&] { return collinear_start(g, g.frame(g.near_origin())); }, false);
   for (int k = 2; k <= 7; ++k) {
-    make("sliver-1e" + std::to_string(k), true, [&] {
-      return sliver(g, g.frame(g.near_origin()), std::pow(10.0, k + g.uniform(-0.5, 0.5)));
-    });
+    make("sliver-1e" + std::to_string(k), true,
+         [&] { return sliver(g, g.frame(g.near_origin()), std::pow(10.0, k + g.uniform(-0.5, 0.5))); });
   }
   for (int k = 3; k <= 7; ++k) {
     make("far-1e" + std::to_string(k), true,

@@ -10,7 +10,7 @@
 namespace pv {
 
 struct FaceSet {
-  std::string name;   // input class, e.g. "sliver-1e4"
+  std::string name;  // input class, e.g. "sliver-1e4"
   bool planar = true;
   std::vector<glm::dvec3> points;
   std::vector<std::uint32_t> offsets{0};  // face f is points[offsets[f] .. offsets[f+1])

@@ -13,7 +13,9 @@ namespace pv {
 namespace {
 
 using LD = long double;
-struct LVec { LD x = 0, y = 0, z = 0; };
+struct LVec {
+  LD x = 0, y = 0, z = 0;
+};
 
 LVec sub(const glm::dvec3& a, const glm::dvec3& b) { return {LD(a.x) - b.x, LD(a.y) - b.y, LD(a.z) - b.z}; }
 LVec cross(const LVec& a, const LVec& b) {
@@ -57,7 +59,9 @@ void time_method(const FaceSet& set, NormalMethod m, int runs, BenchRow& row) {
     for (std::size_t f = 0; f < set.size(); ++f) acc += polygon_normal(set.face(f), m).normal.x;
     const auto t1 = std::chrono::steady_clock::now();
     sink = sink + acc;
-    if (r >= 0) ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(set.size()));
+    if (r >= 0)
+      ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() /
+                   static_cast<double>(set.size()));
   }
   row.time_ns = median_of(ns);
   row.time_lo_ns = ns.front();
@@ -66,7 +70,8 @@ void time_method(const FaceSet& set, NormalMethod m, int runs, BenchRow& row) {
 
 // Angular errors of one method on one set; a missing or non-finite normal
 // where the reference exists counts as pi (the face would be shaded wrong).
-std::vector<double> errors_of(const FaceSet& set, const std::vector<LVec>& ref, NormalMethod m, BenchRow& row) {
+std::vector<double> errors_of(const FaceSet& set, const std::vector<LVec>& ref, NormalMethod m,
+                              BenchRow& row) {
   std::vector<double> err;
   for (std::size_t f = 0; f < set.size(); ++f) {
     const LVec& r = ref[f];
@@ -146,7 +151,8 @@ std::vector<BenchRow> run_normals_bench(const BenchConfig& cfg) {
     rows.push_back(planar.finish());
     rows.push_back(all.finish());
   }
-  mark_dominated(rows, [](const BenchRow& r) { return r.input; }, [](const BenchRow& r) { return r.err_p99; });
+  mark_dominated(
+      rows, [](const BenchRow& r) { return r.input; }, [](const BenchRow& r) { return r.err_p99; });
   return rows;
 }
 

@@ -27,9 +27,12 @@ BenchConfig bench_config(BenchMode mode) {
 
 const char* bench_mode_name(BenchMode mode) {
   switch (mode) {
-    case BenchMode::Smoke: return "smoke";
-    case BenchMode::Quick: return "quick";
-    case BenchMode::Full: return "full";
+    case BenchMode::Smoke:
+      return "smoke";
+    case BenchMode::Quick:
+      return "quick";
+    case BenchMode::Full:
+      return "full";
   }
   return "?";
 }

@@ -12,11 +12,11 @@ enum class BenchMode { Smoke, Quick, Full };
 
 struct BenchConfig {
   BenchMode mode = BenchMode::Full;
-  int faces_per_class = 20000;  // normals: faces generated per input class
-  int runs = 7;                 // normals: timed passes over each class (median, spread)
+  int faces_per_class = 20000;    // normals: faces generated per input class
+  int runs = 7;                   // normals: timed passes over each class (median, spread)
   int width = 512, height = 512;  // shading: image size
-  int frames = 20;              // shading: timed frames per configuration
-  int sphere_rings = 160;       // shading: sphere of 2 * rings * (2 * rings) ~ 100k triangles
+  int frames = 20;                // shading: timed frames per configuration
+  int sphere_rings = 160;         // shading: sphere of 2 * rings * (2 * rings) ~ 100k triangles
   std::vector<double> exponents{8, 64, 1000};
   std::string backend = "auto";
 };
@@ -35,14 +35,14 @@ struct BenchRow {
   double err_median = 0;  // normals: angle in radians; shading: levels per pixel (worst channel)
   double err_p99 = 0;
   double err_max = 0;
-  double err_rms = 0;     // normals: RMS angle; shading: RMSE in levels over channels
-  double err_rms_float = 0;  // shading: RMSE in levels of a float (RGBA32F) read-back; 0 for normals
-  double share_above_1 = 0;  // shading: share of interior pixels off by more than 1 level
-  std::size_t samples = 0;   // faces, or compared pixels
+  double err_rms = 0;                 // normals: RMS angle; shading: RMSE in levels over channels
+  double err_rms_float = 0;           // shading: RMSE in levels of a float (RGBA32F) read-back; 0 for normals
+  double share_above_1 = 0;           // shading: share of interior pixels off by more than 1 level
+  std::size_t samples = 0;            // faces, or compared pixels
   std::size_t wrong_orientation = 0;  // normals: angle > 90 degrees (or missing normal)
   std::size_t nan_count = 0;          // normals: non-finite components
-  bool dominated = false;    // another configuration of the same group is no slower and no less accurate
-  std::string note;          // e.g. "msaa unsupported"
+  bool dominated = false;  // another configuration of the same group is no slower and no less accurate
+  std::string note;        // e.g. "msaa unsupported"
 };
 
 inline BenchRow bench_row(std::string part, std::string config, std::string input) {

@@ -12,7 +12,7 @@ namespace pv {
 namespace {
 
 struct Point {
-  double x, y;      // time, error (already floored for the log axis)
+  double x, y;  // time, error (already floored for the log axis)
   std::string label;
   bool dominated;
   int group;
@@ -26,7 +26,8 @@ struct Panel {
   double py(double y) const { return top + height - (std::log10(y) - y0) / (y1 - y0) * height; }
 };
 
-const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                          "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 
 std::string num(double v) {
   char b[32];
@@ -49,8 +50,8 @@ void fit_axes(Panel& p, const std::vector<Point>& pts) {
 void draw_axes(std::ostringstream& o, const Panel& p) {
   o << "<rect x='" << p.left << "' y='" << p.top << "' width='" << p.width << "' height='" << p.height
     << "' fill='none' stroke='#444'/>\n";
-  o << "<text x='" << p.left + p.width / 2 << "' y='" << p.top - 12 << "' text-anchor='middle' font-size='15'>"
-    << p.title << "</text>\n";
+  o << "<text x='" << p.left + p.width / 2 << "' y='" << p.top - 12
+    << "' text-anchor='middle' font-size='15'>" << p.title << "</text>\n";
   const int ystep = p.y1 - p.y0 > 10 ? 2 : 1;
   for (int d = static_cast<int>(p.x0); d <= p.x1; ++d) {
     const double x = p.px(std::pow(10.0, d));
@@ -90,8 +91,8 @@ void draw_points(std::ostringstream& o, const Panel& p, const std::vector<Point>
       << "' stroke-width='1.5' fill='" << (q.dominated ? "white" : c) << "'><title>" << q.label
       << (q.dominated ? " (dominated)" : " (Pareto)") << "</title></circle>\n";
     if (label_front && !q.dominated)
-      o << "<text x='" << num(p.px(q.x) + 7) << "' y='" << num(p.py(q.y) - 6) << "' font-size='10' fill='" << c
-        << "'>" << q.label << "</text>\n";
+      o << "<text x='" << num(p.px(q.x) + 7) << "' y='" << num(p.py(q.y) - 6) << "' font-size='10' fill='"
+        << c << "'>" << q.label << "</text>\n";
   }
 }
 
@@ -122,7 +123,13 @@ std::string bench_svg(const BenchReport& r) {
     sp.push_back({x.time_ns / 1e6, std::max(x.err_rms_float, 1e-4), x.config, x.dominated, g});
   }
   Panel a{70, 50, 420, 400, "Face normals (planar inputs)", "ns per face (median)", "p99 angular error, rad"};
-  Panel b{610, 50, 420, 400, "Shading vs reference", "GPU frame time, ms (median)", "RMSE in levels (float read-back; 0 at 1e-4)"};
+  Panel b{610,
+          50,
+          420,
+          400,
+          "Shading vs reference",
+          "GPU frame time, ms (median)",
+          "RMSE in levels (float read-back; 0 at 1e-4)"};
   fit_axes(a, np);
   fit_axes(b, sp);
   draw_axes(o, a);
@@ -134,12 +141,15 @@ std::string bench_svg(const BenchReport& r) {
   for (const auto& [name, g] : groups) {
     const double lx = 610 + (k % 3) * 150, ly = 508 + (k / 3) * 16;
     ++k;
-    o << "<circle cx='" << lx << "' cy='" << ly << "' r='4' fill='" << kColours[g % 8] << "'/><text x='" << lx + 8
-      << "' y='" << ly + 4 << "' font-size='11'>" << name << "</text>\n";
+    o << "<circle cx='" << lx << "' cy='" << ly << "' r='4' fill='" << kColours[g % 8] << "'/><text x='"
+      << lx + 8 << "' y='" << ly + 4 << "' font-size='11'>" << name << "</text>\n";
   }
-  o << "<text x='70' y='562' font-size='11'>Filled: Pareto-optimal (no other configuration of the same input is "
-       "both faster and more accurate); hollow: dominated. Lines: Pareto fronts. Hover a point for its name.</text>\n"
-    << "<text x='70' y='580' font-size='11'>" << xml_escape(r.machine) << " — GL: " << xml_escape(r.gl) << "</text>\n</svg>\n";
+  o << "<text x='70' y='562' font-size='11'>Filled: Pareto-optimal (no other configuration of the same input "
+       "is "
+       "both faster and more accurate); hollow: dominated. Lines: Pareto fronts. Hover a point for its "
+       "name.</text>\n"
+    << "<text x='70' y='580' font-size='11'>" << xml_escape(r.machine) << " — GL: " << xml_escape(r.gl)
+    << "</text>\n</svg>\n";
   return o.str();
 }
 

@@ -9,9 +9,9 @@ namespace pv {
 
 struct BenchReport {
   BenchMode mode = BenchMode::Full;
-  std::string machine;       // CPU model and cores
-  std::string gl;            // the GL context timed (or why there was none)
-  double seconds = 0;        // wall time of the whole run
+  std::string machine;  // CPU model and cores
+  std::string gl;       // the GL context timed (or why there was none)
+  double seconds = 0;   // wall time of the whole run
   std::vector<BenchRow> normals, shading, visibility;
   std::vector<std::string> notes;
 };

@@ -47,9 +47,12 @@ struct ShadingConfig {
 
 const char* freq_name(ShadingFrequency f) {
   switch (f) {
-    case ShadingFrequency::Face: return "per-face";
-    case ShadingFrequency::Vertex: return "per-vertex";
-    case ShadingFrequency::Fragment: return "per-fragment";
+    case ShadingFrequency::Face:
+      return "per-face";
+    case ShadingFrequency::Vertex:
+      return "per-vertex";
+    case ShadingFrequency::Fragment:
+      return "per-fragment";
   }
   return "?";
 }
@@ -74,7 +77,8 @@ std::vector<std::uint8_t> comparison_mask(const Scene& scene, const ReferenceIma
   std::vector<std::int64_t> object_id(ref.face_id.size(), -1);
   for (std::size_t p = 0; p < object_id.size(); ++p)
     if (ref.face_id[p] >= 0)
-      object_id[p] = std::upper_bound(first_face.begin(), first_face.end(), ref.face_id[p]) - first_face.begin() - 1;
+      object_id[p] =
+          std::upper_bound(first_face.begin(), first_face.end(), ref.face_id[p]) - first_face.begin() - 1;
   return interior_mask(object_id, ref.width, ref.height);
 }
 
@@ -85,7 +89,8 @@ void pixel_error_quantiles(const std::vector<std::uint8_t>& actual, const Refere
   for (std::size_t p = 0; p < mask.size(); ++p) {
     if (!mask[p]) continue;
     int worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(actual[3 * p + c]) - int(ref.rgb8[3 * p + c])));
+    for (int c = 0; c < 3; ++c)
+      worst = std::max(worst, std::abs(int(actual[3 * p + c]) - int(ref.rgb8[3 * p + c])));
     e.push_back(worst);
   }
   row.err_median = median_of(e);
@@ -112,8 +117,10 @@ BenchRow measure(Renderer& renderer, const Scene& scene, const ReferenceImage& r
                  std::vector<std::string>& notes) {
   using clock = std::chrono::steady_clock;
   gl::OffscreenFramebuffer fb(cfg.width, cfg.height, sc.msaa);
-  BenchRow row = bench_row("shading", std::string(freq_name(sc.freq)) + (sc.msaa ? " msaa4x" : "") +
-                                         (sc.model == SpecularModel::Blinn ? " blinn" : ""), "");
+  BenchRow row = bench_row("shading",
+                           std::string(freq_name(sc.freq)) + (sc.msaa ? " msaa4x" : "") +
+                               (sc.model == SpecularModel::Blinn ? " blinn" : ""),
+                           "");
   if (sc.msaa && fb.samples() < 2) {
     notes.push_back("MSAA 4x unavailable on this context (got " + std::to_string(fb.samples()) + " samples)");
     row.note = "msaa unavailable";
@@ -151,14 +158,21 @@ ShadingBenchResult run_shading_bench(const BenchConfig& cfg) {
   out.backend = context->backend_name();
   auto renderer = std::make_unique<Renderer>(context->loader());
   out.gl_description = renderer->gl_description();
-  struct BenchScene { std::string name; Scene scene; bool mask_by_object; };
+  struct BenchScene {
+    std::string name;
+    Scene scene;
+    bool mask_by_object;
+  };
   const Scene sphere = bench_sphere_scene(cfg.sphere_rings);
   const std::vector<BenchScene> scenes{
       {"sphere-" + std::to_string((scene_face_count(sphere) + 500) / 1000) + "k", sphere, true},
       {"default", default_scene(), false}};
-  const ShadingConfig configs[] = {{ShadingFrequency::Face, 0},   {ShadingFrequency::Vertex, 0},
-                                   {ShadingFrequency::Fragment, 0}, {ShadingFrequency::Face, 4},
-                                   {ShadingFrequency::Vertex, 4},   {ShadingFrequency::Fragment, 4},
+  const ShadingConfig configs[] = {{ShadingFrequency::Face, 0},
+                                   {ShadingFrequency::Vertex, 0},
+                                   {ShadingFrequency::Fragment, 0},
+                                   {ShadingFrequency::Face, 4},
+                                   {ShadingFrequency::Vertex, 4},
+                                   {ShadingFrequency::Fragment, 4},
                                    {ShadingFrequency::Vertex, 0, SpecularModel::Blinn},
                                    {ShadingFrequency::Fragment, 0, SpecularModel::Blinn}};
   for (const auto& [name, base, by_object] : scenes) {
@@ -181,7 +195,8 @@ ShadingBenchResult run_shading_bench(const BenchConfig& cfg) {
     }
   }
   renderer.reset();  // GL objects go before the context
-  mark_dominated(out.rows, [](const BenchRow& r) { return r.input; }, [](const BenchRow& r) { return r.err_rms; });
+  mark_dominated(
+      out.rows, [](const BenchRow& r) { return r.input; }, [](const BenchRow& r) { return r.err_rms; });
   return out;
 }
 

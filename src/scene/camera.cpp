@@ -10,13 +10,13 @@
 namespace pv {
 
 Ray pixel_ray(const Camera& cam, int width, int height, double x, double y) {
-  const glm::dvec3 f = glm::normalize(cam.target - cam.eye);       // forward
-  const glm::dvec3 r = glm::normalize(glm::cross(f, cam.up));      // right
-  const glm::dvec3 u = glm::cross(r, f);                           // true up
-  const double t = std::tan(glm::radians(cam.fov_y_deg) * 0.5);    // half-height at distance 1
+  const glm::dvec3 f = glm::normalize(cam.target - cam.eye);     // forward
+  const glm::dvec3 r = glm::normalize(glm::cross(f, cam.up));    // right
+  const glm::dvec3 u = glm::cross(r, f);                         // true up
+  const double t = std::tan(glm::radians(cam.fov_y_deg) * 0.5);  // half-height at distance 1
   const double aspect = static_cast<double>(width) / height;
-  const double sx = (2.0 * x / width - 1.0) * t * aspect;          // NDC x, left = -1
-  const double sy = (1.0 - 2.0 * y / height) * t;                  // NDC y, top = +1
+  const double sx = (2.0 * x / width - 1.0) * t * aspect;  // NDC x, left = -1
+  const double sy = (1.0 - 2.0 * y / height) * t;          // NDC y, top = +1
   return {cam.eye, glm::normalize(f + sx * r + sy * u)};
 }
 
@@ -34,9 +34,9 @@ glm::dmat4 projection_matrix(const Camera& cam, double aspect, DepthMapping mapp
   glm::dmat4 p(0.0);  // column-major: p[column][row]
   p[0][0] = 1.0 / (aspect * t);
   p[1][1] = 1.0 / t;
-  p[2][2] = n / (f - n);       // z_clip = n z_eye / (f - n) + n f / (f - n)
+  p[2][2] = n / (f - n);  // z_clip = n z_eye / (f - n) + n f / (f - n)
   p[3][2] = n * f / (f - n);
-  p[2][3] = -1.0;              // w_clip = -z_eye
+  p[2][3] = -1.0;  // w_clip = -z_eye
   return p;
 }
 

@@ -184,10 +184,8 @@ std::vector<ClosePair> close_pairs_of(const std::vector<PlaneTriangle>& tris, do
       ClosePair c{std::min(p.object, q.object), std::max(p.object, q.object), gap, (lo + hi) * 0.5};
       auto it =
           std::find_if(out.begin(), out.end(), [&](const ClosePair& e) { return e.a == c.a && e.b == c.b; });
-      if (it == out.end())
-        out.push_back(c);
-      else if (gap < it->gap)
-        *it = c;
+      if (it == out.end()) out.push_back(c);
+      else if (gap < it->gap) *it = c;
     }
   }
   return out;

@@ -73,19 +73,24 @@ static void decide_coincident(EffectSet& e, const Scene& s, const GeometryFacts&
   e.needed.push_back("coincident-faces");
 }
 
-EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_shader, const GeometryFacts& geometry,
-                          const Camera& camera, double aspect) {
+EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_shader,
+                          const GeometryFacts& geometry, const Camera& camera, double aspect) {
   EffectSet e;
   e.light_count = static_cast<int>(s.lights.size());
   const bool any = !s.objects.empty() && !s.lights.empty();
   const char* why = any ? "every material or light colour for this term is 0" : "no objects or no lights";
   decide(e, e.ambient, "ambient", terms.ambient,
-         term_can_be_nonzero(s, [](auto& m) { return m.ambient; }, [](auto& l) { return l.ambient; }), full_shader, why);
+         term_can_be_nonzero(
+             s, [](auto& m) { return m.ambient; }, [](auto& l) { return l.ambient; }),
+         full_shader, why);
   decide(e, e.diffuse, "diffuse", terms.diffuse,
-         term_can_be_nonzero(s, [](auto& m) { return m.diffuse; }, [](auto& l) { return l.diffuse; }), full_shader, why);
+         term_can_be_nonzero(
+             s, [](auto& m) { return m.diffuse; }, [](auto& l) { return l.diffuse; }),
+         full_shader, why);
   decide(e, e.specular, "specular", terms.specular,
-         term_can_be_nonzero(s, [](auto& m) { return m.specular; }, [](auto& l) { return l.specular; }), full_shader,
-         why);
+         term_can_be_nonzero(
+             s, [](auto& m) { return m.specular; }, [](auto& l) { return l.specular; }),
+         full_shader, why);
   e.ungated_specular = e.specular && terms.ungated_specular;
   decide_lighting_effects(e, s, terms, full_shader);
   e.two_sided = s.render.two_sided;
@@ -103,7 +108,8 @@ EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_sha
   else e.skipped.push_back({"normals-overlay", "not shown"});
   decide_depth(e, s, geometry, full_shader);
   decide_coincident(e, s, geometry);
-  const CullDecision c = full_shader ? CullDecision{false, "full shader"} : decide_culling(s, geometry, camera, aspect);
+  const CullDecision c =
+      full_shader ? CullDecision{false, "full shader"} : decide_culling(s, geometry, camera, aspect);
   e.cull_back_faces = c.cull;
   e.cull_reason = c.reason;
   return e;

@@ -42,20 +42,20 @@ struct EffectSet {
   bool ungated_specular = false;
   // docs/contract.md, Light casters and shadows: each compiled in only where used.
   bool emission = false, scene_ambient = false, attenuation = false, spot = false, directional = false;
-  int specular_model = 0;               // 0 Phong's R.V, 1 Blinn's N.H, 2 either (full shader)
+  int specular_model = 0;  // 0 Phong's R.V, 1 Blinn's N.H, 2 either (full shader)
   int light_count = 0;
   bool two_sided = false;
   ShadingFrequency shading = ShadingFrequency::Fragment;
   bool normals_overlay = false;
   int msaa_samples = 0;
   bool depth_test = true;
-  std::string depth_reason;             // why the depth buffer is (not) used
-  bool coincident_priority = false;     // simulate the first-listed-wins rule for coincident faces
+  std::string depth_reason;          // why the depth buffer is (not) used
+  bool coincident_priority = false;  // simulate the first-listed-wins rule for coincident faces
   std::string coincident_reason;
   bool cull_back_faces = false;
-  std::string cull_reason;              // why culling is (not) safe
-  std::vector<std::string> needed;      // names of the effects simulated
-  std::vector<SkippedEffect> skipped;   // names of the effects left out, with reasons
+  std::string cull_reason;             // why culling is (not) safe
+  std::vector<std::string> needed;     // names of the effects simulated
+  std::vector<SkippedEffect> skipped;  // names of the effects left out, with reasons
 };
 
 // The effects to simulate. terms are the UI's switches (all on by default).
@@ -65,8 +65,8 @@ EffectSet analyze_effects(const Scene& scene, const PhongTerms& terms = {}, bool
 
 // The same, with the upload's geometry facts and the camera of this frame
 // (aspect = width / height) deciding depth test and back-face culling.
-EffectSet analyze_effects(const Scene& scene, const PhongTerms& terms, bool full_shader, const GeometryFacts& geometry,
-                          const Camera& camera, double aspect);
+EffectSet analyze_effects(const Scene& scene, const PhongTerms& terms, bool full_shader,
+                          const GeometryFacts& geometry, const Camera& camera, double aspect);
 
 // Emission, scene ambient, attenuation, spot, directional and Blinn: needed
 // where some material or light uses them (all of them for the full shader).
@@ -81,7 +81,8 @@ struct CullDecision {
 // lighting, every mesh closed, consistently oriented and outward, and the
 // camera outside every mesh with the near plane's visible rectangle clear of
 // its surface (a clipped front face would uncover back faces).
-CullDecision decide_culling(const Scene& scene, const GeometryFacts& geometry, const Camera& camera, double aspect);
+CullDecision decide_culling(const Scene& scene, const GeometryFacts& geometry, const Camera& camera,
+                            double aspect);
 
 // The largest distance from the eye to a point of the near plane inside the view.
 double near_rectangle_reach(const Camera& camera, double aspect);

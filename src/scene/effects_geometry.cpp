@@ -52,7 +52,8 @@ static double distance_to_box(const glm::dvec3& p, const Bounds& b) {
 // Why the mesh stops culling, or "" when it allows it.
 static std::string mesh_blocks_culling(const MeshFacts& m) {
   if (m.boundary_edges) return "is open (" + std::to_string(m.boundary_edges) + " boundary edges)";
-  if (m.inconsistent_edges) return "is inconsistently oriented (" + std::to_string(m.inconsistent_edges) + " edges)";
+  if (m.inconsistent_edges)
+    return "is inconsistently oriented (" + std::to_string(m.inconsistent_edges) + " edges)";
   if (m.non_manifold_edges) return "has " + std::to_string(m.non_manifold_edges) + " non-manifold edges";
   if (!m.closed_consistent_outward) return "is closed but not oriented outward";
   return "";
@@ -71,7 +72,8 @@ static std::string camera_blocks_culling(const PolygonMesh& mesh, const MeshFact
   return "";
 }
 
-CullDecision decide_culling(const Scene& scene, const GeometryFacts& geometry, const Camera& camera, double aspect) {
+CullDecision decide_culling(const Scene& scene, const GeometryFacts& geometry, const Camera& camera,
+                            double aspect) {
   if (scene.render.two_sided) return {false, "two-sided lighting shows back faces"};
   if (scene.objects.empty()) return {false, "nothing to draw"};
   if (geometry.meshes.size() != scene.objects.size())
@@ -79,11 +81,14 @@ CullDecision decide_culling(const Scene& scene, const GeometryFacts& geometry, c
   const double reach = near_rectangle_reach(camera, aspect) * (1.0 + 1e-9);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     std::string why = mesh_blocks_culling(geometry.meshes[i]);
-    if (why.empty()) why = camera_blocks_culling(scene.objects[i].mesh, geometry.meshes[i], camera.eye, reach);
-    if (!why.empty()) return {false, "object " + std::to_string(i) + " (" + scene.objects[i].name + ") " + why};
+    if (why.empty())
+      why = camera_blocks_culling(scene.objects[i].mesh, geometry.meshes[i], camera.eye, reach);
+    if (!why.empty())
+      return {false, "object " + std::to_string(i) + " (" + scene.objects[i].name + ") " + why};
   }
   return {true,
-          "one-sided lighting, every mesh closed, consistently oriented and outward, camera outside every mesh: back "
+          "one-sided lighting, every mesh closed, consistently oriented and outward, camera outside every "
+          "mesh: back "
           "faces are hidden by front faces"};
 }
 

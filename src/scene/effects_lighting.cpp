@@ -58,8 +58,9 @@ void decide_lighting_effects(EffectSet& e, const Scene& s, const PhongTerms& ter
          !wants_blinn ? "specular model is phong" : "no specular term");
   e.specular_model = full_shader ? 2 : blinn ? 1 : 0;
   // render.shadows is read, validated and saved; no pass simulates it yet.
-  e.skipped.push_back({"shadows", s.render.shadows ? "asked for, but not simulated by this version of phongview"
-                                                   : "not asked for"});
+  e.skipped.push_back({"shadows", s.render.shadows
+                                      ? "asked for, but not simulated by this version of phongview"
+                                      : "not asked for"});
 }
 
 }  // namespace pv

@@ -5,8 +5,8 @@
 
 namespace pv {
 
-static std::string compose(const std::string& file, const std::string& key, const std::string& msg,
-                           int line, int col) {
+static std::string compose(const std::string& file, const std::string& key, const std::string& msg, int line,
+                           int col) {
   // Everything from input goes through quote_input, so the message stays one
   // line that cannot drive the terminal (docs/contract.md, Errors and limits).
   std::string s = file.empty() ? std::string("<command line>") : quote_input(file, 200);
@@ -20,8 +20,7 @@ static std::string compose(const std::string& file, const std::string& key, cons
   return s;
 }
 
-InputError::InputError(std::string file_, std::string key_path_, std::string message, int line_,
-                       int column_)
+InputError::InputError(std::string file_, std::string key_path_, std::string message, int line_, int column_)
     : std::runtime_error(compose(file_, key_path_, message, line_, column_)),
       file(std::move(file_)),
       line(line_),

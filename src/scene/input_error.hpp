@@ -13,8 +13,7 @@ struct InputError : std::runtime_error {
   std::string key_path;  // e.g. objects[1].material.shininess, "" when none
   std::string what_is_wrong;
 
-  InputError(std::string file_, std::string key_path_, std::string message, int line_ = 0,
-             int column_ = 0);
+  InputError(std::string file_, std::string key_path_, std::string message, int line_ = 0, int column_ = 0);
 };
 
 }  // namespace pv

@@ -36,7 +36,7 @@ std::string input_file_problem(const std::string& path) {
   if (path.find('\0') != std::string::npos)
     return "the file name '" + quote_input(path) + "' contains a NUL byte";
   const std::string shown = quote_input(path);
-  struct stat st{};
+  struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return errno_problem(errno, shown);
   if (std::string p = kind_problem(st, shown); !p.empty()) return p;
   if (::access(path.c_str(), R_OK) != 0) return errno_problem(errno, shown);
@@ -47,7 +47,7 @@ InputFile::InputFile(const std::string& path, std::uintmax_t max_bytes, const ch
   if (path.find('\0') != std::string::npos) throw InputError(path, "", input_file_problem(path));
   fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd_ < 0) throw InputError(path, "", errno_problem(errno, quote_input(path)));
-  struct stat st{};
+  struct stat st {};
   std::string p = ::fstat(fd_, &st) != 0 ? std::string("cannot stat: ") + std::strerror(errno)
                                          : kind_problem(st, quote_input(path));
   if (!p.empty()) {
@@ -59,8 +59,9 @@ InputFile::InputFile(const std::string& path, std::uintmax_t max_bytes, const ch
   if (size_ > max_bytes) {
     ::close(fd_);
     fd_ = -1;
-    throw InputError(path, "", "file of " + std::to_string(size_) + " bytes exceeds the limit of " +
-                                   std::to_string(max_bytes) + " bytes for " + kind);
+    throw InputError(path, "",
+                     "file of " + std::to_string(size_) + " bytes exceeds the limit of " +
+                         std::to_string(max_bytes) + " bytes for " + kind);
   }
 }
 

@@ -39,11 +39,13 @@ double point_triangle_distance(const glm::dvec3& p, const glm::dvec3& a, const g
     // Project p onto the plane; inside when the barycentric signs all agree.
     const double d = glm::dot(p - a, n) / n2;
     const glm::dvec3 q = p - d * n;
-    const bool inside = glm::dot(glm::cross(b - a, q - a), n) >= 0.0 && glm::dot(glm::cross(c - b, q - b), n) >= 0.0 &&
+    const bool inside = glm::dot(glm::cross(b - a, q - a), n) >= 0.0 &&
+                        glm::dot(glm::cross(c - b, q - b), n) >= 0.0 &&
                         glm::dot(glm::cross(a - c, q - c), n) >= 0.0;
     if (inside) return std::abs(d) * std::sqrt(n2);
   }
-  return std::min({point_segment_distance(p, a, b), point_segment_distance(p, b, c), point_segment_distance(p, c, a)});
+  return std::min(
+      {point_segment_distance(p, a, b), point_segment_distance(p, b, c), point_segment_distance(p, c, a)});
 }
 
 PointMeshRelation relate_point_to_mesh(const PolygonMesh& mesh, const glm::dvec3& point) {

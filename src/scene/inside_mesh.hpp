@@ -23,6 +23,7 @@ PointMeshRelation relate_point_to_mesh(const PolygonMesh& mesh, const glm::dvec3
 double triangle_solid_angle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
 
 // Distance from p to the closest point of triangle abc (degenerate triangles allowed).
-double point_triangle_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+double point_triangle_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
+                               const glm::dvec3& c);
 
 }  // namespace pv

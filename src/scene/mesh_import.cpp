@@ -51,18 +51,19 @@ PolygonMesh load_mesh_memory(std::string_view bytes, const std::string& ext, con
   else if (e == "off") m = mesh_detail::parse_off(bytes, name);
   else throw InputError(name, "", "unknown mesh format '" + ext + "' (expected .obj .ply .stl .off)");
   if (m.face_count() == 0)
-    throw InputError(name, "", m.positions.empty() ? "no faces (the file has no vertices)"
-                                                   : "no faces (only points or lines)");
+    throw InputError(
+        name, "",
+        m.positions.empty() ? "no faces (the file has no vertices)" : "no faces (only points or lines)");
   return m;
 }
 
 PolygonMesh load_mesh_file(const std::string& path) {
-  if (!is_mesh_path(path))
-    throw InputError(path, "", "not a mesh file (expected .obj .ply .stl .off)");
+  if (!is_mesh_path(path)) throw InputError(path, "", "not a mesh file (expected .obj .ply .stl .off)");
   const std::string bytes = read_file(path);
   std::vector<std::string> warnings;
   PolygonMesh m = load_mesh_memory(bytes, path, path, &warnings);
-  for (const auto& w : warnings) std::fprintf(stderr, "phongview: warning: %s\n", quote_input(w, 1000).c_str());
+  for (const auto& w : warnings)
+    std::fprintf(stderr, "phongview: warning: %s\n", quote_input(w, 1000).c_str());
   return m;
 }
 
@@ -77,7 +78,9 @@ struct PositionHash {
   }
 };
 struct PositionEq {  // bitwise, so NaN positions stay comparable
-  bool operator()(const glm::dvec3& a, const glm::dvec3& b) const { return std::memcmp(&a, &b, sizeof a) == 0; }
+  bool operator()(const glm::dvec3& a, const glm::dvec3& b) const {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+  }
 };
 
 void weld_positions(PolygonMesh& mesh) {

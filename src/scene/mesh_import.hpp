@@ -21,7 +21,8 @@ PolygonMesh load_mesh_file(const std::string& path);
 // accepted); name_for_errors names the input in errors. Warnings are
 // appended to *warnings when given, dropped otherwise. A mesh without faces
 // is an error ("no faces"); every face index is checked against the vertices.
-PolygonMesh load_mesh_memory(std::string_view bytes, const std::string& ext, const std::string& name_for_errors,
+PolygonMesh load_mesh_memory(std::string_view bytes, const std::string& ext,
+                             const std::string& name_for_errors,
                              std::vector<std::string>* warnings = nullptr);
 
 }  // namespace pv

@@ -102,7 +102,8 @@ inline void check_counts(const std::string& file, int line, std::uint64_t vertic
                          std::uint64_t corners = 0) {
   if (vertices > kMaxSceneVertices)
     fail(file, line, "more than " + std::to_string(kMaxSceneVertices) + " vertices (the limit)");
-  if (faces > kMaxSceneFaces) fail(file, line, "more than " + std::to_string(kMaxSceneFaces) + " faces (the limit)");
+  if (faces > kMaxSceneFaces)
+    fail(file, line, "more than " + std::to_string(kMaxSceneFaces) + " faces (the limit)");
   if (corners > kMaxMeshCorners)
     fail(file, line, "more than " + std::to_string(kMaxMeshCorners) + " face corners (the limit)");
 }

@@ -36,8 +36,9 @@ struct ObjReader {
     const long long v = cur.integer("a face vertex index");
     const auto nv = static_cast<long long>(mesh.positions.size());
     long long i = v > 0 ? v - 1 : nv + v;  // OBJ is 1-based; -1 is the last vertex
-    if (v == 0 || i < 0) cur.fail("face vertex index " + std::to_string(v) + " is out of range (" +
-                                  std::to_string(nv) + " vertices so far)");
+    if (v == 0 || i < 0)
+      cur.fail("face vertex index " + std::to_string(v) + " is out of range (" + std::to_string(nv) +
+               " vertices so far)");
     if (i > 0xfffffffell) cur.fail("face vertex index " + std::to_string(v) + " is too large");
     if (i >= nv) forward_refs.emplace_back(mesh.face_indices.size(), cur.line());
     check_counts(cur.file(), cur.line(), 0, 0, mesh.face_indices.size() + 1);
@@ -88,8 +89,9 @@ PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vect
   r.run();
   for (const auto& [at, line] : r.forward_refs)
     if (r.mesh.face_indices[at] >= r.mesh.positions.size())
-      fail(name, line, "face vertex index " + std::to_string(r.mesh.face_indices[at] + 1ull) +
-                           " is out of range (" + std::to_string(r.mesh.positions.size()) + " vertices)");
+      fail(name, line,
+           "face vertex index " + std::to_string(r.mesh.face_indices[at] + 1ull) + " is out of range (" +
+               std::to_string(r.mesh.positions.size()) + " vertices)");
   if (warnings && !r.ignored.empty()) {
     std::string w = quote_input(name) + ": ignored statements that are not polygons:";
     for (const auto& [k, n] : r.ignored) w += " " + quote_input(k, 40) + " (" + std::to_string(n) + ")";

@@ -31,7 +31,8 @@ PolygonMesh parse_off(std::string_view bytes, const std::string& name) {
   m.face_offsets.reserve(static_cast<std::size_t>(nf) + 1);
   for (long long f = 0; f < nf; ++f) {
     cur.skip_space_and_comments();
-    if (cur.at_end()) cur.fail("truncated: face " + std::to_string(f) + " of " + std::to_string(nf) + " missing");
+    if (cur.at_end())
+      cur.fail("truncated: face " + std::to_string(f) + " of " + std::to_string(nf) + " missing");
     const long long n = cur.integer("a face's vertex count");
     if (n < 3 || static_cast<std::size_t>(n) > cur.remaining() / 2)
       cur.fail("face " + std::to_string(f) + " has an impossible vertex count " + std::to_string(n));

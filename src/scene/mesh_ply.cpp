@@ -12,10 +12,10 @@ enum class Format { Ascii, Little, Big };
 
 struct Property {
   std::string name;
-  int size = 0;             // bytes of the value (or of a list's items)
-  char kind = 'i';          // 'i' signed, 'u' unsigned, 'f' float
+  int size = 0;     // bytes of the value (or of a list's items)
+  char kind = 'i';  // 'i' signed, 'u' unsigned, 'f' float
   bool list = false;
-  int count_size = 0;       // bytes of a list's count
+  int count_size = 0;  // bytes of a list's count
   char count_kind = 'u';
 };
 
@@ -26,10 +26,14 @@ struct Element {
 };
 
 bool scalar_type(std::string_view t, int& size, char& kind) {
-  struct T { const char* n; int s; char k; };
-  static const T types[] = {{"char", 1, 'i'},  {"int8", 1, 'i'},    {"uchar", 1, 'u'},   {"uint8", 1, 'u'},
-                            {"short", 2, 'i'}, {"int16", 2, 'i'},   {"ushort", 2, 'u'},  {"uint16", 2, 'u'},
-                            {"int", 4, 'i'},   {"int32", 4, 'i'},   {"uint", 4, 'u'},    {"uint32", 4, 'u'},
+  struct T {
+    const char* n;
+    int s;
+    char k;
+  };
+  static const T types[] = {{"char", 1, 'i'},  {"int8", 1, 'i'},    {"uchar", 1, 'u'},  {"uint8", 1, 'u'},
+                            {"short", 2, 'i'}, {"int16", 2, 'i'},   {"ushort", 2, 'u'}, {"uint16", 2, 'u'},
+                            {"int", 4, 'i'},   {"int32", 4, 'i'},   {"uint", 4, 'u'},   {"uint32", 4, 'u'},
                             {"float", 4, 'f'}, {"float32", 4, 'f'}, {"double", 8, 'f'}, {"float64", 8, 'f'}};
   for (const auto& x : types)
     if (t == x.n) return size = x.s, kind = x.k, true;
@@ -75,7 +79,8 @@ Header parse_header(TextCursor& cur) {
           cur.fail("bad list count type");
         t = cur.word();
       }
-      if (!scalar_type(t, p.size, p.kind)) cur.fail("unknown property type '" + std::string(t.substr(0, 40)) + "'");
+      if (!scalar_type(t, p.size, p.kind))
+        cur.fail("unknown property type '" + std::string(t.substr(0, 40)) + "'");
       p.name = cur.word();
       h.elements.back().props.push_back(p);
     } else {
@@ -96,8 +101,7 @@ struct Body {
   const std::string& name;
 
   void need(std::size_t n) {
-    if (at + n > bytes.size())
-      fail_here("truncated: the data ends at byte " + std::to_string(bytes.size()));
+    if (at + n > bytes.size()) fail_here("truncated: the data ends at byte " + std::to_string(bytes.size()));
   }
   [[noreturn]] void fail_here(const std::string& msg) {
     if (format == Format::Ascii) cur.fail(msg);
@@ -180,11 +184,14 @@ struct PlyReader {
           continue;
         }
         const double n = body.value(p.count_size, p.count_kind);
-        if (n < 0 || n > double(body.bytes.size())) body.fail_here("impossible list length " + std::to_string(n));
-        if (i == face_list && is_face && n < 3) body.fail_here("face " + std::to_string(k) + " has fewer than 3 vertices");
+        if (n < 0 || n > double(body.bytes.size()))
+          body.fail_here("impossible list length " + std::to_string(n));
+        if (i == face_list && is_face && n < 3)
+          body.fail_here("face " + std::to_string(k) + " has fewer than 3 vertices");
         if (i == face_list && is_face) {
-          if (n > double(kMaxFaceVertices)) body.fail_here("face " + std::to_string(k) + " has more than " +
-                                                            std::to_string(kMaxFaceVertices) + " vertices (the limit)");
+          if (n > double(kMaxFaceVertices))
+            body.fail_here("face " + std::to_string(k) + " has more than " +
+                           std::to_string(kMaxFaceVertices) + " vertices (the limit)");
           if (double(mesh.face_indices.size()) + n > double(kMaxMeshCorners))
             body.fail_here("more than " + std::to_string(kMaxMeshCorners) + " face corners (the limit)");
         }
@@ -192,8 +199,8 @@ struct PlyReader {
           const double idx = body.value(p.size, p.kind);
           if (i != face_list || !is_face) continue;
           if (!(idx >= 0 && idx < double(mesh.positions.size())))
-            body.fail_here("face vertex index " + std::to_string(static_cast<long long>(idx)) + " is out of range (" +
-                           std::to_string(mesh.positions.size()) + " vertices)");
+            body.fail_here("face vertex index " + std::to_string(static_cast<long long>(idx)) +
+                           " is out of range (" + std::to_string(mesh.positions.size()) + " vertices)");
           mesh.face_indices.push_back(static_cast<std::uint32_t>(idx));
         }
       }

@@ -10,7 +10,8 @@ namespace {
 
 std::uint32_t le32(const char* p) {
   const auto* u = reinterpret_cast<const unsigned char*>(p);
-  return std::uint32_t(u[0]) | std::uint32_t(u[1]) << 8 | std::uint32_t(u[2]) << 16 | std::uint32_t(u[3]) << 24;
+  return std::uint32_t(u[0]) | std::uint32_t(u[1]) << 8 | std::uint32_t(u[2]) << 16 |
+         std::uint32_t(u[3]) << 24;
 }
 
 float lef32(const char* p) {
@@ -65,7 +66,8 @@ PolygonMesh parse_ascii(std::string_view bytes, const std::string& name) {
       cur.skip_space_and_comments();
       const std::string_view v = cur.word();
       if (v == "endloop") break;
-      if (v != "vertex") cur.fail("expected 'vertex' or 'endloop', got '" + std::string(v.substr(0, 40)) + "'");
+      if (v != "vertex")
+        cur.fail("expected 'vertex' or 'endloop', got '" + std::string(v.substr(0, 40)) + "'");
       const double x = cur.number("vertex x"), y = cur.number("vertex y"), z = cur.number("vertex z");
       check_face_size(name, cur.line(), corners + 1);
       check_counts(name, cur.line(), m.positions.size() + 1, m.face_offsets.size(), m.positions.size() + 1);
@@ -84,9 +86,11 @@ PolygonMesh parse_ascii(std::string_view bytes, const std::string& name) {
 
 PolygonMesh parse_stl(std::string_view bytes, const std::string& name) {
   PolygonMesh m;
-  const bool sized_binary = bytes.size() >= 84 && 84 + 50 * std::uint64_t(le32(bytes.data() + 80)) == bytes.size();
+  const bool sized_binary =
+      bytes.size() >= 84 && 84 + 50 * std::uint64_t(le32(bytes.data() + 80)) == bytes.size();
   std::size_t b = 0;
-  while (b < bytes.size() && (bytes[b] == ' ' || bytes[b] == '\t' || bytes[b] == '\r' || bytes[b] == '\n')) ++b;
+  while (b < bytes.size() && (bytes[b] == ' ' || bytes[b] == '\t' || bytes[b] == '\r' || bytes[b] == '\n'))
+    ++b;
   const bool says_solid = bytes.substr(b, 5) == "solid";
   if (sized_binary) {
     m = parse_binary(bytes, le32(bytes.data() + 80), name);
@@ -94,8 +98,9 @@ PolygonMesh parse_stl(std::string_view bytes, const std::string& name) {
     m = parse_ascii(bytes, name);
   } else if (bytes.size() >= 84) {
     const std::uint64_t n = le32(bytes.data() + 80);
-    fail(name, 0, "binary STL header says " + std::to_string(n) + " triangles (" + std::to_string(84 + 50 * n) +
-                      " bytes) but the file has " + std::to_string(bytes.size()) + " bytes");
+    fail(name, 0,
+         "binary STL header says " + std::to_string(n) + " triangles (" + std::to_string(84 + 50 * n) +
+             " bytes) but the file has " + std::to_string(bytes.size()) + " bytes");
   } else {
     fail(name, 0, "not an STL file (too short for binary, no 'solid' for ASCII)");
   }

@@ -35,7 +35,8 @@ void OrbitCamera::orbit(double yaw, double pitch) {
   // Pitch, limited so the angle between offset and up stays in (min, pi - min).
   const double angle_to_up = std::acos(std::clamp(glm::dot(offset / dist, up), -1.0, 1.0));
   const double new_angle = std::clamp(angle_to_up - pitch, kMinPoleAngle, M_PI - kMinPoleAngle);
-  glm::dvec3 right = glm::cross(offset, up);  // rotating offset about it by a positive angle turns it towards up
+  glm::dvec3 right =
+      glm::cross(offset, up);  // rotating offset about it by a positive angle turns it towards up
   if (glm::length(right) < 1e-12 * dist) right = glm::cross(up, glm::dvec3(1, 0, 0));
   if (glm::length(right) < 1e-12) right = glm::cross(up, glm::dvec3(0, 0, 1));
   right = glm::normalize(right);

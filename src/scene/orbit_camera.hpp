@@ -12,9 +12,9 @@ class OrbitCamera {
   OrbitCamera() = default;
   explicit OrbitCamera(const Camera& cam) { set(cam); }
 
-  void set(const Camera& cam);          // eye, target, up and lens from a scene camera
+  void set(const Camera& cam);  // eye, target, up and lens from a scene camera
   const Camera& camera() const { return cam_; }
-  double distance() const;              // |eye - target|
+  double distance() const;  // |eye - target|
 
   // Turns the eye about the target: yaw about the up axis, pitch about the
   // camera's right axis (radians). Target and distance do not change; the

@@ -28,7 +28,7 @@ std::string folder_of(const std::string& path) {
 
 // A symbolic link is written through: the file it names is replaced.
 std::string resolve_link(const std::string& path) {
-  struct stat st{};
+  struct stat st {};
   if (::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return path;
   char real[PATH_MAX];
   return ::realpath(path.c_str(), real) ? std::string(real) : path;
@@ -40,7 +40,7 @@ OutputFile::OutputFile(const std::string& requested) : path_(requested) {
   if (requested.empty()) fail(requested, "empty file name");
   if (requested.find('\0') != std::string::npos) fail(requested, "the file name contains a NUL byte");
   const std::string target = resolve_link(requested);
-  struct stat st{};
+  struct stat st {};
   const bool exists = ::stat(target.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) fail(requested, "it is a directory");
   regular_ = !exists || S_ISREG(st.st_mode);

@@ -20,7 +20,7 @@ std::size_t printable_utf8(std::string_view s, std::size_t i) {
   }
   const char32_t least[] = {0, 0, 0x80, 0x800, 0x10000};
   if (cp < least[n] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return 0;  // overlong, surrogate
-  if (cp < 0xa0 || cp == 0x2028 || cp == 0x2029) return 0;                          // C1, line separators
+  if (cp < 0xa0 || cp == 0x2028 || cp == 0x2029) return 0;                         // C1, line separators
   return n;
 }
 

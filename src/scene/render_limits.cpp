@@ -26,8 +26,9 @@ void check_colour(const Scene& s, const glm::dvec3& c, const std::string& key) {
 void check_point(const Scene& s, const glm::dvec3& p, const std::string& key, const std::string& what) {
   for (int i = 0; i < 3; ++i)
     if (!(std::abs(p[i]) <= kMaxCoordinate))
-      throw InputError(s.file, key, what + " (" + num(p.x) + ", " + num(p.y) + ", " + num(p.z) +
-                                        ") is outside the coordinate range +-1e15 that phongview draws");
+      throw InputError(s.file, key,
+                       what + " (" + num(p.x) + ", " + num(p.y) + ", " + num(p.z) +
+                           ") is outside the coordinate range +-1e15 that phongview draws");
 }
 
 }  // namespace

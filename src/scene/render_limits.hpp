@@ -6,8 +6,8 @@
 
 namespace pv {
 
-inline constexpr double kMaxColour = 1e6;      // each channel of every colour: m * l <= 1e12
-inline constexpr double kMaxShininess = 1e6;   // the exponent a: never inf in float
+inline constexpr double kMaxColour = 1e6;       // each channel of every colour: m * l <= 1e12
+inline constexpr double kMaxShininess = 1e6;    // the exponent a: never inf in float
 inline constexpr double kMaxCoordinate = 1e15;  // |x|, |y|, |z| of vertices, lights, eye and target
 inline constexpr double kMinNearPlane = 1e-9;   // camera.near
 inline constexpr double kMaxFarPlane = 1e15;    // camera.far

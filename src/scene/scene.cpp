@@ -60,9 +60,12 @@ SceneLighting scene_lighting(const Scene& scene) {
 
 const char* light_type_name(LightType type) {
   switch (type) {
-    case LightType::Directional: return "directional";
-    case LightType::Spot: return "spot";
-    default: return "point";
+    case LightType::Directional:
+      return "directional";
+    case LightType::Spot:
+      return "spot";
+    default:
+      return "point";
   }
 }
 

@@ -20,10 +20,10 @@ struct Transform {
 
 struct SceneObject {
   std::string name;
-  PolygonMesh mesh;           // world space (transform applied), double
+  PolygonMesh mesh;  // world space (transform applied), double
   PhongMaterial material;
-  std::string mesh_path;      // as written in the scene ("" for inline polygons)
-  std::string mesh_file;      // mesh_path resolved against the scene's directory
+  std::string mesh_path;  // as written in the scene ("" for inline polygons)
+  std::string mesh_file;  // mesh_path resolved against the scene's directory
   Transform transform;
 };
 
@@ -34,20 +34,20 @@ struct RenderSettings {
   bool show_normals = false;
   double normals_length = 0.1;  // fraction of the scene's bounding radius
   ShadingFrequency shading = ShadingFrequency::Fragment;
-  int msaa_samples = 0;         // 0 or 1: none
+  int msaa_samples = 0;  // 0 or 1: none
   SpecularModel specular_model = SpecularModel::Phong;
-  bool shadows = false;         // read and saved; not simulated yet
+  bool shadows = false;  // read and saved; not simulated yet
 };
 
 struct Scene {
   Camera camera;
-  bool has_camera = false;    // false: framed automatically (docs/contract.md, Camera and pixels)
+  bool has_camera = false;  // false: framed automatically (docs/contract.md, Camera and pixels)
   rgb background{0.1};
-  rgb ambient{0.0};           // g_a: scene-wide ambient (version 2)
+  rgb ambient{0.0};  // g_a: scene-wide ambient (version 2)
   std::vector<PhongLight> lights;
   std::vector<SceneObject> objects;
   RenderSettings render;
-  std::string file;           // where it came from ("" for built-in)
+  std::string file;  // where it came from ("" for built-in)
 };
 
 // The seed's chain of three polygons ABCD, CDEF, EFHG, folded so each face

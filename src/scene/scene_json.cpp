@@ -20,14 +20,15 @@ namespace {
 Scene load_text(const std::string& text, const std::string& file, const std::string& base_dir,
                 const std::vector<SceneOverride>& overrides, bool with_positions) {
   if (text.size() > kMaxSceneFileBytes)
-    throw InputError(file, "", "scene of " + std::to_string(text.size()) +
-                                   " bytes exceeds the limit of " +
-                                   std::to_string(kMaxSceneFileBytes) + " bytes");
+    throw InputError(file, "",
+                     "scene of " + std::to_string(text.size()) + " bytes exceeds the limit of " +
+                         std::to_string(kMaxSceneFileBytes) + " bytes");
   if (const auto nul = text.find('\0'); nul != std::string::npos) {  // JSON text never holds one
     const auto line_start = text.rfind('\n', nul);
     const int line = 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(nul), '\n'));
     const int col = int(nul - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
-    throw InputError(file, "", "a NUL byte in the scene text", with_positions ? line : 0, with_positions ? col : 0);
+    throw InputError(file, "", "a NUL byte in the scene text", with_positions ? line : 0,
+                     with_positions ? col : 0);
   }
   JsonDocument doc = parse_json_text(text, file, "", with_positions);
   ErrorSite site{file, &doc, {}};
@@ -80,8 +81,9 @@ Scene load_scene_file(const std::string& path, const std::vector<SceneOverride>&
     return overrides.empty() ? s : apply_overrides(s, overrides);
   }
   if (lower_extension(path) != ".json")
-    throw InputError(path, "", "unknown file type '" + printable(lower_extension(path)) +
-                                   "' (expected .json, .obj, .ply, .stl or .off)");
+    throw InputError(path, "",
+                     "unknown file type '" + printable(lower_extension(path)) +
+                         "' (expected .json, .obj, .ply, .stl or .off)");
   const std::string text = read_scene_text(path);
   return load_text(text, path, fs::path(path).parent_path().string(), overrides, true);
 }

@@ -35,12 +35,14 @@ Camera read_camera(const ErrorSite& site, const json& j) {
   if (const json* v = member(j, "near")) c.near_plane = read_min(site, *v, "camera.near", 0, false);
   if (const json* v = member(j, "far")) c.far_plane = read_number(site, *v, "camera.far");
   if (!(c.far_plane > c.near_plane))
-    site.fail(member(j, "far") ? "camera.far" : "camera.near",
-              "camera.far (" + format_number(c.far_plane) + ") must be > camera.near (" +
-                  format_number(c.near_plane) + ")");
+    site.fail(member(j, "far") ? "camera.far" : "camera.near", "camera.far (" + format_number(c.far_plane) +
+                                                                   ") must be > camera.near (" +
+                                                                   format_number(c.near_plane) + ")");
   const glm::dvec3 view = c.target - c.eye;
-  const std::string at = site.is_overridden("camera.eye") || !member(j, "target") ? "camera.eye" : "camera.target";
-  if (glm::length(view) == 0) site.fail(at, "camera.eye equals camera.target: the camera has no view direction");
+  const std::string at =
+      site.is_overridden("camera.eye") || !member(j, "target") ? "camera.eye" : "camera.target";
+  if (glm::length(view) == 0)
+    site.fail(at, "camera.eye equals camera.target: the camera has no view direction");
   const double cross = glm::length(glm::cross(view, c.up));
   if (!(cross > 1e-12 * glm::length(view) * glm::length(c.up)))
     site.fail(member(j, "up") ? "camera.up" : at,
@@ -51,8 +53,8 @@ Camera read_camera(const ErrorSite& site, const json& j) {
 std::vector<PhongLight> read_lights(const ErrorSite& site, const json& j) {
   if (!j.is_array()) site.fail("lights", "expected a list of lights, got " + describe(j));
   if (j.size() > kMaxLights)
-    site.fail("lights", "has " + std::to_string(j.size()) + " lights; at most " +
-                            std::to_string(kMaxLights) + " are supported");
+    site.fail("lights", "has " + std::to_string(j.size()) + " lights; at most " + std::to_string(kMaxLights) +
+                            " are supported");
   std::vector<PhongLight> lights;
   for (std::size_t i = 0; i < j.size(); ++i) {
     const std::string path = index_path("lights", i);
@@ -106,8 +108,8 @@ RenderSettings read_render(const ErrorSite& site, const json& j) {
 std::vector<SceneObject> read_objects(const ErrorSite& site, const json& j, const std::string& base_dir) {
   if (!j.is_array()) site.fail("objects", "expected a list of objects, got " + describe(j));
   if (j.size() > kMaxObjects)
-    site.fail("objects", "has " + std::to_string(j.size()) + " objects; the limit is " +
-                             std::to_string(kMaxObjects));
+    site.fail("objects",
+              "has " + std::to_string(j.size()) + " objects; the limit is " + std::to_string(kMaxObjects));
   std::vector<SceneObject> objects;
   Budget budget;
   for (std::size_t i = 0; i < j.size(); ++i)
@@ -130,10 +132,8 @@ Scene build_scene(const ErrorSite& site, const json& root, const std::string& ba
   read_opt(site, root, "", "ambient", s.ambient, read_colour);
   if (const json* r = member(root, "render")) s.render = read_render(site, *r);
   if (const json* o = member(root, "objects")) s.objects = read_objects(site, *o, base_dir);
-  if (const json* l = member(root, "lights"))
-    s.lights = read_lights(site, *l);
-  else
-    s.lights.push_back(default_light(s));
+  if (const json* l = member(root, "lights")) s.lights = read_lights(site, *l);
+  else s.lights.push_back(default_light(s));
   return s;
 }
 

@@ -18,8 +18,8 @@ struct Budget {
 Scene build_scene(const ErrorSite& site, const json& root, const std::string& base_dir);
 
 // objects[i]: polygons or a mesh file, transform, material.
-SceneObject read_object(const ErrorSite& site, const json& j, const std::string& path,
-                        std::size_t index, const std::string& base_dir, Budget& budget);
+SceneObject read_object(const ErrorSite& site, const json& j, const std::string& path, std::size_t index,
+                        const std::string& base_dir, Budget& budget);
 
 // lights[i]'s version 2 keys (type, direction, cutoff_deg, spot_exponent,
 // attenuation) into l; a directional or spot light must give its direction,

@@ -16,8 +16,8 @@ void Budget::add(const ErrorSite& site, const std::string& path, std::size_t v, 
     site.fail(path, "the scene would have more than " + std::to_string(kMaxSceneVertices) +
                         " vertices (the limit)");
   if (f > kMaxSceneFaces - faces)
-    site.fail(path, "the scene would have more than " + std::to_string(kMaxSceneFaces) +
-                        " faces (the limit)");
+    site.fail(path,
+              "the scene would have more than " + std::to_string(kMaxSceneFaces) + " faces (the limit)");
   vertices += v;
   faces += f;
 }
@@ -58,8 +58,10 @@ PolygonMesh read_polygons(const ErrorSite& site, const json& j, const std::strin
   for (std::size_t f = 0; f < j.size(); ++f) {
     const json& poly = j[f];
     const std::string fp = index_path(path, f);
-    if (!poly.is_array()) site.fail(fp, "expected a polygon (a list of [x, y, z] points), got " + describe(poly));
-    if (poly.size() < 3) site.fail(fp, "a polygon needs at least 3 points, got " + std::to_string(poly.size()));
+    if (!poly.is_array())
+      site.fail(fp, "expected a polygon (a list of [x, y, z] points), got " + describe(poly));
+    if (poly.size() < 3)
+      site.fail(fp, "a polygon needs at least 3 points, got " + std::to_string(poly.size()));
     if (poly.size() > kMaxPolygonVertices)
       site.fail(fp, "a polygon of " + std::to_string(poly.size()) + " points exceeds the limit of " +
                         std::to_string(kMaxPolygonVertices));
@@ -117,8 +119,8 @@ void check_readable(const std::string& resolved, const std::string& file, const 
   if (const std::string why = input_file_problem(resolved); !why.empty()) fail(why);
 }
 
-SceneObject read_object(const ErrorSite& site, const json& j, const std::string& path,
-                        std::size_t index, const std::string& base_dir, Budget& budget) {
+SceneObject read_object(const ErrorSite& site, const json& j, const std::string& path, std::size_t index,
+                        const std::string& base_dir, Budget& budget) {
   check_object(site, j, path, schema_object());
   SceneObject o;
   o.name = "object" + std::to_string(index);

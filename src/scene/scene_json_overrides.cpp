@@ -11,7 +11,7 @@ namespace pv::scene_json {
 namespace {
 
 struct Segment {
-  std::string key;          // empty for an index
+  std::string key;  // empty for an index
   std::size_t index = 0;
 };
 
@@ -97,9 +97,9 @@ json parse_value(const SceneOverride& ov) {
     return parse_json_text(ov.value, "", key, false).root;
   } catch (const InputError& e) {
     if (e.what_is_wrong.find("limit") != std::string::npos) throw;
-    throw InputError("", key, "value '" + printable(ov.value) + "' is not JSON (" + e.what_is_wrong +
-                                  "); text needs JSON quotes, e.g. " + printable(ov.path, 200) +
-                                  "='\"text\"'");
+    throw InputError("", key,
+                     "value '" + printable(ov.value) + "' is not JSON (" + e.what_is_wrong +
+                         "); text needs JSON quotes, e.g. " + printable(ov.path, 200) + "='\"text\"'");
   }
 }
 

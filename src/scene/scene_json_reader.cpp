@@ -73,8 +73,8 @@ std::string nlohmann_reason(const std::string& what) {
 
 class DomBuilder {
  public:
-  DomBuilder(std::string_view text, const std::string& file, const std::string& key,
-             bool with_positions, JsonDocument& doc)
+  DomBuilder(std::string_view text, const std::string& file, const std::string& key, bool with_positions,
+             JsonDocument& doc)
       : text_(text), lines_(text), file_(file), key_(key), positions_(with_positions), doc_(doc) {}
 
   const char* cursor = nullptr;  // written by TrackingIterator
@@ -151,8 +151,8 @@ class DomBuilder {
 };
 
 bool DomBuilder::key(std::string& k) {
-  if (k.size() > kMaxStringBytes) fail(stack_.back().path, "key longer than the limit of " +
-                                                              std::to_string(kMaxStringBytes) + " bytes");
+  if (k.size() > kMaxStringBytes)
+    fail(stack_.back().path, "key longer than the limit of " + std::to_string(kMaxStringBytes) + " bytes");
   // The key ends just before the cursor; find its opening quote.
   std::size_t start = offset() >= 2 ? offset() - 2 : 0;
   while (start > 0 && !(text_[start] == '"' && text_[start - 1] != '\\')) --start;
@@ -161,8 +161,8 @@ bool DomBuilder::key(std::string& k) {
   const std::string path = child_path(f.path, pending_);
   if (f.node->contains(pending_)) {
     const TextPos p = positions_ ? lines_.at(start) : TextPos{};
-    throw InputError(file_, key_.empty() ? path : key_, "duplicate key '" + printable(pending_) + "'",
-                     p.line, p.column);
+    throw InputError(file_, key_.empty() ? path : key_, "duplicate key '" + printable(pending_) + "'", p.line,
+                     p.column);
   }
   record(path, start);
   return true;

@@ -30,8 +30,8 @@ inline constexpr std::size_t kMaxPositions = 100'000;
 // Parses text. Errors are InputError(file, key, ...) with the line and column
 // of the fault; with_positions false leaves line/column 0 (command-line values)
 // and records no positions.
-JsonDocument parse_json_text(std::string_view text, const std::string& file,
-                             const std::string& key = "", bool with_positions = true);
+JsonDocument parse_json_text(std::string_view text, const std::string& file, const std::string& key = "",
+                             bool with_positions = true);
 
 // Joins a key path: "" + "a" -> "a", "a" + "b" -> "a.b".
 std::string child_path(const std::string& parent, const std::string& key);

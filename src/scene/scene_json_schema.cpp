@@ -29,30 +29,44 @@ std::vector<std::string> SchemaNode::member_names() const {
 }
 
 const SchemaNode& schema_camera() {
-  static const SchemaNode n = object_of({{"eye", &kLeaf}, {"target", &kLeaf}, {"up", &kLeaf},
-                                         {"fov_y_deg", &kLeaf}, {"near", &kLeaf}, {"far", &kLeaf}});
+  static const SchemaNode n = object_of({{"eye", &kLeaf},
+                                         {"target", &kLeaf},
+                                         {"up", &kLeaf},
+                                         {"fov_y_deg", &kLeaf},
+                                         {"near", &kLeaf},
+                                         {"far", &kLeaf}});
   return n;
 }
 const SchemaNode& schema_light() {
-  static const SchemaNode n = object_of(
-      {{"position", &kLeaf}, {"ambient", &kLeaf}, {"diffuse", &kLeaf}, {"specular", &kLeaf}, {"type", &kLeaf},
-       {"direction", &kLeaf}, {"cutoff_deg", &kLeaf}, {"spot_exponent", &kLeaf}, {"attenuation", &kLeaf}});
+  static const SchemaNode n = object_of({{"position", &kLeaf},
+                                         {"ambient", &kLeaf},
+                                         {"diffuse", &kLeaf},
+                                         {"specular", &kLeaf},
+                                         {"type", &kLeaf},
+                                         {"direction", &kLeaf},
+                                         {"cutoff_deg", &kLeaf},
+                                         {"spot_exponent", &kLeaf},
+                                         {"attenuation", &kLeaf}});
   return n;
 }
 const SchemaNode& schema_material() {
-  static const SchemaNode n = object_of({{"ambient", &kLeaf}, {"diffuse", &kLeaf}, {"specular", &kLeaf},
-                                         {"shininess", &kLeaf}, {"emission", &kLeaf}});
+  static const SchemaNode n = object_of({{"ambient", &kLeaf},
+                                         {"diffuse", &kLeaf},
+                                         {"specular", &kLeaf},
+                                         {"shininess", &kLeaf},
+                                         {"emission", &kLeaf}});
   return n;
 }
 const SchemaNode& schema_transform() {
-  static const SchemaNode n =
-      object_of({{"translate", &kLeaf}, {"rotate_deg", &kLeaf}, {"scale", &kLeaf}});
+  static const SchemaNode n = object_of({{"translate", &kLeaf}, {"rotate_deg", &kLeaf}, {"scale", &kLeaf}});
   return n;
 }
 const SchemaNode& schema_object() {
-  static const SchemaNode n =
-      object_of({{"name", &kLeaf}, {"polygons", &kLeaf}, {"mesh", &kLeaf},
-                 {"transform", &schema_transform()}, {"material", &schema_material()}});
+  static const SchemaNode n = object_of({{"name", &kLeaf},
+                                         {"polygons", &kLeaf},
+                                         {"mesh", &kLeaf},
+                                         {"transform", &schema_transform()},
+                                         {"material", &schema_material()}});
   return n;
 }
 const SchemaNode& schema_normals() {
@@ -60,18 +74,24 @@ const SchemaNode& schema_normals() {
   return n;
 }
 const SchemaNode& schema_render() {
-  static const SchemaNode n = object_of({{"two_sided", &kLeaf}, {"normals", &schema_normals()},
-                                         {"shading", &kLeaf}, {"msaa", &kLeaf},
-                                         {"specular_model", &kLeaf}, {"shadows", &kLeaf}});
+  static const SchemaNode n = object_of({{"two_sided", &kLeaf},
+                                         {"normals", &schema_normals()},
+                                         {"shading", &kLeaf},
+                                         {"msaa", &kLeaf},
+                                         {"specular_model", &kLeaf},
+                                         {"shadows", &kLeaf}});
   return n;
 }
 const SchemaNode& schema_root() {
   static const SchemaNode lights{Kind::List, {}, &schema_light()};
   static const SchemaNode objects{Kind::List, {}, &schema_object()};
-  static const SchemaNode n =
-      object_of({{"version", &kLeaf}, {"camera", &schema_camera()}, {"background", &kLeaf},
-                 {"ambient", &kLeaf}, {"lights", &lights}, {"objects", &objects},
-                 {"render", &schema_render()}});
+  static const SchemaNode n = object_of({{"version", &kLeaf},
+                                         {"camera", &schema_camera()},
+                                         {"background", &kLeaf},
+                                         {"ambient", &kLeaf},
+                                         {"lights", &lights},
+                                         {"objects", &objects},
+                                         {"render", &schema_render()}});
   return n;
 }
 

@@ -10,8 +10,7 @@ namespace pv::scene_json {
 
 bool ErrorSite::is_overridden(const std::string& path) const {
   for (const auto& o : overridden)
-    if (path == o || (path.rfind(o, 0) == 0 && (path[o.size()] == '.' || path[o.size()] == '[')))
-      return true;
+    if (path == o || (path.rfind(o, 0) == 0 && (path[o.size()] == '.' || path[o.size()] == '['))) return true;
   return false;
 }
 
@@ -29,15 +28,22 @@ std::string format_number(double v) {
 
 std::string describe(const json& j) {
   switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return j.get<bool>() ? "true" : "false";
-    case json::value_t::string: return "a string \"" + printable(j.get_ref<const std::string&>(), 40) + "\"";
-    case json::value_t::array: return "a list of " + std::to_string(j.size());
-    case json::value_t::object: return "an object";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return j.get<bool>() ? "true" : "false";
+    case json::value_t::string:
+      return "a string \"" + printable(j.get_ref<const std::string&>(), 40) + "\"";
+    case json::value_t::array:
+      return "a list of " + std::to_string(j.size());
+    case json::value_t::object:
+      return "an object";
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
-    case json::value_t::number_float: return format_number(j.get<double>());
-    default: return "a binary value";
+    case json::value_t::number_float:
+      return format_number(j.get<double>());
+    default:
+      return "a binary value";
   }
 }
 
@@ -47,15 +53,13 @@ const json* member(const json& j, const char* key) {
   return it == j.end() ? nullptr : &*it;
 }
 
-void check_object(const ErrorSite& site, const json& j, const std::string& path,
-                  const SchemaNode& node) {
+void check_object(const ErrorSite& site, const json& j, const std::string& path, const SchemaNode& node) {
   if (!j.is_object()) site.fail(path, "expected an object, got " + describe(j));
   for (const auto& [key, value] : j.items()) {
     if (node.member(key)) continue;
     const auto names = node.member_names();
     const std::string near = closest_name(key, names);
-    const std::string hint = near.empty() ? "expected " + quoted_list(names)
-                                          : "did you mean '" + near + "'?";
+    const std::string hint = near.empty() ? "expected " + quoted_list(names) : "did you mean '" + near + "'?";
     site.fail(child_path(path, key), "unknown key (" + hint + ")");
   }
 }
@@ -67,12 +71,11 @@ double read_number(const ErrorSite& site, const json& j, const std::string& path
   return v;
 }
 
-double read_min(const ErrorSite& site, const json& j, const std::string& path, double min,
-                bool inclusive) {
+double read_min(const ErrorSite& site, const json& j, const std::string& path, double min, bool inclusive) {
   const double v = read_number(site, j, path);
   if (inclusive ? v < min : v <= min)
-    site.fail(path, std::string("must be ") + (inclusive ? ">= " : "> ") + format_number(min) +
-                        ", got " + format_number(v));
+    site.fail(path, std::string("must be ") + (inclusive ? ">= " : "> ") + format_number(min) + ", got " +
+                        format_number(v));
   return v;
 }
 
@@ -87,8 +90,7 @@ std::string read_string(const ErrorSite& site, const json& j, const std::string&
 }
 
 glm::dvec3 read_vec3(const ErrorSite& site, const json& j, const std::string& path) {
-  if (!j.is_array() || j.size() != 3)
-    site.fail(path, "expected [x, y, z] (3 numbers), got " + describe(j));
+  if (!j.is_array() || j.size() != 3) site.fail(path, "expected [x, y, z] (3 numbers), got " + describe(j));
   return {read_number(site, j[0], index_path(path, 0)), read_number(site, j[1], index_path(path, 1)),
           read_number(site, j[2], index_path(path, 2))};
 }

@@ -30,12 +30,10 @@ std::string format_number(double v);  // shortest text that reads back as v
 const json* member(const json& j, const char* key);
 
 // Fails unless j is an object whose keys are all in node (suggests the nearest).
-void check_object(const ErrorSite& site, const json& j, const std::string& path,
-                  const SchemaNode& node);
+void check_object(const ErrorSite& site, const json& j, const std::string& path, const SchemaNode& node);
 
 double read_number(const ErrorSite& site, const json& j, const std::string& path);
-double read_min(const ErrorSite& site, const json& j, const std::string& path, double min,
-                bool inclusive);
+double read_min(const ErrorSite& site, const json& j, const std::string& path, double min, bool inclusive);
 bool read_bool(const ErrorSite& site, const json& j, const std::string& path);
 std::string read_string(const ErrorSite& site, const json& j, const std::string& path);
 glm::dvec3 read_vec3(const ErrorSite& site, const json& j, const std::string& path);
@@ -44,8 +42,8 @@ glm::dvec3 read_colour(const ErrorSite& site, const json& j, const std::string& 
 
 // Reads member key of obj with reader when present, else keeps the default in out.
 template <class T, class Reader>
-void read_opt(const ErrorSite& site, const json& obj, const std::string& path, const char* key,
-              T& out, Reader reader) {
+void read_opt(const ErrorSite& site, const json& obj, const std::string& path, const char* key, T& out,
+              Reader reader) {
   if (const json* v = member(obj, key)) out = reader(site, *v, child_path(path, key));
 }
 

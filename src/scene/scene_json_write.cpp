@@ -14,8 +14,11 @@ using ojson = nlohmann::ordered_json;
 ojson vec(const glm::dvec3& v) { return ojson::array({v.x, v.y, v.z}); }
 
 ojson material_json(const PhongMaterial& m) {
-  return {{"ambient", vec(m.ambient)}, {"diffuse", vec(m.diffuse)},
-          {"specular", vec(m.specular)}, {"shininess", m.shininess}, {"emission", vec(m.emission)}};
+  return {{"ambient", vec(m.ambient)},
+          {"diffuse", vec(m.diffuse)},
+          {"specular", vec(m.specular)},
+          {"shininess", m.shininess},
+          {"emission", vec(m.emission)}};
 }
 
 // The keys its type uses (the others are kept in memory only).
@@ -70,9 +73,12 @@ ojson object_json(const SceneObject& o, const std::string& save_dir) {
 
 const char* shading_name(ShadingFrequency s) {
   switch (s) {
-    case ShadingFrequency::Vertex: return "vertex";
-    case ShadingFrequency::Face: return "face";
-    default: return "fragment";
+    case ShadingFrequency::Vertex:
+      return "vertex";
+    case ShadingFrequency::Face:
+      return "face";
+    default:
+      return "fragment";
   }
 }
 
@@ -83,9 +89,8 @@ std::string scene_to_json(const Scene& scene, const std::string& save_dir) {
   j["version"] = 2;
   if (scene.has_camera) {
     const Camera& c = scene.camera;
-    j["camera"] = {{"eye", vec(c.eye)},           {"target", vec(c.target)},
-                   {"up", vec(c.up)},             {"fov_y_deg", c.fov_y_deg},
-                   {"near", c.near_plane},        {"far", c.far_plane}};
+    j["camera"] = {{"eye", vec(c.eye)},        {"target", vec(c.target)}, {"up", vec(c.up)},
+                   {"fov_y_deg", c.fov_y_deg}, {"near", c.near_plane},    {"far", c.far_plane}};
   }
   j["background"] = vec(scene.background);
   j["ambient"] = vec(scene.ambient);

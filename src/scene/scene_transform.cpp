@@ -40,8 +40,7 @@ glm::dmat3 transform_linear(const Transform& t) {
 }
 
 bool is_identity(const Transform& t) {
-  return t.translate == glm::dvec3(0.0) && t.rotate_deg == glm::dvec3(0.0) &&
-         t.scale == glm::dvec3(1.0);
+  return t.translate == glm::dvec3(0.0) && t.rotate_deg == glm::dvec3(0.0) && t.scale == glm::dvec3(1.0);
 }
 
 void apply_transform(PolygonMesh& mesh, const Transform& t) {

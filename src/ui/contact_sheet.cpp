@@ -58,9 +58,10 @@ ContactSheet render_contact_sheet(const Scene& base, const std::vector<SweepAxis
   s.cols = int(axes.at(0).values.size());
   s.rows = axes.size() > 1 ? int(axes[1].values.size()) : 1;
   if (long(s.cols) * tile_w > kMaxSheetSide || long(s.rows) * (tile_h + s.band) > kMaxSheetSide)
-    throw InputError("", "--size", "a sheet of " + std::to_string(s.cols) + "x" + std::to_string(s.rows) +
-                                       " tiles of " + std::to_string(tile_w) + "x" + std::to_string(tile_h) +
-                                       " exceeds " + std::to_string(kMaxSheetSide) + " pixels a side");
+    throw InputError("", "--size",
+                     "a sheet of " + std::to_string(s.cols) + "x" + std::to_string(s.rows) + " tiles of " +
+                         std::to_string(tile_w) + "x" + std::to_string(tile_h) + " exceeds " +
+                         std::to_string(kMaxSheetSide) + " pixels a side");
   s.rgb.resize(std::size_t(s.width()) * std::size_t(s.height()) * 3);
   bool geometry = false;
   for (const auto& a : axes) geometry = geometry || sweep_path_changes_geometry(a.path);

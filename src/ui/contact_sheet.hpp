@@ -14,9 +14,9 @@ namespace pv::ui {
 
 struct ContactSheet {
   int tile_w = 0, tile_h = 0, band = 0, cols = 0, rows = 0;  // band: label rows under each tile
-  int uploads = 0;                   // how many tiles asked for the geometry to be uploaded
-  std::vector<std::uint8_t> rgb;     // width() x height() x 3, rows from the top
-  std::vector<std::string> labels;   // row by row
+  int uploads = 0;                  // how many tiles asked for the geometry to be uploaded
+  std::vector<std::uint8_t> rgb;    // width() x height() x 3, rows from the top
+  std::vector<std::string> labels;  // row by row
   int width() const { return cols * tile_w; }
   int height() const { return rows * (tile_h + band); }
 };

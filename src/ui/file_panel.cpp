@@ -26,7 +26,8 @@ static void open_section(UiState& ui) {
 }
 
 static void save_section(UiState& ui) {
-  const bool save_enter = ImGui::InputText("scene file", &ui.scene_path, ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool save_enter =
+      ImGui::InputText("scene file", &ui.scene_path, ImGuiInputTextFlags_EnterReturnsTrue);
   if (ImGui::Button("save scene") || save_enter) ui.save_scene_request = true;
   ImGui::InputText("PNG file", &ui.screenshot_path);
   if (ImGui::Button("screenshot with UI")) {

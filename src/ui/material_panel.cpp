@@ -53,12 +53,12 @@ void material_panel(Scene& scene, UiState& ui) {
   preset_selector(m, ui);
   bool changed = false;
   const std::string key = "objects[" + std::to_string(ui.object) + "].material.";
-  changed |= sweepable(ui, key + "ambient=0:1:5",
-                       [&] { return colour_with_grey("m_a (ambient)", m.ambient); });
-  changed |= sweepable(ui, key + "diffuse=0:1:5",
-                       [&] { return colour_with_grey("m_d (diffuse)", m.diffuse); });
-  changed |= sweepable(ui, key + "specular=0:1:5",
-                       [&] { return colour_with_grey("m_s (specular)", m.specular); });
+  changed |=
+      sweepable(ui, key + "ambient=0:1:5", [&] { return colour_with_grey("m_a (ambient)", m.ambient); });
+  changed |=
+      sweepable(ui, key + "diffuse=0:1:5", [&] { return colour_with_grey("m_d (diffuse)", m.diffuse); });
+  changed |=
+      sweepable(ui, key + "specular=0:1:5", [&] { return colour_with_grey("m_s (specular)", m.specular); });
   changed |= sweepable(ui, key + "shininess=1:1000:5:log",
                        [&] { return exponent_slider("a (shininess exponent)", m.shininess); });
   changed |= colour_with_grey("m_e (emission)", m.emission);

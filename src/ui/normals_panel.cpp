@@ -16,14 +16,16 @@ static void reorient_all(Scene& scene, UiState& ui) {
     non_orientable += r.non_orientable_components;
   }
   ui.normals_message = "flipped " + std::to_string(flipped) + " faces";
-  if (non_orientable > 0) ui.normals_message += ", " + std::to_string(non_orientable) + " non-orientable components left";
+  if (non_orientable > 0)
+    ui.normals_message += ", " + std::to_string(non_orientable) + " non-orientable components left";
   ui.geometry_changed = ui.scene_changed = true;
 }
 
 void normals_panel(Scene& scene, UiState& ui) {
   bool changed = ImGui::Checkbox("show normals", &scene.render.show_normals);
   float len = float(scene.render.normals_length);
-  if (ImGui::SliderFloat("length (x scene radius)", &len, 0.001f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic)) {
+  if (ImGui::SliderFloat("length (x scene radius)", &len, 0.001f, 1.0f, "%.3f",
+                         ImGuiSliderFlags_Logarithmic)) {
     scene.render.normals_length = double(len);
     changed = true;
   }
@@ -31,7 +33,8 @@ void normals_panel(Scene& scene, UiState& ui) {
   ImGui::TextDisabled("yellow tick: degenerate; magenta: inconsistent winding");
   if (ImGui::Button("re-orient consistently")) reorient_all(scene, ui);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Flips faces so neighbours traverse shared edges in opposite directions (closed parts outward).");
+    ImGui::SetTooltip(
+        "Flips faces so neighbours traverse shared edges in opposite directions (closed parts outward).");
   if (!ui.normals_message.empty()) ImGui::TextWrapped("%s", ui.normals_message.c_str());
   if (changed) ui.scene_changed = true;
 }

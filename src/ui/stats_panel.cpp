@@ -14,8 +14,8 @@ void stats_panel(const StatsView& view, UiState& ui) {
   // An explicit width: -1 resolves against a content width that a newly
   // opened header may not have yet, which drew the plot 1 pixel wide.
   const float plot_w = std::max(ImGui::GetContentRegionAvail().x, 240.0f);
-  ImGui::PlotLines("##frame_ms", h.data(), int(h.size()), ui.frame_ms_next, "frame ms (drawn frames only)", 0.0f,
-                   top * 1.2f, ImVec2(plot_w, 50));
+  ImGui::PlotLines("##frame_ms", h.data(), int(h.size()), ui.frame_ms_next, "frame ms (drawn frames only)",
+                   0.0f, top * 1.2f, ImVec2(plot_w, 50));
   ImGui::Text("last frame %.2f ms, %dx%d px", double(last), view.width, view.height);
   if (!view.stats) return;
   const RenderStats& s = *view.stats;
@@ -29,7 +29,8 @@ void stats_panel(const StatsView& view, UiState& ui) {
   for (const auto& w : s.depth.warnings) ImGui::TextWrapped("warning: %s", w.c_str());
   ImGui::PopStyleColor();
   if (s.effects.skipped.empty()) ImGui::TextDisabled("nothing skipped");
-  for (const auto& k : s.effects.skipped) ImGui::TextWrapped("skipped %s: %s", k.effect.c_str(), k.reason.c_str());
+  for (const auto& k : s.effects.skipped)
+    ImGui::TextWrapped("skipped %s: %s", k.effect.c_str(), k.reason.c_str());
   ImGui::TextWrapped("backend %s; %s", view.backend.c_str(), view.gl_description.c_str());
   // The error of the current shading frequency against the CPU reference (double), on request.
   if (ImGui::Button("compare with the reference renderer")) ui.reference_request = true;

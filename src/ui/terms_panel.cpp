@@ -29,7 +29,8 @@ static bool term_switches(UiState& ui) {
   ui.solo = SoloTerm(solo);
   changed |= ImGui::Checkbox("ungated specular (teaching)", &ui.terms.ungated_specular);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Drops the cos(N,L) > 0 gate many shaders forget: a highlight appears on the unlit side.");
+    ImGui::SetTooltip(
+        "Drops the cos(N,L) > 0 gate many shaders forget: a highlight appears on the unlit side.");
   return changed;
 }
 

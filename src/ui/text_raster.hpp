@@ -8,8 +8,8 @@
 
 namespace pv::ui {
 
-int text_line_height();                 // pixels
-int text_width(const std::string& s);   // pixels, one line, ASCII
+int text_line_height();                // pixels
+int text_width(const std::string& s);  // pixels, one line, ASCII
 
 // Blends s (ASCII) in colour over img (w x h x 3, rows from the top) with its
 // top-left corner at (x, y); what falls outside the image, or right of x_max, is clipped.

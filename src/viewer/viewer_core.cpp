@@ -53,7 +53,8 @@ void ViewerCore::set_scene(Scene scene) {
   ui_.reference_report.clear();  // it described the previous scene
   ui_.object = 0;
   ui_.view_light = 0;
-  title_ = "phongview - " + (scene_.file.empty() ? std::string("default scene (chain ABCD, CDEF, EFHG)") : scene_.file);
+  title_ = "phongview - " +
+           (scene_.file.empty() ? std::string("default scene (chain ABCD, CDEF, EFHG)") : scene_.file);
   redraw_ = true;
 }
 
@@ -95,7 +96,8 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
     const bool lights_open = ImGui::CollapsingHeader("Lights");
     ui::note_item("Lights header");
     if (lights_open) ui::light_panel(scene_, ui_, renderer_->scene_radius());
-    if (ImGui::CollapsingHeader("Terms, views, shading", ImGuiTreeNodeFlags_DefaultOpen)) ui::terms_panel(scene_, ui_);
+    if (ImGui::CollapsingHeader("Terms, views, shading", ImGuiTreeNodeFlags_DefaultOpen))
+      ui::terms_panel(scene_, ui_);
     if (ImGui::CollapsingHeader("Normals")) ui::normals_panel(scene_, ui_);
     if (ImGui::CollapsingHeader("Stats")) {
       const ui::StatsView sv{&renderer_->stats(), backend_, renderer_->gl_description(), fb_w, fb_h};
@@ -103,7 +105,8 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
     }
     if (ImGui::CollapsingHeader("File")) ui::file_panel(ui_);
     ImGui::PopItemWidth();
-    ImGui::TextDisabled("LMB orbit, MMB/Shift+LMB pan, wheel zoom, click probes, F frame, R reset, H hide UI");
+    ImGui::TextDisabled(
+        "LMB orbit, MMB/Shift+LMB pan, wheel zoom, click probes, F frame, R reset, H hide UI");
   }
   ImGui::End();
   probe_panel();
@@ -127,14 +130,16 @@ void ViewerCore::handle_requests() {
   if (std::exchange(ui_.save_scene_request, false)) {
     const std::filesystem::path p(ui_.scene_path);
     try {
-      write_file_atomically(ui_.scene_path,
-                            scene_to_json(scene_, p.parent_path().empty() ? std::string(".") : p.parent_path().string()));
+      write_file_atomically(
+          ui_.scene_path,
+          scene_to_json(scene_, p.parent_path().empty() ? std::string(".") : p.parent_path().string()));
       ui_.save_message = "saved " + ui_.scene_path;
     } catch (const std::exception& e) {
       ui_.save_message = e.what();
     }
   }
-  if (std::exchange(ui_.screenshot_request, false)) request_capture(ui_.screenshot_with_ui, ui_.screenshot_path);
+  if (std::exchange(ui_.screenshot_request, false))
+    request_capture(ui_.screenshot_with_ui, ui_.screenshot_path);
 }
 
 void ViewerCore::compare_with_reference(int fb_w, int fb_h) {
@@ -173,7 +178,8 @@ void ViewerCore::capture(int fb_w, int fb_h, bool with_ui) {
 void ViewerCore::draw_scene(int fb_w, int fb_h, const FrameOptions& opt) {
   const gl::Id target = gl::bound_draw_framebuffer();
   const int samples = scene_.render.msaa_samples > 1 ? scene_.render.msaa_samples : 0;
-  if (!scene_fb_ || scene_fb_->width() != fb_w || scene_fb_->height() != fb_h || scene_fb_samples_ != samples) {
+  if (!scene_fb_ || scene_fb_->width() != fb_w || scene_fb_->height() != fb_h ||
+      scene_fb_samples_ != samples) {
     scene_fb_ = std::make_unique<gl::OffscreenFramebuffer>(fb_w, fb_h, samples);
     scene_fb_samples_ = samples;
   }
@@ -207,9 +213,11 @@ void ViewerCore::frame(int fb_w, int fb_h) {
   if (capture_mode_ == 2) capture(fb_w, fb_h, true);
 
   const Camera& c = scene_.camera;
-  const bool camera_moved = c.eye != last_camera_.eye || c.target != last_camera_.target || c.up != last_camera_.up;
+  const bool camera_moved =
+      c.eye != last_camera_.eye || c.target != last_camera_.target || c.up != last_camera_.up;
   last_camera_ = c;
-  redraw_ = ui_.scene_changed || camera_moved || dragging_ || probe_request_.has_value() || settle_frames_ > 0;
+  redraw_ =
+      ui_.scene_changed || camera_moved || dragging_ || probe_request_.has_value() || settle_frames_ > 0;
 }
 
 }  // namespace pv

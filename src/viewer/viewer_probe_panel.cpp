@@ -48,8 +48,8 @@ std::string caster_factors_text(const PhongLight& l, const PhongLightTerms& t) {
           "spot: s = dot(-L, axis) = %.4f (%.1f deg off the axis, cutoff %.1f): s^e = %.4f^%g = %.4f",
           t.spot_cos, off_axis, l.cutoff_deg, t.spot_cos, l.spot_exponent, t.spot);
     else
-      ImGui::TextWrapped("spot: s = %.4f (%.1f deg off the axis) is outside the %.1f deg cone: spot = 0", t.spot_cos,
-                         off_axis, l.cutoff_deg);
+      ImGui::TextWrapped("spot: s = %.4f (%.1f deg off the axis) is outside the %.1f deg cone: spot = 0",
+                         t.spot_cos, off_axis, l.cutoff_deg);
   }
   if (!attenuated && l.type != LightType::Spot) return "";
   char b[64];
@@ -57,13 +57,14 @@ std::string caster_factors_text(const PhongLight& l, const PhongLightTerms& t) {
   return b;
 }
 
-void light_terms_text(const PhongMaterial& m, const PhongLight& l, const PhongLightTerms& t, const PhongDetail& d,
-                      const PhongTerms& terms, bool blinn) {
+void light_terms_text(const PhongMaterial& m, const PhongLight& l, const PhongLightTerms& t,
+                      const PhongDetail& d, const PhongTerms& terms, bool blinn) {
   ImGui::Text("L = %s   %s = %s", v3(t.to_light).c_str(), blinn ? "H" : "R",
               v3(blinn ? t.half_vector : t.reflected).c_str());
   ImGui::Text("angle(N,L) = %.1f deg, cos(N,L) = %.4f", angle_deg(d.normal, t.to_light), t.cos_nl);
   if (blinn)
-    ImGui::Text("angle(N,H) = %.1f deg, cos(N,H) = %.4f (clamped at 0)", angle_deg(d.normal, t.half_vector), t.cos_nh);
+    ImGui::Text("angle(N,H) = %.1f deg, cos(N,H) = %.4f (clamped at 0)", angle_deg(d.normal, t.half_vector),
+                t.cos_nh);
   else
     ImGui::Text("angle(V,R) = %.1f deg, cos(V,R) = %.4f (clamped at 0)", angle_deg(t.reflected, d.to_viewer),
                 t.cos_vr);
@@ -84,8 +85,9 @@ void light_terms_text(const PhongMaterial& m, const PhongLight& l, const PhongLi
                      m.shininess, v3(m.specular * l.specular).c_str(), spec_factor, v3(t.specular).c_str(),
                      terms.specular ? "" : off);
   if (!has_h) ImGui::TextDisabled("L + V = 0: no half vector, I_s = 0");
-  if (!(t.cos_nl > 0)) ImGui::TextDisabled(terms.ungated_specular ? "light behind the face: ungated, I_s kept"
-                                                                   : "light behind the face: I_d = I_s = 0 (gated)");
+  if (!(t.cos_nl > 0))
+    ImGui::TextDisabled(terms.ungated_specular ? "light behind the face: ungated, I_s kept"
+                                               : "light behind the face: I_d = I_s = 0 (gated)");
 }
 
 }  // namespace
@@ -154,8 +156,10 @@ void ViewerCore::probe_labels(float win_w, float win_h) {
 
 void ViewerCore::probe_panel() {
   const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_Always, ImVec2(1, 0));  // kept at the right edge as it grows
-  ImGui::SetNextWindowSize(ImVec2(std::min(500.0f, io.DisplaySize.x * 0.45f), 0.0f));  // height 0: fit the content
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_Always,
+                          ImVec2(1, 0));  // kept at the right edge as it grows
+  ImGui::SetNextWindowSize(
+      ImVec2(std::min(500.0f, io.DisplaySize.x * 0.45f), 0.0f));  // height 0: fit the content
   ImGui::SetNextWindowBgAlpha(0.92f);
   if (!ImGui::Begin("Probe: point O")) {
     ImGui::End();
@@ -183,15 +187,18 @@ void ViewerCore::probe_panel() {
       ImGui::Separator();
       const bool extra = p.detail.emission != rgb(0.0) || p.detail.scene_ambient != rgb(0.0);
       if (extra)
-        ImGui::TextWrapped("m_e = %s   m_a*g_a = %s * %s = %s", v3(p.detail.emission).c_str(), v3(obj.material.ambient).c_str(),
-                           v3(scene_.ambient).c_str(), v3(p.detail.scene_ambient).c_str());
+        ImGui::TextWrapped("m_e = %s   m_a*g_a = %s * %s = %s", v3(p.detail.emission).c_str(),
+                           v3(obj.material.ambient).c_str(), v3(scene_.ambient).c_str(),
+                           v3(p.detail.scene_ambient).c_str());
       ImGui::Text("I = %ssum over lights = %s", extra ? "m_e + m_a*g_a + " : "", v3(p.total).c_str());
     }
     ImGui::Text("predicted 8-bit: (%d, %d, %d)", p.expected_rgb8[0], p.expected_rgb8[1], p.expected_rgb8[2]);
     if (p.rendered_rgb8)
       ImGui::Text("rendered there:  (%d, %d, %d)%s", (*p.rendered_rgb8)[0], (*p.rendered_rgb8)[1],
-                  (*p.rendered_rgb8)[2], ui_.view != ViewMode::Lit ? "  (a false-colour view is shown)"
-                                         : scene_.render.show_normals ? "  (normals overlay included)" : "");
+                  (*p.rendered_rgb8)[2],
+                  ui_.view != ViewMode::Lit    ? "  (a false-colour view is shown)"
+                  : scene_.render.show_normals ? "  (normals overlay included)"
+                                               : "");
     if (ImGui::SmallButton("clear probe")) {
       probe_.reset();
       ui_.scene_changed = true;

@@ -70,7 +70,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const pv::PixelProbe p = pv::probe_pixel(s, rc, 8, 6, 4, 3);
     for (int c = 0; c < 3; ++c)
       if (!std::isfinite(p.total[c])) __builtin_trap();
-  } catch (const pv::InputError&) {
-  }
+  } catch (const pv::InputError&) {}
   return 0;
 }

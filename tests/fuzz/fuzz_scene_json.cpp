@@ -25,9 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const pv::Scene s = pv::load_scene_json(text, "fuzz.json", "/nonexistent-fuzz-dir", overrides);
     // What loads must also write and load back.
     const pv::Scene again = pv::load_scene_json(pv::scene_to_json(s), "again.json", "/nonexistent-fuzz-dir");
-    if (again.objects.size() != s.objects.size() || again.lights.size() != s.lights.size())
-      __builtin_trap();
-  } catch (const pv::InputError&) {
-  }
+    if (again.objects.size() != s.objects.size() || again.lights.size() != s.lights.size()) __builtin_trap();
+  } catch (const pv::InputError&) {}
   return 0;
 }

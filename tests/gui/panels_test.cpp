@@ -50,7 +50,8 @@ TEST_F(GuiTest, DraggingTheDiffuseGreySliderSetsMdAndThePixel) {
   EXPECT_EQ(md.r, md.g);
   EXPECT_EQ(md.g, md.b);
   EXPECT_GT(md.r, start + 0.05);
-  expect_near_rgb(pixel(kFaceX, kFaceY), contract_pixel(core_->scene(), kFaceX, kFaceY, {}), "after the drag");
+  expect_near_rgb(pixel(kFaceX, kFaceY), contract_pixel(core_->scene(), kFaceX, kFaceY, {}),
+                  "after the drag");
 }
 
 TEST_F(GuiTest, ClickingTheSpecularSwitchDropsIsFromThePixel) {

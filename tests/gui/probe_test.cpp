@@ -16,7 +16,7 @@ void expect_vec(const glm::dvec3& got, const glm::dvec3& want, double tol, const
 TEST_F(GuiTest, ClickExplainsPointO) {
   const int px = 700, py = 300;
   const auto before = pixel(px, py);  // the image there before the probe's arrows cover O
-  click(px + 0.5f, py + 0.5f);  // a press and release without motion probes
+  click(px + 0.5f, py + 0.5f);        // a press and release without motion probes
   const auto& probe = core_->probe();
   ASSERT_TRUE(probe);
   EXPECT_EQ(probe->x, px);
@@ -33,8 +33,8 @@ TEST_F(GuiTest, ClickExplainsPointO) {
   expect_vec(p.hit->point, o, 1e-9, "O");
   const glm::dvec3 n(0, 0, 1), e(0, 0, 3), light(0.5, 1.0, 2.0);
   const glm::dvec3 v = glm::normalize(e - o), l = glm::normalize(light - o);
-  const double cos_nl = l.z;                     // N = +Z
-  const glm::dvec3 r(-l.x, -l.y, l.z);           // 2 cos_nl N - L mirrors L's x and y
+  const double cos_nl = l.z;            // N = +Z
+  const glm::dvec3 r(-l.x, -l.y, l.z);  // 2 cos_nl N - L mirrors L's x and y
   const double cos_vr = std::max(glm::dot(r, v), 0.0);
   expect_vec(p.detail.normal, n, 1e-12, "N");
   expect_vec(p.detail.to_viewer, v, 1e-12, "V");
@@ -56,7 +56,8 @@ TEST_F(GuiTest, ClickExplainsPointO) {
     ASSERT_TRUE(p.rendered_rgb8);
     EXPECT_NEAR((*p.rendered_rgb8)[c], want, 1) << "rendered channel " << c;
   }
-  for (int c = 0; c < 3; ++c) EXPECT_EQ(before[c], (*p.rendered_rgb8)[c]) << "the probe reads the image's pixel";
+  for (int c = 0; c < 3; ++c)
+    EXPECT_EQ(before[c], (*p.rendered_rgb8)[c]) << "the probe reads the image's pixel";
 }
 
 TEST_F(GuiTest, DragDoesNotProbeButOrbits) {

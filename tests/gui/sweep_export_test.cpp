@@ -36,7 +36,7 @@ TEST_F(GuiTest, KeySOverTheExponentExportsItsSweep) {
   EXPECT_EQ(s.tile_h, 144) << "the view's 16:9";
   EXPECT_EQ(s.uploads, 0) << "a material sweep reuses the viewer's geometry";
   EXPECT_EQ(s.labels, (std::vector<std::string>{"shininess=1", "shininess=5.623", "shininess=31.62",
-                                                 "shininess=177.8", "shininess=1000"}));
+                                                "shininess=177.8", "shininess=1000"}));
   EXPECT_TRUE(std::filesystem::exists(path));
   int worse = 0, bright_first = 0, bright_last = 0;
   for (int t = 0; t + 1 < s.cols; ++t)

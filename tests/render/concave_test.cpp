@@ -24,8 +24,14 @@ Scene u_shape_scene() {
   s.background = rgb(0.0, 0.0, 0.5);
   SceneObject o;
   o.name = "u";
-  const std::array<glm::dvec3, 8> u{glm::dvec3{0.4, -0.2, 0}, {-0.4, -0.2, 0}, {-0.4, 1, 0}, {-1, 1, 0},
-                                    {-1, -1, 0},             {1, -1, 0},      {1, 1, 0},     {0.4, 1, 0}};
+  const std::array<glm::dvec3, 8> u{glm::dvec3{0.4, -0.2, 0},
+                                    {-0.4, -0.2, 0},
+                                    {-0.4, 1, 0},
+                                    {-1, 1, 0},
+                                    {-1, -1, 0},
+                                    {1, -1, 0},
+                                    {1, 1, 0},
+                                    {0.4, 1, 0}};
   o.mesh.add_polygon(u);
   o.material.ambient = rgb(0.3);
   o.material.diffuse = rgb(0.7);
@@ -54,7 +60,8 @@ TEST_P(ConcaveRender, NotchStaysEmptyAndArmsAreFilled) {
       const bool is_background = px[0] == 0 && px[1] == 0 && px[2] == 128;
       const double m = 0.05;  // keep clear of edges
       const bool in_notch = X > -0.4 + m && X < 0.4 - m && Y > -0.2 + m && Y < 1 - m;
-      const bool in_arm = Y > -1 + m && Y < 1 - m && ((X > -1 + m && X < -0.4 - m) || (X > 0.4 + m && X < 1 - m));
+      const bool in_arm =
+          Y > -1 + m && Y < 1 - m && ((X > -1 + m && X < -0.4 - m) || (X > 0.4 + m && X < 1 - m));
       const bool in_base = X > -1 + m && X < 1 - m && Y > -1 + m && Y < -0.2 - m;
       if (in_notch) {
         ++notch;

@@ -87,9 +87,11 @@ class EffectsRender : public ::testing::TestWithParam<OffscreenBackend> {
     const test::PixelComparison cmp = test::compare_interiors(ref, special.rgb8);
     EXPECT_GT(cmp.face_pixels, kW * kH / 10) << name;
     std::string where;
-    if (cmp.max_error > 1) where = test::write_failure_images(name + "_" + special.backend, ref, special.rgb8);
+    if (cmp.max_error > 1)
+      where = test::write_failure_images(name + "_" + special.backend, ref, special.rgb8);
     EXPECT_LE(cmp.max_error, 1) << name << " on " << special.backend << ": at (" << cmp.worst_x << ","
-                                << cmp.worst_y << ") variant " << special.stats.variant << "; images: " << where;
+                                << cmp.worst_y << ") variant " << special.stats.variant
+                                << "; images: " << where;
     if (rs.render.shading == ShadingFrequency::Fragment) {  // the planar reference evaluates per fragment
       const test::PixelComparison c2 = test::compare_interiors(contract, full.rgb8);
       EXPECT_LE(c2.max_error, 1) << name << ": the full shader itself departs from the contract";
@@ -164,7 +166,8 @@ TEST_P(EffectsRender, OpenFlippedOrCameraInsideDoNotCull) {
   open.objects[0].mesh.face_indices.resize(20);  // the last quad removed
   open.objects[0].mesh.face_offsets.pop_back();
   Scene flipped = cube_scene(false);
-  std::reverse(flipped.objects[0].mesh.face_indices.begin(), flipped.objects[0].mesh.face_indices.begin() + 4);
+  std::reverse(flipped.objects[0].mesh.face_indices.begin(),
+               flipped.objects[0].mesh.face_indices.begin() + 4);
   Scene inside = cube_scene(false);
   inside.camera.eye = {0.2, 0.1, 0.5};
   inside.camera.target = {0, 0, -1};
@@ -196,7 +199,8 @@ TEST_P(EffectsRender, VariantCacheCompilesEachDefineSetOnce) {
 
 TEST_P(EffectsRender, CompileFailureReportsTheLogAndTheDefines) {
   OffscreenSession session(GetParam(), kW, kH);
-  const gl::ProgramSource bad{"broken", {"void main() { gl_Position = vec4(0.0); }\n"},
+  const gl::ProgramSource bad{"broken",
+                              {"void main() { gl_Position = vec4(0.0); }\n"},
                               {"out vec4 c; void main() { c = undefined_thing; }\n"}};
   try {
     session.renderer().programs().get(bad, {{"PV_TEST_DEFINE", "7"}});

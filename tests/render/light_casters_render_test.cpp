@@ -96,10 +96,11 @@ class LightCasters : public ::testing::TestWithParam<OffscreenBackend> {
     const ImageErrorStats ef = compare_rgb8(img.rgb8, f.rgb8, mask, kW, kH);
     EXPECT_LE(ef.max_error, 1) << name << ": specialised against full shader at (" << ef.worst_x << ","
                                << ef.worst_y << ")";
-    std::printf("[ stats    ] %s on %s: vs reference max %d RMSE %.3f over %zu pixels (%zu on a cone edge); "
-                "vs full shader max %d; variant %s\n",
-                name.c_str(), img.backend.c_str(), e.max_error, e.rmse, e.pixels, edge, ef.max_error,
-                img.stats.variant.c_str());
+    std::printf(
+        "[ stats    ] %s on %s: vs reference max %d RMSE %.3f over %zu pixels (%zu on a cone edge); "
+        "vs full shader max %d; variant %s\n",
+        name.c_str(), img.backend.c_str(), e.max_error, e.rmse, e.pixels, edge, ef.max_error,
+        img.stats.variant.c_str());
     return img;
   }
   static bool has(const OffscreenImage& img, const std::string& define) {

@@ -44,7 +44,8 @@ Scene quad_with_degenerate_face(bool show) {
 int count_near(const std::vector<std::uint8_t>& px, std::array<int, 3> c) {
   int n = 0;
   for (std::size_t i = 0; i + 2 < px.size(); i += 3)
-    if (std::abs(px[i] - c[0]) <= 2 && std::abs(px[i + 1] - c[1]) <= 2 && std::abs(px[i + 2] - c[2]) <= 2) ++n;
+    if (std::abs(px[i] - c[0]) <= 2 && std::abs(px[i + 1] - c[1]) <= 2 && std::abs(px[i + 2] - c[2]) <= 2)
+      ++n;
   return n;
 }
 
@@ -62,7 +63,8 @@ TEST_P(NormalsOverlayRender, DrawnOnlyWhenShownWithFacingColours) {
   // The overlay only adds thin lines: under 2 % of the pixels may change.
   int changed = 0;
   for (std::size_t i = 0; i < on.rgb8.size(); i += 3)
-    if (on.rgb8[i] != off.rgb8[i] || on.rgb8[i + 1] != off.rgb8[i + 1] || on.rgb8[i + 2] != off.rgb8[i + 2]) ++changed;
+    if (on.rgb8[i] != off.rgb8[i] || on.rgb8[i + 1] != off.rgb8[i + 1] || on.rgb8[i + 2] != off.rgb8[i + 2])
+      ++changed;
   EXPECT_LT(changed, kW * kH / 50) << "the overlay should only add thin lines";
   bool skipped = false;
   for (const auto& k : off.stats.effects.skipped) skipped = skipped || k.effect == "normals-overlay";

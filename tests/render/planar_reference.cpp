@@ -79,7 +79,8 @@ static std::vector<std::uint8_t> interiors(const PlanarReference& ref) {
   std::vector<std::uint8_t> mask = interior_mask(ids, ref.width, ref.height, true);
   for (int y = 0; y < ref.height; ++y)
     for (int x = 0; x < ref.width; ++x)
-      if (x == 0 || y == 0 || x + 1 == ref.width || y + 1 == ref.height) mask[std::size_t(y) * ref.width + x] = 0;
+      if (x == 0 || y == 0 || x + 1 == ref.width || y + 1 == ref.height)
+        mask[std::size_t(y) * ref.width + x] = 0;
   return mask;
 }
 
@@ -101,7 +102,8 @@ std::string write_failure_images(const std::string& name, const PlanarReference&
                                  const std::vector<std::uint8_t>& actual) {
   const std::filesystem::path dir(PV_TEST_OUT);
   std::filesystem::create_directories(dir);
-  const std::vector<std::uint8_t> diff = diff_image_rgb8(actual, ref.rgb8, interiors(ref), ref.width, ref.height);
+  const std::vector<std::uint8_t> diff =
+      diff_image_rgb8(actual, ref.rgb8, interiors(ref), ref.width, ref.height);
   const std::string base = (dir / name).string();
   write_png(base + "_actual.png", ref.width, ref.height, 3, actual.data());
   write_png(base + "_expected.png", ref.width, ref.height, 3, ref.rgb8.data());

@@ -79,10 +79,12 @@ class RenderContract : public ::testing::TestWithParam<OffscreenBackend> {
     EXPECT_GT(vs_ref.pixels, 1000u);
     EXPECT_LE(vs_ref.max_error, 1) << name << " on " << backend << " against the reference renderer";
     EXPECT_LE(vs_ref.rmse, 0.5);
-    std::printf("[ stats    ] %s on %s against the reference renderer: max %d, RMSE %.3f over %zu face pixels\n",
-                name.c_str(), backend.c_str(), vs_ref.max_error, vs_ref.rmse, vs_ref.pixels);
-    std::printf("[ stats    ] %s on %s: max error %d levels, RMSE %.3f over %d interior pixels (%d on faces)\n",
-                name.c_str(), backend.c_str(), cmp.max_error, cmp.rmse, cmp.compared, cmp.face_pixels);
+    std::printf(
+        "[ stats    ] %s on %s against the reference renderer: max %d, RMSE %.3f over %zu face pixels\n",
+        name.c_str(), backend.c_str(), vs_ref.max_error, vs_ref.rmse, vs_ref.pixels);
+    std::printf(
+        "[ stats    ] %s on %s: max error %d levels, RMSE %.3f over %d interior pixels (%d on faces)\n",
+        name.c_str(), backend.c_str(), cmp.max_error, cmp.rmse, cmp.compared, cmp.face_pixels);
   }
 };
 
@@ -167,7 +169,8 @@ TEST_P(RenderContract, DefaultSceneFacesEachShowTheirOwnColour) {
   const std::array<int, 3> bg{26, 26, 26};
   for (int a = 0; a < 3; ++a) {
     EXPECT_GT(dist(face_rgb[a], bg), 30) << "face " << a << " looks like background";
-    for (int b = a + 1; b < 3; ++b) EXPECT_GT(dist(face_rgb[a], face_rgb[b]), 6) << "faces " << a << " and " << b;
+    for (int b = a + 1; b < 3; ++b)
+      EXPECT_GT(dist(face_rgb[a], face_rgb[b]), 6) << "faces " << a << " and " << b;
   }
   const test::PixelComparison cmp = test::compare_interiors(ref, img.rgb8);
   EXPECT_LE(cmp.max_error, 1);

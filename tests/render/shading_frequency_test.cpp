@@ -89,8 +89,9 @@ class ShadingFrequencyRender : public ::testing::TestWithParam<OffscreenBackend>
     EXPECT_GT(st.pixels, std::size_t(kW * kH / 5)) << "too few face-interior pixels";
     EXPECT_LE(st.max_error, 1) << name << " on " << img.backend << ": worst at (" << st.worst_x << ","
                                << st.worst_y << ")";
-    std::printf("[ stats    ] %s on %s against the independent evaluation: max %d, RMSE %.3f over %zu pixels\n",
-                name, img.backend.c_str(), st.max_error, st.rmse, st.pixels);
+    std::printf(
+        "[ stats    ] %s on %s against the independent evaluation: max %d, RMSE %.3f over %zu pixels\n", name,
+        img.backend.c_str(), st.max_error, st.rmse, st.pixels);
   }
 };
 

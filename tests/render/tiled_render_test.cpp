@@ -33,16 +33,17 @@ std::vector<std::uint8_t> banded(OffscreenBackend backend, const Scene& s, int w
 }
 
 // Pixels differing by more than tolerance levels in some channel, each reported.
-int differing(const std::vector<std::uint8_t>& got, const std::vector<std::uint8_t>& ref, int w, int tolerance) {
+int differing(const std::vector<std::uint8_t>& got, const std::vector<std::uint8_t>& ref, int w,
+              int tolerance) {
   int n = 0;
   for (std::size_t i = 0; i < got.size(); i += 3) {
     int worst = 0;
     for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(got[i + c]) - int(ref[i + c])));
     if (worst <= tolerance) continue;
     ++n;
-    ADD_FAILURE() << "pixel " << (i / 3) % w << "," << (i / 3) / w << ": " << int(got[i]) << " " << int(got[i + 1])
-                  << " " << int(got[i + 2]) << " against " << int(ref[i]) << " " << int(ref[i + 1]) << " "
-                  << int(ref[i + 2]);
+    ADD_FAILURE() << "pixel " << (i / 3) % w << "," << (i / 3) / w << ": " << int(got[i]) << " "
+                  << int(got[i + 1]) << " " << int(got[i + 2]) << " against " << int(ref[i]) << " "
+                  << int(ref[i + 1]) << " " << int(ref[i + 2]);
   }
   return n;
 }
@@ -73,8 +74,8 @@ TEST_P(TiledRender, BoundsOfTheRangesMatchTheCpu) {
     s.camera.near_plane = 1e12;
     s.camera.far_plane = kMaxFarPlane;
     SceneObject o;
-    const glm::dvec3 tri[] = {{-kMaxCoordinate, -kMaxCoordinate, 0}, {kMaxCoordinate, -kMaxCoordinate, 0},
-                              {0, kMaxCoordinate, 0}};
+    const glm::dvec3 tri[] = {
+        {-kMaxCoordinate, -kMaxCoordinate, 0}, {kMaxCoordinate, -kMaxCoordinate, 0}, {0, kMaxCoordinate, 0}};
     o.mesh.add_polygon(tri);
     o.material = {rgb(colour), rgb(colour), rgb(colour), 8};
     s.objects.push_back(o);
@@ -96,7 +97,8 @@ TEST_P(TiledRender, BoundsOfTheRangesMatchTheCpu) {
         for (int c = 0; c < 3; ++c) {
           const int gpu = img.rgb8[(std::size_t(y) * kW + x) * 3 + c];
           EXPECT_LE(std::abs(gpu - int(p.expected_rgb8[c])), 1)
-              << "colour " << colour << " pixel " << x << "," << y << ": GPU " << gpu << ", CPU " << int(p.expected_rgb8[c]);
+              << "colour " << colour << " pixel " << x << "," << y << ": GPU " << gpu << ", CPU "
+              << int(p.expected_rgb8[c]);
         }
         ++compared;
       }

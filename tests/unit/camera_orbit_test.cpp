@@ -23,7 +23,8 @@ Camera start_camera() {
 
 // Pixel x, y of a world point in a w x h image (docs/contract.md, Camera and pixels).
 glm::dvec2 project(const Camera& c, const glm::dvec3& p, int w, int h) {
-  const glm::dvec4 clip = projection_matrix(c, double(w) / h) * view_matrix(c, glm::dvec3(0)) * glm::dvec4(p, 1.0);
+  const glm::dvec4 clip =
+      projection_matrix(c, double(w) / h) * view_matrix(c, glm::dvec3(0)) * glm::dvec4(p, 1.0);
   return {(clip.x / clip.w * 0.5 + 0.5) * w, (0.5 - clip.y / clip.w * 0.5) * h};
 }
 

@@ -53,7 +53,8 @@ Scene scene_with(PolygonMesh mesh, rgb material_specular, rgb light_specular) {
 }
 
 bool skipped(const EffectSet& e, const std::string& name) {
-  return std::any_of(e.skipped.begin(), e.skipped.end(), [&](const SkippedEffect& k) { return k.effect == name; });
+  return std::any_of(e.skipped.begin(), e.skipped.end(),
+                     [&](const SkippedEffect& k) { return k.effect == name; });
 }
 bool needed(const EffectSet& e, const std::string& name) {
   return std::find(e.needed.begin(), e.needed.end(), name) != e.needed.end();
@@ -75,7 +76,8 @@ TEST(EffectsTerms, SpecularSkippedWhenSwitchedOff) {
   t.specular = false;
   const EffectSet e = analyze_effects(scene_with(cube(), rgb(0.5), rgb(1)), t);
   ASSERT_TRUE(skipped(e, "specular"));
-  const auto it = std::find_if(e.skipped.begin(), e.skipped.end(), [](auto& k) { return k.effect == "specular"; });
+  const auto it =
+      std::find_if(e.skipped.begin(), e.skipped.end(), [](auto& k) { return k.effect == "specular"; });
   EXPECT_EQ(it->reason, "switched off");
 }
 
@@ -113,9 +115,9 @@ TEST(InsideMesh, WindingNumberOfACube) {
 
 TEST(InsideMesh, DistanceToTheSurface) {
   const PolygonMesh m = cube();
-  EXPECT_NEAR(relate_point_to_mesh(m, {3, 0.5, 0}).min_distance, 2.0, 1e-12);       // to the face x = 1
+  EXPECT_NEAR(relate_point_to_mesh(m, {3, 0.5, 0}).min_distance, 2.0, 1e-12);           // to the face x = 1
   EXPECT_NEAR(relate_point_to_mesh(m, {2, 2, 2}).min_distance, std::sqrt(3.0), 1e-12);  // to the corner
-  EXPECT_NEAR(relate_point_to_mesh(m, {0, 0, 0.5}).min_distance, 0.5, 1e-12);        // inside, to z = 1
+  EXPECT_NEAR(relate_point_to_mesh(m, {0, 0, 0.5}).min_distance, 0.5, 1e-12);           // inside, to z = 1
   EXPECT_NEAR(point_triangle_distance({0, 0, 2}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}), 2.0, 1e-15);
   EXPECT_NEAR(point_triangle_distance({2, 2, 0}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}), std::sqrt(4.5), 1e-12);
 }

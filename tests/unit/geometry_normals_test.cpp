@@ -169,11 +169,11 @@ TEST(GeometryNormals, NothingNonFiniteReachesTheVertexBuffer) {
 
 TEST(GeometryNormals, ClassificationByIndex) {
   PolygonMesh m;
-  m.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});                                         // 0 fine
-  m.add_polygon(P{{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}});                              // 1 bow-tie
-  m.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {1, 1, 1}, {0, 1, 0}});                              // 2 non-planar
-  m.add_polygon(P{{2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}, {0, 0, 0}, {2, 0, 0}});        // 3 concave
-  m.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {1, 1, 1e-9}, {0, 1, 0}});                           // 4 planar enough
+  m.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});                                   // 0 fine
+  m.add_polygon(P{{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}});                        // 1 bow-tie
+  m.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {1, 1, 1}, {0, 1, 0}});                        // 2 non-planar
+  m.add_polygon(P{{2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}, {0, 0, 0}, {2, 0, 0}});  // 3 concave
+  m.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {1, 1, 1e-9}, {0, 1, 0}});                     // 4 planar enough
   const auto normals = face_normals(m);
   const FaceClassification c = classify_faces(m, normals);
   EXPECT_EQ(c.degenerate, std::vector<std::uint32_t>{1});

@@ -15,7 +15,8 @@ namespace {
 // The unit cube with outward (counter-clockwise seen from outside) quads.
 PolygonMesh cube() {
   PolygonMesh m;
-  for (int i = 0; i < 8; ++i) m.positions.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+  for (int i = 0; i < 8; ++i)
+    m.positions.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
   const std::uint32_t f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                                  {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& q : f) m.add_face(q);

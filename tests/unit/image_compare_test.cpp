@@ -15,16 +15,9 @@ TEST(ImageCompare, InteriorMaskDropsPixelsNextToAnotherId) {
   // face 0: columns 0-1 (column 2 touches column 3) -> 8 pixels;
   // face 1: columns 4-5 minus those touching (5, 3): (4,2), (5,2), (4,3) go;
   // (5, 3) itself is background whose block also holds face 1: it goes too.
-  const std::vector<std::int64_t> id{
-      0, 0, 0, 1, 1, 1,
-      0, 0, 0, 1, 1, 1,
-      0, 0, 0, 1, 1, 1,
-      0, 0, 0, 1, 1, -1};
-  const std::vector<std::uint8_t> expect{
-      1, 1, 0, 0, 1, 1,
-      1, 1, 0, 0, 1, 1,
-      1, 1, 0, 0, 0, 0,
-      1, 1, 0, 0, 0, 0};
+  const std::vector<std::int64_t> id{0, 0, 0, 1, 1, 1, 0, 0, 0, 1, 1, 1, 0, 0, 0, 1, 1, 1, 0, 0, 0, 1, 1, -1};
+  const std::vector<std::uint8_t> expect{1, 1, 0, 0, 1, 1, 1, 1, 0, 0, 1, 1,
+                                         1, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0};
   EXPECT_EQ(interior_mask(id, 6, 4), expect);
 }
 

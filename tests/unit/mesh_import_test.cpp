@@ -56,12 +56,16 @@ TEST(MeshImport, ConcaveLKeptAsOnePolygon) {
 
 TEST(MeshImport, ObjIndexForms) {
   // Relative indices: -1 is the last vertex read so far.
-  const PolygonMesh m = load_mesh_memory("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3/1/1 -2//1 -1/2\nv 5 5 5\nf 4 1 2\n", "obj", "t");
+  const PolygonMesh m =
+      load_mesh_memory("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3/1/1 -2//1 -1/2\nv 5 5 5\nf 4 1 2\n", "obj", "t");
   ASSERT_EQ(m.face_count(), 2u);
-  EXPECT_EQ(std::vector<std::uint32_t>(m.face(0).begin(), m.face(0).end()), (std::vector<std::uint32_t>{0, 1, 2}));
-  EXPECT_EQ(std::vector<std::uint32_t>(m.face(1).begin(), m.face(1).end()), (std::vector<std::uint32_t>{3, 0, 1}));
+  EXPECT_EQ(std::vector<std::uint32_t>(m.face(0).begin(), m.face(0).end()),
+            (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(std::vector<std::uint32_t>(m.face(1).begin(), m.face(1).end()),
+            (std::vector<std::uint32_t>{3, 0, 1}));
   std::vector<std::string> warnings;
-  load_mesh_memory("v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nl 1 2\nl 2 3\ncurv 0 1 1 2\nf 1 2 3\n", ".OBJ", "t", &warnings);
+  load_mesh_memory("v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nl 1 2\nl 2 3\ncurv 0 1 1 2\nf 1 2 3\n", ".OBJ", "t",
+                   &warnings);
   ASSERT_EQ(warnings.size(), 1u);  // one warning naming what was ignored
   EXPECT_NE(warnings[0].find("l (2)"), std::string::npos) << warnings[0];
 }
@@ -146,16 +150,21 @@ TEST(MeshImport, MalformedAndHostileFilesAreRefused) {
                  "more than 20000000 vertices");  // the limit comes before the size check
   expect_refused("ply\nformat ascii 1.0\nelement vertex 1000000\nproperty float x\nend_header\n", "ply",
                  "only");
-  expect_refused("v 0 0 0\nv 1 0 0\nv 0 1 0\nf" + [] {
-    std::string f;
-    for (int i = 0; i < 65537; ++i) f += " 1";
-    return f;
-  }() + "\n", "obj", "bad:4: a face of more than 65536 vertices");
+  expect_refused(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nf" +
+          [] {
+            std::string f;
+            for (int i = 0; i < 65537; ++i) f += " 1";
+            return f;
+          }() +
+          "\n",
+      "obj", "bad:4: a face of more than 65536 vertices");
   expect_refused("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "ply", "end_header");
-  expect_refused("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
-                     std::string(36, '\0') + "\xff",
-                 "ply", "");
+  expect_refused(
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+          std::string(36, '\0') + "\xff",
+      "ply", "");
   expect_refused("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", "stl", "");
   expect_refused("garbage", "stl", "not an STL");
   expect_refused("v 0 0 0", "xyz", "unknown mesh format");

@@ -37,8 +37,8 @@ TEST(NormalExplain, LectureChainStepByStep) {
     const double len = std::sqrt(4.0 * dz[f] * dz[f] + 4.0);  // 2.5612497, 2, 2.5612497
     expect_vec(e.ba, {-2, 0, 0}, 0, "ba");
     expect_vec(e.bc, {0, 1, -dz[f]}, 1e-15, "bc");
-    expect_vec(e.p, {0 * -dz[f], 0 * 0, -2 * 1}, 1e-15, "p");      // a_y b_z, b_x a_z, a_x b_y
-    expect_vec(e.q, {1 * 0, -2 * -dz[f], 0 * 0}, 1e-15, "q");      // b_y a_z, a_x b_z, b_x a_y
+    expect_vec(e.p, {0 * -dz[f], 0 * 0, -2 * 1}, 1e-15, "p");  // a_y b_z, b_x a_z, a_x b_y
+    expect_vec(e.q, {1 * 0, -2 * -dz[f], 0 * 0}, 1e-15, "q");  // b_y a_z, a_x b_z, b_x a_y
     expect_vec(e.ba_x_bc, {0, -2 * dz[f], -2}, 1e-15, "ba_x_bc");
     expect_vec(e.bc_x_ba, {0, 2 * dz[f], 2}, 1e-15, "bc_x_ba");
     EXPECT_NEAR(e.length, len, 1e-15);

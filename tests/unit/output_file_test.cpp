@@ -48,7 +48,7 @@ TEST(OutputFile, ReplacesOnlyOnCommit) {
     f.commit();
   }
   EXPECT_EQ(slurp(target).size(), 200000u);
-  struct stat st{};
+  struct stat st {};
   ASSERT_EQ(::stat(target.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0640u);
   fs::remove_all(d);

@@ -154,7 +154,7 @@ TEST(Phong, ClampingToEightBits) {
   EXPECT_EQ(to_rgb8(0.0), 0);
   EXPECT_EQ(to_rgb8(1.0), 255);
   EXPECT_EQ(to_rgb8(7.0), 255);
-  EXPECT_EQ(to_rgb8(0.5), 128);          // round(127.5) = 128
+  EXPECT_EQ(to_rgb8(0.5), 128);  // round(127.5) = 128
   EXPECT_EQ(to_rgb8(100.0 / 255.0), 100);
   EXPECT_EQ(to_rgb8(std::nan("")), 0);
   EXPECT_EQ(to_rgb8(INFINITY), 255);

@@ -17,11 +17,13 @@ TEST(QuoteInput, EscapesControlCharacters) {
 
 TEST(QuoteInput, KeepsUtf8ButNotC1OrInvalidBytes) {
   EXPECT_EQ(quote_input("caf\xc3\xa9 \xe2\x82\xac"), "caf\xc3\xa9 \xe2\x82\xac");  // é, €
-  EXPECT_EQ(quote_input("\xc2\x9b" "31m"), "\\xc2\\x9b31m");                     // U+009B CSI
-  EXPECT_EQ(quote_input("\xe2\x80\xa8"), "\\xe2\\x80\\xa8");                     // U+2028
-  EXPECT_EQ(quote_input("\xc3("), "\\xc3(");                                     // truncated sequence
-  EXPECT_EQ(quote_input("\xc0\xaf"), "\\xc0\\xaf");                              // overlong '/'
-  EXPECT_EQ(quote_input("\xed\xa0\x80"), "\\xed\\xa0\\x80");                     // a surrogate
+  EXPECT_EQ(quote_input("\xc2\x9b"
+                        "31m"),
+            "\\xc2\\x9b31m");                                 // U+009B CSI
+  EXPECT_EQ(quote_input("\xe2\x80\xa8"), "\\xe2\\x80\\xa8");  // U+2028
+  EXPECT_EQ(quote_input("\xc3("), "\\xc3(");                  // truncated sequence
+  EXPECT_EQ(quote_input("\xc0\xaf"), "\\xc0\\xaf");           // overlong '/'
+  EXPECT_EQ(quote_input("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a surrogate
 }
 
 TEST(QuoteInput, CapsTheLengthAndIsIdempotent) {

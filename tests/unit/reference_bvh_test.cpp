@@ -17,12 +17,14 @@ TEST(ReferenceBvh, NearestHitMatchesBruteForce) {
   std::vector<BvhTriangle> tris;
   for (std::uint32_t i = 0; i < 3000; ++i) {
     const glm::dvec3 c(U(rng), U(rng), U(rng));
-    tris.push_back({c, c + 0.1 * glm::dvec3(U(rng), U(rng), U(rng)), c + 0.1 * glm::dvec3(U(rng), U(rng), U(rng)), 0, i});
+    tris.push_back({c, c + 0.1 * glm::dvec3(U(rng), U(rng), U(rng)),
+                    c + 0.1 * glm::dvec3(U(rng), U(rng), U(rng)), 0, i});
   }
   const TriangleBvh bvh(tris);
   int hits = 0;
   for (int k = 0; k < 2000; ++k) {
-    const Ray r{glm::dvec3(U(rng), U(rng), 3.0), glm::normalize(glm::dvec3(0.3 * U(rng), 0.3 * U(rng), -1.0))};
+    const Ray r{glm::dvec3(U(rng), U(rng), 3.0),
+                glm::normalize(glm::dvec3(0.3 * U(rng), 0.3 * U(rng), -1.0))};
     double best = 1e300;
     for (const auto& t : tris)
       if (auto h = intersect_triangle(r, t.a, t.b, t.c, 0.0, 1e300)) best = std::min(best, *h);
@@ -50,7 +52,8 @@ TEST(ReferenceBvh, RaysThroughSharedEdgesAndVerticesNeverFallThrough) {
   for (int j = 1; j < 32; ++j)
     for (int i = 1; i < 32; ++i) {
       const glm::dvec3 target(0.5 * i, 0.5 * j, 0.0);
-      for (const glm::dvec3 from : {glm::dvec3(0, 0, 5), glm::dvec3(0.37, -0.21, 3), glm::dvec3(-1.3, 2.9, 0.7)}) {
+      for (const glm::dvec3 from :
+           {glm::dvec3(0, 0, 5), glm::dvec3(0.37, -0.21, 3), glm::dvec3(-1.3, 2.9, 0.7)}) {
         const glm::dvec3 o = target + from;
         const Ray r{o, glm::normalize(target - o)};
         EXPECT_TRUE(bvh.intersect(r, 0.0, 1e300).has_value()) << "target " << target.x << "," << target.y;

@@ -18,7 +18,7 @@ struct PlanarCase {
   glm::dvec3 centre, u, v;  // the polygon: centre + radius (cos, sin) in the basis u, v
   double radius = 1;
   int sides = 3;
-  glm::dvec3 normal;        // from the construction: u x v, negated when wound clockwise
+  glm::dvec3 normal;  // from the construction: u x v, negated when wound clockwise
 };
 
 glm::dvec3 random_unit(std::mt19937_64& rng) {
@@ -113,7 +113,7 @@ TEST(ReferenceRandom, AgreesWithDirectPhongOnRandomPlanarScenes) {
       }
     }
   }
-  EXPECT_GT(hits, 200);   // the cases must exercise both outcomes
+  EXPECT_GT(hits, 200);  // the cases must exercise both outcomes
   EXPECT_GT(misses, 50);
 }
 

@@ -24,8 +24,8 @@ Scene scene_at_bounds(double shininess, double light_z) {
   s.camera.far_plane = kMaxFarPlane;
   s.background = rgb(kMaxColour);
   SceneObject o;
-  const glm::dvec3 tri[] = {{-kMaxCoordinate, -kMaxCoordinate, 0}, {kMaxCoordinate, -kMaxCoordinate, 0},
-                            {0, kMaxCoordinate, 0}};
+  const glm::dvec3 tri[] = {
+      {-kMaxCoordinate, -kMaxCoordinate, 0}, {kMaxCoordinate, -kMaxCoordinate, 0}, {0, kMaxCoordinate, 0}};
   o.mesh.add_polygon(tri);
   o.material = {rgb(kMaxColour), rgb(kMaxColour), rgb(kMaxColour), shininess};
   s.objects.push_back(o);
@@ -58,7 +58,8 @@ TEST(RenderLimits, EveryProbeValueIsFiniteAcrossTheRange) {
         for (int x = 0; x < 12; ++x) {
           const PixelProbe p = probe_pixel(s, rc, 12, 12, x, y);
           hits += p.hit.has_value();
-          for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(p.total[c])) << "a=" << a << " pixel " << x << "," << y;
+          for (int c = 0; c < 3; ++c)
+            ASSERT_TRUE(std::isfinite(p.total[c])) << "a=" << a << " pixel " << x << "," << y;
           expect_finite(probe_json(s, p), "a=" + std::to_string(a) + " z=" + std::to_string(light_z));
         }
       EXPECT_GT(hits, 20) << "the triangle should cover much of the view";
@@ -83,7 +84,8 @@ TEST(RenderLimits, OneStepPastABoundIsRefusedNamingTheKey) {
   EXPECT_NE(refusal(s).find("s.json: lights[3].diffuse[1]: must be <= 1e6"), std::string::npos) << refusal(s);
   s = scene_at_bounds(1, 1);
   s.objects[0].material.shininess = std::nextafter(kMaxShininess, 1e300);
-  EXPECT_NE(refusal(s).find("objects[0].material.shininess: must be <= 1e6"), std::string::npos) << refusal(s);
+  EXPECT_NE(refusal(s).find("objects[0].material.shininess: must be <= 1e6"), std::string::npos)
+      << refusal(s);
   s = scene_at_bounds(1, 1);
   s.objects[0].mesh.positions[2].y = -over_coord;
   EXPECT_NE(refusal(s).find("objects[0]: vertex 2 "), std::string::npos) << refusal(s);

@@ -48,14 +48,15 @@ std::vector<BadCase> bad_cases() {
       {"colour of 2", R"({"background": [1, 1]})", "background", "a list of 2"},
       {"bool as number", R"({"lights": [{"ambient": true}]})", "lights[0].ambient", "got true"},
       {"1e999", R"({"background":
-   1e999})", "background", "not finite", 2, 0},
+   1e999})",
+       "background", "not finite", 2, 0},
       {"NaN literal", R"({"background": NaN})", "", "syntax error", 1, 16},
       {"polygon of 2", obj(R"("polygons": [[[0,0,0],[1,0,0]]])"), "objects[1].polygons[0]",
        "at least 3 points, got 2"},
-      {"point of 2", obj(R"("polygons": [[[0,0,0],[1,0],[0,1,0]]])"),
-       "objects[1].polygons[0][1]", "3 numbers"},
-      {"point string", obj(R"("polygons": [[[0,0,0],[1,"a",0],[0,1,0]]])"),
-       "objects[1].polygons[0][1][1]", "expected a number"},
+      {"point of 2", obj(R"("polygons": [[[0,0,0],[1,0],[0,1,0]]])"), "objects[1].polygons[0][1]",
+       "3 numbers"},
+      {"point string", obj(R"("polygons": [[[0,0,0],[1,"a",0],[0,1,0]]])"), "objects[1].polygons[0][1][1]",
+       "expected a number"},
       {"polygons not list", obj(R"("polygons": 3)"), "objects[1].polygons", "list of polygons"},
       {"both kinds", obj(R"("polygons": [], "mesh": "a.obj")"), "objects[1]", "both"},
       {"neither kind", obj(R"("name": "x")"), "objects[1]", "needs 'polygons'"},
@@ -91,17 +92,20 @@ std::vector<BadCase> bad_cases() {
       {"top-level number", "3", "", "must be a JSON object"},
       {"trailing text", "{} x", "", "syntax error", 1, 4},
       {"deep nesting", std::string(100000, '['), "", "deeper than the limit of 64"},
-      {"long string", R"({"objects": [{"name": ")" + std::string(10 << 20, 'a') + "\"}]}",
-       "objects[0].name", "longer than the limit"},
+      {"long string", R"({"objects": [{"name": ")" + std::string(10 << 20, 'a') + "\"}]}", "objects[0].name",
+       "longer than the limit"},
       {"bad utf8", "{\"objects\": [{\"name\": \"\xc3\x28\"}]}", "", "UTF-8"},
       {"object in objects", R"({"objects": {"name": "x"}})", "objects", "list of objects"},
       {"material list", obj(R"("polygons": [], "material": [1])"), "objects[1].material",
        "expected an object"},
-      {"big polygon", obj(R"("polygons": [[)" + [] {
-         std::string s;
-         for (std::size_t i = 0; i <= kMaxPolygonVertices; ++i) s += i ? ",[0,0,0]" : "[0,0,0]";
-         return s;
-       }() + "]]"),
+      {"big polygon",
+       obj(R"("polygons": [[)" +
+           [] {
+             std::string s;
+             for (std::size_t i = 0; i <= kMaxPolygonVertices; ++i) s += i ? ",[0,0,0]" : "[0,0,0]";
+             return s;
+           }() +
+           "]]"),
        "objects[1].polygons[0]", "exceeds the limit of 4096"},
   };
 }
@@ -128,7 +132,8 @@ TEST(SceneJsonErrors, EachMalformedSceneNamesItsFault) {
 }
 
 TEST(SceneJsonErrors, ValidationErrorsCarryTheKeysLine) {
-  const InputError e = error_of("{\n  \"objects\": [\n    {\"polygons\": [],\n     \"material\": {\"shininess\": -3}}]}");
+  const InputError e =
+      error_of("{\n  \"objects\": [\n    {\"polygons\": [],\n     \"material\": {\"shininess\": -3}}]}");
   EXPECT_EQ(e.key_path, "objects[0].material.shininess");
   EXPECT_EQ(e.line, 4);
   EXPECT_EQ(e.column, 19);  // 5 spaces, "material": { is 13 bytes, then the quote of "shininess"

@@ -44,14 +44,12 @@ TEST(FuzzReplay, SceneJson) {
     if (auto cut = text.find('\x01'); cut != std::string::npos) {  // as the fuzzer splits it
       try {
         ov.push_back(parse_override(text.substr(cut + 1)));
-      } catch (const InputError&) {
-      }
+      } catch (const InputError&) {}
       text.resize(cut);
     }
     try {
       load_scene_json(text, "fuzz.json", "/nonexistent-fuzz-dir", ov);
-    } catch (const InputError&) {
-    }
+    } catch (const InputError&) {}
   }
 }
 
@@ -69,8 +67,7 @@ TEST(FuzzReplay, MeshReaders) {
         for (auto i : m.face_indices) EXPECT_LT(i, m.positions.size());
         EXPECT_FALSE(m.face_indices.empty());
         ++loaded;
-      } catch (const InputError&) {
-      }
+      } catch (const InputError&) {}
     }
     EXPECT_GT(loaded, 0) << "no mesh_" << fmt << " input loaded";
   }

@@ -76,7 +76,8 @@ std::map<std::string, std::string> readme_defaults() {
     if (line.rfind("## Scene files", 0) == 0) in_table = true;
     else if (in_table && line.rfind("#", 0) == 0) break;
     if (!in_table || line.rfind("| `", 0) != 0) continue;
-    for (std::size_t at; (at = line.find("\\|")) != std::string::npos;) line.replace(at, 2, "/");  // an escaped |
+    for (std::size_t at; (at = line.find("\\|")) != std::string::npos;)
+      line.replace(at, 2, "/");  // an escaped |
     std::vector<std::string> cells;
     std::stringstream row(line.substr(1));
     for (std::string c; std::getline(row, c, '|');) cells.push_back(c.substr(1, c.size() - 2));
@@ -106,14 +107,16 @@ void expect_colour(const std::map<std::string, std::string>& table, const std::s
   EXPECT_EQ(got, v.size() == 1 ? rgb(v[0]) : rgb(v[0], v[1], v[2])) << key;
 }
 
-void expect_vec(const std::map<std::string, std::string>& table, const std::string& key, const glm::dvec3& got) {
+void expect_vec(const std::map<std::string, std::string>& table, const std::string& key,
+                const glm::dvec3& got) {
   ASSERT_TRUE(table.count(key)) << key << " missing from README's scene table";
   const std::vector<double> v = numbers(table.at(key));
   ASSERT_EQ(v.size(), 3u) << key << ": " << table.at(key);
   EXPECT_EQ(got, glm::dvec3(v[0], v[1], v[2])) << key;
 }
 
-void expect_text(const std::map<std::string, std::string>& table, const std::string& key, const std::string& got) {
+void expect_text(const std::map<std::string, std::string>& table, const std::string& key,
+                 const std::string& got) {
   ASSERT_TRUE(table.count(key)) << key << " missing from README's scene table";
   std::string def = table.at(key);
   std::erase(def, '"');
@@ -136,8 +139,8 @@ TEST(SceneJson, DefaultsAreTheReadmeTable) {
   expect_vec(t, "camera.target", s.camera.target);
   expect_vec(t, "camera.up", s.camera.up);
   EXPECT_EQ(s.camera.fov_y_deg, number("camera.fov_y_deg"));
-  const std::vector<double> clip = numbers(t.count("camera.near / camera.far") ? t.at("camera.near / camera.far")
-                                                                                : "");
+  const std::vector<double> clip =
+      numbers(t.count("camera.near / camera.far") ? t.at("camera.near / camera.far") : "");
   ASSERT_EQ(clip.size(), 2u) << "camera.near / camera.far row";
   EXPECT_EQ(s.camera.near_plane, clip[0]);
   EXPECT_EQ(s.camera.far_plane, clip[1]);
@@ -154,8 +157,10 @@ TEST(SceneJson, DefaultsAreTheReadmeTable) {
   expect_text(t, "render.two_sided", s.render.two_sided ? "true" : "false");
   expect_text(t, "render.normals.show", s.render.show_normals ? "true" : "false");
   EXPECT_EQ(s.render.normals_length, number("render.normals.length"));
-  expect_text(t, "render.shading", s.render.shading == ShadingFrequency::Fragment ? "fragment"
-                                   : s.render.shading == ShadingFrequency::Vertex ? "vertex" : "face");
+  expect_text(t, "render.shading",
+              s.render.shading == ShadingFrequency::Fragment ? "fragment"
+              : s.render.shading == ShadingFrequency::Vertex ? "vertex"
+                                                             : "face");
   EXPECT_EQ(s.render.msaa_samples, number("render.msaa"));
   // Version 2's keys.
   expect_colour(t, "ambient", s.ambient);
@@ -163,7 +168,8 @@ TEST(SceneJson, DefaultsAreTheReadmeTable) {
   EXPECT_EQ(s.lights[0].spot_exponent, number("lights[i].spot_exponent"));
   expect_vec(t, "lights[i].attenuation", s.lights[0].attenuation);
   expect_colour(t, "objects[i].material.emission", s.objects[0].material.emission);
-  expect_text(t, "render.specular_model", s.render.specular_model == SpecularModel::Phong ? "phong" : "blinn");
+  expect_text(t, "render.specular_model",
+              s.render.specular_model == SpecularModel::Phong ? "phong" : "blinn");
   expect_text(t, "render.shadows", s.render.shadows ? "true" : "false");
   EXPECT_FALSE(load(R"({"objects": []})").has_camera) << "no camera key: framed automatically";
 }

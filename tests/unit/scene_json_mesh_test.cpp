@@ -42,9 +42,9 @@ TEST(SceneMesh, MeshFileAsAScene) {
 }
 
 TEST(SceneMesh, SetOnAMeshFileScene) {
-  const Scene s = load_scene_file(kScenes + "/meshes/quad.obj",
-                                  {parse_override("lights[0].diffuse=[1,0,0]"),
-                                   parse_override("objects[0].material.shininess=2")});
+  const Scene s = load_scene_file(
+      kScenes + "/meshes/quad.obj",
+      {parse_override("lights[0].diffuse=[1,0,0]"), parse_override("objects[0].material.shininess=2")});
   EXPECT_EQ(s.lights[0].diffuse, rgb(1, 0, 0));
   EXPECT_EQ(s.objects[0].material.shininess, 2);
   EXPECT_EQ(s.objects[0].mesh.face_count(), 1u);

@@ -58,7 +58,8 @@ TEST(SceneRoundTrip, EveryKeyWithAwkwardNumbers) {
                  "transform": {"scale": [-1, 2, 3], "rotate_deg": [10, 20, 30], "translate": [0.1, 0, 0]},
                  "material": {"ambient": 0, "diffuse": [0.1, 0.2, 0.3], "specular": 1.5, "shininess": 0}}],
     "render": {"two_sided": true, "normals": {"show": true, "length": 0.3}, "shading": "face", "msaa": 2}
-  })", "a.json", ".");
+  })",
+                                  "a.json", ".");
   expect_same(s, reload(s));
 }
 

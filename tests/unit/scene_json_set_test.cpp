@@ -48,8 +48,10 @@ TEST(SceneSet, EachForm) {
   EXPECT_EQ(with({"objects[0].name=\"renamed\""}).objects[0].name, "renamed");
   EXPECT_EQ(with({"background=[0,0,1]"}).background, rgb(0, 0, 1));
   EXPECT_EQ(with({"lights=[]"}).lights.size(), 0u);
-  EXPECT_EQ(with({"objects[0].polygons=[[[0,0,0],[2,0,0],[2,2,0],[0,2,0]]]"}).objects[0].mesh.positions.size(), 4u);
-  EXPECT_EQ(with({"objects[0].transform.translate=[1,0,0]"}).objects[0].mesh.positions[0], glm::dvec3(1, 0, 0));
+  EXPECT_EQ(
+      with({"objects[0].polygons=[[[0,0,0],[2,0,0],[2,2,0],[0,2,0]]]"}).objects[0].mesh.positions.size(), 4u);
+  EXPECT_EQ(with({"objects[0].transform.translate=[1,0,0]"}).objects[0].mesh.positions[0],
+            glm::dvec3(1, 0, 0));
 }
 
 TEST(SceneSet, CameraEyeCreatesACameraWithDefaultsForTheRest) {
@@ -62,14 +64,12 @@ TEST(SceneSet, CameraEyeCreatesACameraWithDefaultsForTheRest) {
   EXPECT_EQ(s.camera.fov_y_deg, c.fov_y_deg);
 }
 
-TEST(SceneSet, LaterSetsWin) {
-  EXPECT_EQ(with({"background=1", "background=0.25"}).background, rgb(0.25));
-}
+TEST(SceneSet, LaterSetsWin) { EXPECT_EQ(with({"background=1", "background=0.25"}).background, rgb(0.25)); }
 
 TEST(SceneSet, OnTheBuiltInScene) {
   const Scene d = default_scene();
-  const Scene s = apply_overrides(d, {parse_override("objects[0].material.shininess=64"),
-                                      parse_override("camera.fov_y_deg=30")});
+  const Scene s = apply_overrides(
+      d, {parse_override("objects[0].material.shininess=64"), parse_override("camera.fov_y_deg=30")});
   EXPECT_EQ(s.objects[0].material.shininess, 64);
   EXPECT_EQ(s.camera.fov_y_deg, 30);
   EXPECT_EQ(s.objects[0].mesh.positions, d.objects[0].mesh.positions);
@@ -83,7 +83,8 @@ TEST(SceneSet, OnTheBuiltInScene) {
     }
     return InputError("x", "", "");
   }();
-  EXPECT_EQ(std::string(e.what()), "<command line>: --set objects[0].material.shininess: must be >= 0, got -1");
+  EXPECT_EQ(std::string(e.what()),
+            "<command line>: --set objects[0].material.shininess: must be >= 0, got -1");
 }
 
 struct BadSet {

@@ -28,9 +28,7 @@ InputError error_of(const std::string& text, std::vector<std::string> sets = {})
   return InputError("", "", "");
 }
 
-std::string lights(const std::string& members) {
-  return R"({"lights": [{}, {)" + members + "}]}";
-}
+std::string lights(const std::string& members) { return R"({"lights": [{}, {)" + members + "}]}"; }
 
 TEST(SceneJsonV2, DefaultsAreVersionOnes) {
   const Scene s = load(R"({"version": 1, "lights": [{}], "objects": [)" + kTri + "]}");
@@ -94,11 +92,11 @@ TEST(SceneJsonV2, ErrorsNameTheKeyPath) {
 }
 
 TEST(SceneJsonV2, SetReachesEveryNewKey) {
-  const Scene s = load(R"({"lights": [{}], "objects": [)" + kTri + "]}",
-                       {"lights[0].type=\"spot\"", "lights[0].direction=[0,-1,0]", "lights[0].cutoff_deg=15",
-                        "lights[0].spot_exponent=3", "lights[0].attenuation=[0,1,0]",
-                        "objects[0].material.emission=[0.5,0,0]", "ambient=0.3",
-                        "render.specular_model=\"blinn\"", "render.shadows=true"});
+  const Scene s = load(
+      R"({"lights": [{}], "objects": [)" + kTri + "]}",
+      {"lights[0].type=\"spot\"", "lights[0].direction=[0,-1,0]", "lights[0].cutoff_deg=15",
+       "lights[0].spot_exponent=3", "lights[0].attenuation=[0,1,0]", "objects[0].material.emission=[0.5,0,0]",
+       "ambient=0.3", "render.specular_model=\"blinn\"", "render.shadows=true"});
   EXPECT_EQ(s.lights[0].type, LightType::Spot);
   EXPECT_EQ(s.lights[0].direction, glm::dvec3(0, -1, 0));
   EXPECT_EQ(s.lights[0].cutoff_deg, 15);

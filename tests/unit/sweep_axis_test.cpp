@@ -54,8 +54,8 @@ TEST(SweepAxis, WhichPathsChangeTheGeometry) {
 
 TEST(SweepAxis, ParameterOverridesKeepTheMeshes) {
   const Scene base = default_scene();
-  const Scene s = apply_parameter_overrides(base, {{"objects[0].material.shininess", "7"},
-                                                   {"lights[0].diffuse", "[1,0,0]"}});
+  const Scene s = apply_parameter_overrides(
+      base, {{"objects[0].material.shininess", "7"}, {"lights[0].diffuse", "[1,0,0]"}});
   EXPECT_EQ(s.objects[0].material.shininess, 7.0);
   EXPECT_EQ(s.lights[0].diffuse, rgb(1, 0, 0));
   EXPECT_EQ(s.objects[0].mesh.positions, base.objects[0].mesh.positions);
