@@ -17,25 +17,19 @@ void delete_framebuffer(Id id) { glDeleteFramebuffers(1, &id); }
 void delete_program(Id id) { glDeleteProgram(id); }
 void delete_shader(Id id) { glDeleteShader(id); }
 
-Buffer make_buffer() {
+namespace {
+// One glGen* call for one object, wrapped in its handle.
+template <class H>
+H make_one(void (*gen)(GLsizei, GLuint*)) {
   GLuint id = 0;
-  glGenBuffers(1, &id);
-  return Buffer(id);
+  gen(1, &id);
+  return H(id);
 }
-VertexArray make_vertex_array() {
-  GLuint id = 0;
-  glGenVertexArrays(1, &id);
-  return VertexArray(id);
-}
-Renderbuffer make_renderbuffer() {
-  GLuint id = 0;
-  glGenRenderbuffers(1, &id);
-  return Renderbuffer(id);
-}
-Framebuffer make_framebuffer() {
-  GLuint id = 0;
-  glGenFramebuffers(1, &id);
-  return Framebuffer(id);
-}
+}  // namespace
+
+Buffer make_buffer() { return make_one<Buffer>(glGenBuffers); }
+VertexArray make_vertex_array() { return make_one<VertexArray>(glGenVertexArrays); }
+Renderbuffer make_renderbuffer() { return make_one<Renderbuffer>(glGenRenderbuffers); }
+Framebuffer make_framebuffer() { return make_one<Framebuffer>(glGenFramebuffers); }
 
 }  // namespace pv::gl
