@@ -6,31 +6,19 @@
 #include <cmath>
 
 #include "lighting/phong.hpp"
+#include "lighting_builders.hpp"
 
 namespace pv {
 namespace {
 
+using test::kOrigin;
+using test::kUp;
 PhongMaterial material(double ma, double md, double ms, double a) {
-  PhongMaterial m;
-  m.ambient = rgb(ma);
-  m.diffuse = rgb(md);
-  m.specular = rgb(ms);
-  m.shininess = a;
-  return m;
+  return test::grey_material(ma, md, ms, a);
 }
-
 PhongLight light(LightType type, glm::dvec3 pos, double la, double ld, double ls) {
-  PhongLight l;
-  l.type = type;
-  l.position = pos;
-  l.ambient = rgb(la);
-  l.diffuse = rgb(ld);
-  l.specular = rgb(ls);
-  return l;
+  return test::white_light(pos, la, ld, ls, type);
 }
-
-const glm::dvec3 kUp{0, 0, 1};
-const glm::dvec3 kOrigin{0, 0, 0};
 const SceneLighting kPhong{};
 const SceneLighting kBlinn{rgb(0.0), SpecularModel::Blinn, false};
 

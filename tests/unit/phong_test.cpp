@@ -5,30 +5,15 @@
 #include <cmath>
 
 #include "lighting/phong.hpp"
+#include "lighting_builders.hpp"
 
 namespace pv {
 namespace {
 
-PhongMaterial grey_material(double ma, double md, double ms, double a) {
-  PhongMaterial m;
-  m.ambient = rgb(ma);
-  m.diffuse = rgb(md);
-  m.specular = rgb(ms);
-  m.shininess = a;
-  return m;
-}
-
-PhongLight white_light(glm::dvec3 pos, double la, double ld, double ls) {
-  PhongLight l;
-  l.position = pos;
-  l.ambient = rgb(la);
-  l.diffuse = rgb(ld);
-  l.specular = rgb(ls);
-  return l;
-}
-
-const glm::dvec3 kUp{0, 0, 1};
-const glm::dvec3 kOrigin{0, 0, 0};
+using test::grey_material;
+using test::kOrigin;
+using test::kUp;
+using test::white_light;
 
 TEST(Phong, LightStraightAboveEyeStraightAbove) {
   // N = L = V = +z: cos_nl = 1, R = 2N - L = +z, cos_vr = 1.

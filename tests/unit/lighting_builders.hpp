@@ -1,0 +1,32 @@
+// Grey materials and lights for the lighting unit tests, written out once.
+#pragma once
+#include <glm/vec3.hpp>
+
+#include "scene/material.hpp"
+
+namespace pv::test {
+
+inline PhongMaterial grey_material(double ma, double md, double ms, double a) {
+  PhongMaterial m;
+  m.ambient = rgb(ma);
+  m.diffuse = rgb(md);
+  m.specular = rgb(ms);
+  m.shininess = a;
+  return m;
+}
+
+inline PhongLight white_light(glm::dvec3 pos, double la, double ld, double ls,
+                              LightType type = LightType::Point) {
+  PhongLight l;
+  l.type = type;
+  l.position = pos;
+  l.ambient = rgb(la);
+  l.diffuse = rgb(ld);
+  l.specular = rgb(ls);
+  return l;
+}
+
+inline const glm::dvec3 kUp{0, 0, 1};
+inline const glm::dvec3 kOrigin{0, 0, 0};
+
+}  // namespace pv::test
