@@ -16,10 +16,14 @@ cmake -S "$root" -B "$build" -DPHONGVIEW_SANITIZE=ON -DPHONGVIEW_TESTS=ON -DPHON
   { cat "$build.configure.log"; exit 1; }
 cmake --build "$build" -j"$jobs"
 
-export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=0
+# intercept_tls_get_addr=0: GCC 12's runtime takes a dynamic TLS block of a
+# dlopen()ed library (Mesa's driver) for an old-glibc TLS header when its
+# address happens to sit at a certain page offset, and LeakSanitizer's
+# exit-time tracer then reads a bogus range and dies with SIGSEGV after the
+# test has passed ("Tracer caught signal 11"); it depends on the allocation
+# layout, so such a run fails every time. Our own code has no dynamic TLS, so
+# nothing of ours goes unscanned.
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=0:intercept_tls_get_addr=0
 export LSAN_OPTIONS=suppressions=$root/scripts/lsan-mesa.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# LeakSanitizer's exit-time tracer can crash (SIGSEGV in the tracer, after the
-# test has passed) while llvmpipe's threads wind down; such a test is run once
-# more. A test that really fails, fails both times.
-ctest --test-dir "$build" -L "$labels" -j"$jobs" --output-on-failure --timeout 300 --repeat until-pass:2
+ctest --test-dir "$build" -L "$labels" -j"$jobs" --output-on-failure --timeout 300

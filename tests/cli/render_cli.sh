@@ -18,7 +18,9 @@ one_error_line() {  # the stderr file holds exactly one line starting "phongview
 # A scene file renders on each backend and the PNG has the requested size.
 for b in osmesa egl auto; do
   "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/$b.png" --size 64x48 --backend $b 2>"$tmp/err"
-  check "render on $b exits 0" [ $? -eq 0 ]
+  status=$?
+  check "render on $b exits 0" [ $status -eq 0 ]
+  [ $status -eq 0 ] || { echo "     exit $status, stderr:"; sed 's/^/     /' "$tmp/err"; }
   check "render on $b writes a 64x48 PNG" python3 -c "
 import struct,sys
 d=open('$tmp/$b.png','rb').read()
