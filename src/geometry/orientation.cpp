@@ -6,46 +6,48 @@
 #include <array>
 #include <cstring>
 #include <deque>
+#include <utility>
 
 #include <glm/geometric.hpp>
+
+#include "geometry/position_weld.hpp"
 
 namespace pv {
 namespace {
 
 struct EdgeUse {
-  std::uint64_t key;  // min(a,b) << 32 | max(a,b)
+  std::uint64_t key;  // min(a,b) << bits | max(a,b), bits: enough for any vertex index
   std::uint32_t face;
   bool forward;  // traversed from the smaller index to the larger
 };
 
-// Vertices at exactly the same position are one vertex for topology: inline
-// polygons, STL facets and OBJ seams repeat positions under new indices.
-// canon[v] is the lowest index with v's position (-0 and +0 are one position).
-std::vector<std::uint32_t> welded_indices(const PolygonMesh& mesh) {
-  const std::size_t n = mesh.positions.size();
-  using Key = std::array<std::uint64_t, 3>;
-  auto key = [&](std::uint32_t v) {
-    Key k{};
-    for (int c = 0; c < 3; ++c) {
-      const double x = mesh.positions[v][c] + 0.0;  // -0 + 0 = +0
-      std::memcpy(&k[c], &x, sizeof x);
-    }
-    return k;
-  };
-  std::vector<std::pair<Key, std::uint32_t>> order(n);
-  for (std::uint32_t v = 0; v < n; ++v) order[v] = {key(v), v};
-  std::sort(order.begin(), order.end());
-  std::vector<std::uint32_t> canon(n);
-  for (std::size_t i = 0; i < n;) {
-    std::size_t j = i;
-    while (j < n && order[j].first == order[i].first) canon[order[j++].second] = order[i].second;
-    i = j;
+// Sorts uses by (key, face) in linear time: uses are made in face order, so a
+// stable LSD radix sort on the key alone (11-bit digits, digits on which every
+// key agrees skipped) leaves equal keys in face order.
+void sort_uses(std::vector<EdgeUse>& uses) {
+  if (uses.size() < 2) return;
+  std::uint64_t all_or = 0, all_and = ~0ull;
+  for (const auto& u : uses) all_or |= u.key, all_and &= u.key;
+  std::vector<EdgeUse> tmp(uses.size());
+  constexpr int kBits = 11;
+  constexpr std::size_t kBuckets = std::size_t(1) << kBits;
+  std::vector<std::size_t> count(kBuckets);
+  for (int shift = 0; shift < 64; shift += kBits) {
+    const std::uint64_t mask = (kBuckets - 1) << shift;
+    if (((all_or ^ all_and) & mask) == 0) continue;  // every key has the same digit here
+    std::fill(count.begin(), count.end(), 0);
+    for (const auto& u : uses) ++count[(u.key >> shift) & (kBuckets - 1)];
+    std::size_t sum = 0;
+    for (auto& c : count) sum += std::exchange(c, sum);
+    for (const auto& u : uses) tmp[count[(u.key >> shift) & (kBuckets - 1)]++] = u;
+    uses.swap(tmp);
   }
-  return canon;
 }
 
 std::vector<EdgeUse> edge_uses(const PolygonMesh& mesh) {
-  const std::vector<std::uint32_t> canon = welded_indices(mesh);
+  const std::vector<std::uint32_t> canon = canonical_vertices(mesh.positions);
+  int bits = 1;
+  while (bits < 32 && (std::uint64_t(1) << bits) < mesh.positions.size()) ++bits;
   std::vector<EdgeUse> uses;
   uses.reserve(mesh.face_indices.size());
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
@@ -55,12 +57,10 @@ std::vector<EdgeUse> edge_uses(const PolygonMesh& mesh) {
       const std::uint32_t a = canon[idx[i]], b = canon[idx[(i + 1) % n]];
       if (a == b) continue;  // a repeated vertex makes no edge
       const std::uint64_t lo = std::min(a, b), hi = std::max(a, b);
-      uses.push_back({lo << 32 | hi, static_cast<std::uint32_t>(f), a < b});
+      uses.push_back({lo << bits | hi, static_cast<std::uint32_t>(f), a < b});
     }
   }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return x.key != y.key ? x.key < y.key : x.face < y.face;
-  });
+  sort_uses(uses);
   return uses;
 }
 
@@ -82,6 +82,7 @@ Adjacency build_adjacency(const PolygonMesh& mesh, const std::vector<EdgeUse>& u
   const std::size_t nf = mesh.face_count();
   if (open_face) open_face->assign(nf, 0);
   std::vector<std::pair<std::uint32_t, Link>> pairs;
+  pairs.reserve(uses.size());  // one link per use of a manifold edge
   std::vector<char> on_bad(nf, 0);
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i;

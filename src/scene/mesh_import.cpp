@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
-#include <unordered_map>
 
 #include "scene/input_error.hpp"
 #include "scene/input_file.hpp"
@@ -69,32 +68,14 @@ PolygonMesh load_mesh_file(const std::string& path) {
 
 namespace mesh_detail {
 
-struct PositionHash {
-  std::size_t operator()(const glm::dvec3& p) const {
-    std::uint64_t h = 1469598103934665603ull, b[3];
-    std::memcpy(b, &p, sizeof b);
-    for (auto x : b) h = (h ^ x) * 1099511628211ull ^ (h >> 29);
-    return static_cast<std::size_t>(h);
-  }
-};
-struct PositionEq {  // bitwise, so NaN positions stay comparable
-  bool operator()(const glm::dvec3& a, const glm::dvec3& b) const {
-    return std::memcmp(&a, &b, sizeof a) == 0;
-  }
-};
-
 void weld_positions(PolygonMesh& mesh) {
-  std::unordered_map<glm::dvec3, std::uint32_t, PositionHash, PositionEq> index;
-  index.reserve(mesh.positions.size() / 4 + 16);
   std::vector<glm::dvec3> kept;
+  kept.reserve(mesh.positions.size() / 4 + 16);
+  PositionWelder welder(kept, mesh.positions.size() / 4 + 16);
   std::vector<std::uint32_t> remap(mesh.positions.size());
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const glm::dvec3 p = mesh.positions[i] + glm::dvec3(0.0);  // -0 + 0 = +0
-    const auto [it, fresh] = index.try_emplace(p, static_cast<std::uint32_t>(kept.size()));
-    if (fresh) kept.push_back(p);
-    remap[i] = it->second;
-  }
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) remap[i] = welder.add(mesh.positions[i]);
   for (auto& i : mesh.face_indices) i = remap[i];
+  kept.shrink_to_fit();
   mesh.positions = std::move(kept);
 }
 

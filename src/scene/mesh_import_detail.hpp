@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/polygon_mesh.hpp"
+#include "geometry/position_weld.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_limits.hpp"
 

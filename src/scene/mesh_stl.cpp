@@ -21,21 +21,24 @@ float lef32(const char* p) {
   return f;
 }
 
-// Corners are stored apart before welding: 3 vertices per triangle count.
+// Corners are welded while they are read (a flat hash of bit patterns), so
+// the 3 corners of every triangle are never stored apart.
 PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::string& name) {
-  check_counts(name, 0, 3ull * n, n, 3ull * n);
+  check_counts(name, 0, 0, n, 3ull * n);
   PolygonMesh m;
-  m.positions.reserve(3 * std::size_t(n));
-  m.face_indices.reserve(3 * std::size_t(n));
-  m.face_offsets.reserve(std::size_t(n) + 1);
+  m.positions.reserve(std::size_t(n) / 2 + 16);  // a closed triangle mesh has about n/2 vertices
+  m.face_indices.resize(3 * std::size_t(n));
+  m.face_offsets.resize(std::size_t(n) + 1);
+  PositionWelder welder(m.positions, std::size_t(n) / 2 + 16);
   for (std::size_t t = 0; t < n; ++t) {
     const char* rec = bytes.data() + 84 + 50 * t + 12;  // skip the stored normal
     for (int k = 0; k < 3; ++k) {
       const char* v = rec + 12 * k;
-      m.positions.emplace_back(lef32(v), lef32(v + 4), lef32(v + 8));
-      m.face_indices.push_back(static_cast<std::uint32_t>(3 * t + k));
+      const std::uint32_t i = welder.add({lef32(v), lef32(v + 4), lef32(v + 8)});
+      if (i == kMaxSceneVertices) check_counts(name, 0, std::uint64_t(i) + 1, 0);  // at most 1 past it
+      m.face_indices[3 * t + std::size_t(k)] = i;
     }
-    m.face_offsets.push_back(static_cast<std::uint32_t>(3 * t + 3));
+    m.face_offsets[t + 1] = static_cast<std::uint32_t>(3 * t + 3);
   }
   return m;
 }
@@ -96,6 +99,7 @@ PolygonMesh parse_stl(std::string_view bytes, const std::string& name) {
     m = parse_binary(bytes, le32(bytes.data() + 80), name);
   } else if (says_solid && bytes.find('\0') == std::string_view::npos) {
     m = parse_ascii(bytes, name);
+    weld_positions(m);
   } else if (bytes.size() >= 84) {
     const std::uint64_t n = le32(bytes.data() + 80);
     fail(name, 0,
@@ -104,7 +108,6 @@ PolygonMesh parse_stl(std::string_view bytes, const std::string& name) {
   } else {
     fail(name, 0, "not an STL file (too short for binary, no 'solid' for ASCII)");
   }
-  weld_positions(m);
   return m;
 }
 

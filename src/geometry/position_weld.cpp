@@ -1,0 +1,75 @@
+// Exact-position welding with a flat hash table (linear probing).
+#include "geometry/position_weld.hpp"
+
+#include <cstring>
+
+namespace pv {
+namespace {
+
+std::uint64_t position_hash(const glm::dvec3& p) {
+  std::uint64_t b[3];
+  std::memcpy(b, &p, sizeof b);
+  std::uint64_t h = b[0] * 0x9e3779b97f4a7c15ull;
+  h = (h ^ (h >> 29) ^ b[1]) * 0xbf58476d1ce4e5b9ull;
+  h = (h ^ (h >> 31) ^ b[2]) * 0x94d049bb133111ebull;
+  return h ^ (h >> 32);
+}
+
+bool same_bits(const glm::dvec3& a, const glm::dvec3& b) {
+  std::uint64_t x[3], y[3];
+  std::memcpy(x, &a, sizeof x);
+  std::memcpy(y, &b, sizeof y);
+  return ((x[0] ^ y[0]) | (x[1] ^ y[1]) | (x[2] ^ y[2])) == 0;
+}
+
+std::size_t table_size(std::size_t expected) {
+  std::size_t size = 64;
+  while (size < 2 * expected) size *= 2;
+  return size;
+}
+
+}  // namespace
+
+PositionWelder::PositionWelder(std::vector<glm::dvec3>& positions, std::size_t expected)
+    : positions_(positions), slots_(table_size(expected), kEmpty) {}
+
+void PositionWelder::grow() {
+  const std::size_t size = 2 * slots_.size();
+  std::vector<std::uint32_t>().swap(slots_);
+  slots_.assign(size, kEmpty);
+  const std::size_t mask = size - 1;
+  for (std::uint32_t i = 0; i < positions_.size(); ++i) {
+    std::size_t s = position_hash(positions_[i]) & mask;
+    while (slots_[s] != kEmpty) s = (s + 1) & mask;
+    slots_[s] = i;
+  }
+}
+
+std::uint32_t PositionWelder::add(glm::dvec3 p) {
+  p += glm::dvec3(0.0);  // -0 + 0 = +0
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t s = position_hash(p) & mask;
+  for (; slots_[s] != kEmpty; s = (s + 1) & mask)
+    if (same_bits(positions_[slots_[s]], p)) return slots_[s];
+  const auto i = static_cast<std::uint32_t>(positions_.size());
+  positions_.push_back(p);
+  slots_[s] = i;
+  if (2 * positions_.size() > slots_.size()) grow();
+  return i;
+}
+
+std::vector<std::uint32_t> canonical_vertices(const std::vector<glm::dvec3>& positions) {
+  const std::size_t n = positions.size();
+  std::vector<std::uint32_t> canon(n), slots(table_size(n), ~0u);
+  const std::size_t mask = slots.size() - 1;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    const glm::dvec3 p = positions[v] + glm::dvec3(0.0);
+    std::size_t s = position_hash(p) & mask;
+    while (slots[s] != ~0u && !same_bits(positions[slots[s]] + glm::dvec3(0.0), p)) s = (s + 1) & mask;
+    if (slots[s] == ~0u) slots[s] = v;  // the first, so the lowest index with this position
+    canon[v] = slots[s];
+  }
+  return canon;
+}
+
+}  // namespace pv

@@ -1,0 +1,31 @@
+// Welding positions by exact bit pattern in linear time: a flat open-addressing
+// table of indices (no node per position), used by the STL reader and by the
+// orientation analysis.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace pv {
+
+// add(p) returns the index of p's bit pattern in positions, appending p the
+// first time it is seen; -0 and +0 are one position, NaNs compare bitwise.
+// The table holds 4 bytes per slot and stays at most half full.
+class PositionWelder {
+ public:
+  // expected: about how many distinct positions will come (the table grows past it).
+  PositionWelder(std::vector<glm::dvec3>& positions, std::size_t expected);
+  std::uint32_t add(glm::dvec3 p);
+
+ private:
+  static constexpr std::uint32_t kEmpty = ~0u;
+  void grow();
+  std::vector<glm::dvec3>& positions_;
+  std::vector<std::uint32_t> slots_;
+};
+
+// canon[v]: the lowest index whose position has v's bit pattern (-0 == +0).
+std::vector<std::uint32_t> canonical_vertices(const std::vector<glm::dvec3>& positions);
+
+}  // namespace pv

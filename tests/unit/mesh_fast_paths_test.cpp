@@ -1,0 +1,137 @@
+// The linear-time paths of mesh import: welding by bit pattern in a flat
+// table, STL corners welded while reading, binary PLY read element-wide, and
+// the general reader's errors where the fast path meets anything it refuses.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "geometry/orientation.hpp"
+#include "geometry/position_weld.hpp"
+#include "scene/input_error.hpp"
+#include "scene/mesh_import.hpp"
+
+namespace pv {
+namespace {
+
+std::vector<std::uint32_t> indices(const PolygonMesh& m) { return m.face_indices; }
+
+TEST(PositionWeld, FirstAppearanceOrderSignedZeroOneTableGrows) {
+  std::vector<glm::dvec3> kept;
+  PositionWelder w(kept, 1);  // expects 1: the table must grow past it
+  EXPECT_EQ(w.add({0, 0, 0}), 0u);
+  EXPECT_EQ(w.add({1, 0, 0}), 1u);
+  EXPECT_EQ(w.add({-0.0, 0, -0.0}), 0u);  // -0 and +0 are one position
+  for (int i = 0; i < 5000; ++i) EXPECT_EQ(w.add({double(i), 7, 0}), std::uint32_t(i + 2));
+  for (int i = 0; i < 5000; ++i) ASSERT_EQ(w.add({double(i), 7, 0}), std::uint32_t(i + 2));
+  EXPECT_EQ(kept.size(), 5002u);
+  EXPECT_EQ(w.add({1, 0, 0}), 1u);
+  const double nan = std::nan("");
+  const std::uint32_t n = w.add({nan, 0, 0});
+  EXPECT_EQ(w.add({nan, 0, 0}), n);  // bitwise: the same NaN is one position
+}
+
+TEST(PositionWeld, CanonicalVerticesNameTheLowestIndex) {
+  const std::vector<glm::dvec3> p = {{1, 2, 3}, {0, 0, 0}, {1, 2, 3}, {-0.0, 0, 0}, {4, 4, 4}, {1, 2, 3}};
+  EXPECT_EQ(canonical_vertices(p), (std::vector<std::uint32_t>{0, 1, 0, 1, 4, 0}));
+}
+
+// Binary STL with the given triangles (little-endian host).
+std::string stl_of(const std::vector<std::array<glm::vec3, 3>>& tris) {
+  std::string b(80, ' ');
+  const auto n = static_cast<std::uint32_t>(tris.size());
+  b.append(reinterpret_cast<const char*>(&n), 4);
+  for (const auto& t : tris) {
+    float rec[12] = {};
+    for (int c = 0; c < 3; ++c)
+      for (int a = 0; a < 3; ++a) rec[3 + 3 * c + a] = t[std::size_t(c)][a];
+    b.append(reinterpret_cast<const char*>(rec), sizeof rec);
+    b += std::string(2, '\0');
+  }
+  return b;
+}
+
+TEST(MeshFastPaths, BinaryStlWeldsWhileReading) {
+  // The unit square as two triangles sharing the diagonal (0,0,0)-(1,1,0),
+  // the second corner written as -0: 4 positions in order of first appearance.
+  const PolygonMesh m =
+      load_mesh_memory(stl_of({{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}}, {{{-0.0f, 0, 0}, {1, 1, 0}, {0, 1, 0}}}}),
+                       "stl", "sq.stl");
+  ASSERT_EQ(m.positions.size(), 4u);
+  EXPECT_EQ(m.positions[3], glm::dvec3(0, 1, 0));
+  EXPECT_EQ(indices(m), (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+  EXPECT_EQ(m.face_offsets, (std::vector<std::uint32_t>{0, 3, 6}));
+  // The closed tetrahedron (0,0,0),(1,0,0),(0,1,0),(0,0,1), outward: 4 vertices, closed and outward.
+  const glm::vec3 o(0, 0, 0), x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  const PolygonMesh t =
+      load_mesh_memory(stl_of({{{o, y, x}}, {{o, x, z}}, {{o, z, y}}, {{x, y, z}}}), "stl", "t");
+  EXPECT_EQ(t.positions.size(), 4u);
+  EXPECT_TRUE(analyze_orientation(t).closed_consistent_outward);
+}
+
+// A binary PLY: vertices with an extra double before x and a uchar after z
+// (a stride of 8+12+1 bytes), faces with a ushort count and uint indices.
+std::string mixed_ply(bool big, std::uint32_t bad_index = 0, std::uint16_t count = 3) {
+  std::string s = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                  " 1.0\nelement vertex 3\nproperty double w\nproperty float x\nproperty float y\n"
+                  "property float z\nproperty uchar c\nelement face 2\n"
+                  "property list ushort uint vertex_indices\nend_header\n";
+  auto put = [&](const void* p, int n) {
+    const char* c = static_cast<const char*>(p);
+    for (int i = 0; i < n; ++i) s += c[big ? n - 1 - i : i];
+  };
+  const float v[3][3] = {{0, 0, 0}, {2.5f, 0, 0}, {0, -1, 0.25f}};
+  for (const auto& p : v) {
+    const double w = 99;
+    put(&w, 8);
+    for (float x : p) put(&x, 4);
+    s += '\x7f';
+  }
+  for (int f = 0; f < 2; ++f) {
+    const std::uint16_t n = f ? count : 3;
+    put(&n, 2);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const std::uint32_t k = f && i == 2 && bad_index ? bad_index : (f ? 2 - i % 3 : i % 3);
+      put(&k, 4);
+    }
+  }
+  return s;
+}
+
+TEST(MeshFastPaths, BinaryPlyStridesTypesAndEndians) {
+  for (bool big : {false, true}) {
+    const PolygonMesh m = load_mesh_memory(mixed_ply(big), "ply", "m.ply");
+    ASSERT_EQ(m.positions.size(), 3u) << big;
+    EXPECT_EQ(m.positions[1], glm::dvec3(2.5, 0, 0));
+    EXPECT_EQ(m.positions[2], glm::dvec3(0, -1, 0.25));
+    EXPECT_EQ(indices(m), (std::vector<std::uint32_t>{0, 1, 2, 2, 1, 0}));
+    EXPECT_EQ(m.face_offsets, (std::vector<std::uint32_t>{0, 3, 6}));
+  }
+}
+
+void expect_message(const std::string& bytes, const char* needle) {
+  try {
+    load_mesh_memory(bytes, "ply", "bad.ply");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(MeshFastPaths, BinaryPlyErrorsAreTheGeneralReaders) {
+  expect_message(mixed_ply(false, 3), "face vertex index 3 is out of range (3 vertices)");
+  expect_message(mixed_ply(true, 0xffffffffu), "is out of range");
+  expect_message(mixed_ply(false, 0, 2), "face 1 has fewer than 3 vertices");
+  const std::string full = mixed_ply(false);
+  // The last face's count says 100 and no index follows it.
+  expect_message(full.substr(0, full.size() - 14) + std::string("\x64\0", 2), "truncated");
+  expect_message(full.substr(0, full.size() - 3), "truncated");
+  expect_message(full.substr(0, full.find("end_header") + 11 + 40), "only");  // 40 of 63 vertex bytes
+}
+
+}  // namespace
+}  // namespace pv
