@@ -1,6 +1,7 @@
 // PLY reader: ASCII, binary little and big endian; vertex x/y/z of any
 // scalar type, the face list vertex_indices (or vertex_index) with any
 // count and index types; other elements and properties are skipped.
+#include <algorithm>
 #include <cstring>
 
 #include "scene/mesh_import_detail.hpp"
@@ -92,6 +93,48 @@ Header parse_header(TextCursor& cur) {
   return h;
 }
 
+// The unsigned integer of size bytes at p, in the file's byte order.
+inline std::uint64_t binary_raw(const char* p, int size, bool big) {
+  switch (size) {
+    case 1:
+      return static_cast<unsigned char>(*p);
+    case 2: {
+      std::uint16_t u;
+      std::memcpy(&u, p, 2);
+      return big ? __builtin_bswap16(u) : u;
+    }
+    case 4: {
+      std::uint32_t u;
+      std::memcpy(&u, p, 4);
+      return big ? __builtin_bswap32(u) : u;
+    }
+    default: {
+      std::uint64_t u;
+      std::memcpy(&u, p, 8);
+      return big ? __builtin_bswap64(u) : u;
+    }
+  }
+}
+
+// One binary scalar (size bytes, kind 'i' signed, 'u' unsigned, 'f' float) as a double.
+inline double binary_value(const char* p, int size, char kind, bool big) {
+  const std::uint64_t u = binary_raw(p, size, big);
+  if (kind == 'f' && size == 4) {
+    float f;
+    const auto w = static_cast<std::uint32_t>(u);
+    std::memcpy(&f, &w, 4);
+    return f;
+  }
+  if (kind == 'f') {
+    double d;
+    std::memcpy(&d, &u, 8);
+    return d;
+  }
+  if (kind == 'i' && (u >> (8 * size - 1)) & 1)  // sign-extend two's complement
+    return static_cast<double>(static_cast<std::int64_t>(u) - (std::int64_t(1) << (8 * size)));
+  return static_cast<double>(u);
+}
+
 // Reads values from the body: binary (either endianness) or ASCII tokens.
 struct Body {
   TextCursor& cur;
@@ -110,27 +153,9 @@ struct Body {
   double value(int size, char kind) {
     if (format == Format::Ascii) return cur.number("a property value");
     need(static_cast<std::size_t>(size));
-    unsigned char b[8];
-    std::memcpy(b, bytes.data() + at, static_cast<std::size_t>(size));
+    const double v = binary_value(bytes.data() + at, size, kind, format == Format::Big);
     at += static_cast<std::size_t>(size);
-    if (format == Format::Big)
-      for (int i = 0; i < size / 2; ++i) std::swap(b[i], b[size - 1 - i]);
-    std::uint64_t u = 0;
-    for (int i = size - 1; i >= 0; --i) u = u << 8 | b[i];  // little endian now
-    if (kind == 'f' && size == 4) {
-      float f;
-      const auto w = static_cast<std::uint32_t>(u);
-      std::memcpy(&f, &w, 4);
-      return f;
-    }
-    if (kind == 'f') {
-      double d;
-      std::memcpy(&d, &u, 8);
-      return d;
-    }
-    if (kind == 'i' && (u >> (8 * size - 1)) & 1)  // sign-extend two's complement
-      return static_cast<double>(static_cast<std::int64_t>(u) - (std::int64_t(1) << (8 * size)));
-    return static_cast<double>(u);
+    return v;
   }
 };
 
@@ -161,6 +186,73 @@ struct PlyReader {
   std::string_view bytes;
   PlyReader(std::string_view data, const std::string& n) : cur(data, n), name(n), bytes(data) {}
 
+  // Binary vertices without lists: a fixed stride, the bytes checked once for
+  // the whole element. false: left to the general reader (which names the byte).
+  bool fast_vertices(Body& body, const Element& e, const int xyz[3]) {
+    if (body.format == Format::Ascii) return false;
+    std::size_t stride = 0, off[3] = {0, 0, 0};
+    for (int i = 0; i < int(e.props.size()); ++i) {
+      const auto& p = e.props[std::size_t(i)];
+      if (p.list) return false;
+      for (int a = 0; a < 3; ++a)
+        if (xyz[a] == i) off[a] = stride;
+      stride += std::size_t(p.size);
+    }
+    if (stride == 0 || e.count > (bytes.size() - body.at) / stride) return false;
+    const Property* px[3] = {&e.props[std::size_t(xyz[0])], &e.props[std::size_t(xyz[1])],
+                             &e.props[std::size_t(xyz[2])]};
+    const bool big = body.format == Format::Big;
+    const char* base = bytes.data() + body.at;
+    const std::size_t first = mesh.positions.size();
+    mesh.positions.resize(first + std::size_t(e.count));
+    glm::dvec3* out = mesh.positions.data() + first;
+    for (std::size_t k = 0; k < e.count; ++k) {
+      const char* rec = base + k * stride;
+      for (int a = 0; a < 3; ++a) out[k][a] = binary_value(rec + off[a], px[a]->size, px[a]->kind, big);
+    }
+    body.at += std::size_t(e.count) * stride;
+    return true;
+  }
+
+  // A binary face element whose only property is the integer index list: one
+  // pass with the checks of the general reader; on anything it would refuse,
+  // the faces read here are dropped and false leaves the error to it.
+  bool fast_faces(Body& body, const Element& e) {
+    if (body.format == Format::Ascii || e.props.size() != 1 || e.props[0].kind == 'f') return false;
+    const Property& p = e.props[0];
+    const bool big = body.format == Format::Big;
+    const std::size_t isize = std::size_t(p.size), csize = std::size_t(p.count_size);
+    const std::uint64_t nv = mesh.positions.size(), sign = std::uint64_t(1) << (8 * isize - 1);
+    const std::uint64_t csign = p.count_kind == 'i' ? std::uint64_t(1) << (8 * csize - 1) : 0;
+    const std::size_t indices0 = mesh.face_indices.size(), offsets0 = mesh.face_offsets.size();
+    const char* d = bytes.data();
+    std::size_t at = body.at;
+    const std::size_t end = bytes.size();
+    mesh.face_indices.reserve(
+        indices0 + std::size_t(std::min<std::uint64_t>({3 * e.count, kMaxMeshCorners, (end - at) / isize})));
+    for (std::uint64_t k = 0; k < e.count; ++k) {
+      if (csize > end - at) return drop(indices0, offsets0);
+      const std::uint64_t n = binary_raw(d + at, p.count_size, big);
+      at += csize;
+      if ((n & csign) || n < 3 || n > kMaxFaceVertices || n * isize > end - at ||
+          mesh.face_indices.size() + n > kMaxMeshCorners)
+        return drop(indices0, offsets0);
+      for (std::uint64_t j = 0; j < n; ++j, at += isize) {
+        const std::uint64_t idx = binary_raw(d + at, p.size, big);
+        if ((p.kind == 'i' && (idx & sign)) || idx >= nv) return drop(indices0, offsets0);
+        mesh.face_indices.push_back(static_cast<std::uint32_t>(idx));
+      }
+      mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.face_indices.size()));
+    }
+    body.at = at;
+    return true;
+  }
+  bool drop(std::size_t indices0, std::size_t offsets0) {
+    mesh.face_indices.resize(indices0);
+    mesh.face_offsets.resize(offsets0);
+    return false;
+  }
+
   void read_element(Body& body, const Element& e, bool is_vertex, bool is_face) {
     int xyz[3] = {-1, -1, -1}, face_list = -1;
     for (int i = 0; i < int(e.props.size()); ++i) {
@@ -170,8 +262,10 @@ struct PlyReader {
     }
     if (is_vertex && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)) cur.fail("the vertex element lacks x, y or z");
     if (is_face && face_list < 0) cur.fail("the face element has no vertex_indices list");
-    if (is_vertex) mesh.positions.reserve(e.count);
+    if (is_vertex && fast_vertices(body, e, xyz)) return;
     if (is_face) mesh.face_offsets.reserve(e.count + 1);
+    if (is_face && fast_faces(body, e)) return;
+    if (is_vertex) mesh.positions.reserve(e.count);
     for (std::uint64_t k = 0; k < e.count; ++k) {
       if (body.format == Format::Ascii) cur.skip_space_and_comments();
       glm::dvec3 pos(0.0);
