@@ -1,6 +1,8 @@
 // Wavefront OBJ reader: v and f (n-gons kept; v, v/vt, v//vn, v/vt/vn;
 // negative indices count back from the last vertex); other statements are
 // skipped, those that carry geometry with one warning per file.
+#include <algorithm>
+#include <cstring>
 #include <map>
 
 #include "scene/mesh_import_detail.hpp"
@@ -82,10 +84,25 @@ struct ObjReader {
   }
 };
 
+// Lines that start with "v " and "f ": what the arrays are reserved for, so
+// that they are not regrown and copied while reading (a fast memchr pass).
+void reserve_for(std::string_view bytes, PolygonMesh& mesh) {
+  std::size_t v = 0, f = 0;
+  for (const char *p = bytes.data(), *end = p + bytes.size(); p < end;) {
+    if (end - p > 1 && (p[1] == ' ' || p[1] == '\t')) v += p[0] == 'v', f += p[0] == 'f';
+    const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+    p = nl ? static_cast<const char*>(nl) + 1 : end;
+  }
+  mesh.positions.reserve(std::min(v, kMaxSceneVertices));
+  mesh.face_offsets.reserve(std::min(f, kMaxSceneFaces) + 1);
+  mesh.face_indices.reserve(std::min(3 * f, kMaxMeshCorners));
+}
+
 }  // namespace
 
 PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings) {
   ObjReader r(bytes, name);
+  reserve_for(bytes, r.mesh);
   r.run();
   for (const auto& [at, line] : r.forward_refs)
     if (r.mesh.face_indices[at] >= r.mesh.positions.size())
