@@ -25,6 +25,10 @@ struct PlaneTriangle {
 
 std::vector<PlaneTriangle> plane_triangles(const Scene& scene, double& max_abs) {
   std::vector<PlaneTriangle> out;
+  std::size_t drawn = 0;  // at least one triangle per face: reserved once, never regrown for triangle meshes
+  for (const auto& o : scene.objects)
+    drawn += std::max(o.mesh.face_indices.size(), 2 * o.mesh.face_count()) - 2 * o.mesh.face_count();
+  out.reserve(drawn);
   std::vector<glm::dvec3> pts;
   std::vector<std::uint32_t> idx;
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
@@ -34,7 +38,8 @@ std::vector<PlaneTriangle> plane_triangles(const Scene& scene, double& max_abs) 
       const FaceNormal fn = polygon_normal(pts);
       if (fn.degenerate) continue;
       idx.clear();
-      triangulate_polygon(pts, fn.normal, idx);  // the triangles the GPU draws
+      if (pts.size() == 3) idx = {0, 1, 2};           // what triangulate_polygon gives a triangle
+      else triangulate_polygon(pts, fn.normal, idx);  // the triangles the GPU draws
       for (std::size_t k = 0; k + 2 < idx.size(); k += 3) {
         PlaneTriangle t;
         t.p = {pts[idx[k]], pts[idx[k + 1]], pts[idx[k + 2]]};
@@ -191,6 +196,34 @@ std::vector<ClosePair> close_pairs_of(const std::vector<PlaneTriangle>& tris, do
   return out;
 }
 
+// Triangle indices grouped by quantized normal in linear time: a counting
+// sort on a hash of the key, then each bucket (a few triangles, unless many
+// share a plane) sorted by (key, d). Equal keys end up adjacent, in d order.
+std::vector<std::size_t> bucket_by_key(const std::vector<PlaneTriangle>& tris) {
+  const std::size_t n = tris.size();
+  int bits = 4;
+  while (bits < 30 && (std::size_t(1) << bits) < n) ++bits;
+  const std::uint64_t mask = (std::uint64_t(1) << bits) - 1;
+  auto bucket = [&](const PlaneTriangle& t) {
+    std::uint64_t h = 0;
+    for (const auto k : t.key) h = (h ^ static_cast<std::uint64_t>(k)) * 0x9e3779b97f4a7c15ull;
+    return static_cast<std::size_t>((h ^ (h >> 31)) & mask);
+  };
+  std::vector<std::uint32_t> start(mask + 2, 0);
+  std::vector<std::uint32_t> which(n);
+  for (std::size_t i = 0; i < n; ++i) ++start[(which[i] = std::uint32_t(bucket(tris[i]))) + 1];
+  for (std::size_t b = 0; b + 1 < start.size(); ++b) start[b + 1] += start[b];
+  std::vector<std::size_t> order(n);
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order[fill[which[i]]++] = i;
+  for (std::size_t b = 0; b + 1 < start.size(); ++b)
+    if (start[b + 1] - start[b] > 1)
+      std::sort(order.begin() + start[b], order.begin() + start[b + 1], [&](std::size_t l, std::size_t r) {
+        return tris[l].key != tris[r].key ? tris[l].key < tris[r].key : tris[l].d < tris[r].d;
+      });
+  return order;
+}
+
 }  // namespace
 
 std::vector<ClosePair> find_close_pairs(const Scene& scene) {
@@ -204,21 +237,26 @@ CoincidentFaces find_coincident_faces(const Scene& scene, std::size_t* triangles
   const std::vector<PlaneTriangle> tris = plane_triangles(scene, max_abs);
   if (triangles) *triangles = tris.size();
   const double tol = 1e-12 * max_abs;
-  std::vector<std::size_t> order(tris.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) {
-    return tris[l].key != tris[r].key ? tris[l].key < tris[r].key : tris[l].d < tris[r].d;
-  });
+  const std::vector<std::size_t> order = bucket_by_key(tris);
+  // Runs of one quantized normal and offsets chained within tol, found within
+  // each bucket; runs of two or more are then swept in (key, d) order.
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
   for (std::size_t begin = 0; begin < order.size();) {
-    std::size_t end = begin + 1;  // a run of one quantized normal and offsets chained within tol
+    std::size_t end = begin + 1;
     while (end < order.size() && tris[order[end]].key == tris[order[begin]].key &&
            tris[order[end]].d - tris[order[end - 1]].d <= tol)
       ++end;
-    if (end - begin > 1) sweep_plane(tris, std::span(order).subspan(begin, end - begin), tol, out);
+    if (end - begin > 1) runs.emplace_back(begin, end);
     begin = end;
   }
+  std::sort(runs.begin(), runs.end(), [&](const auto& l, const auto& r) {
+    const PlaneTriangle &a = tris[order[l.first]], &b = tris[order[r.first]];
+    return a.key != b.key ? a.key < b.key : a.d < b.d;
+  });
+  for (const auto& [begin, end] : runs)
+    sweep_plane(tris, std::span(order).subspan(begin, end - begin), tol, out);
   std::sort(out.object_pairs.begin(), out.object_pairs.end());
-  out.close_pairs = close_pairs_of(tris, max_abs);
+  if (scene.objects.size() > 1) out.close_pairs = close_pairs_of(tris, max_abs);  // pairs of objects
   return out;
 }
 
