@@ -34,33 +34,32 @@ void parallel_range(std::size_t n, Body body) {
   helper.join();
 }
 
-// Float positions relative to the origin; false when a coordinate is not finite.
-bool relative_positions(const PolygonMesh& mesh, const glm::dvec3& origin, std::vector<glm::vec3>& out) {
-  out.resize(mesh.positions.size());
-  bool finite[2] = {true, true};
-  parallel_range(out.size(), [&](std::size_t b, std::size_t e) {
-    bool ok = true;
-    for (std::size_t i = b; i < e; ++i) {
-      const glm::dvec3& p = mesh.positions[i];
-      ok = ok && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-      out[i] = glm::vec3(p - origin);
-    }
-    finite[b == 0 ? 0 : 1] = ok;
+// Float positions relative to the origin, written to out.
+void relative_positions(const PolygonMesh& mesh, const glm::dvec3& origin, glm::vec3* out) {
+  parallel_range(mesh.positions.size(), [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) out[i] = glm::vec3(mesh.positions[i] - origin);
   });
-  return finite[0] && finite[1];
 }
 
-// One Newell normal (double, then float) per triangle, as the flat buffer computes it.
-std::vector<glm::vec4> triangle_normals(const PolygonMesh& mesh) {
-  std::vector<glm::vec4> n(mesh.face_count());
+// One Newell normal (double, then float) per triangle, as the flat buffer computes it, written to n.
+void triangle_normals(const PolygonMesh& mesh, glm::vec4* n) {
   const std::uint32_t* idx = mesh.face_indices.data();
   const glm::dvec3* pos = mesh.positions.data();
-  parallel_range(n.size(), [&](std::size_t b, std::size_t e) {
+  parallel_range(mesh.face_count(), [&](std::size_t b, std::size_t e) {
     for (std::size_t f = b; f < e; ++f)
       n[f] = glm::vec4(
           glm::vec3(triangle_normal(pos[idx[3 * f]], pos[idx[3 * f + 1]], pos[idx[3 * f + 2]]).normal), 0.0f);
   });
-  return n;
+}
+
+// Allocates the bound buffer of target with bytes and maps it for writing:
+// the data is computed straight into the driver's copy, with no CPU-side
+// staging array. nullptr when the driver cannot map it.
+template <typename T>
+T* map_new_buffer(GLenum target, std::size_t count) {
+  glBufferData(target, GLsizeiptr(count * sizeof(T)), nullptr, GL_STATIC_DRAW);
+  return static_cast<T*>(glMapBufferRange(target, 0, GLsizeiptr(count * sizeof(T)),
+                                          GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
 }
 
 }  // namespace
@@ -75,30 +74,42 @@ bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
   if (!all_triangles(mesh) || mesh.face_count() == 0 || mesh.face_count() > std::size_t(max_texels))
     return false;
-  auto t0 = std::chrono::steady_clock::now();
-  std::vector<glm::vec3> positions;
-  if (!relative_positions(mesh, origin_, positions)) return false;  // the flat path collapses such faces
-  const std::vector<glm::vec4> normals = triangle_normals(mesh);
-  t.normals_ms += ms_since(t0);
-  t0 = std::chrono::steady_clock::now();
+  if (!std::all_of(mesh.positions.begin(), mesh.positions.end(), [](const glm::dvec3& p) {
+        return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+      }))
+    return false;  // the flat path collapses such faces
+  const auto t0 = std::chrono::steady_clock::now();
   triangles_ = mesh.face_count();
   indexed_vao_ = gl::make_vertex_array();
   positions_ = gl::make_buffer();
   indices_ = gl::make_buffer();
   glBindVertexArray(indexed_vao_.get());
   glBindBuffer(GL_ARRAY_BUFFER, positions_.get());
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(glm::vec3)), positions.data(),
-               GL_STATIC_DRAW);
+  glm::vec3* pos = map_new_buffer<glm::vec3>(GL_ARRAY_BUFFER, mesh.positions.size());
+  if (pos) relative_positions(mesh, origin_, pos);
+  if (!pos || !glUnmapBuffer(GL_ARRAY_BUFFER)) {  // no mapping: upload from a CPU copy
+    std::vector<glm::vec3> copy(mesh.positions.size());
+    relative_positions(mesh, origin_, copy.data());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(copy.size() * sizeof(glm::vec3)), copy.data(), GL_STATIC_DRAW);
+  }
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.face_indices.size() * sizeof(std::uint32_t)),
                mesh.face_indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
+  const auto t1 = std::chrono::steady_clock::now();
   normal_buffer_ = gl::make_buffer();
   glBindBuffer(GL_TEXTURE_BUFFER, normal_buffer_.get());
-  glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(normals.size() * sizeof(glm::vec4)), normals.data(),
-               GL_STATIC_DRAW);
+  glm::vec4* normals = map_new_buffer<glm::vec4>(GL_TEXTURE_BUFFER, mesh.face_count());
+  if (normals) triangle_normals(mesh, normals);
+  if (!normals || !glUnmapBuffer(GL_TEXTURE_BUFFER)) {
+    std::vector<glm::vec4> copy(mesh.face_count());
+    triangle_normals(mesh, copy.data());
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(copy.size() * sizeof(glm::vec4)), copy.data(), GL_STATIC_DRAW);
+  }
+  t.normals_ms += ms_since(t1);
+  t.upload_ms -= ms_since(t1);  // counted as normals, not upload
   GLuint tex = 0;
   glGenTextures(1, &tex);
   normal_texture_ = gl::Texture(tex);
