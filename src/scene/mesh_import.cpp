@@ -8,6 +8,9 @@
 #include <cstring>
 #include <memory>
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include "scene/input_error.hpp"
 #include "scene/input_file.hpp"
 #include "scene/mesh_import_detail.hpp"
@@ -40,13 +43,15 @@ bool is_mesh_path(const std::string& path) {
   return e == "obj" || e == "ply" || e == "stl" || e == "off";
 }
 
-PolygonMesh load_mesh_memory(std::string_view bytes, const std::string& ext, const std::string& name,
-                             std::vector<std::string>* warnings) {
+namespace {
+
+PolygonMesh parse_mesh(std::string_view bytes, const std::string& ext, const std::string& name,
+                       std::vector<std::string>* warnings, mesh_detail::ConsumedInput* consumed) {
   const std::string e = lower_ext(ext);
   PolygonMesh m;
-  if (e == "obj") m = mesh_detail::parse_obj(bytes, name, warnings);
-  else if (e == "ply") m = mesh_detail::parse_ply(bytes, name);
-  else if (e == "stl") m = mesh_detail::parse_stl(bytes, name);
+  if (e == "obj") m = mesh_detail::parse_obj(bytes, name, warnings, consumed);
+  else if (e == "ply") m = mesh_detail::parse_ply(bytes, name, consumed);
+  else if (e == "stl") m = mesh_detail::parse_stl(bytes, name, consumed);
   else if (e == "off") m = mesh_detail::parse_off(bytes, name);
   else throw InputError(name, "", "unknown mesh format '" + ext + "' (expected .obj .ply .stl .off)");
   if (m.face_count() == 0)
@@ -56,17 +61,35 @@ PolygonMesh load_mesh_memory(std::string_view bytes, const std::string& ext, con
   return m;
 }
 
+}  // namespace
+
+PolygonMesh load_mesh_memory(std::string_view bytes, const std::string& ext, const std::string& name,
+                             std::vector<std::string>* warnings) {
+  return parse_mesh(bytes, ext, name, warnings, nullptr);
+}
+
 PolygonMesh load_mesh_file(const std::string& path) {
   if (!is_mesh_path(path)) throw InputError(path, "", "not a mesh file (expected .obj .ply .stl .off)");
-  const std::string bytes = read_file(path);
+  std::string bytes = read_file(path);
   std::vector<std::string> warnings;
-  PolygonMesh m = load_mesh_memory(bytes, path, path, &warnings);
+  mesh_detail::ConsumedInput consumed(bytes);  // the readers give back what they have read
+  PolygonMesh m = parse_mesh(bytes, path, path, &warnings, &consumed);
   for (const auto& w : warnings)
     std::fprintf(stderr, "phongview: warning: %s\n", quote_input(w, 1000).c_str());
   return m;
 }
 
 namespace mesh_detail {
+
+void ConsumedInput::release_before(const char* p) {
+  if (!begin_ || p < begin_ || p > end_) return;
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto lo = (reinterpret_cast<std::uintptr_t>(begin_ + released_) + page - 1) / page * page;
+  const auto hi = reinterpret_cast<std::uintptr_t>(p) / page * page;  // whole pages strictly below p
+  if (hi < lo + kStep) return;
+  ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);  // they read as zeros from now on
+  released_ = static_cast<std::size_t>(reinterpret_cast<const char*>(hi) - begin_);
+}
 
 void weld_positions(PolygonMesh& mesh) {
   std::vector<glm::dvec3> kept;

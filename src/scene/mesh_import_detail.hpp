@@ -119,10 +119,29 @@ inline constexpr std::size_t kPlyHeaderProbeBytes = 64 << 10;
 // of the file); does nothing when the header does not end within prefix.
 void check_ply_header(std::string_view prefix, const std::string& name);
 
+// Input bytes a reader has passed and will not read again, handed back to the
+// system while it reads on (the file's bytes and the mesh built from them are
+// then never both held whole). release_before(p) drops the whole pages below p
+// once they add up to kStep; without a buffer of its own it does nothing.
+class ConsumedInput {
+ public:
+  ConsumedInput() = default;
+  explicit ConsumedInput(std::string& owned) : begin_(owned.data()), end_(owned.data() + owned.size()) {}
+  void release_before(const char* p);
+
+ private:
+  static constexpr std::size_t kStep = 8u << 20;
+  char* begin_ = nullptr;
+  char* end_ = nullptr;
+  std::size_t released_ = 0;  // bytes from begin_ already given back
+};
+
 // The readers: bytes in, polygon mesh out (indices validated), or InputError.
-PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings);
-PolygonMesh parse_ply(std::string_view bytes, const std::string& name);
-PolygonMesh parse_stl(std::string_view bytes, const std::string& name);
+// consumed (optional) is told how far the reader has got.
+PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
+                      ConsumedInput* consumed = nullptr);
+PolygonMesh parse_ply(std::string_view bytes, const std::string& name, ConsumedInput* consumed = nullptr);
+PolygonMesh parse_stl(std::string_view bytes, const std::string& name, ConsumedInput* consumed = nullptr);
 PolygonMesh parse_off(std::string_view bytes, const std::string& name);
 
 // Merges bit-identical positions (STL stores each triangle's corners apart)

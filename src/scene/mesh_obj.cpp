@@ -73,8 +73,9 @@ struct ObjReader {
     cur.next_line();  // the rest of the line (w, comments, ignored data)
   }
 
-  void run() {
-    while (!cur.at_end()) {
+  void run(ConsumedInput* consumed) {
+    for (std::size_t n = 0; !cur.at_end(); ++n) {
+      if (consumed && (n & 0xffff) == 0) consumed->release_before(cur.pos());
       cur.skip_blanks();
       if (cur.at_end()) break;
       const char c = *cur.pos();
@@ -100,10 +101,11 @@ void reserve_for(std::string_view bytes, PolygonMesh& mesh) {
 
 }  // namespace
 
-PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings) {
+PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
+                      ConsumedInput* consumed) {
   ObjReader r(bytes, name);
   reserve_for(bytes, r.mesh);
-  r.run();
+  r.run(consumed);
   for (const auto& [at, line] : r.forward_refs)
     if (r.mesh.face_indices[at] >= r.mesh.positions.size())
       fail(name, line,

@@ -184,7 +184,9 @@ struct PlyReader {
   PolygonMesh mesh;
   const std::string& name;
   std::string_view bytes;
-  PlyReader(std::string_view data, const std::string& n) : cur(data, n), name(n), bytes(data) {}
+  ConsumedInput* consumed = nullptr;
+  PlyReader(std::string_view data, const std::string& n, ConsumedInput* c)
+      : cur(data, n), name(n), bytes(data), consumed(c) {}
 
   // Binary vertices without lists: a fixed stride, the bytes checked once for
   // the whole element. false: left to the general reader (which names the byte).
@@ -211,46 +213,48 @@ struct PlyReader {
       for (int a = 0; a < 3; ++a) out[k][a] = binary_value(rec + off[a], px[a]->size, px[a]->kind, big);
     }
     body.at += std::size_t(e.count) * stride;
+    if (consumed) consumed->release_before(bytes.data() + body.at);
     return true;
   }
 
   // A binary face element whose only property is the integer index list: one
-  // pass with the checks of the general reader; on anything it would refuse,
-  // the faces read here are dropped and false leaves the error to it.
-  bool fast_faces(Body& body, const Element& e) {
-    if (body.format == Format::Ascii || e.props.size() != 1 || e.props[0].kind == 'f') return false;
+  // pass with the checks of the general reader. Returns how many faces it read;
+  // at the first face it would refuse it stops at that face's first byte and
+  // leaves the face (and its error) to the general reader.
+  std::uint64_t fast_faces(Body& body, const Element& e) {
+    if (body.format == Format::Ascii || e.props.size() != 1 || e.props[0].kind == 'f') return 0;
     const Property& p = e.props[0];
     const bool big = body.format == Format::Big;
     const std::size_t isize = std::size_t(p.size), csize = std::size_t(p.count_size);
     const std::uint64_t nv = mesh.positions.size(), sign = std::uint64_t(1) << (8 * isize - 1);
     const std::uint64_t csign = p.count_kind == 'i' ? std::uint64_t(1) << (8 * csize - 1) : 0;
-    const std::size_t indices0 = mesh.face_indices.size(), offsets0 = mesh.face_offsets.size();
     const char* d = bytes.data();
-    std::size_t at = body.at;
     const std::size_t end = bytes.size();
     mesh.face_indices.reserve(
-        indices0 + std::size_t(std::min<std::uint64_t>({3 * e.count, kMaxMeshCorners, (end - at) / isize})));
+        mesh.face_indices.size() +
+        std::size_t(std::min<std::uint64_t>({3 * e.count, kMaxMeshCorners, (end - body.at) / isize})));
     for (std::uint64_t k = 0; k < e.count; ++k) {
-      if (csize > end - at) return drop(indices0, offsets0);
+      std::size_t at = body.at;  // the face's first byte
+      if (consumed && (k & 0xffff) == 0) consumed->release_before(d + at);
+      if (csize > end - at) return k;
       const std::uint64_t n = binary_raw(d + at, p.count_size, big);
       at += csize;
       if ((n & csign) || n < 3 || n > kMaxFaceVertices || n * isize > end - at ||
           mesh.face_indices.size() + n > kMaxMeshCorners)
-        return drop(indices0, offsets0);
+        return k;
+      const std::size_t first = mesh.face_indices.size();
       for (std::uint64_t j = 0; j < n; ++j, at += isize) {
         const std::uint64_t idx = binary_raw(d + at, p.size, big);
-        if ((p.kind == 'i' && (idx & sign)) || idx >= nv) return drop(indices0, offsets0);
+        if ((p.kind == 'i' && (idx & sign)) || idx >= nv) {
+          mesh.face_indices.resize(first);
+          return k;
+        }
         mesh.face_indices.push_back(static_cast<std::uint32_t>(idx));
       }
       mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.face_indices.size()));
+      body.at = at;
     }
-    body.at = at;
-    return true;
-  }
-  bool drop(std::size_t indices0, std::size_t offsets0) {
-    mesh.face_indices.resize(indices0);
-    mesh.face_offsets.resize(offsets0);
-    return false;
+    return e.count;
   }
 
   void read_element(Body& body, const Element& e, bool is_vertex, bool is_face) {
@@ -264,9 +268,9 @@ struct PlyReader {
     if (is_face && face_list < 0) cur.fail("the face element has no vertex_indices list");
     if (is_vertex && fast_vertices(body, e, xyz)) return;
     if (is_face) mesh.face_offsets.reserve(e.count + 1);
-    if (is_face && fast_faces(body, e)) return;
+    const std::uint64_t done = is_face ? fast_faces(body, e) : 0;  // the general reader goes on from there
     if (is_vertex) mesh.positions.reserve(e.count);
-    for (std::uint64_t k = 0; k < e.count; ++k) {
+    for (std::uint64_t k = done; k < e.count; ++k) {
       if (body.format == Format::Ascii) cur.skip_space_and_comments();
       glm::dvec3 pos(0.0);
       for (int i = 0; i < int(e.props.size()); ++i) {
@@ -332,8 +336,8 @@ void check_ply_header(std::string_view prefix, const std::string& name) {
   check_header_counts(parse_header(cur), cur);
 }
 
-PolygonMesh parse_ply(std::string_view bytes, const std::string& name) {
-  PlyReader r(bytes, name);
+PolygonMesh parse_ply(std::string_view bytes, const std::string& name, ConsumedInput* consumed) {
+  PlyReader r(bytes, name, consumed);
   r.run();
   return std::move(r.mesh);
 }

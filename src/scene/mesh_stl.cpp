@@ -23,7 +23,8 @@ float lef32(const char* p) {
 
 // Corners are welded while they are read (a flat hash of bit patterns), so
 // the 3 corners of every triangle are never stored apart.
-PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::string& name) {
+PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::string& name,
+                         ConsumedInput* consumed) {
   check_counts(name, 0, 0, n, 3ull * n);
   PolygonMesh m;
   m.positions.reserve(std::size_t(n) / 2 + 16);  // a closed triangle mesh has about n/2 vertices
@@ -32,6 +33,7 @@ PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::str
   PositionWelder welder(m.positions, std::size_t(n) / 2 + 16);
   for (std::size_t t = 0; t < n; ++t) {
     const char* rec = bytes.data() + 84 + 50 * t + 12;  // skip the stored normal
+    if (consumed && (t & 0xffff) == 0) consumed->release_before(rec);
     for (int k = 0; k < 3; ++k) {
       const char* v = rec + 12 * k;
       const std::uint32_t i = welder.add({lef32(v), lef32(v + 4), lef32(v + 8)});
@@ -87,7 +89,7 @@ PolygonMesh parse_ascii(std::string_view bytes, const std::string& name) {
 
 }  // namespace
 
-PolygonMesh parse_stl(std::string_view bytes, const std::string& name) {
+PolygonMesh parse_stl(std::string_view bytes, const std::string& name, ConsumedInput* consumed) {
   PolygonMesh m;
   const bool sized_binary =
       bytes.size() >= 84 && 84 + 50 * std::uint64_t(le32(bytes.data() + 80)) == bytes.size();
@@ -96,7 +98,7 @@ PolygonMesh parse_stl(std::string_view bytes, const std::string& name) {
     ++b;
   const bool says_solid = bytes.substr(b, 5) == "solid";
   if (sized_binary) {
-    m = parse_binary(bytes, le32(bytes.data() + 80), name);
+    m = parse_binary(bytes, le32(bytes.data() + 80), name, consumed);
   } else if (says_solid && bytes.find('\0') == std::string_view::npos) {
     m = parse_ascii(bytes, name);
     weld_positions(m);

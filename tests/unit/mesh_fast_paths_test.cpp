@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -131,6 +133,73 @@ TEST(MeshFastPaths, BinaryPlyErrorsAreTheGeneralReaders) {
   expect_message(full.substr(0, full.size() - 14) + std::string("\x64\0", 2), "truncated");
   expect_message(full.substr(0, full.size() - 3), "truncated");
   expect_message(full.substr(0, full.find("end_header") + 11 + 40), "only");  // 40 of 63 vertex bytes
+}
+
+}  // namespace
+}  // namespace pv
+
+namespace pv {
+namespace {
+
+// Files large enough that the readers hand back what they have read (8 MiB steps):
+// what comes after is still read right, and an error at the end still names its place.
+std::string write_temp(const std::string& name, const std::string& bytes) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("pv_fast_" + name)).string();
+  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  return path;
+}
+
+TEST(MeshFastPaths, LargeFilesReadPastReleasedInput) {
+  std::string obj;
+  const int n = 1'500'000;  // "v 1 2 3\n": 12 MB of vertices
+  for (int i = 0; i < n; ++i) obj += "v 1 2 3\n";
+  const std::string good = write_temp("good.obj", obj + "f 1 2 3\nf -1 -2 -3\n");
+  const PolygonMesh m = load_mesh_file(good);
+  EXPECT_EQ(m.positions.size(), std::size_t(n));
+  EXPECT_EQ(indices(m), (std::vector<std::uint32_t>{0, 1, 2, n - 1, n - 2, n - 3}));
+  const std::string bad = write_temp("bad.obj", obj + "f 1 2 3\nf 1 2 99999999\n");
+  try {
+    load_mesh_file(bad);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":" + std::to_string(n + 2) + ":"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("99999999 is out of range"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(good);
+  std::filesystem::remove(bad);
+
+  // Binary PLY: 3 vertices, 1.2M faces (15.6 MB), the last one's index 5 out of range.
+  const int faces = 1'200'000;
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face " +
+      std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  ply.append(reinterpret_cast<const char*>(v), sizeof v);
+  for (int f = 0; f < faces; ++f) {
+    const std::int32_t k[3] = {f % 3, (f + 1) % 3, f == faces - 1 ? 5 : (f + 2) % 3};
+    ply += '\3';
+    ply.append(reinterpret_cast<const char*>(k), sizeof k);
+  }
+  const std::string ply_path = write_temp("bad.ply", ply);
+  try {
+    load_mesh_file(ply_path);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("face vertex index 5 is out of range (3 vertices)"),
+              std::string::npos)
+        << e.what();
+  }
+  ply[ply.size() - 4] = 2;  // the last index in range
+  std::filesystem::remove(ply_path);
+  const std::string ok_path = write_temp("good.ply", ply);
+  const PolygonMesh p = load_mesh_file(ok_path);
+  ASSERT_EQ(p.face_count(), std::size_t(faces));
+  EXPECT_EQ(std::vector<std::uint32_t>(p.face(faces - 1).begin(), p.face(faces - 1).end()),
+            (std::vector<std::uint32_t>{(faces - 1) % 3, faces % 3, 2}));
+  EXPECT_EQ(std::vector<std::uint32_t>(p.face(7).begin(), p.face(7).end()),
+            (std::vector<std::uint32_t>{1, 2, 0}));
+  std::filesystem::remove(ok_path);
 }
 
 }  // namespace
