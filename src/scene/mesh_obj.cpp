@@ -1,6 +1,8 @@
 // Wavefront OBJ reader: v and f (n-gons kept; v, v/vt, v//vn, v/vt/vn;
 // negative indices count back from the last vertex); other statements are
 // skipped, those that carry geometry with one warning per file.
+#include <algorithm>
+#include <cstring>
 #include <map>
 
 #include "scene/mesh_import_detail.hpp"
@@ -71,8 +73,9 @@ struct ObjReader {
     cur.next_line();  // the rest of the line (w, comments, ignored data)
   }
 
-  void run() {
-    while (!cur.at_end()) {
+  void run(ConsumedInput* consumed) {
+    for (std::size_t n = 0; !cur.at_end(); ++n) {
+      if (consumed && (n & 0xffff) == 0) consumed->release_before(cur.pos());
       cur.skip_blanks();
       if (cur.at_end()) break;
       const char c = *cur.pos();
@@ -82,11 +85,27 @@ struct ObjReader {
   }
 };
 
+// Lines that start with "v " and "f ": what the arrays are reserved for, so
+// that they are not regrown and copied while reading (a fast memchr pass).
+void reserve_for(std::string_view bytes, PolygonMesh& mesh) {
+  std::size_t v = 0, f = 0;
+  for (const char *p = bytes.data(), *end = p + bytes.size(); p < end;) {
+    if (end - p > 1 && (p[1] == ' ' || p[1] == '\t')) v += p[0] == 'v', f += p[0] == 'f';
+    const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+    p = nl ? static_cast<const char*>(nl) + 1 : end;
+  }
+  mesh.positions.reserve(std::min(v, kMaxSceneVertices));
+  mesh.face_offsets.reserve(std::min(f, kMaxSceneFaces) + 1);
+  mesh.face_indices.reserve(std::min(3 * f, kMaxMeshCorners));
+}
+
 }  // namespace
 
-PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings) {
+PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
+                      ConsumedInput* consumed) {
   ObjReader r(bytes, name);
-  r.run();
+  reserve_for(bytes, r.mesh);
+  r.run(consumed);
   for (const auto& [at, line] : r.forward_refs)
     if (r.mesh.face_indices[at] >= r.mesh.positions.size())
       fail(name, line,
