@@ -15,12 +15,18 @@ namespace pv {
 namespace {
 
 // A height-field grid of (n+1)^2 vertices, 2 n^2 triangles (or n^2 quads).
-PolygonMesh grid(int n, bool quads) {
+// An n x n grid 0.001 apart. Twisted: random heights up to 10x the spacing,
+// so many quads fold over seen along their normal (ear clipping drops a
+// corner). Smooth: heights of a gentle wave, near-planar quads as a modeller
+// writes them.
+PolygonMesh grid(int n, bool quads, bool twisted = true) {
   PolygonMesh m;
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> h(0.0, 0.01);
   for (int y = 0; y <= n; ++y)
-    for (int x = 0; x <= n; ++x) m.positions.push_back({x * 0.001 + 100, y * 0.001, h(rng)});
+    for (int x = 0; x <= n; ++x)
+      m.positions.push_back(
+          {x * 0.001 + 100, y * 0.001, twisted ? h(rng) : 0.01 * std::sin(x * 0.02) * std::cos(y * 0.03)});
   auto id = [&](int x, int y) { return static_cast<std::uint32_t>(y * (n + 1) + x); };
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
@@ -112,6 +118,10 @@ const PolygonMesh& quads_1m() {
   static const PolygonMesh m = grid(1000, true);
   return m;
 }
+const PolygonMesh& smooth_quads_1m() {
+  static const PolygonMesh m = grid(1000, true, false);
+  return m;
+}
 const PolygonMesh& octagons_250k() {
   static const PolygonMesh m = octagons(250000);
   return m;
@@ -132,6 +142,9 @@ PV_METHOD_BENCH(oct250k_newell_double, octagons_250k, NewellDouble);
 // Wall-clock rates: the triangle path runs a second thread.
 BENCHMARK_CAPTURE(BM_FlatBuffer, tri1m, triangles_1m())->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_FlatBuffer, quad1m, quads_1m())->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_FlatBuffer, quad1m_smooth, smooth_quads_1m())
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_FlatBuffer, oct250k, octagons_250k())->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FlatBufferCold)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ObjImport)->Unit(benchmark::kMillisecond)->UseRealTime();

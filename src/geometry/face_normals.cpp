@@ -124,26 +124,45 @@ std::size_t open_point_count(std::span<const glm::dvec3> pts) {
   return n;
 }
 
-FaceNormal triangle_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-  const glm::dvec3 e1 = b - a, e2 = c - a;
-  const glm::dvec3 v = glm::cross(e1, e2);  // Newell about a: the other two terms vanish
+namespace {
+
+// The fast path of the triangle and the quad: the vector area v of edges or
+// diagonals e1, e2 while their squares stay far from under/overflow (NaN fails
+// the range test). False when the caller must take the scaled Newell sum.
+bool cross_normal(const glm::dvec3& e1, const glm::dvec3& e2, double n, FaceNormal& f) {
+  const glm::dvec3 v = glm::cross(e1, e2);
   const double vv = glm::dot(v, v);
   const double m = std::max(glm::dot(e1, e1), glm::dot(e2, e2));  // size squared
-  // Fast path while squares stay far from under/overflow; NaN fails the test.
-  if (m >= 1e-140 && m <= 1e140) {
-    const double tol = kDegenerateUlps * 3.0 * kEps * m;
-    FaceNormal f;
-    if (vv > tol * tol) {
-      f.normal = v * (1.0 / std::sqrt(vv));
-      f.degenerate = false;
-    } else {
-      f.non_finite = !finite3(a) || !finite3(b) || !finite3(c);
-    }
+  if (!(m >= 1e-140 && m <= 1e140)) return false;
+  const double tol = kDegenerateUlps * n * kEps * m;
+  f = FaceNormal{};
+  if (vv > tol * tol) {
+    f.normal = v * (1.0 / std::sqrt(vv));
+    f.degenerate = false;
+  }
+  return true;
+}
+
+}  // namespace
+
+FaceNormal triangle_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  FaceNormal f;  // Newell about a: the other two terms vanish
+  if (cross_normal(b - a, c - a, 3.0, f)) {
+    if (f.degenerate) f.non_finite = !finite3(a) || !finite3(b) || !finite3(c);
     return f;
   }
   const glm::dvec3 tri[3] = {a, b, c};
   if (!finite3(a) || !finite3(b) || !finite3(c)) return non_finite_face();
   return newell_double(tri);
+}
+
+FaceNormal quad_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  FaceNormal f;
+  const bool finite = finite3(a) && finite3(b) && finite3(c) && finite3(d);
+  if (!finite) return non_finite_face();
+  if (cross_normal(c - a, d - b, 4.0, f)) return f;
+  const glm::dvec3 quad[4] = {a, b, c, d};
+  return newell_double(quad);
 }
 
 FaceNormal polygon_normal(std::span<const glm::dvec3> all, NormalMethod method) {
@@ -163,6 +182,7 @@ FaceNormal polygon_normal(std::span<const glm::dvec3> all, NormalMethod method) 
       break;
   }
   if (pts.size() == 3) return triangle_normal(pts[0], pts[1], pts[2]);
+  if (pts.size() == 4) return quad_normal(pts[0], pts[1], pts[2], pts[3]);
   return newell_double(pts);
 }
 
@@ -174,6 +194,13 @@ std::vector<FaceNormal> face_normals(const PolygonMesh& mesh, NormalMethod metho
     if (idx.size() == 3 && method == NormalMethod::NewellDouble) {
       out[f] = triangle_normal(mesh.positions[idx[0]], mesh.positions[idx[1]], mesh.positions[idx[2]]);
       continue;
+    }
+    if (idx.size() == 4 && method == NormalMethod::NewellDouble) {
+      const glm::dvec3 *p = mesh.positions.data(), &a = p[idx[0]], &d = p[idx[3]];
+      if (d != a) {  // a closed triangle is left to polygon_normal
+        out[f] = quad_normal(a, p[idx[1]], p[idx[2]], d);
+        continue;
+      }
     }
     mesh.face_points(f, pts);
     out[f] = polygon_normal(pts, method);

@@ -46,6 +46,11 @@ FaceNormal polygon_normal(std::span<const glm::dvec3> pts, NormalMethod method =
 // and the flat vertex buffer share. About A, Newell's sum reduces to (B-A)x(C-A).
 FaceNormal triangle_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
 
+// Newell's normal of a quadrilateral ABCD in double: its four-term sum is
+// exactly (C-A)x(D-B), the cross product of the diagonals (expand both). The
+// degeneracy test is the triangle's, relative to the longer diagonal squared.
+FaceNormal quad_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
+
 // One normal per face of the mesh, in face order.
 std::vector<FaceNormal> face_normals(const PolygonMesh& mesh,
                                      NormalMethod method = NormalMethod::NewellDouble);

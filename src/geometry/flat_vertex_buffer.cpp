@@ -1,8 +1,10 @@
-// Building the flat-shaded vertex buffer: a parallel fast path for meshes of
-// triangles (Newell in double), ear clipping for the other polygons.
+// Building the flat-shaded vertex buffer: parallel fast paths for meshes of
+// triangles and of triangles and convex quads (Newell in double), ear clipping
+// for the other polygons.
 #include "geometry/flat_vertex_buffer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <thread>
 
 #include "geometry/triangulate.hpp"
@@ -59,6 +61,75 @@ void build_triangles(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVert
   helper.join();
 }
 
+// Faces [begin, end) of a mesh of triangles and quads: face f's triangles
+// start at face_offsets[f] - 2f (each face before it gave its size - 2), and
+// each face gets the normal and triangles the general path would give it.
+// False at the first face for which that is not size - 2 triangles (a
+// non-finite face, a quad closed on its first vertex or with a collinear
+// corner dropped).
+bool tris_and_quads_range(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out,
+                          std::size_t begin, std::size_t end) {
+  const std::uint32_t* idx = mesh.face_indices.data();
+  const std::uint32_t* off = mesh.face_offsets.data();
+  const glm::dvec3* pos = mesh.positions.data();
+  FlatVertex* v = out.vertices.data();
+  for (std::size_t f = begin; f < end; ++f) {
+    const std::uint32_t* i = idx + off[f];
+    const std::size_t t = off[f] - 2 * f;
+    const auto face = static_cast<std::uint32_t>(f);
+    if (off[f + 1] - off[f] == 3) {
+      const glm::dvec3 &a = pos[i[0]], &b = pos[i[1]], &c = pos[i[2]];
+      const FaceNormal fn = triangle_normal(a, b, c);
+      if (fn.non_finite) return false;
+      const glm::vec3 n(fn.normal);
+      out.face_normals[f] = fn;
+      out.triangle_face[t] = face;
+      v[3 * t] = {glm::vec3(a - origin), n};
+      v[3 * t + 1] = {glm::vec3(b - origin), n};
+      v[3 * t + 2] = {glm::vec3(c - origin), n};
+      continue;
+    }
+    const std::array<glm::dvec3, 4> q = {pos[i[0]], pos[i[1]], pos[i[2]], pos[i[3]]};
+    const FaceNormal fn = quad_normal(q[0], q[1], q[2], q[3]);
+    if (fn.non_finite) return false;
+    std::array<std::uint32_t, 6> tri = {0, 1, 2, 0, 2, 3};  // a convex quad's fan
+    if (!quad_is_convex(q, fn.normal)) {                    // as triangulate_polygon cuts it, if into two
+      thread_local std::vector<std::uint32_t> cut;
+      cut.clear();
+      if (triangulate_polygon(q, fn.normal, cut) != 2) return false;
+      std::copy(cut.begin(), cut.end(), tri.begin());
+    }
+    const glm::vec3 n(fn.normal);
+    out.face_normals[f] = fn;
+    out.triangle_face[t] = out.triangle_face[t + 1] = face;
+    for (int k = 0; k < 6; ++k) v[3 * t + k] = {glm::vec3(q[tri[k]] - origin), n};
+  }
+  return true;
+}
+
+// Meshes of triangles and quads only, in place on two threads; false (the
+// buffer then half written) when a face needs the general path.
+bool build_tris_and_quads(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out) {
+  const std::size_t nf = mesh.face_count();
+  const std::uint32_t* off = mesh.face_offsets.data();
+  for (std::size_t f = 0; f < nf; ++f) {
+    const std::uint32_t n = off[f + 1] - off[f];
+    if (n != 3 && n != 4) return false;
+  }
+  const std::size_t triangles = mesh.face_indices.size() - 2 * nf;
+  out.vertices.resize(3 * triangles);
+  out.triangle_face.resize(triangles);
+  out.face_normals.resize(nf);
+  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 2);
+  if (nf < 200000 || threads < 2) return tris_and_quads_range(mesh, origin, out, 0, nf);
+  const std::size_t mid = nf / 2;
+  bool upper = false;
+  std::thread helper([&] { upper = tris_and_quads_range(mesh, origin, out, mid, nf); });
+  const bool lower = tris_and_quads_range(mesh, origin, out, 0, mid);
+  helper.join();
+  return lower && upper;
+}
+
 void build_polygons(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out,
                     NormalMethod method) {
   out.vertices.clear();
@@ -87,7 +158,8 @@ void build_polygons(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVerte
 void build_flat_vertex_buffer(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out,
                               NormalMethod method) {
   if (method == NormalMethod::NewellDouble && all_triangles(mesh)) build_triangles(mesh, origin, out);
-  else build_polygons(mesh, origin, out, method);
+  else if (method != NormalMethod::NewellDouble || !build_tris_and_quads(mesh, origin, out))
+    build_polygons(mesh, origin, out, method);
 }
 
 }  // namespace pv

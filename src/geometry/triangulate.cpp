@@ -101,20 +101,19 @@ class EarClipper {
   std::size_t remaining_;
 };
 
-// A quad turning strictly the same way (about its normal) at all four
-// corners is convex: four turns each under pi can only sum to 2 pi.
-bool convex_quad(std::span<const glm::dvec3> p, const glm::dvec3& n) {
+// Ear clipping is O(n^2); beyond this many vertices a polygon is fanned.
+constexpr std::size_t kMaxEarClipVertices = 20000;
+
+}  // namespace
+
+// Four turns each under pi that all go one way can only sum to 2 pi.
+bool quad_is_convex(std::span<const glm::dvec3, 4> p, const glm::dvec3& n) {
   for (int i = 0; i < 4; ++i) {
     const glm::dvec3 &a = p[(i + 3) % 4], &b = p[i], &c = p[(i + 1) % 4];
     if (!(glm::dot(glm::cross(b - a, c - b), n) > 0.0)) return false;
   }
   return true;
 }
-
-// Ear clipping is O(n^2); beyond this many vertices a polygon is fanned.
-constexpr std::size_t kMaxEarClipVertices = 20000;
-
-}  // namespace
 
 std::size_t triangulate_polygon(std::span<const glm::dvec3> all, const glm::dvec3& normal,
                                 std::vector<std::uint32_t>& out) {
@@ -124,7 +123,7 @@ std::size_t triangulate_polygon(std::span<const glm::dvec3> all, const glm::dvec
     emit(out, 0, 1, 2);
     return 1;
   }
-  if (pts.size() == 4 && convex_quad(pts, normal)) {
+  if (pts.size() == 4 && quad_is_convex(pts.first<4>(), normal)) {
     emit(out, 0, 1, 2);
     emit(out, 0, 2, 3);
     return 2;

@@ -17,4 +17,9 @@ namespace pv {
 std::size_t triangulate_polygon(std::span<const glm::dvec3> pts, const glm::dvec3& normal,
                                 std::vector<std::uint32_t>& out);
 
+// True when the quad p[0..3] turns strictly the same way about normal at all
+// four corners: then it is convex and triangulate_polygon fans it as
+// (0,1,2), (0,2,3).
+bool quad_is_convex(std::span<const glm::dvec3, 4> p, const glm::dvec3& normal);
+
 }  // namespace pv

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <gtest/gtest.h>
 
 #include "geometry/face_normals.hpp"
@@ -165,6 +166,75 @@ TEST(GeometryNormals, NothingNonFiniteReachesTheVertexBuffer) {
       }
     EXPECT_EQ(buf.vertices[0].normal, glm::vec3(0, 0, 1));
   }
+}
+
+// Signed area about +z of triangle t of the buffer (positions relative to the origin 0).
+double signed_area_z(const FlatVertexBuffer& b, std::size_t t) {
+  const glm::dvec3 a(b.vertices[3 * t].position), p(b.vertices[3 * t + 1].position),
+      c(b.vertices[3 * t + 2].position);
+  return 0.5 * glm::cross(p - a, c - a).z;
+}
+
+bool contains_xy(const FlatVertexBuffer& b, std::size_t t, glm::dvec2 x) {
+  const auto side = [&](int i, int j) {
+    const glm::dvec2 p(b.vertices[3 * t + i].position), q(b.vertices[3 * t + j].position);
+    return (q.x - p.x) * (x.y - p.y) - (q.y - p.y) * (x.x - p.x) > 0.0;
+  };
+  return side(0, 1) && side(1, 2) && side(2, 0);
+}
+
+TEST(GeometryNormals, TrianglesAndQuadsInOneMesh) {
+  // Each face the way a hand would cut it, whether the mesh takes the path for
+  // triangles and quads or (face 3, a quad closed on its first vertex) the
+  // general one: 1 + 2 + 2 + 1 triangles, all wound +z about the +z normal.
+  for (bool closed_quad : {false, true}) {
+    PolygonMesh m;
+    const P tri = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    const P square = {{2, 0, 0}, {3, 0, 0}, {3, 1, 0}, {2, 1, 0}};
+    // A dart listed from B: A(0,0) B(2,0) C(1,0.5) D(0,2), C reflex. The fan
+    // from B would cover the notch BCD; the cut along CA does not. Area 1.5.
+    const P dart = {{2, 0, 0}, {1, 0.5, 0}, {0, 2, 0}, {0, 0, 0}};
+    const P closed = {{5, 0, 0}, {6, 0, 0}, {5, 1, 0}, {5, 0, 0}};
+    m.add_polygon(tri);
+    m.add_polygon(square);
+    m.add_polygon(dart);
+    if (closed_quad) m.add_polygon(closed);
+    FlatVertexBuffer b;
+    build_flat_vertex_buffer(m, {0, 0, 0}, b);
+    const std::vector<std::uint32_t> faces = closed_quad ? std::vector<std::uint32_t>{0, 1, 1, 2, 2, 3}
+                                                         : std::vector<std::uint32_t>{0, 1, 1, 2, 2};
+    ASSERT_EQ(b.triangle_face, faces);
+    double dart_area = 0.0, square_area = 0.0;
+    for (std::size_t t = 0; t < b.triangle_count(); ++t) {
+      EXPECT_GT(signed_area_z(b, t), 0.0) << "triangle " << t;
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(b.vertices[3 * t + k].normal, glm::vec3(0, 0, 1));
+      if (b.triangle_face[t] == 1) square_area += signed_area_z(b, t);
+      if (b.triangle_face[t] == 2) {
+        dart_area += signed_area_z(b, t);
+        EXPECT_FALSE(contains_xy(b, t, {1.0, 2.5 / 3.0})) << "the notch's centroid is covered";
+      }
+    }
+    EXPECT_DOUBLE_EQ(square_area, 1.0);
+    EXPECT_DOUBLE_EQ(dart_area, 1.5);
+    if (closed_quad) {
+      EXPECT_DOUBLE_EQ(signed_area_z(b, 5), 0.5);
+    }
+  }
+}
+
+TEST(GeometryNormals, QuadNormalIsTheDiagonalsCrossProduct) {
+  // (C-A) x (D-B) for A(0,0,0) B(2,0,1) C(2,3,1) D(0,3,0): (2,3,1) x (-2,3,-1)
+  // = (3*-1 - 1*3, 1*-2 - 2*-1, 2*3 - 3*-2) = (-6, 0, 12), unit (-1, 0, 2)/sqrt 5.
+  const FaceNormal n = quad_normal({0, 0, 0}, {2, 0, 1}, {2, 3, 1}, {0, 3, 0});
+  EXPECT_FALSE(n.degenerate);
+  EXPECT_LT(angle(n.normal, glm::dvec3(-1, 0, 2) / std::sqrt(5.0)), 1e-15);
+  // Four collinear points: no area, degenerate; a NaN: non-finite.
+  EXPECT_TRUE(quad_normal({0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}).degenerate);
+  EXPECT_TRUE(quad_normal({0, 0, 0}, {1, 0, 0}, {1, std::nan(""), 0}, {0, 1, 0}).non_finite);
+  // Far out of the fast path's range the scaled Newell sum takes over.
+  const FaceNormal tiny = quad_normal({0, 0, 0}, {1e-80, 0, 0}, {1e-80, 1e-80, 0}, {0, 1e-80, 0});
+  EXPECT_FALSE(tiny.degenerate);
+  EXPECT_EQ(tiny.normal, glm::dvec3(0, 0, 1));
 }
 
 TEST(GeometryNormals, ClassificationByIndex) {
