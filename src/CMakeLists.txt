@@ -52,6 +52,7 @@ list(FILTER PV_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(pv_cli STATIC ${PV_CLI_SOURCES})
 target_include_directories(pv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pv_cli PUBLIC pv_viewer pv_report PRIVATE pv_warnings)
+target_compile_definitions(pv_cli PRIVATE PV_VERSION="${PROJECT_VERSION}")  # phongview --version
 add_library(phongview_app INTERFACE)  # everything, for the GL and GUI tests
 target_link_libraries(phongview_app INTERFACE pv_cli)
 

@@ -2,7 +2,9 @@
 #include "cli/cli_args.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
+#include <filesystem>
 
 #include "scene/input_error.hpp"
 
@@ -14,6 +16,11 @@ static bool contains(const std::vector<std::string>& v, const std::string& s) {
 
 CliArgs::CliArgs(const std::vector<std::string>& args, std::vector<std::string> value_options,
                  std::vector<std::string> flags) {
+  // --help or -h anywhere asks for the usage: no other error is reported then.
+  std::optional<InputError> first_error;
+  auto refuse = [&first_error](InputError e) {
+    if (!first_error) first_error = std::move(e);
+  };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a.size() > 1 && a[0] == '-' && a != "-") {
@@ -26,19 +33,25 @@ CliArgs::CliArgs(const std::vector<std::string>& args, std::vector<std::string> 
       }
       if (contains(value_options, name)) {
         if (!has_inline) {
-          if (i + 1 >= args.size()) throw InputError("", name, "expects a value");
+          if (i + 1 >= args.size()) {
+            refuse(InputError("", name, "expects a value"));
+            break;
+          }
           val = args[++i];
         }
         options_.emplace_back(name, val);
       } else if (contains(flags, name) && !has_inline) {
         flags_.push_back(name);
+      } else if (a == "--help" || a == "-h") {
+        help_ = true;
       } else {
-        throw InputError("", a, "unknown option (see phongview --help)");
+        refuse(InputError("", a, "unknown option (see phongview --help)"));
       }
     } else {
       positionals_.push_back(a);
     }
   }
+  if (first_error && !help_) throw *first_error;
 }
 
 bool CliArgs::flag(const std::string& name) const { return contains(flags_, name); }
@@ -55,6 +68,17 @@ std::vector<std::string> CliArgs::values(const std::string& name) const {
   for (const auto& [k, v] : options_)
     if (k == name) out.push_back(v);
   return out;
+}
+
+void require_png_path(const std::string& path, const std::string& option) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  std::string lower;
+  for (const char c : ext) lower += char(std::tolower(static_cast<unsigned char>(c)));
+  if (!ext.empty() && lower != ".png")
+    throw InputError("", option,
+                     "'" + path +
+                         "': phongview writes PNG images only, so the file name must end in .png (got '" +
+                         ext + "')");
 }
 
 long long parse_int_in(const std::string& text, long long lo, long long hi, const std::string& what) {

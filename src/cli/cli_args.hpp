@@ -12,11 +12,13 @@ namespace pv {
 class CliArgs {
  public:
   // value_options take a value (--size 10x10 or --size=10x10); flags don't.
-  // Unknown options are an error.
+  // Unknown options are an error, unless --help or -h is among the words.
   CliArgs(const std::vector<std::string>& args, std::vector<std::string> value_options,
           std::vector<std::string> flags);
 
   bool flag(const std::string& name) const;
+  // --help or -h was given (as an option word, not as an option's value).
+  bool help() const { return help_; }
   std::optional<std::string> value(const std::string& name) const;  // the last one given
   std::vector<std::string> values(const std::string& name) const;   // every one, in order
   const std::vector<std::string>& positionals() const { return positionals_; }
@@ -34,7 +36,13 @@ class CliArgs {
   std::vector<std::pair<std::string, std::string>> options_;
   std::vector<std::string> flags_;
   std::vector<std::string> positionals_;
+  bool help_ = false;
 };
+
+// An output image's path must end in .png (any case) or have no extension at all
+// (/dev/null, /dev/stdout); any other extension is refused before any work,
+// naming option: phongview writes PNG only.
+void require_png_path(const std::string& path, const std::string& option);
 
 // A decimal integer in [lo, hi], nothing else ("1e3", "inf", "2.5", "+1", " 1"
 // and out-of-range values are refused); throws InputError naming what.

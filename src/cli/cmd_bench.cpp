@@ -10,6 +10,7 @@
 #include "report/visibility_report.hpp"
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
+#include "cli/usage.hpp"
 #include "context/gl_context.hpp"
 #include "scene/input_error.hpp"
 #include "scene/output_file.hpp"
@@ -26,6 +27,7 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 int run_bench(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const CliArgs cli(args, {"--out", "--backend"}, {"--quick", "--smoke"});
+  if (cli.help()) return print_command_usage("bench");
   if (!cli.positionals().empty()) throw InputError("", cli.positionals()[0], "bench takes no FILE");
   const BenchMode mode = cli.flag("--smoke")   ? BenchMode::Smoke
                          : cli.flag("--quick") ? BenchMode::Quick

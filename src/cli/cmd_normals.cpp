@@ -8,6 +8,7 @@
 
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
+#include "cli/usage.hpp"
 #include "cli/normals_explain.hpp"
 #include "geometry/face_normals.hpp"
 #include "geometry/orientation.hpp"
@@ -115,6 +116,7 @@ void print_summary(const std::string& file, const std::vector<FaceNormal>& n, co
 
 int run_normals(const Args& args) {
   const CliArgs cli(args, {"--face"}, {"--json", "--explain"});
+  if (cli.help()) return print_command_usage("normals");
   const std::string file = cli.required_file("normals");
   PolygonMesh mesh;
   std::vector<Part> parts;

@@ -3,6 +3,7 @@
 
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
+#include "cli/usage.hpp"
 #include "reference/probe.hpp"
 #include "scene/scene_input.hpp"
 #include "render/offscreen_render.hpp"
@@ -12,6 +13,7 @@ namespace pv {
 
 int run_probe(const Args& args) {
   const CliArgs cli(args, {"--pixel", "--size", "--backend", "--set"}, {});
+  if (cli.help()) return print_command_usage("probe");
   const std::string file = cli.optional_file("probe");  // none: the built-in default scene
   const auto pixel = cli.value("--pixel");
   if (!pixel) throw InputError("", "--pixel", "probe needs a pixel: --pixel X,Y");

@@ -6,6 +6,7 @@
 
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
+#include "cli/usage.hpp"
 #include "scene/scene_input.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
@@ -83,10 +84,12 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
 int run_render(const Args& args) {
   using clock = std::chrono::steady_clock;
   const CliArgs cli(args, {"-o", "--out", "--size", "--backend", "--set"}, {"--stats"});
+  if (cli.help()) return print_command_usage("render");
   const std::string file = cli.optional_file("render");  // none: the built-in default scene
   auto out = cli.value("-o");
   if (!out) out = cli.value("--out");
   if (!out) throw InputError("", "-o", "render needs an output file: -o OUT.png");
+  require_png_path(*out, cli.value("-o") ? "-o" : "--out");
   int width = 1280, height = 720;
   cli.size(width, height);
   const OffscreenBackend backend = parse_backend(cli.value("--backend").value_or("auto"));

@@ -9,6 +9,7 @@
 
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
+#include "cli/usage.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
 #include "scene/input_error.hpp"
@@ -34,10 +35,12 @@ std::vector<SweepAxis> parse_axes(const CliArgs& cli) {
 int run_sweep(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const CliArgs cli(args, {"--vary", "-o", "--out", "--size", "--backend", "--set"}, {});
+  if (cli.help()) return print_command_usage("sweep");
   const std::string file = cli.optional_file("sweep");  // none: the built-in default scene
   auto out = cli.value("-o");
   if (!out) out = cli.value("--out");
   if (!out) throw InputError("", "-o", "sweep needs an output file: -o SHEET.png");
+  require_png_path(*out, cli.value("-o") ? "-o" : "--out");
   const std::vector<SweepAxis> axes = parse_axes(cli);
   int w = 256, h = 256;
   cli.size(w, h);

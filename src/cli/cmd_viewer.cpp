@@ -13,6 +13,7 @@
 
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
+#include "cli/usage.hpp"
 #include "scene/scene_input.hpp"
 #include "viewer/viewer_core.hpp"
 #include "context/glfw_window.hpp"
@@ -108,6 +109,7 @@ ViewerRun parse_run(const CliArgs& cli) {
   if (auto v = cli.value("--quit-after"))
     run.quit_after_s = double(parse_int_in(*v, 0, kMaxQuitAfterS, "--quit-after"));
   run.screenshot = cli.value("--screenshot").value_or("");
+  if (!run.screenshot.empty()) require_png_path(run.screenshot, "--screenshot");
   run.report_frames = cli.flag("--report-frames");
   if (auto v = cli.value("--probe")) {
     std::array<int, 2> p{};
@@ -123,6 +125,7 @@ ViewerRun parse_run(const CliArgs& cli) {
 int run_viewer(const Args& args) {
   const CliArgs cli(args, {"--size", "--frames", "--screenshot", "--set", "--quit-after", "--probe"},
                     {"--report-frames"});
+  if (cli.help()) return print_command_usage("phongview");
   const std::string file = cli.optional_file("phongview");
   const ViewerRun run = parse_run(cli);
   Scene scene = load_input_scene(file, cli.overrides());  // bad input: exit 2 before any window

@@ -11,27 +11,20 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/usage.hpp"
 #include "context/gl_context.hpp"
 #include "scene/input_error.hpp"
 #include "scene/quote.hpp"
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage:\n"
-    "  phongview [FILE] [--size WxH] [--frames N] [--screenshot PATH] [--set PATH=VALUE]...\n"
-    "  phongview render FILE -o OUT.png [--size WxH] [--backend auto|osmesa|egl]\n"
-    "                   [--set PATH=VALUE]... [--stats]\n"
-    "  phongview probe  FILE --pixel X,Y [--size WxH] [--set PATH=VALUE]...\n"
-    "  phongview normals FILE [--json] [--explain [--face K]]\n"
-    "  phongview bench  [--quick] [--out DIR]\n"
-    "  phongview sweep  [FILE] --vary PATH=FROM:TO[:N][:log] [--vary ...] -o SHEET.png [--size WxH]\n"
-    "FILE is a scene (.json) or a mesh (.obj .ply .stl .off); without FILE the\n"
-    "built-in default scene (the chain of polygons ABCD, CDEF, EFHG) is shown.\n";
-
 int dispatch(const std::vector<std::string>& argv) {
   if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help")) {
-    std::fputs(kUsage, stdout);
+    std::fputs(pv::usage_text(), stdout);
+    return pv::kExitOk;
+  }
+  if (!argv.empty() && argv[0] == "--version") {
+    std::fputs(pv::version_text(), stdout);
     return pv::kExitOk;
   }
   const std::vector<std::string> rest(argv.size() > 1 ? argv.begin() + 1 : argv.end(), argv.end());

@@ -54,7 +54,8 @@ Header parse_header(TextCursor& cur) {
     if (cur.at_end()) cur.fail("truncated header: no 'end_header'");
     const std::string_view k = cur.word();
     if (k == "end_header") break;
-    if (k == "comment" || k == "obj_info" || k.empty()) continue;
+    // Blender's old exporter writes "Created by Blender3D ..." without "comment": read as one.
+    if (k == "comment" || k == "obj_info" || k == "Created" || k.empty()) continue;
     if (k == "format") {
       const std::string_view f = cur.word();
       if (f == "ascii") h.format = Format::Ascii;

@@ -141,7 +141,10 @@ check("--pixel 1.5,2", ["probe", "--pixel", "1.5,2", "--size", "8x8"], "<command
 check("/dev/full", ["render", "-o", "/dev/full", "--size", "32x32"], "/dev/full", "No space left on device")
 check("output in a missing folder", ["render", "-o", P("nope/out.png"), "--size", "8x8"], P("nope/out.png"),
       "No such file or directory")
-check("output is a directory", ["render", "-o", P("d.obj"), "--size", "8x8"], P("d.obj"), "is a directory")
+os.mkdir(P("d.png"))  # a .png name: another extension is refused before the output is looked at
+check("output is a directory", ["render", "-o", P("d.png"), "--size", "8x8"], P("d.png"), "is a directory")
+check("output of another format", ["render", "-o", P("out.jpg"), "--size", "8x8"], "<command line>",
+      "-o: '%s': phongview writes PNG images only" % P("out.jpg"))
 old = write("old.png", b"the old file" * 100)
 before = sorted(os.listdir(tmp))
 check("write past RLIMIT_FSIZE", ["render", "-o", old, "--size", "256x256"], old, "File too large",
