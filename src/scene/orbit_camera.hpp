@@ -7,6 +7,14 @@
 
 namespace pv {
 
+// The part of the viewport that framing may use: the columns from x0 to x1,
+// as fractions of the viewport's width (the rest is covered by a panel), of a
+// viewport whose width / height is aspect.
+struct FrameArea {
+  double aspect = 1.0;
+  double x0 = 0.0, x1 = 1.0;
+};
+
 class OrbitCamera {
  public:
   OrbitCamera() = default;
@@ -16,9 +24,11 @@ class OrbitCamera {
   const Camera& camera() const { return cam_; }
   double distance() const;  // |eye - target|
 
-  // Turns the eye about the target: yaw about the up axis, pitch about the
-  // camera's right axis (radians). Target and distance do not change; the
-  // pitch stops short of the poles so the view never flips.
+  // Turns the eye about the pivot: yaw about the up axis, pitch about the
+  // camera's right axis (radians). The pivot is the target unless framing into
+  // an area put it elsewhere; the pivot keeps its place on screen, the distance
+  // to the target does not change, and the pitch stops short of the poles so
+  // the view never flips.
   void orbit(double yaw, double pitch);
   // Moves eye and target together by (dx, dy) pixels of a viewport
   // height_px tall, so that the point at the target's depth follows the mouse.
@@ -28,6 +38,13 @@ class OrbitCamera {
   void zoom_towards(double factor, const glm::dvec3& point);
   // Looks at the bounds' centre from the current direction, all of it in view.
   void frame(const Bounds& b);
+  // Looks at the bounds from the current direction so that their bounding
+  // sphere lies inside the area's columns and the full height, its centre in
+  // the middle of the area: the target moves sideways, off the centre, and the
+  // centre becomes the pivot that orbiting turns about.
+  void frame(const Bounds& b, const FrameArea& area);
+  // What orbit turns about (the target, or the framed centre).
+  const glm::dvec3& pivot() const { return pivot_; }
 
   // The point where the pixel ray meets the plane through the target facing
   // the camera (what the mouse points at when nothing is hit).
@@ -35,6 +52,7 @@ class OrbitCamera {
 
  private:
   Camera cam_;
+  glm::dvec3 pivot_{0.0};  // moves with pans and zooms like the target
 };
 
 }  // namespace pv

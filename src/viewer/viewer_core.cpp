@@ -43,6 +43,10 @@ ViewerCore::~ViewerCore() {
 void ViewerCore::set_scene(Scene scene) {
   renderer_->collect_analysis();  // the last upload's analysis may still read scene_
   scene_ = std::move(scene);
+  // A scene without a camera is framed into the area beside the panel once the
+  // panel's place is known (the next frame), and R returns to that framing.
+  frame_scene_camera_ = !scene_.has_camera;
+  ui_.camera_frame_request = ui_.camera_frame_request || frame_scene_camera_;
   scene_camera_ = effective_camera(scene_);
   camera_.set(scene_camera_);
   scene_.camera = camera_.camera();
@@ -90,7 +94,10 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(370, std::max(200.0f, io.DisplaySize.y - 16)), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.92f);
-  if (ImGui::Begin("phongview")) {
+  const bool panel_open = ImGui::Begin("phongview");
+  panel_rect_ = {ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x,
+                 ImGui::GetWindowSize().y};
+  if (panel_open) {
     ImGui::PushItemWidth(-150);
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) ui::material_panel(scene_, ui_);
     const bool lights_open = ImGui::CollapsingHeader("Lights");
@@ -113,6 +120,25 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
   face_panel();
 }
 
+FrameArea ViewerCore::frame_area() const {
+  const ImGuiIO& io = ImGui::GetIO();
+  const double w = io.DisplaySize.x, h = io.DisplaySize.y;
+  FrameArea area;
+  area.aspect = h > 0 ? w / h : 1.0;
+  if (!ui_.show_ui || !panel_rect_ || w <= 0) return area;
+  // The left column: framing uses the wider side beside it, with a margin, when
+  // the panel covers most of the height and leaves a useful part of the width.
+  const auto [px, py, pw, ph] = *panel_rect_;
+  (void)py;
+  if (ph < 0.5 * h) return area;
+  constexpr double kMarginPx = 8.0;
+  const double left_free = px - kMarginPx, right_free = w - (px + pw + kMarginPx);
+  if (std::max(left_free, right_free) < 0.25 * w) return area;
+  if (right_free >= left_free) area.x0 = (px + pw + kMarginPx) / w;
+  else area.x1 = left_free / w;
+  return area;
+}
+
 void ViewerCore::handle_requests() {
   if (!ui_.sweep_request.empty()) export_sweep(std::exchange(ui_.sweep_request, std::string()));
   if (!ui_.open_request.empty()) {
@@ -126,7 +152,10 @@ void ViewerCore::handle_requests() {
     ui_.geometry_changed = false;
   }
   if (std::exchange(ui_.camera_reset_request, false)) camera_.set(scene_camera_);
-  if (std::exchange(ui_.camera_frame_request, false)) camera_.frame(scene_bounds(scene_));
+  if (std::exchange(ui_.camera_frame_request, false)) {
+    camera_.frame(scene_bounds(scene_), frame_area());
+    if (std::exchange(frame_scene_camera_, false)) scene_camera_ = camera_.camera();
+  }
   if (std::exchange(ui_.save_scene_request, false)) {
     const std::filesystem::path p(ui_.scene_path);
     try {
@@ -134,8 +163,8 @@ void ViewerCore::handle_requests() {
           ui_.scene_path,
           scene_to_json(scene_, p.parent_path().empty() ? std::string(".") : p.parent_path().string()));
       ui_.save_message = "saved " + ui_.scene_path;
-    } catch (const std::exception& e) {
-      ui_.save_message = e.what();
+    } catch (const std::exception& e) {  // names the path and the system's reason
+      ui_.save_message = std::string("could not save: ") + e.what();
     }
   }
   if (std::exchange(ui_.screenshot_request, false))
@@ -171,7 +200,7 @@ void ViewerCore::capture(int fb_w, int fb_h, bool with_ui) {
     write_png(path, fb_w, fb_h, 3, capture_.data());
     ui_.save_message = "wrote " + path + (with_ui ? " (with UI)" : " (scene only)");
   } catch (const std::exception& e) {
-    ui_.save_message = e.what();
+    ui_.save_message = std::string("could not write the screenshot: ") + e.what();
   }
 }
 

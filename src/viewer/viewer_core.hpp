@@ -11,6 +11,7 @@
 
 #include "gl/framebuffer.hpp"
 #include "reference/probe.hpp"
+#include "reference/probe_point.hpp"
 #include "render/probe_pass.hpp"
 #include "render/renderer.hpp"
 #include "scene/orbit_camera.hpp"
@@ -22,6 +23,10 @@ namespace pv {
 struct ViewerProbe {
   int x = -1, y = -1;  // framebuffer pixel (from the top), -1: none
   PixelProbe result;   // the CPU explanation (same numbers as `phongview probe`)
+  // The clicked surface point O: after the camera moves, the probe follows O
+  // (projected again) rather than the pixel; none for a click on the background.
+  std::optional<SurfaceHit> anchor;
+  ProbeVisibility visibility = ProbeVisibility::Visible;
 };
 
 class ViewerCore {
@@ -54,6 +59,8 @@ class ViewerCore {
   // The face the inspector explains ({object, face}): the probe's face.
   std::optional<std::array<std::size_t, 2>> inspected_face() const;
   const std::string& title() const { return title_; }  // for the window
+  // The left panel's rectangle (x, y, w, h in window coordinates) at the last frame that showed it.
+  const std::optional<std::array<float, 4>>& panel_rect() const { return panel_rect_; }
   // The last frame read back (rgb, rows from the top), when a screenshot was taken.
   const std::vector<std::uint8_t>& last_capture() const { return capture_; }
   // Asks the frame to read itself back (with or without UI) and write a PNG to path ("" : keep in memory).
@@ -79,6 +86,7 @@ class ViewerCore {
   void capture(int fb_w, int fb_h, bool with_ui);
   void compare_with_reference(int fb_w, int fb_h);
   const SceneRaycaster& raycaster();
+  FrameArea frame_area() const;  // the viewport beside the left panel
   std::optional<glm::dvec3> surface_point(double px, double py, int fb_w, int fb_h);
 
   Scene scene_;
@@ -104,6 +112,8 @@ class ViewerCore {
   std::string capture_path_;
   std::vector<std::uint8_t> capture_;
   Camera last_camera_;
+  std::optional<std::array<float, 4>> panel_rect_;  // the left panel: x, y, w, h (window coordinates)
+  bool frame_scene_camera_ = false;                 // the next framing becomes what R resets to
   ui::ContactSheet sheet_;
 };
 

@@ -96,10 +96,30 @@ void ViewerCore::update_probe(int fb_w, int fb_h) {
   if (probe_request_) {
     const auto [x, y] = *probe_request_;
     probe_request_.reset();
-    if (x >= 0 && y >= 0 && x < fb_w && y < fb_h) probe_ = ViewerProbe{x, y, {}};
+    if (x >= 0 && y >= 0 && x < fb_w && y < fb_h) {
+      // The click: the same evaluation as `phongview probe` at that pixel; its O is kept.
+      probe_ =
+          ViewerProbe{x, y, probe_pixel(scene_, raycaster(), fb_w, fb_h, x, y, effective_terms(ui_)), {}};
+      probe_->anchor = probe_->result.hit;
+      probe_->result.rendered_rgb8 = gl::read_bound_pixel_rgb8(x, y, fb_h);
+      return;
+    }
   }
-  if (!probe_ || probe_->x >= fb_w || probe_->y >= fb_h) return;
-  // Same evaluation as `phongview probe`, at every drawn frame so it follows the sliders.
+  if (!probe_) return;
+  if (probe_->anchor) {
+    // Every later frame: O itself, where it projects now, so orbit, pan and zoom
+    // keep explaining the same point (and the sliders' changes at it).
+    PointProbe pp = probe_point(scene_, raycaster(), fb_w, fb_h, *probe_->anchor, effective_terms(ui_));
+    probe_->visibility = pp.visibility;
+    probe_->x = pp.probe.x;
+    probe_->y = pp.probe.y;
+    probe_->result = std::move(pp.probe);
+    if (probe_->visibility == ProbeVisibility::Visible)
+      probe_->result.rendered_rgb8 = gl::read_bound_pixel_rgb8(probe_->x, probe_->y, fb_h);
+    return;
+  }
+  if (probe_->x >= fb_w || probe_->y >= fb_h) return;
+  // A background click has no point to follow: its pixel is probed again.
   probe_->result = probe_pixel(scene_, raycaster(), fb_w, fb_h, probe_->x, probe_->y, effective_terms(ui_));
   probe_->result.rendered_rgb8 = gl::read_bound_pixel_rgb8(probe_->x, probe_->y, fb_h);
 }
@@ -170,7 +190,11 @@ void ViewerCore::probe_panel() {
     ImGui::TextWrapped("Click a point of the surface (without dragging) to explain its pixel.");
   } else {
     const PixelProbe& p = probe_->result;
-    ImGui::Text("pixel (%d, %d)", p.x, p.y);
+    if (probe_->visibility == ProbeVisibility::Visible) ImGui::Text("pixel (%d, %d)", p.x, p.y);
+    else if (probe_->visibility == ProbeVisibility::Hidden)
+      ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1),
+                         "O is hidden: another face is in front of it (pixel (%d, %d))", p.x, p.y);
+    else ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "O is off screen");
     if (!p.hit) {
       ImGui::Text("background: %s", v3(p.total).c_str());
     } else {
