@@ -43,7 +43,9 @@ void NormalsOverlay::draw(Renderer& r, const Scene& scene, const Camera& camera)
   const glm::dvec3 origin = r.origin();
   const glm::dvec3 cam_right = glm::normalize(glm::cross(camera.target - camera.eye, camera.up));
   const glm::dvec3 cam_up = glm::normalize(camera.up);
-  for (const auto& m : r.meshes()) {
+  for (std::size_t i = 0; i < r.meshes().size(); ++i) {
+    const auto& m = r.meshes()[i];
+    const PolygonMesh* poly = i < scene.objects.size() ? &scene.objects[i].mesh : nullptr;
     for (std::size_t f = 0; f < m.face_count(); ++f) {
       const glm::dvec3 c = m.face_centroids()[f];
       const FaceNormal& fn = m.face_normals()[f];
@@ -60,6 +62,15 @@ void NormalsOverlay::draw(Renderer& r, const Scene& scene, const Camera& camera)
                                                                           : glm::vec3(0.95f, 0.2f, 0.2f);
       lines.push_back({glm::vec3(c - origin), colour});
       lines.push_back({glm::vec3(c + fn.normal * len - origin), colour});
+      if (!scene.render.normals_at_vertices || !poly || f >= poly->face_count()) continue;
+      // The lecture's step 3: the polygon's one normal at each of its vertices
+      // (what the flat vertex buffer gives every vertex); cyan front, orange back.
+      const glm::vec3 at_vertex = colour.g > 0.5f ? kVertexNormalFront : kVertexNormalBack;
+      for (const std::uint32_t v : poly->face(f)) {
+        const glm::dvec3 p = poly->positions[v];
+        lines.push_back({glm::vec3(p - origin), at_vertex});
+        lines.push_back({glm::vec3(p + fn.normal * len - origin), at_vertex});
+      }
     }
   }
   analyse(scene);

@@ -12,6 +12,9 @@ namespace pv {
 
 class Renderer;
 
+inline const glm::vec3 kVertexNormalFront(0.2f, 0.8f, 1.0f);  // a face's normal drawn at its vertices
+inline const glm::vec3 kVertexNormalBack(1.0f, 0.6f, 0.1f);
+
 class NormalsOverlay {
  public:
   // Draws into the bound framebuffer with the renderer's last view-projection.

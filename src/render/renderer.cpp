@@ -198,6 +198,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
       meshes_[i].ensure_face_data(scene.objects[i].mesh);
     normals_overlay_.draw(*this, scene, camera);
   }
+  if (scene.render.show_edges && !scene.objects.empty()) edges_overlay_.draw(*this, scene, camera);
   glBindVertexArray(0);
   glUseProgram(0);
   PV_GL_CHECK("Renderer::draw");

@@ -16,6 +16,7 @@
 #include "gl/program_cache.hpp"
 #include "render/coincident_pass.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/edges_overlay.hpp"
 #include "render/normals_overlay.hpp"
 #include "scene/depth_precision.hpp"
 #include "scene/effects.hpp"
@@ -24,7 +25,6 @@
 namespace pv {
 
 // What the lit pass shows: the image, or one quantity of the formula.
-enum class ViewMode { Lit = 0, CosNL = 1, CosVR = 2, SpecularFactor = 3, Saturation = 4 };
 
 struct FrameOptions {
   PhongTerms terms{};  // the UI's term switches
@@ -114,6 +114,7 @@ class Renderer {
   glm::mat4 view_projection_{1.0f};
   RenderStats stats_;
   NormalsOverlay normals_overlay_;
+  EdgesOverlay edges_overlay_;
   CoincidentPass coincident_pass_;
   bool clip_control_ = false;
   DepthMapping wanted_mapping_ = DepthMapping::Reversed, mapping_ = DepthMapping::Classic;

@@ -17,6 +17,7 @@ ViewComparison compare_view_with_reference(Renderer& renderer, const Scene& scen
   view.camera = camera;
   view.has_camera = true;
   view.render.show_normals = false;  // the lit pass only
+  view.render.show_edges = false;
   FrameOptions opt = options;
   opt.view = ViewMode::Lit;
   std::vector<std::uint8_t> rendered;

@@ -21,6 +21,7 @@ class OrbitCamera {
   explicit OrbitCamera(const Camera& cam) { set(cam); }
 
   void set(const Camera& cam);  // eye, target, up and lens from a scene camera
+  void set_fov(double fov_y_deg) { cam_.fov_y_deg = fov_y_deg; }  // in (0, 180)
   const Camera& camera() const { return cam_; }
   double distance() const;  // |eye - target|
 

@@ -29,14 +29,25 @@ struct SceneObject {
 
 enum class ShadingFrequency { Fragment, Vertex, Face };  // Phong, Gouraud, flat
 
+// What the image shows: the lit image, a false-colour view of one light's
+// cos(N,L), cos(V,R) (Blinn: cos(N,H)) or cos^a, or the lit image with I > 1 marked.
+enum class ViewMode { Lit = 0, CosNL = 1, CosVR = 2, SpecularFactor = 3, Saturation = 4 };
+
 struct RenderSettings {
   bool two_sided = false;
   bool show_normals = false;
-  double normals_length = 0.1;  // fraction of the scene's bounding radius
+  double normals_length = 0.1;       // fraction of the scene's bounding radius
+  bool normals_at_vertices = false;  // the face's normal also at each of its vertices (the overlay's option)
+  bool show_edges = false;           // polygon edges overlay
+  bool edges_diagonals = false;      // with it, the triangulation's diagonals
   ShadingFrequency shading = ShadingFrequency::Fragment;
   int msaa_samples = 0;  // 0 or 1: none
   SpecularModel specular_model = SpecularModel::Phong;
-  bool shadows = false;  // read and saved; not simulated yet
+  bool shadows = false;           // read and saved; not simulated yet
+  ViewMode view = ViewMode::Lit;  // render.view
+  int view_light = 0;             // render.view_light: the light a false-colour view shows
+  bool term_ambient = true, term_diffuse = true,
+       term_specular = true;  // render.terms: the I_a, I_d, I_s switches
 };
 
 struct Scene {

@@ -101,6 +101,12 @@ RenderSettings read_render(const ErrorSite& site, const json& j) {
     read_opt(site, *n, "render.normals", "show", r.show_normals, read_bool);
     if (const json* len = member(*n, "length"))
       r.normals_length = read_min(site, *len, "render.normals.length", 0, false);
+    read_opt(site, *n, "render.normals", "at_vertices", r.normals_at_vertices, read_bool);
+  }
+  if (const json* e = member(j, "edges")) {
+    check_object(site, *e, "render.edges", schema_edges());
+    read_opt(site, *e, "render.edges", "show", r.show_edges, read_bool);
+    read_opt(site, *e, "render.edges", "diagonals", r.edges_diagonals, read_bool);
   }
   return r;
 }

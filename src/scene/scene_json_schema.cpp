@@ -70,12 +70,17 @@ const SchemaNode& schema_object() {
   return n;
 }
 const SchemaNode& schema_normals() {
-  static const SchemaNode n = object_of({{"show", &kLeaf}, {"length", &kLeaf}});
+  static const SchemaNode n = object_of({{"show", &kLeaf}, {"length", &kLeaf}, {"at_vertices", &kLeaf}});
+  return n;
+}
+const SchemaNode& schema_edges() {
+  static const SchemaNode n = object_of({{"show", &kLeaf}, {"diagonals", &kLeaf}});
   return n;
 }
 const SchemaNode& schema_render() {
   static const SchemaNode n = object_of({{"two_sided", &kLeaf},
                                          {"normals", &schema_normals()},
+                                         {"edges", &schema_edges()},
                                          {"shading", &kLeaf},
                                          {"msaa", &kLeaf},
                                          {"specular_model", &kLeaf},

@@ -99,12 +99,15 @@ std::string scene_to_json(const Scene& scene, const std::string& save_dir) {
   j["objects"] = ojson::array();
   for (const auto& o : scene.objects) j["objects"].push_back(object_json(o, save_dir));
   const RenderSettings& r = scene.render;
-  j["render"] = {{"two_sided", r.two_sided},
-                 {"normals", {{"show", r.show_normals}, {"length", r.normals_length}}},
-                 {"shading", shading_name(r.shading)},
-                 {"msaa", r.msaa_samples},
-                 {"specular_model", r.specular_model == SpecularModel::Blinn ? "blinn" : "phong"},
-                 {"shadows", r.shadows}};
+  j["render"] = {
+      {"two_sided", r.two_sided},
+      {"normals",
+       {{"show", r.show_normals}, {"length", r.normals_length}, {"at_vertices", r.normals_at_vertices}}},
+      {"edges", {{"show", r.show_edges}, {"diagonals", r.edges_diagonals}}},
+      {"shading", shading_name(r.shading)},
+      {"msaa", r.msaa_samples},
+      {"specular_model", r.specular_model == SpecularModel::Blinn ? "blinn" : "phong"},
+      {"shadows", r.shadows}};
   return j.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
 }
 

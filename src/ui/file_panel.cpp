@@ -7,6 +7,10 @@
 namespace pv::ui {
 
 static void open_section(UiState& ui) {
+  if (ui.open_focus_request) {  // Ctrl+O: the keyboard goes to the path field
+    ImGui::SetKeyboardFocusHere();
+    ui.open_focus_request = false;
+  }
   const bool enter = ImGui::InputText("path##open", &ui.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
   if (enter && !ui.open_path.empty()) ui.open_request = ui.open_path;  // Enter opens, like the button
   ImGui::SameLine();

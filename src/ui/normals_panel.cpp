@@ -29,6 +29,15 @@ void normals_panel(Scene& scene, UiState& ui) {
     scene.render.normals_length = double(len);
     changed = true;
   }
+  changed |=
+      ImGui::Checkbox("also at every vertex (the lecture's step 3)", &scene.render.normals_at_vertices);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Each polygon's one normal drawn at each of its vertices: cyan front, orange back.");
+  changed |= ImGui::Checkbox("show polygon edges", &scene.render.show_edges);
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("and diagonals", &scene.render.edges_diagonals);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The triangulation's diagonals (light blue), drawn for the GPU only.");
   ImGui::TextDisabled("green: front to the camera, red: back;");
   ImGui::TextDisabled("yellow tick: degenerate; magenta: inconsistent winding");
   if (ImGui::Button("re-orient consistently")) reorient_all(scene, ui);

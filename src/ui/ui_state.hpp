@@ -20,6 +20,8 @@ struct UiState {
   int object = 0;      // selected in the material panel
 
   bool show_ui = true;
+  bool show_help = false;               // the help overlay (? or F1)
+  bool open_focus_request = false;      // Ctrl+O: open the File panel, keyboard in its path field
   bool scene_changed = false;           // a parameter changed this frame: redraw
   bool geometry_changed = false;        // meshes changed (re-orient, open): upload again
   std::string normals_message;          // what the last re-orientation did

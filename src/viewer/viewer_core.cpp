@@ -16,6 +16,8 @@
 #include "scene/input_error.hpp"
 #include "scene/output_file.hpp"
 #include "scene/scene_json.hpp"
+#include "ui/help_overlay.hpp"
+#include "ui/legend.hpp"
 #include "ui/panels.hpp"
 
 namespace pv {
@@ -110,14 +112,18 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
       const ui::StatsView sv{&renderer_->stats(), backend_, renderer_->gl_description(), fb_w, fb_h};
       ui::stats_panel(sv, ui_);
     }
+    if (ui_.open_focus_request) ImGui::SetNextItemOpen(true);
     if (ImGui::CollapsingHeader("File")) ui::file_panel(ui_);
     ImGui::PopItemWidth();
     ImGui::TextDisabled(
-        "LMB orbit, MMB/Shift+LMB pan, wheel zoom, click probes, F frame, R reset, H hide UI");
+        "LMB orbit, MMB/Shift+LMB pan, wheel zoom, click probes, F frame, R reset, H hide UI, ? help");
   }
   ImGui::End();
   probe_panel();
   face_panel();
+  ui::legend(ui_, scene_.render.specular_model == SpecularModel::Blinn,
+             std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1)));
+  ui::help_overlay(ui_.show_help);
 }
 
 FrameArea ViewerCore::frame_area() const {

@@ -1,6 +1,7 @@
 // Mouse and keys for the viewer's camera, read from ImGui's io so the UI never
 // fights the camera: LMB orbits, MMB or Shift+LMB pans, the wheel zooms towards
-// the cursor, a click without motion probes, F frames, R resets, H hides the UI.
+// the cursor, a click without motion probes, F frames, R resets, H hides the UI,
+// ? or F1 shows the help; Ctrl+S saves, Ctrl+O goes to the open field.
 #include <algorithm>
 #include <cmath>
 
@@ -18,6 +19,7 @@ constexpr double kZoomPerWheelStep = 0.85;  // distance factor per wheel notch
 // Letter keys: GLFW's key codes for letters are their upper-case ASCII codes,
 // which is what ImGui 1.86's io.KeysDown[] is indexed by with the GLFW backend.
 bool key_pressed(char upper) { return ImGui::IsKeyPressed(static_cast<int>(upper), false); }
+constexpr int kKeyF1 = 290;  // GLFW_KEY_F1, the index of io.KeysDown[] with the GLFW backend
 
 }  // namespace
 
@@ -68,6 +70,18 @@ void ViewerCore::handle_keys() {
   // the frame where the field takes focus (WantCaptureKeyboard lags a frame).
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard || io.WantTextInput || ImGui::IsAnyItemActive()) return;
+  bool help = ImGui::IsKeyPressed(kKeyF1, false);
+  for (const ImWchar c : io.InputQueueCharacters) help = help || c == '?';
+  if (help) {
+    ui_.show_help = !ui_.show_help;
+    ui_.scene_changed = true;
+  }
+  if (io.KeyCtrl) {  // chords; the single letters below mean nothing with Ctrl held
+    if (key_pressed('S')) ui_.save_scene_request = true;
+    if (key_pressed('O')) ui_.open_focus_request = ui_.show_ui = true;
+    if (ui_.save_scene_request || ui_.open_focus_request) ui_.scene_changed = true;
+    return;
+  }
   if (key_pressed('F')) ui_.camera_frame_request = true;
   if (key_pressed('R')) ui_.camera_reset_request = true;
   if (key_pressed('S') && !ui_.sweep_hover.empty()) ui_.sweep_request = ui_.sweep_hover;
