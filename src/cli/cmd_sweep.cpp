@@ -50,7 +50,7 @@ int run_sweep(const Args& args) {
   OffscreenSession session(backend, w, h);
   std::string backend_name;
   const ui::ContactSheet sheet = ui::render_contact_sheet(base, axes, w, h, [&](const Scene& s, bool upload) {
-    OffscreenImage img = session.render(s, {}, upload);
+    OffscreenImage img = session.render(s, scene_frame_options(s), upload);
     backend_name = img.backend;
     return std::move(img.rgb8);
   });

@@ -92,12 +92,23 @@ OffscreenImage OffscreenSession::render_bands(const Scene& scene, int band_rows,
 
 int band_rows_for(int width) { return int(std::max(1ll, kBandedImagePixels / std::max(1, width))); }
 
+FrameOptions scene_frame_options(const Scene& scene) {
+  FrameOptions opt;
+  opt.view = scene.render.view;
+  opt.view_light = scene.render.view_light;
+  opt.terms.ambient = scene.render.term_ambient;
+  opt.terms.diffuse = scene.render.term_diffuse;
+  opt.terms.specular = scene.render.term_specular;
+  return opt;
+}
+
 OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const std::string& path,
                           double& encode_ms, int band_rows) {
   using clock = std::chrono::steady_clock;
   const int w = session.width(), h = session.height();
+  const FrameOptions opt = scene_frame_options(scene);
   if (band_rows <= 0 && static_cast<long long>(w) * h <= kBandedImagePixels) {
-    OffscreenImage img = session.render(scene);
+    OffscreenImage img = session.render(scene, opt);
     const auto t0 = clock::now();
     write_png(path, img.width, img.height, 3, img.rgb8.data());
     encode_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
@@ -106,11 +117,13 @@ OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const s
   PngStreamWriter png(path, w, h, 3);  // a temporary file until finish()
   encode_ms = 0;
   OffscreenImage img = session.render_bands(
-      scene, band_rows > 0 ? band_rows : band_rows_for(w), [&](const std::uint8_t* band, int, int rows) {
+      scene, band_rows > 0 ? band_rows : band_rows_for(w),
+      [&](const std::uint8_t* band, int, int rows) {
         const auto t0 = clock::now();
         png.write_rows(band, rows);
         encode_ms += std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-      });
+      },
+      opt);
   const auto t0 = clock::now();
   png.finish();
   encode_ms += std::chrono::duration<double, std::milli>(clock::now() - t0).count();

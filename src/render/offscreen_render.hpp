@@ -60,7 +60,11 @@ inline constexpr long long kBandedImagePixels = 4ll << 20;
 // Rows per band for a width-pixel-wide image: about 4 MPixel per band.
 int band_rows_for(int width);
 
-// Renders scene and writes it as a PNG at path (scene/output_file.hpp: the old
+// The frame options a scene file asks for (docs/contract.md, Scene files): its
+// view, the light that view shows, and its I_a, I_d, I_s switches.
+FrameOptions scene_frame_options(const Scene& scene);
+
+// Renders scene (with scene_frame_options) and writes it as a PNG at path (scene/output_file.hpp: the old
 // file survives any failure); in bands of band_rows rows when band_rows > 0,
 // else when the image exceeds kBandedImagePixels. encode_ms: PNG time.
 OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const std::string& path,

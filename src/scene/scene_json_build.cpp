@@ -88,6 +88,24 @@ int read_msaa(const ErrorSite& site, const json& j, const std::string& path) {
   site.fail(path, "must be one of 0, 1, 2, 4, 8 (samples per pixel), got " + format_number(v));
 }
 
+ViewMode read_view(const ErrorSite& site, const json& j, const std::string& path) {
+  const std::string s = read_string(site, j, path);
+  const std::vector<std::string> names{"lit", "cos_nl", "cos_vr", "specular_factor", "saturation"};
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (s == names[i]) return ViewMode(int(i));
+  const std::string near = closest_name(s, names);
+  site.fail(path, "expected " + quoted_list(names) + ", got \"" + printable(s) + "\"" +
+                      (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+}
+
+int read_view_light(const ErrorSite& site, const json& j, const std::string& path) {
+  const double v = read_number(site, j, path);
+  if (!(v >= 0 && v < double(kMaxLights)) || v != double(int(v)))
+    site.fail(path, "must be a light's index, a whole number in [0, " + std::to_string(kMaxLights - 1) +
+                        "], got " + format_number(v));
+  return int(v);
+}
+
 RenderSettings read_render(const ErrorSite& site, const json& j) {
   check_object(site, j, "render", schema_render());
   RenderSettings r;
@@ -102,6 +120,14 @@ RenderSettings read_render(const ErrorSite& site, const json& j) {
     if (const json* len = member(*n, "length"))
       r.normals_length = read_min(site, *len, "render.normals.length", 0, false);
     read_opt(site, *n, "render.normals", "at_vertices", r.normals_at_vertices, read_bool);
+  }
+  read_opt(site, j, "render", "view", r.view, read_view);
+  read_opt(site, j, "render", "view_light", r.view_light, read_view_light);
+  if (const json* t = member(j, "terms")) {
+    check_object(site, *t, "render.terms", schema_terms());
+    read_opt(site, *t, "render.terms", "ambient", r.term_ambient, read_bool);
+    read_opt(site, *t, "render.terms", "diffuse", r.term_diffuse, read_bool);
+    read_opt(site, *t, "render.terms", "specular", r.term_specular, read_bool);
   }
   if (const json* e = member(j, "edges")) {
     check_object(site, *e, "render.edges", schema_edges());
@@ -140,6 +166,10 @@ Scene build_scene(const ErrorSite& site, const json& root, const std::string& ba
   if (const json* o = member(root, "objects")) s.objects = read_objects(site, *o, base_dir);
   if (const json* l = member(root, "lights")) s.lights = read_lights(site, *l);
   else s.lights.push_back(default_light(s));
+  if (s.render.view_light > 0 && std::size_t(s.render.view_light) >= s.lights.size())
+    site.fail("render.view_light", "light " + std::to_string(s.render.view_light) +
+                                       " does not exist: the scene has " + std::to_string(s.lights.size()) +
+                                       " light" + (s.lights.size() == 1 ? "" : "s"));
   return s;
 }
 

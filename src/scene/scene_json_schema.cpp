@@ -77,6 +77,10 @@ const SchemaNode& schema_edges() {
   static const SchemaNode n = object_of({{"show", &kLeaf}, {"diagonals", &kLeaf}});
   return n;
 }
+const SchemaNode& schema_terms() {
+  static const SchemaNode n = object_of({{"ambient", &kLeaf}, {"diffuse", &kLeaf}, {"specular", &kLeaf}});
+  return n;
+}
 const SchemaNode& schema_render() {
   static const SchemaNode n = object_of({{"two_sided", &kLeaf},
                                          {"normals", &schema_normals()},
@@ -84,7 +88,10 @@ const SchemaNode& schema_render() {
                                          {"shading", &kLeaf},
                                          {"msaa", &kLeaf},
                                          {"specular_model", &kLeaf},
-                                         {"shadows", &kLeaf}});
+                                         {"shadows", &kLeaf},
+                                         {"view", &kLeaf},
+                                         {"view_light", &kLeaf},
+                                         {"terms", &schema_terms()}});
   return n;
 }
 const SchemaNode& schema_root() {

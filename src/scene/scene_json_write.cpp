@@ -1,4 +1,5 @@
 // Scene -> JSON (version 2) text that the loader reads back to the same scene.
+#include <algorithm>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -71,6 +72,11 @@ ojson object_json(const SceneObject& o, const std::string& save_dir) {
   return j;
 }
 
+const char* view_name(ViewMode v) {
+  static const char* const kNames[] = {"lit", "cos_nl", "cos_vr", "specular_factor", "saturation"};
+  return kNames[std::clamp(int(v), 0, 4)];
+}
+
 const char* shading_name(ShadingFrequency s) {
   switch (s) {
     case ShadingFrequency::Vertex:
@@ -107,7 +113,10 @@ std::string scene_to_json(const Scene& scene, const std::string& save_dir) {
       {"shading", shading_name(r.shading)},
       {"msaa", r.msaa_samples},
       {"specular_model", r.specular_model == SpecularModel::Blinn ? "blinn" : "phong"},
-      {"shadows", r.shadows}};
+      {"shadows", r.shadows},
+      {"view", view_name(r.view)},
+      {"view_light", r.view_light},
+      {"terms", {{"ambient", r.term_ambient}, {"diffuse", r.term_diffuse}, {"specular", r.term_specular}}}};
   return j.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
 }
 

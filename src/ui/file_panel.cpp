@@ -2,6 +2,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "ui/file_browser.hpp"
 #include "ui/panels.hpp"
 
 namespace pv::ui {
@@ -21,6 +22,10 @@ static void open_section(UiState& ui) {
     ImGui::EndCombo();
   }
   ImGui::TextDisabled("or drop a .json / .obj / .ply / .stl / .off onto the window");
+  if (ImGui::TreeNodeEx("browse", ImGuiTreeNodeFlags_DefaultOpen)) {
+    file_browser(ui);
+    ImGui::TreePop();
+  }
   if (!ui.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
     ImGui::TextWrapped("%s", ui.error.c_str());

@@ -12,6 +12,7 @@ constexpr InputHelp kHelp[] = {
     {"Middle drag, or Shift + left drag", "pan"},
     {"Wheel", "zoom towards the point under the cursor"},
     {"Left click (no drag)", "probe point O under the cursor; the probe then follows O"},
+    {"Left drag on a light's marker", "move that point or spot light in the plane facing the camera"},
     {"F", "frame the scene beside the left panel"},
     {"R", "reset to the scene's camera"},
     {"H", "hide / show the UI"},

@@ -72,12 +72,34 @@ static bool model_selector(Scene& scene) {
   return changed;
 }
 
+// Background, multisampling and the field of view (saved with the scene).
+static bool display_settings(Scene& scene) {
+  bool changed = colour_with_grey("background", scene.background);
+  static const char* kMsaa[] = {"off", "2x", "4x", "8x"};
+  static const int kSamples[] = {0, 2, 4, 8};
+  int m = 0;
+  for (int i = 0; i < 4; ++i)
+    if (scene.render.msaa_samples == kSamples[i]) m = i;
+  if (ImGui::Combo("MSAA", &m, kMsaa, IM_ARRAYSIZE(kMsaa))) {
+    scene.render.msaa_samples = kSamples[m];
+    changed = true;
+  }
+  float fov = float(scene.camera.fov_y_deg);
+  if (ImGui::SliderFloat("field of view (deg)", &fov, 5.0f, 120.0f, "%.1f")) {
+    scene.camera.fov_y_deg = double(fov);
+    changed = true;
+  }
+  return changed;
+}
+
 void terms_panel(Scene& scene, UiState& ui) {
   bool changed = term_switches(ui);
   changed |= model_selector(scene);
   changed |= view_selector(scene, ui);
   ImGui::Separator();
   changed |= shading_selector(scene);
+  ImGui::Separator();
+  changed |= display_settings(scene);
   if (changed) ui.scene_changed = true;
 }
 

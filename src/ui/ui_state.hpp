@@ -33,6 +33,7 @@ struct UiState {
   std::string sweep_path = "phongview_sweep.png";
 
   std::string open_path;            // the path field of the open panel
+  std::string browse_folder;        // the file browser's folder ("" : the working directory)
   std::vector<std::string> recent;  // most recent first
   std::string open_request;         // set by the panel; the viewer loads it
   std::string error;                // shown in the UI; the current scene stays

@@ -58,7 +58,12 @@ void ViewerCore::set_scene(Scene scene) {
   probe_.reset();
   ui_.reference_report.clear();  // it described the previous scene
   ui_.object = 0;
-  ui_.view_light = 0;
+  // The scene file's view and term switches (render.view, .view_light, .terms).
+  ui_.view = scene_.render.view;
+  ui_.view_light = scene_.render.view_light;
+  ui_.terms.ambient = scene_.render.term_ambient;
+  ui_.terms.diffuse = scene_.render.term_diffuse;
+  ui_.terms.specular = scene_.render.term_specular;
   title_ = "phongview - " +
            (scene_.file.empty() ? std::string("default scene (chain ABCD, CDEF, EFHG)") : scene_.file);
   redraw_ = true;
@@ -146,6 +151,8 @@ FrameArea ViewerCore::frame_area() const {
 }
 
 void ViewerCore::handle_requests() {
+  // The panel's field of view (on scene_.camera, which follows the orbit camera).
+  if (scene_.camera.fov_y_deg != camera_.camera().fov_y_deg) camera_.set_fov(scene_.camera.fov_y_deg);
   if (!ui_.sweep_request.empty()) export_sweep(std::exchange(ui_.sweep_request, std::string()));
   if (!ui_.open_request.empty()) {
     const std::string path = std::exchange(ui_.open_request, std::string());
@@ -163,6 +170,12 @@ void ViewerCore::handle_requests() {
     if (std::exchange(frame_scene_camera_, false)) scene_camera_ = camera_.camera();
   }
   if (std::exchange(ui_.save_scene_request, false)) {
+    // What the view shows is saved with the scene; solo and ungated are teaching states, not kept.
+    scene_.render.view = ui_.view;
+    scene_.render.view_light = std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1));
+    scene_.render.term_ambient = ui_.terms.ambient;
+    scene_.render.term_diffuse = ui_.terms.diffuse;
+    scene_.render.term_specular = ui_.terms.specular;
     const std::filesystem::path p(ui_.scene_path);
     try {
       write_file_atomically(

@@ -72,6 +72,8 @@ class ViewerCore {
   void handle_mouse_buttons(float scale_x, float scale_y);
   void handle_wheel(int fb_w, int fb_h, float scale_x, float scale_y);
   void handle_keys();
+  int light_under(double px, double py, int fb_w, int fb_h) const;  // viewer_input.cpp
+  void drag_light(double px, double py, int fb_w, int fb_h);
   void draw_panels(int fb_w, int fb_h);
   void handle_requests();
   void update_probe(int fb_w, int fb_h);
@@ -107,6 +109,8 @@ class ViewerCore {
   static constexpr int kSettleFrames = 3;  // frames drawn after any input (see handle_input)
   int settle_frames_ = 0;
   bool dragging_ = false, drag_moved_ = false, drag_pan_ = false;
+  int light_drag_ = -1;          // the point or spot light whose marker is being dragged, -1: none
+  glm::dvec3 light_plane_{0.0};  // a point of the plane facing the camera that the light moves in
   float press_x_ = 0, press_y_ = 0;
   int capture_mode_ = 0;  // 0 none, 1 scene only, 2 with UI
   std::string capture_path_;

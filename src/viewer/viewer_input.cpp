@@ -7,6 +7,8 @@
 
 #include <imgui.h>
 
+#include <glm/geometric.hpp>
+
 #include "viewer/viewer_core.hpp"
 
 namespace pv {
@@ -15,6 +17,7 @@ namespace {
 constexpr float kClickSlopPx = 3.0f;        // a press that moves less than this is a click
 constexpr double kOrbitRadPerPx = 0.008;    // orbit speed
 constexpr double kZoomPerWheelStep = 0.85;  // distance factor per wheel notch
+constexpr double kLightPickPx = 12.0;       // a press this close to a light's marker drags the light
 
 // Letter keys: GLFW's key codes for letters are their upper-case ASCII codes,
 // which is what ImGui 1.86's io.KeysDown[] is indexed by with the GLFW backend.
@@ -29,24 +32,65 @@ std::optional<glm::dvec3> ViewerCore::surface_point(double px, double py, int fb
   return std::nullopt;
 }
 
+// The point or spot light whose marker is nearest to framebuffer position (px, py),
+// within kLightPickPx; -1 when none. Directional lights have no position to drag.
+int ViewerCore::light_under(double px, double py, int fb_w, int fb_h) const {
+  const Camera& c = camera_.camera();
+  const glm::dmat4 m = projection_matrix(c, double(fb_w) / fb_h) * view_matrix(c, glm::dvec3(0.0));
+  int best = -1;
+  double best_d = kLightPickPx;
+  for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+    if (scene_.lights[i].type == LightType::Directional) continue;
+    const glm::dvec4 clip = m * glm::dvec4(scene_.lights[i].position, 1.0);
+    if (clip.w <= 0.0) continue;
+    const double x = (clip.x / clip.w + 1.0) * 0.5 * fb_w, y = (1.0 - clip.y / clip.w) * 0.5 * fb_h;
+    const double d = std::hypot(x - px, y - py);
+    if (d <= best_d) best = int(i), best_d = d;
+  }
+  return best;
+}
+
+// Moves the dragged light to where the pixel ray meets the plane through its
+// position at the press, facing the camera: the marker stays under the cursor.
+void ViewerCore::drag_light(double px, double py, int fb_w, int fb_h) {
+  const Camera& c = camera_.camera();
+  const glm::dvec3 n = glm::normalize(c.target - c.eye);
+  const Ray ray = pixel_ray(c, fb_w, fb_h, px, py);
+  const double denom = glm::dot(ray.direction, n);
+  if (std::abs(denom) < 1e-12) return;
+  const double t = glm::dot(light_plane_ - ray.origin, n) / denom;
+  if (!(t > 0.0) || !std::isfinite(t)) return;
+  scene_.lights[std::size_t(light_drag_)].position = ray.origin + ray.direction * t;
+  ui_.scene_changed = true;
+}
+
 void ViewerCore::handle_mouse_buttons(float scale_x, float scale_y) {
   const ImGuiIO& io = ImGui::GetIO();
+  const int fb_w = int(std::lround(io.DisplaySize.x * scale_x)),
+            fb_h = int(std::lround(io.DisplaySize.y * scale_y));
   if (!io.WantCaptureMouse && (io.MouseClicked[0] || io.MouseClicked[2])) {
     dragging_ = true;
     drag_moved_ = false;
     drag_pan_ = io.MouseClicked[2] || io.KeyShift;
     press_x_ = io.MousePos.x;
     press_y_ = io.MousePos.y;
+    light_drag_ = io.MouseClicked[0] && !drag_pan_ && fb_w > 0 && fb_h > 0
+                      ? light_under(press_x_ * scale_x, press_y_ * scale_y, fb_w, fb_h)
+                      : -1;
+    if (light_drag_ >= 0) light_plane_ = scene_.lights[std::size_t(light_drag_)].position;
   }
   if (!dragging_) return;
   const bool down = io.MouseDown[0] || io.MouseDown[2];
   const float dx = io.MouseDelta.x, dy = io.MouseDelta.y;
   if (std::hypot(io.MousePos.x - press_x_, io.MousePos.y - press_y_) > kClickSlopPx) drag_moved_ = true;
   if (down && drag_moved_ && (dx != 0.0f || dy != 0.0f)) {
-    if (drag_pan_) camera_.pan(dx, dy, io.DisplaySize.y);  // window coordinates on both sides
+    if (light_drag_ >= 0 && std::size_t(light_drag_) < scene_.lights.size())
+      drag_light(io.MousePos.x * scale_x, io.MousePos.y * scale_y, fb_w, fb_h);
+    else if (drag_pan_) camera_.pan(dx, dy, io.DisplaySize.y);  // window coordinates on both sides
     else camera_.orbit(-dx * kOrbitRadPerPx, dy * kOrbitRadPerPx);
   }
   if (!down) {
+    light_drag_ = -1;
     if (!drag_moved_ && io.MouseReleased[0]) {
       // A click: probe the framebuffer pixel under the press (high-DPI: scaled).
       probe_at(int(std::floor(press_x_ * scale_x)), int(std::floor(press_y_ * scale_y)));
