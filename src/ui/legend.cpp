@@ -37,12 +37,11 @@ ImU32 im(const glm::vec3& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r,
 const char* title(ViewMode view, bool blinn) {
   switch (view) {
     case ViewMode::CosNL:
-      return "cos(N,L): -1 (light behind) .. 0 (grazing) .. 1 (head-on)";
+      return "cos(N,L)";
     case ViewMode::CosVR:
       return blinn ? "cos(N,H), clamped at 0" : "cos(V,R), clamped at 0";
     case ViewMode::SpecularFactor:
-      return blinn ? "cos^a(N,H) where lit (the specular factor)"
-                   : "cos^a(V,R) where lit (the specular factor)";
+      return blinn ? "cos^a(N,H) where lit" : "cos^a(V,R) where lit";
     default:
       return "";
   }
@@ -85,12 +84,11 @@ void swatch(const glm::vec3& c, const char* text) {
 
 }  // namespace
 
-void legend(const UiState& ui, bool blinn, int light) {
+void legend(const UiState& ui, bool blinn, int light, float x) {
   if (ui.view == ViewMode::Lit) return;
   const ImGuiIO& io = ImGui::GetIO();
-  // Bottom centre of the window, clear of the left panel's column.
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f + 190.0f, io.DisplaySize.y - 8.0f), ImGuiCond_Always,
-                          ImVec2(0.5f, 1.0f));
+  // Bottom left, beside the left panel: the face inspector takes the bottom right.
+  ImGui::SetNextWindowPos(ImVec2(x, io.DisplaySize.y - 8.0f), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
   ImGui::SetNextWindowBgAlpha(0.85f);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                  ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
@@ -98,11 +96,12 @@ void legend(const UiState& ui, bool blinn, int light) {
   if (ImGui::Begin("Legend", nullptr, flags)) {
     if (ui.view == ViewMode::Saturation) {
       ImGui::TextUnformatted("saturation view");
-      swatch(glm::vec3(1.0f, 0.0f, 1.0f), "I > 1 in some channel: clamped at output");
-      ImGui::TextDisabled("every other pixel: the lit image");
+      swatch(glm::vec3(1.0f, 0.0f, 1.0f), "I > 1 in some channel (clamped)");
+      ImGui::TextDisabled("other pixels: the lit image");
     } else {
       ImGui::Text("%s, light %d", title(ui.view, blinn), light);
       bar(legend_range(ui.view));
+      if (ui.view == ViewMode::CosNL) ImGui::TextDisabled("< 0: the light is behind the face");
     }
   }
   ImGui::End();

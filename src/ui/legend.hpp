@@ -20,9 +20,10 @@ struct LegendRange {
 };
 LegendRange legend_range(ViewMode view);
 
-// Draws the legend window for ui.view (nothing in the lit view); blinn names
-// cos(N,H) instead of cos(V,R). Records the bar's rectangle under
+// Draws the legend window for ui.view (nothing in the lit view) at the bottom of
+// the window, its left edge at x (window coordinates: beside the left panel);
+// blinn names cos(N,H) instead of cos(V,R). Records the bar's rectangle under
 // note_item("legend bar") for tests.
-void legend(const UiState& ui, bool blinn, int light);
+void legend(const UiState& ui, bool blinn, int light, float x);
 
 }  // namespace pv::ui

@@ -127,7 +127,8 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
   probe_panel();
   face_panel();
   ui::legend(ui_, scene_.render.specular_model == SpecularModel::Blinn,
-             std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1)));
+             std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1)),
+             ui_.show_ui && panel_rect_ ? (*panel_rect_)[0] + (*panel_rect_)[2] + 8.0f : 8.0f);
   ui::help_overlay(ui_.show_help);
 }
 
