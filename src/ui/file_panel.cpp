@@ -2,11 +2,16 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "ui/file_browser.hpp"
 #include "ui/panels.hpp"
 
 namespace pv::ui {
 
 static void open_section(UiState& ui) {
+  if (ui.open_focus_request) {  // Ctrl+O: the keyboard goes to the path field
+    ImGui::SetKeyboardFocusHere();
+    ui.open_focus_request = false;
+  }
   const bool enter = ImGui::InputText("path##open", &ui.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
   if (enter && !ui.open_path.empty()) ui.open_request = ui.open_path;  // Enter opens, like the button
   ImGui::SameLine();
@@ -17,6 +22,10 @@ static void open_section(UiState& ui) {
     ImGui::EndCombo();
   }
   ImGui::TextDisabled("or drop a .json / .obj / .ply / .stl / .off onto the window");
+  if (ImGui::TreeNodeEx("browse", ImGuiTreeNodeFlags_DefaultOpen)) {
+    file_browser(ui);
+    ImGui::TreePop();
+  }
   if (!ui.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
     ImGui::TextWrapped("%s", ui.error.c_str());

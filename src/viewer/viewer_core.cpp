@@ -16,6 +16,8 @@
 #include "scene/input_error.hpp"
 #include "scene/output_file.hpp"
 #include "scene/scene_json.hpp"
+#include "ui/help_overlay.hpp"
+#include "ui/legend.hpp"
 #include "ui/panels.hpp"
 
 namespace pv {
@@ -43,6 +45,10 @@ ViewerCore::~ViewerCore() {
 void ViewerCore::set_scene(Scene scene) {
   renderer_->collect_analysis();  // the last upload's analysis may still read scene_
   scene_ = std::move(scene);
+  // A scene without a camera is framed into the area beside the panel once the
+  // panel's place is known (the next frame), and R returns to that framing.
+  frame_scene_camera_ = !scene_.has_camera;
+  ui_.camera_frame_request = ui_.camera_frame_request || frame_scene_camera_;
   scene_camera_ = effective_camera(scene_);
   camera_.set(scene_camera_);
   scene_.camera = camera_.camera();
@@ -52,7 +58,12 @@ void ViewerCore::set_scene(Scene scene) {
   probe_.reset();
   ui_.reference_report.clear();  // it described the previous scene
   ui_.object = 0;
-  ui_.view_light = 0;
+  // The scene file's view and term switches (render.view, .view_light, .terms).
+  ui_.view = scene_.render.view;
+  ui_.view_light = scene_.render.view_light;
+  ui_.terms.ambient = scene_.render.term_ambient;
+  ui_.terms.diffuse = scene_.render.term_diffuse;
+  ui_.terms.specular = scene_.render.term_specular;
   title_ = "phongview - " +
            (scene_.file.empty() ? std::string("default scene (chain ABCD, CDEF, EFHG)") : scene_.file);
   redraw_ = true;
@@ -90,7 +101,10 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(370, std::max(200.0f, io.DisplaySize.y - 16)), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.92f);
-  if (ImGui::Begin("phongview")) {
+  const bool panel_open = ImGui::Begin("phongview");
+  panel_rect_ = {ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x,
+                 ImGui::GetWindowSize().y};
+  if (panel_open) {
     ImGui::PushItemWidth(-150);
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) ui::material_panel(scene_, ui_);
     const bool lights_open = ImGui::CollapsingHeader("Lights");
@@ -103,17 +117,43 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
       const ui::StatsView sv{&renderer_->stats(), backend_, renderer_->gl_description(), fb_w, fb_h};
       ui::stats_panel(sv, ui_);
     }
+    if (ui_.open_focus_request) ImGui::SetNextItemOpen(true);
     if (ImGui::CollapsingHeader("File")) ui::file_panel(ui_);
     ImGui::PopItemWidth();
     ImGui::TextDisabled(
-        "LMB orbit, MMB/Shift+LMB pan, wheel zoom, click probes, F frame, R reset, H hide UI");
+        "LMB orbit, MMB/Shift+LMB pan, wheel zoom, click probes, F frame, R reset, H hide UI, ? help");
   }
   ImGui::End();
   probe_panel();
   face_panel();
+  ui::legend(ui_, scene_.render.specular_model == SpecularModel::Blinn,
+             std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1)),
+             ui_.show_ui && panel_rect_ ? (*panel_rect_)[0] + (*panel_rect_)[2] + 8.0f : 8.0f);
+  ui::help_overlay(ui_.show_help);
+}
+
+FrameArea ViewerCore::frame_area() const {
+  const ImGuiIO& io = ImGui::GetIO();
+  const double w = io.DisplaySize.x, h = io.DisplaySize.y;
+  FrameArea area;
+  area.aspect = h > 0 ? w / h : 1.0;
+  if (!ui_.show_ui || !panel_rect_ || w <= 0) return area;
+  // The left column: framing uses the wider side beside it, with a margin, when
+  // the panel covers most of the height and leaves a useful part of the width.
+  const auto [px, py, pw, ph] = *panel_rect_;
+  (void)py;
+  if (ph < 0.5 * h) return area;
+  constexpr double kMarginPx = 8.0;
+  const double left_free = px - kMarginPx, right_free = w - (px + pw + kMarginPx);
+  if (std::max(left_free, right_free) < 0.25 * w) return area;
+  if (right_free >= left_free) area.x0 = (px + pw + kMarginPx) / w;
+  else area.x1 = left_free / w;
+  return area;
 }
 
 void ViewerCore::handle_requests() {
+  // The panel's field of view (on scene_.camera, which follows the orbit camera).
+  if (scene_.camera.fov_y_deg != camera_.camera().fov_y_deg) camera_.set_fov(scene_.camera.fov_y_deg);
   if (!ui_.sweep_request.empty()) export_sweep(std::exchange(ui_.sweep_request, std::string()));
   if (!ui_.open_request.empty()) {
     const std::string path = std::exchange(ui_.open_request, std::string());
@@ -126,16 +166,25 @@ void ViewerCore::handle_requests() {
     ui_.geometry_changed = false;
   }
   if (std::exchange(ui_.camera_reset_request, false)) camera_.set(scene_camera_);
-  if (std::exchange(ui_.camera_frame_request, false)) camera_.frame(scene_bounds(scene_));
+  if (std::exchange(ui_.camera_frame_request, false)) {
+    camera_.frame(scene_bounds(scene_), frame_area());
+    if (std::exchange(frame_scene_camera_, false)) scene_camera_ = camera_.camera();
+  }
   if (std::exchange(ui_.save_scene_request, false)) {
+    // What the view shows is saved with the scene; solo and ungated are teaching states, not kept.
+    scene_.render.view = ui_.view;
+    scene_.render.view_light = std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1));
+    scene_.render.term_ambient = ui_.terms.ambient;
+    scene_.render.term_diffuse = ui_.terms.diffuse;
+    scene_.render.term_specular = ui_.terms.specular;
     const std::filesystem::path p(ui_.scene_path);
     try {
       write_file_atomically(
           ui_.scene_path,
           scene_to_json(scene_, p.parent_path().empty() ? std::string(".") : p.parent_path().string()));
       ui_.save_message = "saved " + ui_.scene_path;
-    } catch (const std::exception& e) {
-      ui_.save_message = e.what();
+    } catch (const std::exception& e) {  // names the path and the system's reason
+      ui_.save_message = std::string("could not save: ") + e.what();
     }
   }
   if (std::exchange(ui_.screenshot_request, false))
@@ -171,7 +220,7 @@ void ViewerCore::capture(int fb_w, int fb_h, bool with_ui) {
     write_png(path, fb_w, fb_h, 3, capture_.data());
     ui_.save_message = "wrote " + path + (with_ui ? " (with UI)" : " (scene only)");
   } catch (const std::exception& e) {
-    ui_.save_message = e.what();
+    ui_.save_message = std::string("could not write the screenshot: ") + e.what();
   }
 }
 
