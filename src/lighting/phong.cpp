@@ -55,7 +55,7 @@ static void light_ray(const PhongLight& l, const glm::dvec3& point, PhongLightTe
 
 rgb phong_shade(const PhongMaterial& m, std::span<const PhongLight> lights, const SceneLighting& scene,
                 const glm::dvec3& point, const glm::dvec3& normal, const glm::dvec3& eye,
-                const PhongTerms& terms, PhongDetail* detail) {
+                const PhongTerms& terms, PhongDetail* detail, std::span<const double> visibility) {
   const glm::dvec3 V = safe_normalize(eye - point);     // to the viewer
   glm::dvec3 N = normal;                                // unit or zero
   if (scene.two_sided && glm::dot(N, V) < 0.0) N = -N;  // face the viewer
@@ -74,7 +74,9 @@ rgb phong_shade(const PhongMaterial& m, std::span<const PhongLight> lights, cons
     PhongLightTerms t;
     light_ray(l, point, t);                                      // L, att, spot
     const double k = t.attenuation * t.spot;                     // att * spot
-    if (terms.ambient) t.ambient = k * (m.ambient * l.ambient);  // I_a = m_a * l_a
+    if (terms.ambient) t.ambient = k * (m.ambient * l.ambient);  // I_a = m_a * l_a: never shadowed
+    if (i < visibility.size()) t.visibility = visibility[i];
+    const double kv = k * t.visibility;  // att * spot * vis
     const bool lit_geometry = has_normal && glm::dot(t.to_light, t.to_light) > 0.0;
     if (lit_geometry) {
       t.cos_nl = glm::dot(N, t.to_light);                    // cos(N, L)
@@ -87,8 +89,8 @@ rgb phong_shade(const PhongMaterial& m, std::span<const PhongLight> lights, cons
       const bool gate = (t.cos_nl > 0.0 || terms.ungated_specular) &&
                         (!blinn || glm::dot(t.half_vector, t.half_vector) > 0.0);  // L + V = 0: no H
       const double specular_factor = gate ? specular_power(blinn ? t.cos_nh : t.cos_vr, m.shininess) : 0.0;
-      if (terms.diffuse) t.diffuse = k * (m.diffuse * l.diffuse * diffuse_factor);       // I_d
-      if (terms.specular) t.specular = k * (m.specular * l.specular * specular_factor);  // I_s
+      if (terms.diffuse) t.diffuse = kv * (m.diffuse * l.diffuse * diffuse_factor);       // I_d
+      if (terms.specular) t.specular = kv * (m.specular * l.specular * specular_factor);  // I_s
     }
     total += t.ambient + t.diffuse + t.specular;
     if (detail) detail->lights[i] = t;

@@ -26,6 +26,7 @@ struct PhongLightTerms {
   double attenuation = 1;       // att = 1 / (k_c + k_l d + k_q d^2); 1 for a directional light
   double spot_cos = 0;          // s = dot(-L, normalize(direction)) (spot lights)
   double spot = 1;              // s >= cos(cutoff) ? s^e : 0 for a spot light, else 1
+  double visibility = 1;        // vis: 0 where the light is shadowed (render.shadows)
   rgb ambient{0.0}, diffuse{0.0}, specular{0.0};  // att*spot*I_a, att*spot*I_d, att*spot*I_s
 };
 
@@ -42,10 +43,12 @@ inline constexpr double kMaxAttenuation = 1e30;
 
 // I at point O with face normal N (unit, or zero for a degenerate face, which
 // gets emission and ambient only), seen from eye E. Returns the unclamped
-// I = m_e + m_a*g_a + sum_i att*spot*(m_a*l_a + m_d*l_d*max(cos_nl, 0) + m_s*l_s*spec).
+// I = m_e + m_a*g_a + sum_i att*spot*(m_a*l_a + vis_i*(m_d*l_d*max(cos_nl, 0) + m_s*l_s*spec)).
+// visibility: vis_i per light (the reference's shadow rays); empty means every light is visible.
 rgb phong_shade(const PhongMaterial& m, std::span<const PhongLight> lights, const SceneLighting& scene,
                 const glm::dvec3& point, const glm::dvec3& normal, const glm::dvec3& eye,
-                const PhongTerms& terms = {}, PhongDetail* detail = nullptr);
+                const PhongTerms& terms = {}, PhongDetail* detail = nullptr,
+                std::span<const double> visibility = {});
 
 // The version 1 equation's call: no scene ambient, Phong's R.V.
 inline rgb phong_shade(const PhongMaterial& m, std::span<const PhongLight> lights, const glm::dvec3& point,

@@ -137,7 +137,8 @@ void TriangleBvh::build(std::vector<glm::dvec3>& centroids) {
   }
 }
 
-std::optional<BvhHit> TriangleBvh::intersect(const Ray& ray, double t_min, double t_max) const {
+std::optional<BvhHit> TriangleBvh::intersect(const Ray& ray, double t_min, double t_max,
+                                             const FaceRef* skip) const {
   if (nodes_.empty()) return std::nullopt;
   const ShearedRay s(ray);
   const glm::dvec3 inv_d = 1.0 / ray.direction;
@@ -165,6 +166,7 @@ std::optional<BvhHit> TriangleBvh::intersect(const Ray& ray, double t_min, doubl
     if (box_entry(n.lo, n.hi, ray.origin, inv_d, t_min, limit) == INFINITY) continue;
     if (n.count > 0) {
       for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+        if (skip && tris_[i].object == skip->object && tris_[i].face == skip->face) continue;
         const auto t = sheared_hit(s, tris_[i].a, tris_[i].b, tris_[i].c, t_min, limit);
         if (t && better(i, *t)) best = BvhHit{i, *t};
       }

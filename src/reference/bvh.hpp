@@ -21,6 +21,11 @@ struct BvhTriangle {
   std::uint32_t face = 0;    // face of that object the triangle was cut from
 };
 
+// One face of one object: the face a shadow ray starts on, which never shadows itself.
+struct FaceRef {
+  std::uint32_t object = 0, face = 0;
+};
+
 struct BvhHit {
   std::size_t triangle = 0;  // index into TriangleBvh::triangles()
   double t = 0;              // distance along the unit ray
@@ -36,7 +41,9 @@ class TriangleBvh {
   // Nearest hit with t in [t_min, t_max]; hits within kCoincidentRelative * t
   // of each other go to the lower (object, face), so coincident surfaces follow
   // the contract's rule and the answer does not depend on traversal order.
-  std::optional<BvhHit> intersect(const Ray& ray, double t_min, double t_max) const;
+  // skip: triangles of this face are ignored (a shadow ray's own face).
+  std::optional<BvhHit> intersect(const Ray& ray, double t_min, double t_max,
+                                  const FaceRef* skip = nullptr) const;
 
   const std::vector<BvhTriangle>& triangles() const { return tris_; }
   std::size_t node_count() const { return nodes_.size(); }

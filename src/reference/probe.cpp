@@ -21,8 +21,9 @@ PixelProbe probe_pixel(const Scene& scene, const SceneRaycaster& raycaster, int 
   p.hit = hit;
   if (hit) {
     const SceneObject& o = scene.objects[hit->object];
+    const std::vector<double> vis = light_visibility(scene, raycaster, *hit, &p.shadows);
     p.total = phong_shade(o.material, scene.lights, scene_lighting(scene), hit->point,
-                          raycaster.face_normal(hit->object, hit->face), cam.eye, terms, &p.detail);
+                          raycaster.face_normal(hit->object, hit->face), cam.eye, terms, &p.detail, vis);
   } else {
     p.total = scene.background;
   }
@@ -61,6 +62,14 @@ nlohmann::json probe_json(const Scene& scene, const PixelProbe& p) {
       l["ambient"] = vec(t.ambient);
       l["diffuse"] = vec(t.diffuse);
       l["specular"] = vec(t.specular);
+      // docs/contract.md, Light casters and shadows: vis and the occluder nearest to O.
+      l["visible"] = t.visibility > 0.0;
+      if (i < p.shadows.size() && p.shadows[i].blocker) {
+        const SurfaceHit& b = *p.shadows[i].blocker;
+        l["blocked_by"] = {{"object", b.object}, {"face", b.face}, {"point", vec(b.point)}};
+      } else {
+        l["blocked_by"] = nullptr;
+      }
       lights.push_back(std::move(l));
     }
     j["lights"] = lights;

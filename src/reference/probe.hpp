@@ -10,15 +10,17 @@
 
 #include "lighting/phong.hpp"
 #include "reference/reference_renderer.hpp"
+#include "reference/shadow_rays.hpp"
 #include "scene/scene.hpp"
 
 namespace pv {
 
 struct PixelProbe {
   int x = 0, y = 0;
-  std::optional<SurfaceHit> hit;  // nothing: background
-  PhongDetail detail;             // N, V and per-light terms (when hit)
-  rgb total{0.0};                 // unclamped I (background colour when no hit)
+  std::optional<SurfaceHit> hit;   // nothing: background
+  PhongDetail detail;              // N, V and per-light terms (when hit)
+  std::vector<ShadowRay> shadows;  // one per light when the scene's shadows are on (when hit)
+  rgb total{0.0};                  // unclamped I (background colour when no hit)
   std::array<std::uint8_t, 3> expected_rgb8{};
   std::optional<std::array<std::uint8_t, 3>> rendered_rgb8;  // read back from the GPU image
 };

@@ -10,6 +10,7 @@
 #include "geometry/face_normals.hpp"
 #include "geometry/triangulate.hpp"
 #include "reference/bvh.hpp"
+#include "reference/shadow_rays.hpp"
 
 namespace pv {
 
@@ -68,6 +69,15 @@ std::optional<SurfaceHit> SceneRaycaster::intersect(const Ray& ray, double t_min
   return SurfaceHit{tri.object, tri.face, ray.origin + h->t * ray.direction, h->t};
 }
 
+std::optional<SurfaceHit> SceneRaycaster::intersect_skipping(const Ray& ray, double t_min, double t_max,
+                                                             std::size_t object, std::size_t face) const {
+  const FaceRef skip{static_cast<std::uint32_t>(object), static_cast<std::uint32_t>(face)};
+  const auto h = impl_->bvh.intersect(ray, t_min, t_max, &skip);
+  if (!h) return std::nullopt;
+  const BvhTriangle& tri = impl_->bvh.triangles()[h->triangle];
+  return SurfaceHit{tri.object, tri.face, ray.origin + h->t * ray.direction, h->t};
+}
+
 const glm::dvec3& SceneRaycaster::face_normal(std::size_t object, std::size_t face) const {
   return impl_->normals.at(object).at(face);
 }
@@ -102,8 +112,9 @@ void shade_row(const Scene& scene, const SceneRaycaster& caster, const Camera& c
     rgb I = scene.background;
     if (hit) {
       const PhongMaterial& m = scene.objects[hit->object].material;
+      const std::vector<double> vis = light_visibility(scene, caster, *hit);  // empty: shadows off
       I = phong_shade(m, scene.lights, scene_lighting(scene), hit->point,
-                      caster.face_normal(hit->object, hit->face), cam.eye, opt.terms);
+                      caster.face_normal(hit->object, hit->face), cam.eye, opt.terms, nullptr, vis);
       img.face_id[p] = caster.global_face_id(hit->object, hit->face);
     }
     img.linear[p] = glm::vec3(I);

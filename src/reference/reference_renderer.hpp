@@ -31,6 +31,9 @@ class SceneRaycaster {
   SceneRaycaster& operator=(SceneRaycaster&&) noexcept;
   // Nearest hit with t in [t_min, t_max], or nothing.
   std::optional<SurfaceHit> intersect(const Ray& ray, double t_min = 0.0, double t_max = 1e300) const;
+  // The same, ignoring face `face` of object `object` (a shadow ray leaving that face).
+  std::optional<SurfaceHit> intersect_skipping(const Ray& ray, double t_min, double t_max, std::size_t object,
+                                               std::size_t face) const;
   // The unit normal the contract uses for that face (zero if degenerate).
   const glm::dvec3& face_normal(std::size_t object, std::size_t face) const;
   // The global face id: faces of earlier objects, plus face.
