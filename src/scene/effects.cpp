@@ -93,6 +93,7 @@ EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_sha
          full_shader, why);
   e.ungated_specular = e.specular && terms.ungated_specular;
   decide_lighting_effects(e, s, terms, full_shader);
+  decide_shadows(e, s, geometry, camera, full_shader);
   e.two_sided = s.render.two_sided;
   if (e.two_sided) e.needed.push_back("two-sided");
   else e.skipped.push_back({"two-sided", "one-sided lighting: back faces keep their own normal"});

@@ -7,6 +7,7 @@
 #include "scene/coincident_faces.hpp"
 #include "scene/material.hpp"
 #include "scene/scene.hpp"
+#include "scene/shadow_analysis.hpp"
 
 namespace pv {
 
@@ -21,6 +22,7 @@ struct MeshFacts {
   bool closed_consistent_outward = false;
   std::size_t boundary_edges = 0, inconsistent_edges = 0, non_manifold_edges = 0;
   std::size_t non_orientable_components = 0;
+  std::size_t components = 0;
   bool single_convex_polygon = false;  // exactly one planar convex face: its triangles never overlap
   Bounds bounds;
 };
@@ -30,6 +32,7 @@ struct GeometryFacts {
   CoincidentFaces coincident;     // coplanar overlapping faces (docs/contract.md, Visibility)
   std::size_t triangles = 0;      // drawn triangles over every object
   std::string not_analysed;       // when meshes is empty on purpose: why
+  SceneShadowFacts shadow;        // the shadow-pass proofs' facts (only when render.shadows is on)
 };
 
 // The coincident-faces pass encodes a priority per triangle in 32-bit float depth:
@@ -53,7 +56,10 @@ struct EffectSet {
   bool coincident_priority = false;  // simulate the first-listed-wins rule for coincident faces
   std::string coincident_reason;
   bool cull_back_faces = false;
-  std::string cull_reason;             // why culling is (not) safe
+  std::string cull_reason;  // why culling is (not) safe
+  // docs/contract.md, Light casters and shadows: one decision per light when shadows are on.
+  bool shadows = false;  // some light's shadow pass runs
+  std::vector<ShadowPassDecision> shadow_passes;
   std::vector<std::string> needed;     // names of the effects simulated
   std::vector<SkippedEffect> skipped;  // names of the effects left out, with reasons
 };
@@ -72,6 +78,11 @@ EffectSet analyze_effects(const Scene& scene, const PhongTerms& terms, bool full
 // where some material or light uses them (all of them for the full shader).
 // Reads e's specular decision, so it runs after the terms'.
 void decide_lighting_effects(EffectSet& e, const Scene& scene, const PhongTerms& terms, bool full_shader);
+
+// Shadow passes per light (docs/contract.md, Light casters and shadows): none when
+// render.shadows is off; the full shader runs every light's; otherwise the proofs decide.
+void decide_shadows(EffectSet& e, const Scene& scene, const GeometryFacts& geometry, const Camera& camera,
+                    bool full_shader);
 
 struct CullDecision {
   bool cull = false;

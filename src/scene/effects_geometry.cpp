@@ -31,11 +31,17 @@ GeometryFacts analyze_geometry(const Scene& scene) {
     m.inconsistent_edges = r.inconsistent_edges;
     m.non_manifold_edges = r.non_manifold_edges;
     m.non_orientable_components = r.non_orientable_components;
+    m.components = r.components;
     m.single_convex_polygon = is_single_convex_polygon(o.mesh);
     m.bounds = mesh_bounds(o.mesh);
     g.meshes.push_back(m);
   }
   g.coincident = find_coincident_faces(scene, &g.triangles);
+  if (scene.render.shadows) {
+    std::vector<bool> closed;
+    for (const MeshFacts& m : g.meshes) closed.push_back(m.closed_consistent_outward && m.components == 1);
+    g.shadow = analyze_shadow_geometry(scene, closed);
+  }
   return g;
 }
 

@@ -57,10 +57,26 @@ void decide_lighting_effects(EffectSet& e, const Scene& s, const PhongTerms& ter
   record(e, blinn, "blinn", e.specular && wants_blinn, full_shader,
          !wants_blinn ? "specular model is phong" : "no specular term");
   e.specular_model = full_shader ? 2 : blinn ? 1 : 0;
-  // render.shadows is read, validated and saved; no pass simulates it yet.
-  e.skipped.push_back({"shadows", s.render.shadows
-                                      ? "asked for, but not simulated by this version of phongview"
-                                      : "not asked for"});
+}
+
+void decide_shadows(EffectSet& e, const Scene& s, const GeometryFacts& g, const Camera& camera,
+                    bool full_shader) {
+  e.shadow_passes.clear();
+  e.shadows = false;
+  if (!s.render.shadows) {
+    e.skipped.push_back({"shadows", "not asked for"});
+    return;
+  }
+  if (full_shader) e.shadow_passes.assign(s.lights.size(), {true, "full shader"});
+  else if (g.meshes.size() != s.objects.size())
+    e.shadow_passes.assign(s.lights.size(),
+                           {true, g.not_analysed.empty() ? "geometry not analysed" : g.not_analysed});
+  else e.shadow_passes = decide_shadow_passes(s, g.shadow, camera.eye);
+  for (const auto& d : e.shadow_passes) e.shadows = e.shadows || d.simulate;
+  if (e.shadows) e.needed.push_back("shadows");
+  else
+    e.skipped.push_back(
+        {"shadows", s.lights.empty() ? "no lights" : "no light can cast a shadow onto a face"});
 }
 
 }  // namespace pv

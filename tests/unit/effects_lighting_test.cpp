@@ -90,11 +90,5 @@ TEST(EffectsLighting, FullShaderCompilesEverythingIn) {
   EXPECT_EQ(e.specular_model, 2);  // Phong or Blinn at run time
 }
 
-TEST(EffectsLighting, ShadowsAreReadButNotSimulated) {
-  Scene s = one_quad();
-  s.render.shadows = true;
-  EXPECT_NE(reason(analyze_effects(s), "shadows").find("not simulated"), std::string::npos);
-}
-
 }  // namespace
 }  // namespace pv

@@ -1,0 +1,150 @@
+// The shadow-pass proofs: skipped where no light can shadow a face, simulated where an occluder exists.
+#include <gtest/gtest.h>
+
+#include <array>
+
+#include "lighting_builders.hpp"
+#include "scene/effects.hpp"
+
+namespace pv {
+namespace {
+
+using test::grey_material;
+using test::white_light;
+
+// The cube [c - h, c + h]^3, quads wound counter-clockwise seen from outside.
+SceneObject cube(const char* name, glm::dvec3 c, double h) {
+  SceneObject o;
+  o.name = name;
+  for (int i = 0; i < 8; ++i)
+    o.mesh.positions.push_back(c + h * glm::dvec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1));
+  // corners: bit 0 x, bit 1 y, bit 2 z
+  const std::uint32_t faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                     {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : faces) o.mesh.add_face(f);
+  o.material = grey_material(0.2, 0.6, 0.3, 8);
+  return o;
+}
+
+SceneObject square(const char* name, glm::dvec3 c, double h) {
+  SceneObject o;
+  o.name = name;
+  const std::array<glm::dvec3, 4> q{c + glm::dvec3{-h, -h, 0}, c + glm::dvec3{h, -h, 0},
+                                    c + glm::dvec3{h, h, 0}, c + glm::dvec3{-h, h, 0}};
+  o.mesh.add_polygon(q);
+  o.material = grey_material(0.2, 0.6, 0.3, 8);
+  return o;
+}
+
+Scene with_camera(Scene s) {
+  s.has_camera = true;
+  s.camera.eye = {3, -6, 5};
+  s.camera.target = {0, 0, 0};
+  s.camera.up = {0, 0, 1};
+  s.render.shadows = true;
+  return s;
+}
+
+EffectSet effects(const Scene& s) {
+  const GeometryFacts g = analyze_geometry(s);
+  return analyze_effects(s, {}, false, g, effective_camera(s), 1.0);
+}
+
+TEST(ShadowAnalysis, ClosedConvexMeshLitFromOutsideSkipsItsPass) {
+  Scene s;
+  s.objects.push_back(cube("box", {0, 0, 0}, 1));
+  s.lights.push_back(white_light({4, 3, 5}, 0.2, 1, 1));
+  const EffectSet e = effects(with_camera(s));
+  ASSERT_EQ(e.shadow_passes.size(), 1u);
+  EXPECT_FALSE(e.shadow_passes[0].simulate);
+  EXPECT_EQ(describe_shadow_pass(e.shadow_passes[0]),
+            "skipped: object 0 (box) is closed and convex with the light and the eye outside it");
+  EXPECT_FALSE(e.shadows);
+}
+
+TEST(ShadowAnalysis, LightInsideTheBoxIsNotProvenSafe) {
+  Scene s;
+  s.objects.push_back(cube("box", {0, 0, 0}, 1));
+  s.lights.push_back(white_light({0.5, 0, 0}, 0.2, 1, 1));
+  const EffectSet e = effects(with_camera(s));
+  ASSERT_EQ(e.shadow_passes.size(), 1u);
+  EXPECT_TRUE(e.shadow_passes[0].simulate);
+  EXPECT_TRUE(e.shadows);
+}
+
+TEST(ShadowAnalysis, NonConvexClosedMeshIsSimulated) {
+  Scene s;
+  SceneObject o = cube("dented", {0, 0, 0}, 1);
+  o.mesh.positions[7] = {0.2, 0.2, 0.2};  // the corner (+1, +1, +1) pushed in: a concave dent
+  s.objects.push_back(o);
+  s.lights.push_back(white_light({4, 3, 5}, 0.2, 1, 1));
+  const EffectSet e = effects(with_camera(s));
+  EXPECT_TRUE(e.shadow_passes.at(0).simulate);
+  EXPECT_EQ(e.shadow_passes[0].reason, "object 0 (dented) may shadow itself");
+}
+
+TEST(ShadowAnalysis, PlateOverFloorIsSimulated) {
+  Scene s;
+  s.objects.push_back(square("floor", {0, 0, 0}, 2));
+  s.objects.push_back(square("plate", {0, 0, 1}, 0.5));
+  s.lights.push_back(white_light({0, 0, 3}, 0.2, 1, 1));
+  const EffectSet e = effects(with_camera(s));
+  EXPECT_TRUE(e.shadow_passes.at(0).simulate);
+  EXPECT_EQ(describe_shadow_pass(e.shadow_passes[0]),
+            "shadow pass: simulated (object 1 (plate) may stand between object 0 (floor) and the light)");
+  EXPECT_NE(std::find(e.needed.begin(), e.needed.end(), "shadows"), e.needed.end());
+}
+
+TEST(ShadowAnalysis, AllFacesInOnePlane) {
+  Scene s;
+  s.objects.push_back(square("a", {0, 0, 0}, 1));
+  s.objects.push_back(square("b", {3, 0, 0}, 1));
+  s.lights.push_back(white_light({0, 0, 3}, 0.2, 1, 1));
+  const EffectSet e = effects(with_camera(s));
+  EXPECT_EQ(describe_shadow_pass(e.shadow_passes.at(0)), "skipped: all faces lie in one plane");
+}
+
+TEST(ShadowAnalysis, BoxesThatCannotMeetTheLightsViewAreSkipped) {
+  Scene s;
+  s.objects.push_back(cube("left", {-3, 0, 0}, 1));
+  s.objects.push_back(cube("right", {3, 0, 0}, 1));
+  s.lights.push_back(white_light({0, 0, 5}, 0.2, 1, 1));  // above, between them
+  EffectSet e = effects(with_camera(s));
+  EXPECT_FALSE(e.shadow_passes.at(0).simulate);
+  EXPECT_NE(e.shadow_passes[0].reason.find("no object shadows itself"), std::string::npos);
+  s.lights[0].position = {8, 0, 0};  // on the axis: the right cube stands between the left and the light
+  e = effects(with_camera(s));
+  EXPECT_TRUE(e.shadow_passes.at(0).simulate);
+  EXPECT_EQ(e.shadow_passes[0].reason, "object 1 (right) may stand between object 0 (left) and the light");
+}
+
+TEST(ShadowAnalysis, SpotConeThatMissesEverythingIsSkipped) {
+  Scene s;
+  s.objects.push_back(square("floor", {0, 0, 0}, 2));
+  s.objects.push_back(square("plate", {0, 0, 1}, 0.5));
+  PhongLight spot = white_light({0, 0, 3}, 0.2, 1, 1, LightType::Spot);
+  spot.direction = {0, 0, 1};  // pointing up, away from both
+  spot.cutoff_deg = 30;
+  s.lights.push_back(spot);
+  const EffectSet e = effects(with_camera(s));
+  EXPECT_FALSE(e.shadow_passes.at(0).simulate);
+}
+
+TEST(ShadowAnalysis, OffMeansNoPassesAndFullShaderRunsThemAll) {
+  Scene s;
+  s.objects.push_back(cube("box", {0, 0, 0}, 1));
+  s.lights.push_back(white_light({4, 3, 5}, 0.2, 1, 1));
+  s = with_camera(s);
+  s.render.shadows = false;
+  EffectSet e = effects(s);
+  EXPECT_TRUE(e.shadow_passes.empty());
+  bool skipped = false;
+  for (const auto& k : e.skipped) skipped = skipped || (k.effect == "shadows" && k.reason == "not asked for");
+  EXPECT_TRUE(skipped);
+  s.render.shadows = true;
+  e = analyze_effects(s, {}, true, analyze_geometry(s), effective_camera(s), 1.0);
+  EXPECT_TRUE(e.shadow_passes.at(0).simulate);
+}
+
+}  // namespace
+}  // namespace pv
