@@ -6,7 +6,8 @@
 // PV_SPECULAR (terms that can be non-zero), PV_TWO_SIDED, PV_UNGATED_SPECULAR;
 // PV_EMISSION (m_e), PV_SCENE_AMBIENT (m_a*g_a), PV_ATTENUATION, PV_SPOT,
 // PV_DIRECTIONAL (the light types beyond point), PV_SPECULAR_MODEL (0 Phong's
-// R.V, 1 Blinn's N.H, 2 either, chosen by u_blinn: the full shader).
+// R.V, 1 Blinn's N.H, 2 either, chosen by u_blinn: the full shader);
+// PV_SHADOWS: the exact shadow method's passes, which weigh the terms (below).
 
 struct PhongMaterial {   // seed symbols
   vec3 ambient;          // m_a
@@ -32,6 +33,16 @@ struct PhongLight {
 uniform PhongLight u_lights[PV_LIGHT_COUNT];
 #endif
 uniform vec3 u_scene_ambient;  // g_a
+#if PV_SHADOWS
+// vis by passes: the base pass draws m_e, m_a*g_a, every ambient term and the
+// direct terms of lights without a shadow pass; each shadowed light then adds
+// its direct terms where its stencil count says the point sees it.
+uniform float u_base_gain;                     // m_e and m_a*g_a
+#if PV_LIGHT_COUNT > 0
+uniform float u_ambient_gain[PV_LIGHT_COUNT];  // att*spot*m_a*l_a
+uniform float u_direct_gain[PV_LIGHT_COUNT];   // att*spot*(I_d + I_s)
+#endif
+#endif
 uniform bool u_blinn;          // PV_SPECULAR_MODEL == 2 only
 
 // cos^a with the contract's a == 0 rule: pow(0, 0) is undefined in GLSL, so branch.
@@ -110,12 +121,21 @@ vec3 phong_shade(PhongMaterial m, vec3 point, vec3 normal, vec3 eye) {
 #if PV_SCENE_AMBIENT
   total += m.ambient * u_scene_ambient;                 // m_a * g_a
 #endif
+#if PV_SHADOWS
+  total *= u_base_gain;
+#endif
 #if PV_LIGHT_COUNT > 0
   for (int i = 0; i < PV_LIGHT_COUNT; ++i) {
     vec3 L;
     float k = light_ray(i, point, L);                   // att * spot
+#if PV_SHADOWS
+    float k_ambient = k * u_ambient_gain[i];
+    k *= u_direct_gain[i];                              // vis, by passes
+#else
+    float k_ambient = k;
+#endif
 #if PV_AMBIENT
-    total += k * (m.ambient * u_lights[i].ambient);     // I_a = m_a * l_a
+    total += k_ambient * (m.ambient * u_lights[i].ambient);  // I_a = m_a * l_a: never shadowed
 #endif
     if (has_normal && dot(L, L) > 0.0) {
       float cos_nl = dot(N, L);                         // cos(N, L)

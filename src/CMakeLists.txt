@@ -31,7 +31,7 @@ pv_layer(gl PUBLIC pv_context pv_glad)
 
 # Shaders embedded as strings at build time, compiled into render.
 file(GLOB PV_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
-  ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+  ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 set(PV_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
 string(REPLACE ";" "|" PV_SHADER_LIST "${PV_SHADER_FILES}")
 add_custom_command(OUTPUT ${PV_SHADERS_CPP}

@@ -31,6 +31,12 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
   const RenderStats& s = img.stats;
   nlohmann::json skipped = nlohmann::json::array();
   for (const auto& k : s.effects.skipped) skipped.push_back({{"effect", k.effect}, {"reason", k.reason}});
+  // docs/contract.md, Light casters and shadows: each light's shadow pass, simulated or skipped.
+  nlohmann::json shadow_passes = nlohmann::json::array();
+  for (std::size_t i = 0; i < s.effects.shadow_passes.size(); ++i)
+    shadow_passes.push_back({{"light", i},
+                             {"simulated", s.effects.shadow_passes[i].simulate},
+                             {"pass", describe_shadow_pass(s.effects.shadow_passes[i])}});
   return {
       {"backend", img.backend},
       {"gl", img.gl_description},
@@ -45,6 +51,7 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
       {"cull_reason", s.effects.cull_reason},
       {"coincident_faces", s.effects.coincident_priority},
       {"coincident_reason", s.effects.coincident_reason},
+      {"shadow_passes", shadow_passes},
       // docs/contract.md, Visibility: the depth buffer, its mapping and what it resolves in world units.
       {"depth",
        {{"buffer", s.depth.buffer},
@@ -71,6 +78,7 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
         {"upload", s.upload_ms},
         {"analysis", s.analysis_ms},
         {"analysis_wait", s.analysis_wait_ms},
+        {"shadow_analysis", s.shadow_analysis_ms},
         {"compile", s.program_ms},
         {"jit", s.jit_ms},
         {"first_frame", img.draw_ms},

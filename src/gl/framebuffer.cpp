@@ -27,9 +27,10 @@ OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples, b
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, width, height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.get());
   glBindRenderbuffer(GL_RENDERBUFFER, depth_.get());
-  const GLenum depth_format = depth == DepthFormat::Float32 ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24;
+  // 8 stencil bits beside the depth: the exact shadow method counts shadow volumes there.
+  const GLenum depth_format = depth == DepthFormat::Float32 ? GL_DEPTH32F_STENCIL8 : GL_DEPTH24_STENCIL8;
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, depth_format, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("offscreen framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
                              " is incomplete");
@@ -100,6 +101,14 @@ BoundDepth bound_depth() {
   glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
                                         &bits);
   glGetIntegerv(GL_SAMPLES, &samples);
+  GLint stencil_object = GL_NONE, stencil = 0;
+  const GLenum stencil_attachment = fb == 0 ? GL_STENCIL : GL_STENCIL_ATTACHMENT;
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, stencil_attachment,
+                                        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &stencil_object);
+  if (stencil_object != GL_NONE)
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, stencil_attachment,
+                                          GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
+  d.stencil_bits = stencil;
   d.bits = bits;
   d.samples = samples;
   d.present = bits > 0;

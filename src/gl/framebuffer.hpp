@@ -13,7 +13,8 @@ namespace pv::gl {
 class OffscreenFramebuffer {
  public:
   // samples <= 1: no multisampling. float_color: GL_RGBA32F instead of RGBA8.
-  // depth: GL_DEPTH_COMPONENT32F (what reverse-Z needs) or GL_DEPTH_COMPONENT24.
+  // depth: GL_DEPTH32F_STENCIL8 (what reverse-Z needs) or GL_DEPTH24_STENCIL8; the
+  // stencil is what the exact shadow method counts in.
   OffscreenFramebuffer(int width, int height, int samples = 0, bool float_color = false,
                        DepthFormat depth = DepthFormat::Float32);
   void bind_for_drawing() const;          // binds and sets the viewport
@@ -55,6 +56,7 @@ struct BoundDepth {
   bool present = false;
   DepthFormat format = DepthFormat::Fixed24;
   int bits = 0, samples = 0;
+  int stencil_bits = 0;  // the stencil beside it (the exact shadow method needs 8)
   Id framebuffer = 0;
 };
 BoundDepth bound_depth();

@@ -27,8 +27,8 @@ static Shader compile(GLenum stage, const std::vector<std::string_view>& files, 
   if (!ok) {
     char log[4096] = {};
     glGetShaderInfoLog(sh.get(), sizeof log, nullptr, log);
-    throw ShaderError(name + (stage == GL_VERTEX_SHADER ? ".vert" : ".frag") + " failed to compile with [" +
-                      describe_key(key) + "]: " + log);
+    const char* ext = stage == GL_VERTEX_SHADER ? ".vert" : stage == GL_GEOMETRY_SHADER ? ".geom" : ".frag";
+    throw ShaderError(name + ext + " failed to compile with [" + describe_key(key) + "]: " + log);
   }
   return sh;
 }
@@ -41,6 +41,11 @@ GLuint ProgramCache::get(const ProgramSource& src, const ShaderVariantKey& key) 
   Program prog(glCreateProgram());
   glAttachShader(prog.get(), vs.get());
   glAttachShader(prog.get(), fs.get());
+  Shader gs;
+  if (!src.geometry.empty()) {
+    gs = compile(GL_GEOMETRY_SHADER, src.geometry, key, src.name);
+    glAttachShader(prog.get(), gs.get());
+  }
   glLinkProgram(prog.get());
   GLint ok = 0;
   glGetProgramiv(prog.get(), GL_LINK_STATUS, &ok);

@@ -25,6 +25,7 @@ struct ProgramSource {
   std::string name;                      // for messages and the cache
   std::vector<std::string_view> vertex;  // files, in order, without #version
   std::vector<std::string_view> fragment;
+  std::vector<std::string_view> geometry = {};  // empty: no geometry stage
 };
 
 class ProgramCache {

@@ -9,20 +9,26 @@ namespace pv {
 
 void CoincidentPass::capture_depth(const gl::BoundDepth& bound, int width, int height) {
   target_ = bound.framebuffer;
-  if (!depth_ || width != width_ || height != height_ || bound.format != format_) {
-    width_ = width, height_ = height, format_ = bound.format;
+  const bool stencil = bound.stencil_bits > 0;  // a depth blit needs the same depth-stencil format
+  if (!depth_ || width != width_ || height != height_ || bound.format != format_ || stencil != stencil_) {
+    width_ = width, height_ = height, format_ = bound.format, stencil_ = stencil;
     GLuint tex = 0;
     glGenTextures(1, &tex);
     depth_ = gl::Texture(tex);
-    const GLenum format = format_ == DepthFormat::Float32 ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24;
+    const bool f32 = format_ == DepthFormat::Float32;
+    const GLenum format = stencil ? (f32 ? GL_DEPTH32F_STENCIL8 : GL_DEPTH24_STENCIL8)
+                                  : (f32 ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24);
+    const GLenum pixel_format = stencil ? GL_DEPTH_STENCIL : GL_DEPTH_COMPONENT;
+    const GLenum type = stencil ? (f32 ? GL_FLOAT_32_UNSIGNED_INT_24_8_REV : GL_UNSIGNED_INT_24_8) : GL_FLOAT;
     glBindTexture(GL_TEXTURE_2D, tex);
-    glTexImage2D(GL_TEXTURE_2D, 0, format, width, height, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, format, width, height, 0, pixel_format, type, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glBindTexture(GL_TEXTURE_2D, 0);
     fbo_ = gl::make_framebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, tex, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                           GL_TEXTURE_2D, tex, 0);
     glDrawBuffer(GL_NONE);
     glReadBuffer(GL_NONE);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)

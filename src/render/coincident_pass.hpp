@@ -29,6 +29,7 @@ class CoincidentPass {
   gl::Texture depth_;
   int width_ = 0, height_ = 0;
   DepthFormat format_ = DepthFormat::Float32;
+  bool stencil_ = false;  // the copy is depth-stencil, as the framebuffer it copies
   gl::Id target_ = 0;
 };
 

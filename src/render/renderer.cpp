@@ -56,7 +56,8 @@ gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view, bool nor
           {"PV_SHADING", std::to_string(static_cast<int>(e.shading))},
           {"PV_NORMAL_BUFFER", b(normal_buffer)},
           {"PV_VIEW", std::to_string(static_cast<int>(view))},
-          {"PV_PRIORITY", std::to_string(priority)}};
+          {"PV_PRIORITY", std::to_string(priority)},
+          {"PV_SHADOWS", b(e.shadows)}};
 }
 
 Renderer::Renderer(GlLoader loader) {
@@ -162,7 +163,9 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
   choose_depth();
   view_projection_ = glm::mat4(projection_matrix(camera, aspect, mapping_) * view_matrix(camera, origin_));
   collect_analysis();
+  const auto t_effects = std::chrono::steady_clock::now();
   stats_.effects = analyze_effects(scene, opt.terms, opt.full_shader, geometry_, camera, aspect);
+  stats_.shadow_analysis_ms = geometry_.shadow.ms + (scene.render.shadows ? ms_since(t_effects) : 0.0);
   fill_depth_report(stats_.depth, scene, camera, geometry_.coincident.close_pairs);
   EffectSet& e = stats_.effects;
   const gl::BoundDepth bound = gl::bound_depth();
@@ -177,6 +180,14 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     std::erase(e.needed, std::string("coincident-faces"));
     e.skipped.push_back({"coincident-faces", e.coincident_reason});
   }
+  if (e.shadows && (!bound.present || bound.stencil_bits < 8)) {
+    e.shadows = false;  // docs/contract.md, Light casters and shadows: the exact method counts in the stencil
+    for (auto& d : e.shadow_passes)
+      if (d.simulate) d = {false, "the framebuffer has no 8-bit stencil to count shadow volumes in"};
+    std::erase(e.needed, std::string("shadows"));
+    e.skipped.push_back({"shadows", "the framebuffer has no 8-bit stencil"});
+  }
+  set_shadow_gains(scene, -1);
   set_state(stats_.effects);
   stats_.program_ms = stats_.jit_ms = 0;
   const int compiled_before = programs_.compile_count();
@@ -193,6 +204,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
   }
   if (stats_.effects.coincident_priority) draw_coincident(scene, camera, opt, width, height);
   else draw_lit(scene, camera, opt);
+  if (stats_.effects.shadows) draw_shadow_passes(scene, camera, opt);
   if (stats_.effects.normals_overlay) {
     for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
       meshes_[i].ensure_face_data(scene.objects[i].mesh);
@@ -234,6 +246,15 @@ void Renderer::set_frame_uniforms(GLuint prog, const Scene& scene, const Camera&
   glUniform1i(glGetUniformLocation(prog, "u_face_normals"), 0);
   set_vec3(prog, "u_scene_ambient", scene.ambient);
   glUniform1i(glGetUniformLocation(prog, "u_blinn"), scene.render.specular_model == SpecularModel::Blinn);
+  if (stats_.effects.shadows) {
+    glUniform1f(glGetUniformLocation(prog, "u_base_gain"), base_gain_);
+    if (!ambient_gain_.empty()) {
+      glUniform1fv(glGetUniformLocation(prog, "u_ambient_gain"), GLsizei(ambient_gain_.size()),
+                   ambient_gain_.data());
+      glUniform1fv(glGetUniformLocation(prog, "u_direct_gain"), GLsizei(direct_gain_.size()),
+                   direct_gain_.data());
+    }
+  }
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const std::string p = "u_lights[" + std::to_string(i) + "].";
     const PhongLight& l = scene.lights[i];

@@ -44,9 +44,11 @@ struct RenderStats {
   double upload_ms = 0;    // GL buffer creation and transfer, glFinish-bounded
   double analysis_ms = 0;  // orientation analysis for the culling proof (once per upload, on a helper thread)
   double analysis_wait_ms = 0;  // how long the first draw waited for it
-  double program_ms = 0;        // fetching (compiling and linking on first use) the variants of this frame
-  double jit_ms = 0;            // llvmpipe's lazy code generation: a one-triangle draw with a new variant
-  int programs_compiled = 0;    // over the renderer's life
+  double shadow_analysis_ms =
+      0;                  // the shadow-pass proofs' facts (part of analysis_ms), and the per-frame decision
+  double program_ms = 0;  // fetching (compiling and linking on first use) the variants of this frame
+  double jit_ms = 0;      // llvmpipe's lazy code generation: a one-triangle draw with a new variant
+  int programs_compiled = 0;  // over the renderer's life
 };
 
 class Renderer {
@@ -100,6 +102,11 @@ class Renderer {
   // priority: 0 the lit pass, 1 the coincident-faces pass.
   void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt,
                 std::size_t max_triangles = 0, int priority = 0);
+  // The exact shadow method (render/shadow_volumes.cpp): after the base pass, per
+  // shadowed light a stencil count of shadow volumes, then its direct terms where the count is 0.
+  void set_shadow_gains(const Scene& scene, int light);  // light -1: the base pass
+  void draw_shadow_passes(const Scene& scene, const Camera& camera, const FrameOptions& opt);
+  void count_shadow_volumes(const Scene& scene, const Camera& camera, const PhongLight& light);
 
   std::string gl_description_;
   gl::ProgramCache programs_;
@@ -115,6 +122,8 @@ class Renderer {
   RenderStats stats_;
   NormalsOverlay normals_overlay_;
   CoincidentPass coincident_pass_;
+  float base_gain_ = 1;  // PV_SHADOWS' weights of this pass (see shaders/phong.glsl)
+  std::vector<float> ambient_gain_, direct_gain_;
   bool clip_control_ = false;
   DepthMapping wanted_mapping_ = DepthMapping::Reversed, mapping_ = DepthMapping::Classic;
 };

@@ -69,6 +69,9 @@ static bool model_selector(Scene& scene) {
   note_item("blinn");
   scene.render.specular_model = SpecularModel(model);
   changed |= colour_with_grey("g_a (scene ambient)", scene.ambient);
+  // docs/contract.md, Light casters and shadows: vis, by exact stencil shadow volumes.
+  changed |= ImGui::Checkbox("shadows (vis, exact: shadow volumes)", &scene.render.shadows);
+  note_item("shadows");
   return changed;
 }
 

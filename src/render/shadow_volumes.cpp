@@ -1,0 +1,109 @@
+// The exact shadow method (docs/contract.md, Light casters and shadows): stencil
+// shadow volumes, one closed volume per triangle, counted z-fail. The base pass
+// has drawn m_e, m_a*g_a, every ambient term and the lights without a pass; per
+// shadowed light the volumes are counted into the stencil (depth tested, not
+// written), then that light's direct terms are added where the count is 0, on
+// exactly the depth the base pass left.
+#include <cmath>
+#include <string_view>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gl/gl.hpp"
+#include "render/renderer.hpp"
+
+namespace pv::shaders {
+extern const std::string_view shadow_volume_vert, shadow_volume_geom, shadow_volume_frag;
+}
+
+namespace pv {
+namespace {
+
+const gl::ProgramSource& volume_source() {
+  static const gl::ProgramSource src{"shadow_volume",
+                                     {shaders::shadow_volume_vert},
+                                     {shaders::shadow_volume_frag},
+                                     {shaders::shadow_volume_geom}};
+  return src;
+}
+
+void set_vec3(GLuint prog, const char* name, const glm::dvec3& v) {
+  glUniform3f(glGetUniformLocation(prog, name), float(v.x), float(v.y), float(v.z));
+}
+
+}  // namespace
+
+void Renderer::set_shadow_gains(const Scene& scene, int light) {
+  const std::vector<ShadowPassDecision>& passes = stats_.effects.shadow_passes;
+  const std::size_t n = scene.lights.size();
+  base_gain_ = light < 0 ? 1.0f : 0.0f;
+  ambient_gain_.assign(n, light < 0 ? 1.0f : 0.0f);
+  direct_gain_.assign(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool has_pass = i < passes.size() && passes[i].simulate;
+    direct_gain_[i] = light < 0 ? (has_pass ? 0.0f : 1.0f) : (int(i) == light ? 1.0f : 0.0f);
+  }
+}
+
+void Renderer::count_shadow_volumes(const Scene& scene, const Camera& camera, const PhongLight& light) {
+  const GLuint prog = programs_.get(volume_source(), {});
+  glUseProgram(prog);
+  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection_));
+  set_vec3(prog, "u_eye", camera.eye - origin_);
+  set_vec3(prog, "u_light_position", light.position - origin_);
+  const double len = glm::length(light.direction);
+  set_vec3(prog, "u_light_direction", len > 0.0 ? light.direction / len : glm::dvec3(0, 0, -1));
+  glUniform1i(glGetUniformLocation(prog, "u_directional"), light.type == LightType::Directional);
+  // The cap moves behind its triangle by more than the depth buffer resolves at
+  // eye distance d: 2^-24 relative under reverse-Z, step * d^2 (f-n)/(n f) classic
+  // (docs/contract.md, Visibility), with a margin of 16.
+  const double n = camera.near_plane, f = camera.far_plane;
+  const bool reversed = mapping_ == DepthMapping::Reversed;
+  glUniform1f(glGetUniformLocation(prog, "u_offset_rel"), reversed ? float(16.0 / 16777216.0) : 0.0f);
+  glUniform1f(glGetUniformLocation(prog, "u_offset_sq"),
+              reversed ? 0.0f : float(16.0 / 16777215.0 * (f - n) / (n * f)));
+  for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
+    meshes_[i].draw(scene.objects[i].mesh, ShadingFrequency::Fragment);
+}
+
+void Renderer::draw_shadow_passes(const Scene& scene, const Camera& camera, const FrameOptions& opt) {
+  const std::vector<ShadowPassDecision>& passes = stats_.effects.shadow_passes;
+  const GLenum depth_func = mapping_ == DepthMapping::Reversed ? GL_GREATER : GL_LESS;
+  glEnable(GL_STENCIL_TEST);
+  for (std::size_t i = 0; i < passes.size() && i < scene.lights.size(); ++i) {
+    if (!passes[i].simulate) continue;
+    // 1. Count: +1 for a back face behind the surface, -1 for a front face behind it.
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthMask(GL_FALSE);
+    glDepthFunc(depth_func);
+    glEnable(GL_DEPTH_CLAMP);  // the far caps at infinity land on the far plane instead of being clipped
+    glDisable(GL_CULL_FACE);
+    glStencilFunc(GL_ALWAYS, 0, 0xff);
+    glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
+    glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
+    count_shadow_volumes(scene, camera, scene.lights[i]);
+    glDisable(GL_DEPTH_CLAMP);
+    // 2. Add light i's direct terms where no volume encloses the surface.
+    set_state(stats_.effects);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_FALSE);
+    glDepthFunc(GL_EQUAL);
+    glStencilFunc(GL_EQUAL, 0, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);  // both sums are of non-negative terms: clamp(a) + b clamps like a + b
+    set_shadow_gains(scene, int(i));
+    draw_lit(scene, camera, opt);
+  }
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(depth_func);
+  set_shadow_gains(scene, -1);
+}
+
+}  // namespace pv
