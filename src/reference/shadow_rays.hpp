@@ -12,7 +12,7 @@
 namespace pv {
 
 struct ShadowRay {
-  bool visible = true;               // vis = 1
+  bool visible = true;                // vis = 1
   std::optional<SurfaceHit> blocker;  // the occluder nearest to O, when not visible
 };
 

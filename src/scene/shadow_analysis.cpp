@@ -30,7 +30,9 @@ bool face_planes(const PolygonMesh& mesh, std::vector<glm::dvec4>& planes) {
   return true;
 }
 
-double plane_distance(const glm::dvec4& pl, const glm::dvec3& p) { return glm::dot(glm::dvec3(pl), p) - pl.w; }
+double plane_distance(const glm::dvec4& pl, const glm::dvec3& p) {
+  return glm::dot(glm::dvec3(pl), p) - pl.w;
+}
 
 // Every vertex within tol of the plane.
 bool on_plane(const PolygonMesh& mesh, const glm::dvec4& pl, double tol) {
@@ -99,7 +101,8 @@ bool outside_cone(const Bounds& b, const PhongLight& l) {
   const glm::dvec3 to_c = b.centre() - l.position;
   const double dist = glm::length(to_c), r = b.radius();
   if (!(dist > r)) return false;
-  const double off_axis = std::acos(std::clamp(glm::dot(to_c / dist, glm::normalize(l.direction)), -1.0, 1.0));
+  const double off_axis =
+      std::acos(std::clamp(glm::dot(to_c / dist, glm::normalize(l.direction)), -1.0, 1.0));
   const double cutoff = l.cutoff_deg * 3.14159265358979323846 / 180.0;
   return off_axis - std::asin(r / dist) > cutoff + 1e-9;
 }
@@ -149,7 +152,8 @@ ShadowPassDecision decide_one(const Scene& s, const SceneShadowFacts& facts, con
         return {true, object_label(s, j) + " may stand between " + object_label(s, i) + " and the light"};
   }
   if (n == 1) return {false, self};
-  return {false, "no object shadows itself, and no object's box meets the space between another's and the light"};
+  return {false,
+          "no object shadows itself, and no object's box meets the space between another's and the light"};
 }
 
 }  // namespace

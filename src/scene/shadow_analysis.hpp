@@ -13,8 +13,8 @@ namespace pv {
 
 // What one object's geometry allows, computed once per upload.
 struct ShadowFacts {
-  bool planar = false;         // every face in one plane: no segment leaving a face meets the others
-  bool closed_convex = false;  // closed, consistently outward, one component, convex at every edge
+  bool planar = false;             // every face in one plane: no segment leaving a face meets the others
+  bool closed_convex = false;      // closed, consistently outward, one component, convex at every edge
   std::vector<glm::dvec4> planes;  // closed_convex: (N, d) of each face, dot(N, p) <= d inside
   Bounds bounds;
   double tolerance = 0;  // plane distances this small count as on the plane

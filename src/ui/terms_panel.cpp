@@ -67,11 +67,12 @@ static bool model_selector(Scene& scene) {
   ImGui::SameLine();
   changed |= ImGui::RadioButton("Blinn: cos^a(N,H)", &model, int(SpecularModel::Blinn));
   note_item("blinn");
+  // docs/contract.md, Light casters and shadows: vis, by exact stencil shadow volumes.
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("shadows", &scene.render.shadows);
+  note_item("shadows");
   scene.render.specular_model = SpecularModel(model);
   changed |= colour_with_grey("g_a (scene ambient)", scene.ambient);
-  // docs/contract.md, Light casters and shadows: vis, by exact stencil shadow volumes.
-  changed |= ImGui::Checkbox("shadows (vis, exact: shadow volumes)", &scene.render.shadows);
-  note_item("shadows");
   return changed;
 }
 

@@ -160,7 +160,7 @@ TEST_P(ExactShadows, LightAt89DegreesShowsNoAcne) {
   Scene s = plate_and_box();
   s.objects.erase(s.objects.begin() + 1);      // floor and box: the box's shadow runs far along +x
   s.lights = {point_light({-3000, 0, 52.4})};  // 89 degrees from the normal at the origin
-  s.lights[0].diffuse = rgb(40);                // bright enough that a wrongly shadowed pixel shows
+  s.lights[0].diffuse = rgb(40);               // bright enough that a wrongly shadowed pixel shows
   expect_exact(s, "89 degrees", 0);
 }
 
