@@ -60,7 +60,12 @@ void BM_ExactShadowCost(benchmark::State& state) {
   state.counters["exact_ms"] = median(b);
   state.counters["triangles"] = double(pv.stats().triangles);
 }
-BENCHMARK(BM_ExactShadowCost)->Arg(10000)->Arg(100000)->Arg(1000000)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExactShadowCost)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
 
 // The proofs (facts once per upload, decision per frame) against the pass they save.
 void BM_ShadowProofCost(benchmark::State& state) {
@@ -78,7 +83,8 @@ void BM_ShadowProofCost(benchmark::State& state) {
     (void)t0;
   }
   const auto d = decide_shadow_passes(alone, g.shadow, alone.camera.eye);
-  if (d.empty() || d[0].simulate) state.SkipWithError(("the sphere's pass was not skipped: " + d[0].reason).c_str());
+  if (d.empty() || d[0].simulate)
+    state.SkipWithError(("the sphere's pass was not skipped: " + d[0].reason).c_str());
   {  // the pass it saves: the sphere's frame with the pass forced (the full shader runs every pass)
     PvFrame pv(OffscreenBackend::OSMesa, alone);
     FrameOptions full;
@@ -98,7 +104,12 @@ void BM_ShadowProofCost(benchmark::State& state) {
   state.counters["decide_ms"] = median(decide_ms);
   state.counters["pass_saved_ms"] = median(pass_ms);
 }
-BENCHMARK(BM_ShadowProofCost)->Arg(10000)->Arg(100000)->Arg(1000000)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShadowProofCost)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace pv::bench

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <thread>
+#include <unordered_map>
 
 #include <glm/vec4.hpp>
 
@@ -94,6 +95,7 @@ bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.face_indices.size() * sizeof(std::uint32_t)),
                mesh.face_indices.data(), GL_STATIC_DRAW);
+  indices_copy_ = mesh.face_indices;
   glBindVertexArray(0);
   normal_buffer_ = gl::make_buffer();
   glBindBuffer(GL_TEXTURE_BUFFER, normal_buffer_.get());
@@ -166,6 +168,46 @@ void GpuMesh::ensure_centroid_attribute(const PolygonMesh& mesh) {
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
   glBindVertexArray(0);
+}
+
+bool GpuMesh::draw_with_adjacency() {
+  if (!indexed()) return false;
+  if (!adjacency_vao_) {
+    // Directed edge (a, b) -> the third vertex of its triangle, or a marker when used twice.
+    constexpr std::uint32_t kShared = 0xffffffffu;
+    std::unordered_map<std::uint64_t, std::uint32_t> opposite;
+    opposite.reserve(indices_copy_.size());
+    auto key = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; };
+    const std::uint32_t* t = indices_copy_.data();
+    for (std::size_t f = 0; f < triangles_; ++f)
+      for (int k = 0; k < 3; ++k) {
+        auto [it, inserted] =
+            opposite.try_emplace(key(t[3 * f + k], t[3 * f + (k + 1) % 3]), t[3 * f + (k + 2) % 3]);
+        if (!inserted) it->second = kShared;  // non-manifold or inconsistent: no neighbour
+      }
+    std::vector<std::uint32_t> adj(6 * triangles_);
+    for (std::size_t f = 0; f < triangles_; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t[3 * f + k], b = t[3 * f + (k + 1) % 3];
+        const auto forward = opposite.find(key(a, b)), back = opposite.find(key(b, a));
+        const bool neighbour =
+            forward->second != kShared && back != opposite.end() && back->second != kShared;
+        adj[6 * f + 2 * k] = a;
+        adj[6 * f + 2 * k + 1] = neighbour ? back->second : a;  // a: no neighbour (the shader tests for it)
+      }
+    adjacency_vao_ = gl::make_vertex_array();
+    adjacency_ = gl::make_buffer();
+    glBindVertexArray(adjacency_vao_.get());
+    glBindBuffer(GL_ARRAY_BUFFER, positions_.get());
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, adjacency_.get());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(adj.size() * sizeof(std::uint32_t)), adj.data(),
+                 GL_STATIC_DRAW);
+  }
+  glBindVertexArray(adjacency_vao_.get());
+  glDrawElements(GL_TRIANGLES_ADJACENCY, GLsizei(triangles_ * 6), GL_UNSIGNED_INT, nullptr);
+  return true;
 }
 
 void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles) {

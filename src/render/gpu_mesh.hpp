@@ -29,6 +29,10 @@ class GpuMesh {
   // flat one (and per-face centroids) the first time it is asked for.
   // max_triangles: 0 draws all, otherwise at most that many (a warm-up draw).
   void draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles = 0);
+  // Draws the triangles with their edge neighbours (GL_TRIANGLES_ADJACENCY) for the
+  // shadow volumes' silhouette test; false (nothing drawn) for a mesh that is not indexed.
+  // A neighbour exists across an edge used by exactly two triangles in opposite directions.
+  bool draw_with_adjacency();
   // Builds the world-space centroids and double normals the overlay reads.
   void ensure_face_data(const PolygonMesh& mesh);
   std::size_t triangle_count() const { return triangles_; }
@@ -44,6 +48,9 @@ class GpuMesh {
   gl::VertexArray indexed_vao_, flat_vao_;
   gl::Buffer positions_, indices_, normal_buffer_, flat_vbo_, centroid_vbo_;
   gl::Texture normal_texture_;
+  gl::VertexArray adjacency_vao_;
+  gl::Buffer adjacency_;
+  std::vector<std::uint32_t> indices_copy_;  // indexed meshes: the triangles, for the adjacency build
   std::size_t triangles_ = 0, faces_ = 0;
   std::vector<std::uint32_t> triangle_face_;  // flat representation only
   std::vector<glm::dvec3> face_centroids_;

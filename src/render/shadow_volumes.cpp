@@ -47,25 +47,33 @@ void Renderer::set_shadow_gains(const Scene& scene, int light) {
 }
 
 void Renderer::count_shadow_volumes(const Scene& scene, const Camera& camera, const PhongLight& light) {
-  const GLuint prog = programs_.get(volume_source(), {});
-  glUseProgram(prog);
-  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE,
-                     glm::value_ptr(view_projection_));
-  set_vec3(prog, "u_eye", camera.eye - origin_);
-  set_vec3(prog, "u_light_position", light.position - origin_);
-  const double len = glm::length(light.direction);
-  set_vec3(prog, "u_light_direction", len > 0.0 ? light.direction / len : glm::dvec3(0, 0, -1));
-  glUniform1i(glGetUniformLocation(prog, "u_directional"), light.type == LightType::Directional);
   // The cap moves behind its triangle by more than the depth buffer resolves at
   // eye distance d: 2^-24 relative under reverse-Z, step * d^2 (f-n)/(n f) classic
   // (docs/contract.md, Visibility), with a margin of 16.
   const double n = camera.near_plane, f = camera.far_plane;
   const bool reversed = mapping_ == DepthMapping::Reversed;
-  glUniform1f(glGetUniformLocation(prog, "u_offset_rel"), reversed ? float(16.0 / 16777216.0) : 0.0f);
-  glUniform1f(glGetUniformLocation(prog, "u_offset_sq"),
-              reversed ? 0.0f : float(16.0 / 16777215.0 * (f - n) / (n * f)));
+  const double len = glm::length(light.direction);
+  auto use = [&](bool adjacency) {
+    const GLuint prog = programs_.get(volume_source(), {{"PV_ADJACENCY", adjacency ? "1" : "0"}});
+    glUseProgram(prog);
+    glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(view_projection_));
+    set_vec3(prog, "u_eye", camera.eye - origin_);
+    set_vec3(prog, "u_light_position", light.position - origin_);
+    set_vec3(prog, "u_light_direction", len > 0.0 ? light.direction / len : glm::dvec3(0, 0, -1));
+    glUniform1i(glGetUniformLocation(prog, "u_directional"), light.type == LightType::Directional);
+    glUniform1f(glGetUniformLocation(prog, "u_offset_rel"), reversed ? float(16.0 / 16777216.0) : 0.0f);
+    glUniform1f(glGetUniformLocation(prog, "u_offset_sq"),
+                reversed ? 0.0f : float(16.0 / 16777215.0 * (f - n) / (n * f)));
+  };
+  // Indexed triangle meshes go with their edge neighbours (sides only over silhouette
+  // and open edges); the others one closed volume per triangle.
+  use(true);
   for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
-    meshes_[i].draw(scene.objects[i].mesh, ShadingFrequency::Fragment);
+    meshes_[i].draw_with_adjacency();
+  use(false);
+  for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
+    if (!meshes_[i].indexed()) meshes_[i].draw(scene.objects[i].mesh, ShadingFrequency::Fragment);
 }
 
 void Renderer::draw_shadow_passes(const Scene& scene, const Camera& camera, const FrameOptions& opt) {

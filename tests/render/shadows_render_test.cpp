@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "backends.hpp"
+#include "geometry/uv_sphere.hpp"
 #include "reference/image_compare.hpp"
 #include "reference/reference_renderer.hpp"
 #include "reference/shadow_rays.hpp"
@@ -190,6 +191,21 @@ TEST_P(ExactShadows, EyeInsideAShadow) {
   s.camera.eye = {-0.6, -0.5, 0.4};  // under the plate, in its shadow
   s.camera.target = {0.5, 2, 0};
   expect_exact(s, "eye in shadow", 500);
+}
+
+// An indexed, closed triangle mesh: its volumes get sides only over silhouette edges.
+TEST_P(ExactShadows, ClosedTriangleMeshCastsThroughItsSilhouette) {
+  Scene s = plate_and_box();
+  s.objects.resize(1);
+  SceneObject ball;
+  ball.name = "ball";
+  ball.mesh = uv_sphere_of_about(2000);
+  for (auto& p : ball.mesh.positions) p = p * 0.7 + glm::dvec3(0.2, 0.3, 1.1);
+  ball.material = s.objects[0].material;
+  s.objects.push_back(ball);
+  expect_exact(s, "sphere", 300);
+  s.lights[0].position = {-1.5, 0.5, 1.2};  // low: a long shadow, and the ball's own terminator
+  expect_exact(s, "sphere, low light", 800);
 }
 
 PV_INSTANTIATE_ON_BOTH_BACKENDS(ExactShadows);
