@@ -1,7 +1,9 @@
 // Per-fragment Phong (or the interpolated colour of the cheaper frequencies),
 // written as round(255 * clamp(I, 0, 1)) by the RGBA8 target.
 // PV_VIEW: 0 lit, 1 cos(N,L), 2 cos(V,R), 3 cos^a(V,R) of light u_view_light
-// in false colour, 4 lit with pixels where I is clamped above 1 marked magenta.
+// in false colour, 4 lit with pixels where I is clamped above 1 marked magenta,
+// 5 shadow of light u_view_light: lit pale yellow, shadowed blue, facing away grey
+// (docs/contract.md, Light casters and shadows; the light's pass adds lit - shadowed).
 // PV_PRIORITY: the coincident-faces pass (docs/contract.md, Visibility): only
 // fragments within a tolerance of the nearest depth (u_nearest_depth, from a
 // depth-only pass) are kept, and their depth becomes the drawing priority, so
@@ -64,6 +66,16 @@ void main() {
   I = false_colour(PV_VIEW == 1 ? c.x : PV_VIEW == 2 ? c.y : c.z);
 #elif PV_VIEW == 4
   if (any(greaterThan(I, vec3(1.0)))) I = vec3(1.0, 0.0, 1.0);
+#elif PV_VIEW == 5 && PV_LIGHT_COUNT > 0
+  const vec3 lit = vec3(1.0, 0.85, 0.6), shadowed = vec3(0.0, 0.2, 0.6), away = vec3(0.3);
+  bool facing = phong_cosines(u_view_light, u_material, v_position, v_normal, u_eye).x > 0.0;
+#if PV_SHADOWS
+  bool has_pass = u_direct_gain[u_view_light] == 0.0;  // in the base pass: the light's pass adds it
+  if (u_base_gain > 0.0) I = !facing ? away : has_pass ? shadowed : lit;
+  else I = facing && u_direct_gain[u_view_light] > 0.0 ? lit - shadowed : vec3(0.0);
+#else
+  I = facing ? lit : away;
+#endif
 #endif
   frag_color = vec4(clamp(I, 0.0, 1.0), 1.0);
 }

@@ -24,7 +24,8 @@
 namespace pv {
 
 // What the lit pass shows: the image, or one quantity of the formula.
-enum class ViewMode { Lit = 0, CosNL = 1, CosVR = 2, SpecularFactor = 3, Saturation = 4 };
+// Shadow: lit / shadowed / facing away for one light (docs/contract.md, Light casters and shadows).
+enum class ViewMode { Lit = 0, CosNL = 1, CosVR = 2, SpecularFactor = 3, Saturation = 4, Shadow = 5 };
 
 struct FrameOptions {
   PhongTerms terms{};  // the UI's term switches

@@ -82,6 +82,7 @@ void Renderer::draw_shadow_passes(const Scene& scene, const Camera& camera, cons
   glEnable(GL_STENCIL_TEST);
   for (std::size_t i = 0; i < passes.size() && i < scene.lights.size(); ++i) {
     if (!passes[i].simulate) continue;
+    if (opt.view == ViewMode::Shadow && int(i) != opt.view_light) continue;  // the view shows one light
     // 1. Count: +1 for a back face behind the surface, -1 for a front face behind it.
     glClearStencil(0);
     glClear(GL_STENCIL_BUFFER_BIT);

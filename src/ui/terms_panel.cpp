@@ -35,9 +35,12 @@ static bool term_switches(UiState& ui) {
 }
 
 static bool view_selector(const Scene& scene, UiState& ui) {
-  static const char* kViews[] = {"lit image", "false colour: cos(N,L)",
+  static const char* kViews[] = {"lit image",
+                                 "false colour: cos(N,L)",
                                  "false colour: cos(V,R) (Blinn: cos(N,H))",
-                                 "false colour: cos^a(V,R) (Blinn: cos^a(N,H))", "saturation (I > 1 marked)"};
+                                 "false colour: cos^a(V,R) (Blinn: cos^a(N,H))",
+                                 "saturation (I > 1 marked)",
+                                 "shadow: lit yellow / shadowed blue / facing away grey"};
   int v = int(ui.view);
   bool changed = ImGui::Combo("view", &v, kViews, IM_ARRAYSIZE(kViews));
   ui.view = ViewMode(v);

@@ -7,6 +7,9 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+
+#include <glm/geometric.hpp>
 
 #include "backends.hpp"
 #include "geometry/uv_sphere.hpp"
@@ -206,6 +209,48 @@ TEST_P(ExactShadows, ClosedTriangleMeshCastsThroughItsSilhouette) {
   expect_exact(s, "sphere", 300);
   s.lights[0].position = {-1.5, 0.5, 1.2};  // low: a long shadow, and the ball's own terminator
   expect_exact(s, "sphere, low light", 800);
+}
+
+// The shadow view: lit (pale yellow), shadowed (blue), facing away (grey) for one
+// light, against the reference's shadow rays on face interiors away from shadow edges.
+TEST_P(ExactShadows, ShadowViewClassifiesEveryPixelAsTheShadowRaysDo) {
+  Scene s = plate_and_box();
+  s.lights.push_back(point_light({2.5, -1, 2}));
+  OffscreenSession session(GetParam(), kW, kH);
+  const ReferenceImage ref = render_reference(s, kW, kH);
+  std::size_t shadowed = 0;
+  const auto mask = away_from_shadow_edges(s, ref, shadowed);
+  const SceneRaycaster caster(s);
+  for (int light = 0; light < 2; ++light) {
+    FrameOptions opt;
+    opt.view = ViewMode::Shadow;
+    opt.view_light = light;
+    const OffscreenImage img = session.render(s, opt);
+    std::size_t counts[3] = {0, 0, 0}, wrong = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        if (!mask[std::size_t(y) * kW + x]) continue;
+        const auto hit = caster.intersect(pixel_ray(s.camera, kW, kH, x + 0.5, y + 0.5));
+        const glm::dvec3 L = glm::normalize(s.lights[light].position - hit->point);
+        const bool facing = glm::dot(caster.face_normal(hit->object, hit->face), L) > 0.0;
+        const bool vis = trace_shadow_ray(caster, s.lights[light], *hit).visible;
+        const int kind = !facing ? 2 : vis ? 0 : 1;  // lit, shadowed, away
+        static const int kColour[3][3] = {{255, 217, 153}, {0, 51, 153}, {77, 77, 77}};
+        ++counts[kind];
+        const std::uint8_t* px = &img.rgb8[(std::size_t(y) * kW + x) * 3];
+        for (int c = 0; c < 3; ++c)
+          if (std::abs(int(px[c]) - kColour[kind][c]) > 1) {
+            ++wrong;
+            break;
+          }
+      }
+    EXPECT_EQ(wrong, 0u) << "light " << light << " on " << img.backend;
+    EXPECT_GT(counts[0], 1000u) << "light " << light;
+    EXPECT_GT(counts[1], 100u) << "light " << light;
+    std::printf(
+        "[ stats    ] shadow view, light %d on %s: %zu lit, %zu shadowed, %zu facing away, %zu wrong\n",
+        light, img.backend.c_str(), counts[0], counts[1], counts[2], wrong);
+  }
 }
 
 PV_INSTANTIATE_ON_BOTH_BACKENDS(ExactShadows);
