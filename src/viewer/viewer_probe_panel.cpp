@@ -27,7 +27,7 @@ double angle_deg(const glm::dvec3& a, const glm::dvec3& b) {
 }
 
 const glm::vec3 kColourN(0.95f, 0.95f, 0.95f), kColourV(0.3f, 0.85f, 1.0f), kColourL(1.0f, 0.85f, 0.2f),
-    kColourR(1.0f, 0.35f, 0.9f);
+    kColourR(1.0f, 0.35f, 0.9f), kColourShadow(0.35f, 0.45f, 1.0f);
 
 ImU32 im_colour(const glm::vec3& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
 
@@ -117,6 +117,10 @@ void ViewerCore::draw_overlays() {
     append_arrow(lines, o, p.detail.normal, len, kColourN, origin);
     append_arrow(lines, o, p.detail.to_viewer, len, kColourV, origin);
     const bool blinn = scene_.render.specular_model == SpecularModel::Blinn;
+    // docs/contract.md, Light casters and shadows: a shadowed light's ray, from O to its blocker.
+    for (const ShadowRay& r : p.shadows)
+      if (r.blocker)
+        append_arrow(lines, o, glm::normalize(r.blocker->point - o), r.blocker->t, kColourShadow, origin);
     for (const auto& t : p.detail.lights) {
       append_arrow(lines, o, t.to_light, len, kColourL, origin);
       append_arrow(lines, o, blinn ? t.half_vector : t.reflected, len, kColourR, origin);
@@ -151,6 +155,8 @@ void ViewerCore::probe_labels(float win_w, float win_h) {
     const bool blinn = scene_.render.specular_model == SpecularModel::Blinn;
     label(o + (blinn ? p.detail.lights[i].half_vector : p.detail.lights[i].reflected) * len, kColourR,
           (blinn ? "H" : "R") + n);
+    if (i < p.shadows.size() && p.shadows[i].blocker)
+      label(p.shadows[i].blocker->point, kColourShadow, "B" + n);
   }
 }
 
@@ -183,6 +189,14 @@ void ViewerCore::probe_panel() {
         ImGui::Text("light %zu (%s)", i, light_type_name(scene_.lights[i].type));
         light_terms_text(obj.material, scene_.lights[i], p.detail.lights[i], p.detail, effective_terms(ui_),
                          scene_.render.specular_model == SpecularModel::Blinn);
+        if (i < p.shadows.size() && p.shadows[i].blocker) {
+          const SurfaceHit& b = *p.shadows[i].blocker;
+          ImGui::TextWrapped(
+              "shadow ray: blocked by object %zu \"%s\", face %zu at B = %s: vis = 0, I_d = I_s = 0",
+              b.object, scene_.objects[b.object].name.c_str(), b.face, v3(b.point).c_str());
+        } else if (i < p.shadows.size()) {
+          ImGui::TextDisabled("shadow ray: reaches the light, vis = 1");
+        }
       }
       ImGui::Separator();
       const bool extra = p.detail.emission != rgb(0.0) || p.detail.scene_ambient != rgb(0.0);
