@@ -196,6 +196,26 @@ TEST_P(ExactShadows, EyeInsideAShadow) {
   expect_exact(s, "eye in shadow", 500);
 }
 
+// Coplanar receiver and occluder: the floor cut into two abutting quads (one object
+// each) under a light 89 degrees from their normal; a segment leaving one never meets
+// the other, so no pixel of either may be shadowed except by the plate.
+TEST_P(ExactShadows, CoplanarNeighboursNeverShadowEachOther) {
+  Scene s = plate_and_box();
+  s.objects.erase(s.objects.begin() + 2);  // floor and plate
+  const std::array<glm::dvec3, 4> left{glm::dvec3{-3, -3, 0}, {0.1, -3, 0}, {0.1, 3, 0}, {-3, 3, 0}};
+  const std::array<glm::dvec3, 4> right{glm::dvec3{0.1, -3, 0}, {3, -3, 0}, {3, 3, 0}, {0.1, 3, 0}};
+  s.objects[0].mesh = PolygonMesh{};
+  s.objects[0].mesh.add_polygon(left);
+  SceneObject other = s.objects[0];
+  other.name = "floor, right";
+  other.mesh = PolygonMesh{};
+  other.mesh.add_polygon(right);
+  s.objects.push_back(other);
+  s.lights = {point_light({-3000, 0, 52.4})};
+  s.lights[0].diffuse = rgb(40);
+  expect_exact(s, "coplanar neighbours", 0);
+}
+
 // An indexed, closed triangle mesh: its volumes get sides only over silhouette edges.
 TEST_P(ExactShadows, ClosedTriangleMeshCastsThroughItsSilhouette) {
   Scene s = plate_and_box();
