@@ -20,14 +20,23 @@ PixelProbe probe_pixel(const Scene& scene, const SceneRaycaster& raycaster, int 
   }
   p.hit = hit;
   if (hit) {
-    const SceneObject& o = scene.objects[hit->object];
-    p.total = phong_shade(o.material, scene.lights, scene_lighting(scene), hit->point,
-                          raycaster.face_normal(hit->object, hit->face), cam.eye, terms, &p.detail);
-  } else {
-    p.total = scene.background;
+    shade_probe_hit(scene, raycaster, cam.eye, terms, p);
+    return p;
   }
+  p.total = scene.background;
   for (int c = 0; c < 3; ++c) p.expected_rgb8[c] = to_rgb8(p.total[c]);
   return p;
+}
+
+void shade_probe_hit(const Scene& scene, const SceneRaycaster& raycaster, const glm::dvec3& eye,
+                     const PhongTerms& terms, PixelProbe& p) {
+  const SurfaceHit& hit = *p.hit;
+  const SceneObject& o = scene.objects[hit.object];
+  p.shadows.clear();
+  const std::vector<double> vis = light_visibility(scene, raycaster, hit, &p.shadows);
+  p.total = phong_shade(o.material, scene.lights, scene_lighting(scene), hit.point,
+                        raycaster.face_normal(hit.object, hit.face), eye, terms, &p.detail, vis);
+  for (int c = 0; c < 3; ++c) p.expected_rgb8[c] = to_rgb8(p.total[c]);
 }
 
 static nlohmann::json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
@@ -61,6 +70,14 @@ nlohmann::json probe_json(const Scene& scene, const PixelProbe& p) {
       l["ambient"] = vec(t.ambient);
       l["diffuse"] = vec(t.diffuse);
       l["specular"] = vec(t.specular);
+      // docs/contract.md, Light casters and shadows: vis and the occluder nearest to O.
+      l["visible"] = t.visibility > 0.0;
+      if (i < p.shadows.size() && p.shadows[i].blocker) {
+        const SurfaceHit& b = *p.shadows[i].blocker;
+        l["blocked_by"] = {{"object", b.object}, {"face", b.face}, {"point", vec(b.point)}};
+      } else {
+        l["blocked_by"] = nullptr;
+      }
       lights.push_back(std::move(l));
     }
     j["lights"] = lights;

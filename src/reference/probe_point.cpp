@@ -50,10 +50,7 @@ PointProbe probe_point(const Scene& scene, const SceneRaycaster& raycaster, int 
   p.x = std::clamp(int(std::floor(out.pixel_x)), 0, width - 1);
   p.y = std::clamp(int(std::floor(out.pixel_y)), 0, height - 1);
   p.hit = o;
-  const SceneObject& obj = scene.objects[o.object];
-  p.total = phong_shade(obj.material, scene.lights, scene_lighting(scene), o.point,
-                        raycaster.face_normal(o.object, o.face), cam.eye, terms, &p.detail);
-  for (int c = 0; c < 3; ++c) p.expected_rgb8[c] = to_rgb8(p.total[c]);
+  shade_probe_hit(scene, raycaster, cam.eye, terms, p);
   return out;
 }
 

@@ -30,8 +30,9 @@ struct SceneObject {
 enum class ShadingFrequency { Fragment, Vertex, Face };  // Phong, Gouraud, flat
 
 // What the image shows: the lit image, a false-colour view of one light's
-// cos(N,L), cos(V,R) (Blinn: cos(N,H)) or cos^a, or the lit image with I > 1 marked.
-enum class ViewMode { Lit = 0, CosNL = 1, CosVR = 2, SpecularFactor = 3, Saturation = 4 };
+// cos(N,L), cos(V,R) (Blinn: cos(N,H)) or cos^a, the lit image with I > 1 marked,
+// or lit / shadowed / facing away for one light (docs/contract.md, Light casters and shadows).
+enum class ViewMode { Lit = 0, CosNL = 1, CosVR = 2, SpecularFactor = 3, Saturation = 4, Shadow = 5 };
 
 struct RenderSettings {
   bool two_sided = false;
@@ -43,7 +44,7 @@ struct RenderSettings {
   ShadingFrequency shading = ShadingFrequency::Fragment;
   int msaa_samples = 0;  // 0 or 1: none
   SpecularModel specular_model = SpecularModel::Phong;
-  bool shadows = false;           // read and saved; not simulated yet
+  bool shadows = false;           // render.shadows: vis in the lighting sum
   ViewMode view = ViewMode::Lit;  // render.view
   int view_light = 0;             // render.view_light: the light a false-colour view shows
   bool term_ambient = true, term_diffuse = true,

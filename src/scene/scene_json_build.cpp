@@ -90,7 +90,7 @@ int read_msaa(const ErrorSite& site, const json& j, const std::string& path) {
 
 ViewMode read_view(const ErrorSite& site, const json& j, const std::string& path) {
   const std::string s = read_string(site, j, path);
-  const std::vector<std::string> names{"lit", "cos_nl", "cos_vr", "specular_factor", "saturation"};
+  const std::vector<std::string> names{"lit", "cos_nl", "cos_vr", "specular_factor", "saturation", "shadow"};
   for (std::size_t i = 0; i < names.size(); ++i)
     if (s == names[i]) return ViewMode(int(i));
   const std::string near = closest_name(s, names);

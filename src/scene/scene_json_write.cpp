@@ -73,8 +73,8 @@ ojson object_json(const SceneObject& o, const std::string& save_dir) {
 }
 
 const char* view_name(ViewMode v) {
-  static const char* const kNames[] = {"lit", "cos_nl", "cos_vr", "specular_factor", "saturation"};
-  return kNames[std::clamp(int(v), 0, 4)];
+  static const char* const kNames[] = {"lit", "cos_nl", "cos_vr", "specular_factor", "saturation", "shadow"};
+  return kNames[std::clamp(int(v), 0, 5)];
 }
 
 const char* shading_name(ShadingFrequency s) {

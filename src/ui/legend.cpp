@@ -98,6 +98,11 @@ void legend(const UiState& ui, bool blinn, int light, float x) {
       ImGui::TextUnformatted("saturation view");
       swatch(glm::vec3(1.0f, 0.0f, 1.0f), "I > 1 in some channel (clamped)");
       ImGui::TextDisabled("other pixels: the lit image");
+    } else if (ui.view == ViewMode::Shadow) {  // the colours of shaders/lit.frag, PV_VIEW 5
+      ImGui::Text("shadow view, light %d", light);
+      swatch(glm::vec3(1.0f, 0.85f, 0.6f), "lit: the light reaches O");
+      swatch(glm::vec3(0.0f, 0.2f, 0.6f), "shadowed: a face blocks it");
+      swatch(glm::vec3(0.3f), "facing away: cos(N,L) <= 0");
     } else {
       ImGui::Text("%s, light %d", title(ui.view, blinn), light);
       bar(legend_range(ui.view));

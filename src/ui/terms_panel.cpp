@@ -35,9 +35,12 @@ static bool term_switches(UiState& ui) {
 }
 
 static bool view_selector(const Scene& scene, UiState& ui) {
-  static const char* kViews[] = {"lit image", "false colour: cos(N,L)",
+  static const char* kViews[] = {"lit image",
+                                 "false colour: cos(N,L)",
                                  "false colour: cos(V,R) (Blinn: cos(N,H))",
-                                 "false colour: cos^a(V,R) (Blinn: cos^a(N,H))", "saturation (I > 1 marked)"};
+                                 "false colour: cos^a(V,R) (Blinn: cos^a(N,H))",
+                                 "saturation (I > 1 marked)",
+                                 "shadow: lit yellow / shadowed blue / facing away grey"};
   int v = int(ui.view);
   bool changed = ImGui::Combo("view", &v, kViews, IM_ARRAYSIZE(kViews));
   ui.view = ViewMode(v);
@@ -67,6 +70,10 @@ static bool model_selector(Scene& scene) {
   ImGui::SameLine();
   changed |= ImGui::RadioButton("Blinn: cos^a(N,H)", &model, int(SpecularModel::Blinn));
   note_item("blinn");
+  // docs/contract.md, Light casters and shadows: vis, by exact stencil shadow volumes.
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("shadows", &scene.render.shadows);
+  note_item("shadows");
   scene.render.specular_model = SpecularModel(model);
   changed |= colour_with_grey("g_a (scene ambient)", scene.ambient);
   return changed;
