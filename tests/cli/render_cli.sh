@@ -2,18 +2,7 @@
 # phongview render and probe from the command line: outputs, JSON, exit statuses.
 # Args: $1 = phongview binary, $2 = repository root.
 set -uo pipefail
-PV=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check NAME CONDITION...
-  local name=$1; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fail=1; fi
-}
-one_error_line() {  # the stderr file holds exactly one line starting "phongview: error: "
-  [ "$(wc -l <"$1")" -eq 1 ] && grep -q '^phongview: error: ' "$1"
-}
+source "$(dirname "$0")/common.bash"
 
 # A scene file renders on each backend and the PNG has the requested size.
 for b in osmesa egl auto; do

@@ -3,15 +3,7 @@
 # or skipped with its reason; probe gives each light's visible and blocked_by.
 # Args: $1 = phongview binary, $2 = repository root.
 set -uo pipefail
-PV=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check NAME CONDITION...
-  local name=$1; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fail=1; fi
-}
+source "$(dirname "$0")/common.bash"
 
 # A closed convex box lit from outside: both lights' passes are skipped, with the reason.
 "$PV" render "$ROOT/tests/data/scenes/shadow_box.json" -o "$tmp/box.png" --size 64x48 --stats \

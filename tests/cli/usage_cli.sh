@@ -4,18 +4,7 @@
 # unwritable output are refused with exit 2 and the reason.
 # Args: $1 = phongview binary, $2 = repository root.
 set -uo pipefail
-PV=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check NAME CONDITION...
-  local name=$1; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fail=1; fi
-}
-one_error_line() {  # exactly one line on stderr, starting "phongview: error: "
-  [ "$(wc -l <"$1")" -eq 1 ] && grep -q '^phongview: error: ' "$1"
-}
+source "$(dirname "$0")/common.bash"
 
 "$PV" --version >"$tmp/out" 2>"$tmp/err"
 check "--version exits 0" [ $? -eq 0 ]
