@@ -3,8 +3,8 @@
 # regression inputs, then fuzzes each target for a bounded time. Fails on any
 # crash, leak, timeout or out-of-memory; prints the executions per target.
 #   PV_FUZZ_SECONDS   seconds per target (default: PV_FUZZ_TOTAL_SECONDS shared out)
-#   PV_FUZZ_TOTAL_SECONDS  the whole campaign's fuzzing time (default 150, as
-#                     when there were five targets of 30 s: CI time stays the same)
+#   PV_FUZZ_TOTAL_SECONDS  the whole campaign's fuzzing time (default 105: 15 s a
+#                     target, so the whole test run stays near 20 minutes)
 #   PV_FUZZ_TARGETS   space-separated subset (default: all seven)
 #   PV_FUZZ_JOBS      build parallelism (default 2)
 set -euo pipefail
@@ -12,7 +12,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build-fuzz"
 jobs=${PV_FUZZ_JOBS:-2}
 read -r -a targets <<< "${PV_FUZZ_TARGETS:-scene_json mesh_obj mesh_ply mesh_stl mesh_off cli_args pipeline}"
-secs=${PV_FUZZ_SECONDS:-$(( ${PV_FUZZ_TOTAL_SECONDS:-150} / ${#targets[@]} ))}
+secs=${PV_FUZZ_SECONDS:-$(( ${PV_FUZZ_TOTAL_SECONDS:-105} / ${#targets[@]} ))}
 
 cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONGVIEW_FUZZ=ON -DPHONGVIEW_TESTS=ON \
