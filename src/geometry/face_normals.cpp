@@ -100,6 +100,23 @@ FaceNormal newell_float(std::span<const glm::dvec3> pts) {
   return finish(glm::dvec3(v), static_cast<double>(glm::length(v)), static_cast<double>(tol));
 }
 
+// The fast path of the triangle and the quad: the vector area v of edges or
+// diagonals e1, e2 while their squares stay far from under/overflow (NaN fails
+// the range test). False when the caller must take the scaled Newell sum.
+bool cross_normal(const glm::dvec3& e1, const glm::dvec3& e2, double n, FaceNormal& f) {
+  const glm::dvec3 v = glm::cross(e1, e2);
+  const double vv = glm::dot(v, v);
+  const double m = std::max(glm::dot(e1, e1), glm::dot(e2, e2));  // size squared
+  if (!(m >= 1e-140 && m <= 1e140)) return false;
+  const double tol = kDegenerateUlps * n * kEps * m;
+  f = FaceNormal{};
+  if (vv > tol * tol) {
+    f.normal = v * (1.0 / std::sqrt(vv));
+    f.degenerate = false;
+  }
+  return true;
+}
+
 }  // namespace
 
 const char* normal_method_name(NormalMethod m) {
@@ -123,27 +140,6 @@ std::size_t open_point_count(std::span<const glm::dvec3> pts) {
   if (n >= 2 && pts[n - 1] == pts[0]) --n;
   return n;
 }
-
-namespace {
-
-// The fast path of the triangle and the quad: the vector area v of edges or
-// diagonals e1, e2 while their squares stay far from under/overflow (NaN fails
-// the range test). False when the caller must take the scaled Newell sum.
-bool cross_normal(const glm::dvec3& e1, const glm::dvec3& e2, double n, FaceNormal& f) {
-  const glm::dvec3 v = glm::cross(e1, e2);
-  const double vv = glm::dot(v, v);
-  const double m = std::max(glm::dot(e1, e1), glm::dot(e2, e2));  // size squared
-  if (!(m >= 1e-140 && m <= 1e140)) return false;
-  const double tol = kDegenerateUlps * n * kEps * m;
-  f = FaceNormal{};
-  if (vv > tol * tol) {
-    f.normal = v * (1.0 / std::sqrt(vv));
-    f.degenerate = false;
-  }
-  return true;
-}
-
-}  // namespace
 
 FaceNormal triangle_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   FaceNormal f;  // Newell about a: the other two terms vanish

@@ -45,20 +45,29 @@ void triangles_range(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVert
   }
 }
 
+// Runs range(begin, end) over faces [0, nf): in two halves on two threads
+// from 200k faces, else at once; true when every call returned true.
+template <class Range>
+bool over_faces(std::size_t nf, const Range& range) {
+  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 2);
+  if (nf < 200000 || threads < 2) return range(0, nf);
+  const std::size_t mid = nf / 2;
+  bool upper = false;
+  std::thread helper([&] { upper = range(mid, nf); });
+  const bool lower = range(0, mid);
+  helper.join();
+  return lower && upper;
+}
+
 void build_triangles(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out) {
   const std::size_t nf = mesh.face_count();
   out.vertices.resize(3 * nf);  // a no-op when the buffer is rebuilt at the same size
   out.triangle_face.resize(nf);
   out.face_normals.resize(nf);
-  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 2);
-  if (nf < 200000 || threads < 2) {
-    triangles_range(mesh, origin, out, 0, nf);
-    return;
-  }
-  const std::size_t mid = nf / 2;
-  std::thread helper([&] { triangles_range(mesh, origin, out, mid, nf); });
-  triangles_range(mesh, origin, out, 0, mid);
-  helper.join();
+  over_faces(nf, [&](std::size_t begin, std::size_t end) {
+    triangles_range(mesh, origin, out, begin, end);
+    return true;
+  });
 }
 
 // Faces [begin, end) of a mesh of triangles and quads: face f's triangles
@@ -120,14 +129,9 @@ bool build_tris_and_quads(const PolygonMesh& mesh, const glm::dvec3& origin, Fla
   out.vertices.resize(3 * triangles);
   out.triangle_face.resize(triangles);
   out.face_normals.resize(nf);
-  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 2);
-  if (nf < 200000 || threads < 2) return tris_and_quads_range(mesh, origin, out, 0, nf);
-  const std::size_t mid = nf / 2;
-  bool upper = false;
-  std::thread helper([&] { upper = tris_and_quads_range(mesh, origin, out, mid, nf); });
-  const bool lower = tris_and_quads_range(mesh, origin, out, 0, mid);
-  helper.join();
-  return lower && upper;
+  return over_faces(nf, [&](std::size_t begin, std::size_t end) {
+    return tris_and_quads_range(mesh, origin, out, begin, end);
+  });
 }
 
 void build_polygons(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out,

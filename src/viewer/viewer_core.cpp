@@ -126,8 +126,7 @@ void ViewerCore::draw_panels(int fb_w, int fb_h) {
   ImGui::End();
   probe_panel();
   face_panel();
-  ui::legend(ui_, scene_.render.specular_model == SpecularModel::Blinn,
-             std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1)),
+  ui::legend(ui_, scene_.render.specular_model == SpecularModel::Blinn, shown_light(),
              ui_.show_ui && panel_rect_ ? (*panel_rect_)[0] + (*panel_rect_)[2] + 8.0f : 8.0f);
   ui::help_overlay(ui_.show_help);
 }
@@ -173,7 +172,7 @@ void ViewerCore::handle_requests() {
   if (std::exchange(ui_.save_scene_request, false)) {
     // What the view shows is saved with the scene; solo and ungated are teaching states, not kept.
     scene_.render.view = ui_.view;
-    scene_.render.view_light = std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1));
+    scene_.render.view_light = shown_light();
     scene_.render.term_ambient = ui_.terms.ambient;
     scene_.render.term_diffuse = ui_.terms.diffuse;
     scene_.render.term_specular = ui_.terms.specular;
@@ -252,7 +251,7 @@ void ViewerCore::frame(int fb_w, int fb_h) {
   FrameOptions opt;
   opt.terms = effective_terms(ui_);
   opt.view = ui_.view;
-  opt.view_light = std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1));
+  opt.view_light = shown_light();
   draw_scene(fb_w, fb_h, opt);
   update_probe(fb_w, fb_h);
   draw_overlays();

@@ -2,6 +2,7 @@
 // probe and overlays, drawn into whatever framebuffer is bound. The window
 // (cmd_viewer.cpp) and the GUI tests (EGL + offscreen framebuffer) drive it.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -67,6 +68,10 @@ class ViewerCore {
   void request_capture(bool with_ui, const std::string& path);
 
  private:
+  // The light the false-colour views show: the UI's choice within the scene's lights.
+  int shown_light() const {
+    return std::clamp(ui_.view_light, 0, std::max(0, int(scene_.lights.size()) - 1));
+  }
   void set_scene(Scene scene);
   void handle_input(int fb_w, int fb_h);
   void handle_mouse_buttons(float scale_x, float scale_y);
