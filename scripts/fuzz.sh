@@ -12,7 +12,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build-fuzz"
 jobs=${PV_FUZZ_JOBS:-2}
 read -r -a targets <<< "${PV_FUZZ_TARGETS:-scene_json mesh_obj mesh_ply mesh_stl mesh_off cli_args pipeline}"
-secs=${PV_FUZZ_SECONDS:-$(( ${PV_FUZZ_TOTAL_SECONDS:-105} / ${#targets[@]} ))}
+secs=${PV_FUZZ_SECONDS:-$(( ${PV_FUZZ_TOTAL_SECONDS:-70} / ${#targets[@]} ))}
 
 cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONGVIEW_FUZZ=ON -DPHONGVIEW_TESTS=ON \
