@@ -3,8 +3,8 @@
 # regression inputs, then fuzzes each target for a bounded time. Fails on any
 # crash, leak, timeout or out-of-memory; prints the executions per target.
 #   PV_FUZZ_SECONDS   seconds per target (default: PV_FUZZ_TOTAL_SECONDS shared out)
-#   PV_FUZZ_TOTAL_SECONDS  the whole campaign's fuzzing time (default 105: 15 s a
-#                     target, so the whole test run stays near 20 minutes)
+#   PV_FUZZ_TOTAL_SECONDS  the whole campaign's fuzzing time (default 70: 10 s a
+#                     target, so the whole test run stays under 20 minutes)
 #   PV_FUZZ_TARGETS   space-separated subset (default: all seven)
 #   PV_FUZZ_JOBS      build parallelism (default 2)
 set -euo pipefail
