@@ -19,8 +19,8 @@ static double ms_between(std::chrono::steady_clock::time_point a, std::chrono::s
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-// One frame only: above this many faces the orientation analysis behind the
-// culling proof takes longer than the back faces it would save (measured on
+// One frame only: above this many faces the effect analysis (culling proof and
+// coincident-faces check) takes longer than the back faces it would save (measured on
 // llvmpipe, see README "Speed"); the viewer, drawing many frames, always tries.
 constexpr std::size_t kSingleFrameCullProofFaces = 200000;
 

@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -19,44 +21,184 @@ struct PlaneTriangle {
   glm::dvec3 n;                     // unit, its largest component positive (either winding)
   double d = 0;                     // dot(n, point) for points of the plane
   std::array<std::int64_t, 3> key;  // n quantized to 2^-20
+  std::uint32_t hash = 0;           // of key
   int axis = 2;                     // the dropped axis when projecting to 2D
   FaceRef face;
 };
 
-std::vector<PlaneTriangle> plane_triangles(const Scene& scene, double& max_abs) {
-  std::vector<PlaneTriangle> out;
-  std::size_t drawn = 0;  // at least one triangle per face: reserved once, never regrown for triangle meshes
-  for (const auto& o : scene.objects)
-    drawn += std::max(o.mesh.face_indices.size(), 2 * o.mesh.face_count()) - 2 * o.mesh.face_count();
-  out.reserve(drawn);
+std::uint32_t key_hash(const std::array<std::int64_t, 3>& key) {
+  std::uint64_t h = 0;
+  for (const auto k : key) h = (h ^ static_cast<std::uint64_t>(k)) * 0x9e3779b97f4a7c15ull;
+  return static_cast<std::uint32_t>((h ^ (h >> 29)) >> 32);
+}
+
+// What a triangle's plane is grouped by: its normal with the largest component
+// made positive (either winding is one plane), quantised to 2^-20.
+struct PlaneKey {
+  glm::dvec3 n;
+  int axis;  // of the largest component
+  std::array<std::int64_t, 3> key;
+  std::uint32_t hash;  // of key: compared first
+};
+
+PlaneKey plane_key(const glm::dvec3& normal) {
+  PlaneKey k;
+  const glm::dvec3 a = glm::abs(normal);
+  k.axis = a.x >= a.y ? (a.x >= a.z ? 0 : 2) : (a.y >= a.z ? 1 : 2);
+  k.n = normal[k.axis] < 0.0 ? -normal : normal;
+  for (int c = 0; c < 3; ++c) k.key[c] = std::llround(k.n[c] * 1048576.0);
+  k.hash = key_hash(k.key);
+  return k;
+}
+
+struct FaceScratch {
   std::vector<glm::dvec3> pts;
   std::vector<std::uint32_t> idx;
-  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-    const PolygonMesh& mesh = scene.objects[o].mesh;
-    for (std::size_t f = 0; f < mesh.face_count(); ++f) {
-      mesh.face_points(f, pts);
-      const FaceNormal fn = polygon_normal(pts);
-      if (fn.degenerate) continue;
-      idx.clear();
-      if (pts.size() == 3) idx = {0, 1, 2};           // what triangulate_polygon gives a triangle
-      else triangulate_polygon(pts, fn.normal, idx);  // the triangles the GPU draws
-      for (std::size_t k = 0; k + 2 < idx.size(); k += 3) {
-        PlaneTriangle t;
-        t.p = {pts[idx[k]], pts[idx[k + 1]], pts[idx[k + 2]]};
-        const FaceNormal tn = triangle_normal(t.p[0], t.p[1], t.p[2]);
-        if (tn.degenerate) continue;
-        const glm::dvec3 a = glm::abs(tn.normal);
-        t.axis = a.x >= a.y ? (a.x >= a.z ? 0 : 2) : (a.y >= a.z ? 1 : 2);
-        t.n = tn.normal[t.axis] < 0.0 ? -tn.normal : tn.normal;
-        t.d = glm::dot(t.n, (t.p[0] + t.p[1] + t.p[2]) / 3.0);
-        for (int c = 0; c < 3; ++c) t.key[c] = std::llround(t.n[c] * 1048576.0);
-        t.face = {static_cast<std::uint32_t>(o), static_cast<std::uint32_t>(f)};
-        for (const auto& q : t.p) max_abs = std::max({max_abs, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
-        out.push_back(t);
-      }
-    }
+};
+
+// Calls on_triangle(a, b, c, unit normal) for each non-degenerate triangle the
+// GPU draws for face f (none for a degenerate face).
+template <class OnTriangle>
+void drawn_triangles(const PolygonMesh& mesh, std::size_t f, FaceScratch& s, OnTriangle on_triangle) {
+  const auto face = mesh.face(f);
+  if (face.size() == 3) {  // polygon_normal of a triangle is triangle_normal; it is drawn as given
+    const glm::dvec3 &a = mesh.positions[face[0]], &b = mesh.positions[face[1]], &c = mesh.positions[face[2]];
+    const FaceNormal tn = triangle_normal(a, b, c);
+    if (!tn.degenerate) on_triangle(a, b, c, tn.normal);
+    return;
   }
+  mesh.face_points(f, s.pts);
+  const FaceNormal fn = polygon_normal(s.pts);
+  if (fn.degenerate) return;
+  s.idx.clear();
+  triangulate_polygon(s.pts, fn.normal, s.idx);  // the triangles the GPU draws
+  for (std::size_t k = 0; k + 2 < s.idx.size(); k += 3) {
+    const glm::dvec3 &a = s.pts[s.idx[k]], &b = s.pts[s.idx[k + 1]], &c = s.pts[s.idx[k + 2]];
+    const FaceNormal tn = triangle_normal(a, b, c);
+    if (!tn.degenerate) on_triangle(a, b, c, tn.normal);
+  }
+}
+
+void widen(double& max_abs, const glm::dvec3& q) {
+  max_abs = std::max({max_abs, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+}
+
+PlaneTriangle plane_triangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const PlaneKey& k,
+                             FaceRef face) {
+  PlaneTriangle t;
+  t.p = {a, b, c};
+  t.n = k.n;
+  t.axis = k.axis;
+  t.key = k.key;
+  t.hash = k.hash;
+  t.d = glm::dot(t.n, (a + b + c) / 3.0);
+  t.face = face;
+  return t;
+}
+
+void append_plane_triangles(const PolygonMesh& mesh, std::size_t o, std::size_t f, FaceScratch& scratch,
+                            std::vector<PlaneTriangle>& out) {
+  const FaceRef ref{static_cast<std::uint32_t>(o), static_cast<std::uint32_t>(f)};
+  drawn_triangles(
+      mesh, f, scratch,
+      [&](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& normal) {
+        out.push_back(plane_triangle(a, b, c, plane_key(normal), ref));
+      });
+}
+
+// Every drawn triangle's plane record (140 bytes each): what the close-pairs
+// check of several objects reads.
+std::vector<PlaneTriangle> plane_triangles(const Scene& scene) {
+  std::vector<PlaneTriangle> out;
+  FaceScratch scratch;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o)
+    for (std::size_t f = 0; f < scene.objects[o].mesh.face_count(); ++f)
+      append_plane_triangles(scene.objects[o].mesh, o, f, scratch, out);
   return out;
+}
+
+// The cheap filter ahead of the plane records, 12 bytes per drawn triangle:
+// a 32-bit hash of its quantised normal, its offset d rounded to float, its
+// face over all objects. Triangles of one plane have one key, so one hash, and
+// offsets chained within the tolerance, so floats chained within that plus
+// their rounding.
+struct PlaneHash {
+  std::uint32_t hash;
+  float d;
+  std::uint32_t face;
+};
+
+// Stable LSD radix sort on the hash.
+void sort_by_hash(std::vector<PlaneHash>& r) {
+  std::vector<PlaneHash> tmp(r.size());
+  constexpr int kBits = 11;
+  std::vector<std::size_t> count(std::size_t(1) << kBits);
+  for (int shift = 0; shift < 32; shift += kBits) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const auto& x : r) ++count[(x.hash >> shift) & (count.size() - 1)];
+    std::size_t sum = 0;
+    for (auto& c : count) sum += std::exchange(c, sum);
+    for (const auto& x : r) tmp[count[(x.hash >> shift) & (count.size() - 1)]++] = x;
+    r.swap(tmp);
+  }
+}
+
+// Marks the faces of each chain of offsets (floats at most their rounding plus
+// tol apart) within one hash that holds two faces or more: only they can be
+// coincident with anything.
+void mark_chains(std::span<PlaneHash> group, double tol, std::vector<char>& candidate) {
+  std::sort(group.begin(), group.end(), [](const PlaneHash& l, const PlaneHash& r) { return l.d < r.d; });
+  // Offsets within tol round to floats within tol plus 2^-24 of each (2^-149
+  // below the normal range): the slack covers that with room, and NaN (inf - inf) is near.
+  const auto near = [&](const PlaneHash& l, const PlaneHash& r) {
+    const double slack = 2 * tol + 1e-6 * (std::abs(double(l.d)) + std::abs(double(r.d))) + 1e-40;
+    return !(double(r.d) - double(l.d) > slack);
+  };
+  for (std::size_t i = 0; i < group.size();) {
+    std::size_t j = i + 1;
+    bool faces = false;
+    for (; j < group.size() && near(group[j - 1], group[j]); ++j)
+      faces = faces || group[j].face != group[i].face;
+    for (std::size_t k = i; faces && k < j; ++k) candidate[group[k].face] = 1;
+    i = j;
+  }
+}
+
+struct Candidates {
+  std::vector<char> face;  // per face over all objects
+  std::size_t triangles = 0;
+  double max_abs = 0;  // the largest coordinate magnitude of the drawn triangles
+};
+
+Candidates candidate_faces(const Scene& scene) {
+  std::size_t faces = 0, corners = 0;
+  for (const auto& o : scene.objects) faces += o.mesh.face_count(), corners += o.mesh.face_indices.size();
+  if (faces > UINT32_MAX) throw std::length_error("too many faces to group by plane");
+  std::vector<PlaneHash> records;
+  records.reserve(std::max(corners, 2 * faces) - 2 * faces);  // the triangles of a triangulation
+  Candidates c;
+  FaceScratch scratch;
+  std::uint32_t global = 0;
+  for (const auto& o : scene.objects)
+    for (std::size_t f = 0; f < o.mesh.face_count(); ++f, ++global)
+      drawn_triangles(
+          o.mesh, f, scratch,
+          [&](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& q, const glm::dvec3& normal) {
+            for (const auto* p : {&a, &b, &q}) widen(c.max_abs, *p);
+            const PlaneKey k = plane_key(normal);
+            records.push_back({k.hash, static_cast<float>(glm::dot(k.n, (a + b + q) / 3.0)), global});
+          });
+  c.triangles = records.size();
+  sort_by_hash(records);
+  c.face.assign(faces, 0);
+  const double tol = 1e-12 * c.max_abs;
+  for (std::size_t i = 0; i < records.size();) {
+    std::size_t j = i + 1;
+    while (j < records.size() && records[j].hash == records[i].hash) ++j;
+    if (j - i > 1) mark_chains(std::span(records).subspan(i, j - i), tol, c.face);
+    i = j;
+  }
+  return c;
 }
 
 using P2 = std::array<double, 2>;
@@ -93,38 +235,50 @@ double extent(const std::array<P2, 3>& t) {
                    std::abs(t[2][1] - t[0][1])});
 }
 
-void record(CoincidentFaces& out, FaceRef x, FaceRef y) {
-  if (y < x) std::swap(x, y);
-  ++out.pairs;
-  if (out.examples.size() < 8) out.examples.emplace_back(x, y);
-  const std::pair<std::uint32_t, std::uint32_t> op{x.object, y.object};
+void note_object_pair(CoincidentFaces& out, std::uint32_t a, std::uint32_t b) {
+  const std::pair<std::uint32_t, std::uint32_t> op{a, b};
   if (std::find(out.object_pairs.begin(), out.object_pairs.end(), op) == out.object_pairs.end())
     out.object_pairs.push_back(op);
 }
 
+void record(CoincidentFaces& out, FaceRef x, FaceRef y) {
+  if (y < x) std::swap(x, y);
+  ++out.pairs;
+  note_object_pair(out, x.object, y.object);
+  // The lowest few pairs, kept sorted: the same whatever order the planes are examined in.
+  constexpr std::size_t kExamples = 8;
+  auto& ex = out.examples;
+  const std::pair<FaceRef, FaceRef> pair{x, y};
+  if (ex.size() == kExamples && !(pair < ex.back())) return;
+  ex.insert(std::upper_bound(ex.begin(), ex.end(), pair), pair);
+  if (ex.size() > kExamples) ex.pop_back();
+}
+
+// A triangle projected to 2D for the sweep, with its bounding box.
+struct SweepItem {
+  std::array<P2, 3> q;
+  double ulo, uhi, vlo, vhi;
+  std::size_t t;
+};
+
 // One plane's triangles: sorted by their smallest u, swept with an active window.
 void sweep_plane(const std::vector<PlaneTriangle>& tris, std::span<const std::size_t> group, double tol,
-                 CoincidentFaces& out) {
+                 std::vector<SweepItem>& items, CoincidentFaces& out) {
   const int axis = tris[group[0]].axis;
-  struct Item {
-    std::array<P2, 3> q;
-    double ulo, uhi, vlo, vhi;
-    std::size_t t;
-  };
-  std::vector<Item> items;
+  items.clear();
   for (std::size_t i : group) {
-    Item it{project(tris[i], axis), 0, 0, 0, 0, i};
+    SweepItem it{project(tris[i], axis), 0, 0, 0, 0, i};
     it.ulo = std::min({it.q[0][0], it.q[1][0], it.q[2][0]}),
     it.uhi = std::max({it.q[0][0], it.q[1][0], it.q[2][0]});
     it.vlo = std::min({it.q[0][1], it.q[1][1], it.q[2][1]}),
     it.vhi = std::max({it.q[0][1], it.q[1][1], it.q[2][1]});
     items.push_back(it);
   }
-  std::sort(items.begin(), items.end(), [](const Item& l, const Item& r) { return l.ulo < r.ulo; });
+  std::sort(items.begin(), items.end(), [](const SweepItem& l, const SweepItem& r) { return l.ulo < r.ulo; });
   for (std::size_t i = 0; i < items.size(); ++i) {
-    const Item& a = items[i];
+    const SweepItem& a = items[i];
     for (std::size_t j = i + 1; j < items.size() && items[j].ulo < a.uhi; ++j) {
-      const Item& b = items[j];
+      const SweepItem& b = items[j];
       const PlaneTriangle &ta = tris[a.t], &tb = tris[b.t];
       if (ta.face == tb.face || b.vlo >= a.vhi || a.vlo >= b.vhi) continue;
       bool coplanar = true;
@@ -196,67 +350,83 @@ std::vector<ClosePair> close_pairs_of(const std::vector<PlaneTriangle>& tris, do
   return out;
 }
 
-// Triangle indices grouped by quantized normal in linear time: a counting
-// sort on a hash of the key, then each bucket (a few triangles, unless many
-// share a plane) sorted by (key, d). Equal keys end up adjacent, in d order.
-std::vector<std::size_t> bucket_by_key(const std::vector<PlaneTriangle>& tris) {
-  const std::size_t n = tris.size();
-  int bits = 4;
-  while (bits < 30 && (std::size_t(1) << bits) < n) ++bits;
-  const std::uint64_t mask = (std::uint64_t(1) << bits) - 1;
-  auto bucket = [&](const PlaneTriangle& t) {
-    std::uint64_t h = 0;
-    for (const auto k : t.key) h = (h ^ static_cast<std::uint64_t>(k)) * 0x9e3779b97f4a7c15ull;
-    return static_cast<std::size_t>((h ^ (h >> 31)) & mask);
+// The largest coordinate magnitude of the records' points.
+double max_abs_of(const std::vector<PlaneTriangle>& tris) {
+  double max_abs = 0;
+  for (const auto& t : tris)
+    for (const auto& q : t.p) widen(max_abs, q);
+  return max_abs;
+}
+
+// The plane records of the candidate faces, in face order.
+std::vector<PlaneTriangle> candidate_triangles(const Scene& scene, const std::vector<char>& candidate) {
+  std::vector<PlaneTriangle> out;
+  out.reserve(static_cast<std::size_t>(
+      std::count(candidate.begin(), candidate.end(), 1)));  // a triangle each, mostly
+  FaceScratch scratch;
+  std::size_t global = 0;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o)
+    for (std::size_t f = 0; f < scene.objects[o].mesh.face_count(); ++f, ++global)
+      if (candidate[global]) append_plane_triangles(scene.objects[o].mesh, o, f, scratch, out);
+  return out;
+}
+
+// The records' indices in (hash, key, d, index) order: a compact sort by
+// (hash, d, index) first, then the spans of one hash that hold several keys
+// (hash collisions, rare) ordered by key, stably.
+std::vector<std::size_t> plane_order(const std::vector<PlaneTriangle>& tris) {
+  struct Entry {
+    std::uint32_t hash;
+    std::uint32_t index;
+    double d;
   };
-  std::vector<std::uint32_t> start(mask + 2, 0);
-  std::vector<std::uint32_t> which(n);
-  for (std::size_t i = 0; i < n; ++i) ++start[(which[i] = std::uint32_t(bucket(tris[i]))) + 1];
-  for (std::size_t b = 0; b + 1 < start.size(); ++b) start[b + 1] += start[b];
-  std::vector<std::size_t> order(n);
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order[fill[which[i]]++] = i;
-  for (std::size_t b = 0; b + 1 < start.size(); ++b)
-    if (start[b + 1] - start[b] > 1)
-      std::sort(order.begin() + start[b], order.begin() + start[b + 1], [&](std::size_t l, std::size_t r) {
-        return tris[l].key != tris[r].key ? tris[l].key < tris[r].key : tris[l].d < tris[r].d;
-      });
+  std::vector<Entry> e(tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    e[i] = {tris[i].hash, static_cast<std::uint32_t>(i), tris[i].d};
+  std::sort(e.begin(), e.end(), [](const Entry& l, const Entry& r) {
+    return l.hash != r.hash ? l.hash < r.hash : l.d != r.d ? l.d < r.d : l.index < r.index;
+  });
+  std::vector<std::size_t> order(e.size());
+  for (std::size_t i = 0; i < e.size(); ++i) order[i] = e[i].index;
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i + 1;
+    bool keys = false;
+    for (; j < order.size() && e[j].hash == e[i].hash; ++j)
+      keys = keys || tris[order[j]].key != tris[order[i]].key;
+    if (keys)
+      std::stable_sort(order.begin() + std::ptrdiff_t(i), order.begin() + std::ptrdiff_t(j),
+                       [&](std::size_t l, std::size_t r) { return tris[l].key < tris[r].key; });
+    i = j;
+  }
   return order;
 }
 
 }  // namespace
 
 std::vector<ClosePair> find_close_pairs(const Scene& scene) {
-  double max_abs = 0;
-  return close_pairs_of(plane_triangles(scene, max_abs), max_abs);
+  const std::vector<PlaneTriangle> tris = plane_triangles(scene);
+  return close_pairs_of(tris, max_abs_of(tris));
 }
 
 CoincidentFaces find_coincident_faces(const Scene& scene, std::size_t* triangles) {
   CoincidentFaces out;
-  double max_abs = 0;
-  const std::vector<PlaneTriangle> tris = plane_triangles(scene, max_abs);
-  if (triangles) *triangles = tris.size();
-  const double tol = 1e-12 * max_abs;
-  const std::vector<std::size_t> order = bucket_by_key(tris);
-  // Runs of one quantized normal and offsets chained within tol, found within
-  // each bucket; runs of two or more are then swept in (key, d) order.
-  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  const Candidates c = candidate_faces(scene);
+  if (triangles) *triangles = c.triangles;
+  const double tol = 1e-12 * c.max_abs;
+  const std::vector<PlaneTriangle> tris = candidate_triangles(scene, c.face);
+  const std::vector<std::size_t> order = plane_order(tris);
+  // Runs of one quantised normal with offsets chained within tol; each run of two or more is swept.
+  std::vector<SweepItem> items;
   for (std::size_t begin = 0; begin < order.size();) {
     std::size_t end = begin + 1;
     while (end < order.size() && tris[order[end]].key == tris[order[begin]].key &&
            tris[order[end]].d - tris[order[end - 1]].d <= tol)
       ++end;
-    if (end - begin > 1) runs.emplace_back(begin, end);
+    if (end - begin > 1) sweep_plane(tris, std::span(order).subspan(begin, end - begin), tol, items, out);
     begin = end;
   }
-  std::sort(runs.begin(), runs.end(), [&](const auto& l, const auto& r) {
-    const PlaneTriangle &a = tris[order[l.first]], &b = tris[order[r.first]];
-    return a.key != b.key ? a.key < b.key : a.d < b.d;
-  });
-  for (const auto& [begin, end] : runs)
-    sweep_plane(tris, std::span(order).subspan(begin, end - begin), tol, out);
   std::sort(out.object_pairs.begin(), out.object_pairs.end());
-  if (scene.objects.size() > 1) out.close_pairs = close_pairs_of(tris, max_abs);  // pairs of objects
+  if (scene.objects.size() > 1) out.close_pairs = close_pairs_of(plane_triangles(scene), c.max_abs);
   return out;
 }
 

@@ -26,7 +26,7 @@ struct ClosePair {
 
 struct CoincidentFaces {
   std::size_t pairs = 0;  // overlapping coplanar triangle pairs of different faces
-  std::vector<std::pair<FaceRef, FaceRef>> examples;                  // the first few, lower face first
+  std::vector<std::pair<FaceRef, FaceRef>> examples;                  // the lowest few, lower face first
   std::vector<std::pair<std::uint32_t, std::uint32_t>> object_pairs;  // distinct (a <= b), sorted
   std::vector<ClosePair> close_pairs;  // not coincident, but closer than 1e-2 of the scene's size
   bool any() const { return pairs > 0; }
@@ -35,8 +35,9 @@ struct CoincidentFaces {
 // Two drawn triangles count as coincident when they lie in one plane (normals
 // within about 1e-6 rad, every vertex within 1e-12 of the largest coordinate
 // magnitude from the other's plane) and their interiors overlap by more than
-// 1e-9 of their size (triangles that only share an edge do not). Cost: a sort of
-// the triangles by plane, then a sweep over the triangles of each plane.
+// 1e-9 of their size (triangles that only share an edge do not). Cost: a hash
+// of each triangle's quantised normal (8 bytes a triangle, sorted in linear
+// time), then plane records and a sweep only for the hashes shared by two faces.
 // triangles, when given, receives the number of drawn (non-degenerate) triangles.
 CoincidentFaces find_coincident_faces(const Scene& scene, std::size_t* triangles = nullptr);
 

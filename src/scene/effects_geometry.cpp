@@ -2,6 +2,7 @@
 // the back-face culling proof and the depth-test decision.
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <numbers>
 
 #include "geometry/face_normals.hpp"
@@ -22,6 +23,9 @@ static bool is_single_convex_polygon(const PolygonMesh& mesh) {
 
 GeometryFacts analyze_geometry(const Scene& scene) {
   GeometryFacts g;
+  // The coincident-faces check reads nothing the culling proof writes: it runs beside it.
+  auto coincident =
+      std::async(std::launch::async, [&scene, &g] { return find_coincident_faces(scene, &g.triangles); });
   g.meshes.reserve(scene.objects.size());
   for (const auto& o : scene.objects) {
     MeshFacts m;
@@ -36,7 +40,7 @@ GeometryFacts analyze_geometry(const Scene& scene) {
     m.bounds = mesh_bounds(o.mesh);
     g.meshes.push_back(m);
   }
-  g.coincident = find_coincident_faces(scene, &g.triangles);
+  g.coincident = coincident.get();
   if (scene.render.shadows) {
     std::vector<bool> closed;
     for (const MeshFacts& m : g.meshes) closed.push_back(m.closed_consistent_outward && m.components == 1);

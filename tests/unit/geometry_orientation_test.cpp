@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -73,7 +74,7 @@ TEST(GeometryOrientation, MoebiusStripIsNonOrientable) {
   constexpr std::uint32_t n = 8;
   PolygonMesh m;
   for (std::uint32_t i = 0; i < n; ++i) {
-    const double a = 2 * M_PI * i / n;
+    const double a = 2 * std::numbers::pi * i / n;
     m.positions.push_back({std::cos(a), std::sin(a), 0.2});   // t_i = 2i
     m.positions.push_back({std::cos(a), std::sin(a), -0.2});  // b_i = 2i+1
   }
@@ -162,6 +163,74 @@ TEST(GeometryOrientation, NegativeZeroIsTheSamePosition) {
   m.add_polygon(a);
   m.add_polygon(b);
   EXPECT_EQ(analyze_orientation(m).components, 1u);
+}
+
+// A pyramid over a 40-gon: the apex (vertex 0) is on 40 edges, 80 uses, more
+// than a small bucket sorts by insertion. 40 sides and 40 base edges.
+PolygonMesh pyramid(std::uint32_t n) {
+  PolygonMesh m;
+  m.positions.push_back({0, 0, 1});
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const double a = 2 * std::numbers::pi * i / n;
+    m.positions.push_back({std::cos(a), std::sin(a), 0});  // counter-clockwise seen from +z
+  }
+  for (std::uint32_t i = 0; i < n; ++i) m.add_face(std::array<std::uint32_t, 3>{1 + i, 1 + (i + 1) % n, 0});
+  std::vector<std::uint32_t> base;
+  for (std::uint32_t i = n; i > 0; --i) base.push_back(i);  // clockwise from +z: facing down
+  m.add_face(base);
+  return m;
+}
+
+TEST(GeometryOrientation, PyramidWithABusyApexIsClosedAndOutward) {
+  const OrientationReport r = analyze_orientation(pyramid(40));
+  EXPECT_EQ(r.edges, 80u);
+  EXPECT_EQ(r.boundary_edges + r.inconsistent_edges + r.non_manifold_edges, 0u);
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_TRUE(r.closed_consistent_outward);
+}
+
+TEST(GeometryOrientation, PyramidWithAFlippedSideIsNotConsistent) {
+  PolygonMesh m = pyramid(40);
+  flip_face(m, 5);
+  const OrientationReport r = analyze_orientation(m);
+  EXPECT_EQ(r.inconsistent_edges, 3u);  // the flipped triangle's three edges
+  EXPECT_FALSE(r.closed_and_consistent);
+  EXPECT_FALSE(r.closed_consistent_outward);
+  EXPECT_EQ(r.inconsistent_faces, (std::vector<std::uint32_t>{4, 5, 6, 40}));  // it, its sides, the base
+}
+
+TEST(GeometryOrientation, OpenBoxIsNotClosed) {
+  PolygonMesh m = cube();
+  m.face_offsets.pop_back();  // the last quad (1 3 7 5) gone: its four edges are boundary edges
+  m.face_indices.resize(m.face_offsets.back());
+  const OrientationReport r = analyze_orientation(m);
+  EXPECT_EQ(r.edges, 12u);
+  EXPECT_EQ(r.boundary_edges, 4u);
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_FALSE(r.closed_and_consistent);
+  EXPECT_FALSE(r.closed_consistent_outward);
+}
+
+// A unit cube and an inverted half cube beside it: the volumes sum to
+// 6 - 0.75 > 0, but each component must be outward on its own.
+TEST(GeometryOrientation, EachComponentMustBeOutward) {
+  PolygonMesh m = cube();
+  PolygonMesh small = cube();
+  for (auto& p : small.positions) p = p * 0.5 + glm::dvec3(3, 0, 0);
+  for (std::size_t f = 0; f < small.face_count(); ++f) flip_face(small, f);
+  const auto base = static_cast<std::uint32_t>(m.positions.size());
+  m.positions.insert(m.positions.end(), small.positions.begin(), small.positions.end());
+  for (std::size_t f = 0; f < small.face_count(); ++f) {
+    std::vector<std::uint32_t> idx(small.face(f).begin(), small.face(f).end());
+    for (auto& i : idx) i += base;
+    m.add_face(idx);
+  }
+  const OrientationReport r = analyze_orientation(m);
+  EXPECT_TRUE(r.closed_and_consistent);
+  EXPECT_EQ(r.components, 2u);
+  EXPECT_EQ(r.face_component[0], 0u);
+  EXPECT_EQ(r.face_component[6], 1u);
+  EXPECT_FALSE(r.closed_consistent_outward);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "geometry/uv_sphere.hpp"
 #include "reference/reference_renderer.hpp"
 #include "scene/coincident_faces.hpp"
 #include "scene/depth_precision.hpp"
@@ -141,6 +142,44 @@ TEST(CoincidentFaces, DifferentTriangulationsFarFromTheOriginWithinOneObject) {
   EXPECT_EQ(c.examples[0].first, (FaceRef{0, 0}));
   EXPECT_EQ(c.examples[0].second, (FaceRef{0, 1}));
   EXPECT_EQ(describe_object_pairs(s, c), "object 0 (tiles) with itself");
+}
+
+// One object of 20k triangles: its coplanar neighbours share edges only, so
+// nothing is coincident until one triangle is repeated (reversed): then exactly
+// that pair, however many other triangles share a plane key.
+TEST(CoincidentFaces, OneRepeatedTriangleInALargeMeshIsFound) {
+  Scene s;
+  SceneObject o;
+  o.name = "sphere";
+  o.mesh = uv_sphere_of_about(20000);
+  s.objects.push_back(o);
+  EXPECT_FALSE(find_coincident_faces(s).any());
+  const std::vector<std::uint32_t> f(s.objects[0].mesh.face(100).begin(), s.objects[0].mesh.face(100).end());
+  s.objects[0].mesh.add_face(std::vector<std::uint32_t>(f.rbegin(), f.rend()));
+  const auto last = static_cast<std::uint32_t>(s.objects[0].mesh.face_count() - 1);
+  const CoincidentFaces c = find_coincident_faces(s);
+  EXPECT_EQ(c.pairs, 1u);
+  ASSERT_EQ(c.examples.size(), 1u);
+  EXPECT_EQ(c.examples[0], std::make_pair(FaceRef{0, 100}, FaceRef{0, last}));
+}
+
+TEST(CoincidentFaces, CoplanarSquaresOfOneObjectOverlapOrNot) {
+  Scene s;
+  SceneObject o;
+  o.name = "squares";
+  o.mesh.add_polygon(std::vector<glm::dvec3>{{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}});
+  o.mesh.add_polygon(std::vector<glm::dvec3>{{3, 0, 0}, {5, 0, 0}, {5, 2, 0}, {3, 2, 0}});  // 1 apart
+  s.objects.push_back(o);
+  EXPECT_FALSE(find_coincident_faces(s).any());
+  s.objects[0].mesh.add_polygon(
+      std::vector<glm::dvec3>{{1, 1, 0}, {4, 1, 0}, {4, 3, 0}, {1, 3, 0}});  // over both
+  const CoincidentFaces c = find_coincident_faces(s);
+  ASSERT_TRUE(c.any());
+  EXPECT_EQ(c.object_pairs, (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 0}}));
+  EXPECT_EQ(c.examples.front().first, (FaceRef{0, 0}));  // the lowest pair: faces 0 and 2
+  EXPECT_EQ(c.examples.front().second, (FaceRef{0, 2}));
+  EXPECT_EQ(c.examples.back().first, (FaceRef{0, 1}));  // and 1 with 2; 0 and 1 never
+  EXPECT_EQ(c.examples.back().second, (FaceRef{0, 2}));
 }
 
 // Two triangulations of one tilted square: every ray through it hits object 0
