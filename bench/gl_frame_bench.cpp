@@ -25,10 +25,19 @@ FrameOptions full() {
   return o;
 }
 
+// One triangle removed: the sphere is open, so nothing may be culled.
+void open_up(Scene& scene) {
+  PolygonMesh& m = scene.objects[0].mesh;
+  m.face_indices.resize(m.face_indices.size() - 3);
+  m.face_offsets.pop_back();
+}
+
 // Legacy immediate mode vs phongview (specialised, culling where proven) vs
 // phongview's full shader (no culling), on OSMesa, one frame of each per iteration.
+// open_mesh: the sphere less one triangle, so phongview's own frame is unculled too.
 void BM_LegacyVsPhongview(benchmark::State& state) {
-  const Scene scene = sphere_scene(std::size_t(state.range(0)), 0.5);
+  Scene scene = sphere_scene(std::size_t(state.range(0)), 0.5);
+  if (state.range(1) != 0) open_up(scene);
   LegacyRenderer legacy(kW, kH);
   PvFrame pv(OffscreenBackend::OSMesa, scene);
   pv.draw(scene, full());  // compile and generate code outside the timing
@@ -63,7 +72,11 @@ void BM_LegacyVsPhongview(benchmark::State& state) {
   state.counters["legacy_over_pv_unculled"] = median(l) / median(f);
   state.SetLabel(culls ? "pv culls back faces (proven)" : "pv does not cull");
 }
-BENCHMARK(BM_LegacyVsPhongview)->Arg(1000000)->Iterations(7)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LegacyVsPhongview)
+    ->Args({1000000, 0})
+    ->Args({1000000, 1})
+    ->Iterations(7)
+    ->Unit(benchmark::kMillisecond);
 
 // No specular anywhere: the specialised variant against the full shader.
 // open_mesh: one triangle removed, so neither culls and only the terms differ.
@@ -71,11 +84,7 @@ BENCHMARK(BM_LegacyVsPhongview)->Arg(1000000)->Iterations(7)->Unit(benchmark::kM
 void BM_Specialisation(benchmark::State& state) {
   Scene scene = sphere_scene(std::size_t(state.range(0)), 0.0);
   const bool open_mesh = state.range(1) != 0;
-  if (open_mesh) {
-    PolygonMesh& m = scene.objects[0].mesh;
-    m.face_indices.resize(m.face_indices.size() - 3);
-    m.face_offsets.pop_back();
-  }
+  if (open_mesh) open_up(scene);
   PvFrame pv(OffscreenBackend::OSMesa, scene);
   pv.draw(scene, {});
   pv.draw(scene, full());
