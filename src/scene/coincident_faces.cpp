@@ -371,34 +371,35 @@ std::vector<PlaneTriangle> candidate_triangles(const Scene& scene, const std::ve
   return out;
 }
 
-// The records' indices in (hash, key, d, index) order: a compact sort by
-// (hash, d, index) first, then the spans of one hash that hold several keys
-// (hash collisions, rare) ordered by key, stably.
-std::vector<std::size_t> plane_order(const std::vector<PlaneTriangle>& tris) {
-  struct Entry {
-    std::uint32_t hash;
-    std::uint32_t index;
-    double d;
-  };
-  std::vector<Entry> e(tris.size());
+// What ordering the records reads, copied out of them so that the sort and the
+// walk over runs stay in one compact array.
+struct PlaneEntry {
+  std::uint32_t hash;
+  std::uint32_t index;  // into the records
+  double d;
+  std::array<std::int64_t, 3> key;
+};
+
+// The records in (hash, key, d, index) order: sorted by (hash, d, index), then
+// the spans of one hash that hold several keys (hash collisions, rare) ordered
+// by key, stably.
+std::vector<PlaneEntry> plane_order(const std::vector<PlaneTriangle>& tris) {
+  std::vector<PlaneEntry> e(tris.size());
   for (std::size_t i = 0; i < tris.size(); ++i)
-    e[i] = {tris[i].hash, static_cast<std::uint32_t>(i), tris[i].d};
-  std::sort(e.begin(), e.end(), [](const Entry& l, const Entry& r) {
+    e[i] = {tris[i].hash, static_cast<std::uint32_t>(i), tris[i].d, tris[i].key};
+  std::sort(e.begin(), e.end(), [](const PlaneEntry& l, const PlaneEntry& r) {
     return l.hash != r.hash ? l.hash < r.hash : l.d != r.d ? l.d < r.d : l.index < r.index;
   });
-  std::vector<std::size_t> order(e.size());
-  for (std::size_t i = 0; i < e.size(); ++i) order[i] = e[i].index;
-  for (std::size_t i = 0; i < order.size();) {
+  for (std::size_t i = 0; i < e.size();) {
     std::size_t j = i + 1;
     bool keys = false;
-    for (; j < order.size() && e[j].hash == e[i].hash; ++j)
-      keys = keys || tris[order[j]].key != tris[order[i]].key;
+    for (; j < e.size() && e[j].hash == e[i].hash; ++j) keys = keys || e[j].key != e[i].key;
     if (keys)
-      std::stable_sort(order.begin() + std::ptrdiff_t(i), order.begin() + std::ptrdiff_t(j),
-                       [&](std::size_t l, std::size_t r) { return tris[l].key < tris[r].key; });
+      std::stable_sort(e.begin() + std::ptrdiff_t(i), e.begin() + std::ptrdiff_t(j),
+                       [](const PlaneEntry& l, const PlaneEntry& r) { return l.key < r.key; });
     i = j;
   }
-  return order;
+  return e;
 }
 
 }  // namespace
@@ -414,15 +415,18 @@ CoincidentFaces find_coincident_faces(const Scene& scene, std::size_t* triangles
   if (triangles) *triangles = c.triangles;
   const double tol = 1e-12 * c.max_abs;
   const std::vector<PlaneTriangle> tris = candidate_triangles(scene, c.face);
-  const std::vector<std::size_t> order = plane_order(tris);
+  const std::vector<PlaneEntry> e = plane_order(tris);
   // Runs of one quantised normal with offsets chained within tol; each run of two or more is swept.
+  std::vector<std::size_t> run;
   std::vector<SweepItem> items;
-  for (std::size_t begin = 0; begin < order.size();) {
+  for (std::size_t begin = 0; begin < e.size();) {
     std::size_t end = begin + 1;
-    while (end < order.size() && tris[order[end]].key == tris[order[begin]].key &&
-           tris[order[end]].d - tris[order[end - 1]].d <= tol)
-      ++end;
-    if (end - begin > 1) sweep_plane(tris, std::span(order).subspan(begin, end - begin), tol, items, out);
+    while (end < e.size() && e[end].key == e[begin].key && e[end].d - e[end - 1].d <= tol) ++end;
+    if (end - begin > 1) {
+      run.clear();
+      for (std::size_t k = begin; k < end; ++k) run.push_back(e[k].index);
+      sweep_plane(tris, run, tol, items, out);
+    }
     begin = end;
   }
   std::sort(out.object_pairs.begin(), out.object_pairs.end());
