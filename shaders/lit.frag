@@ -10,8 +10,21 @@
 // the depth test lets the lowest (object, face) win among coincident surfaces.
 in vec3 v_position;
 #if PV_NORMAL_BUFFER
-uniform samplerBuffer u_face_normals;   // one unit (or zero) normal per triangle, texture unit 0
+// One normal per triangle, texture unit 0: octahedral (geometry/octahedral_normal.hpp),
+// x above 1 for the zero normal of a degenerate triangle.
+uniform samplerBuffer u_face_normals;
+uniform int u_face_base;  // indexed meshes are drawn in chunks: this chunk's first triangle
+#define PV_FACE (u_face_base + gl_PrimitiveID)
+
+vec3 face_normal() {
+  vec2 e = texelFetch(u_face_normals, PV_FACE).xy;
+  if (e.x > 1.5) return vec3(0.0);
+  vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+  if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * mix(vec2(-1.0), vec2(1.0), greaterThanEqual(n.xy, vec2(0.0)));
+  return normalize(n);
+}
 #else
+#define PV_FACE gl_PrimitiveID
 flat in vec3 v_normal;
 #endif
 #if PV_SHADING == 1
@@ -38,7 +51,7 @@ void keep_coincident_only() {
   float z = gl_FragCoord.z;
   if (u_depth_sign * (z - nearest) < -(u_tie_rel * abs(z - u_depth_at_infinity) + u_tie_abs)) discard;
   // Triangles are drawn in (object, face) order: a lower priority is a lower face.
-  gl_FragDepth = float(u_priority_base + gl_PrimitiveID + 1) / 16777215.0;
+  gl_FragDepth = float(u_priority_base + PV_FACE + 1) / 16777215.0;
 }
 #endif
 
@@ -52,7 +65,7 @@ void main() {
   keep_coincident_only();
 #endif
 #if PV_NORMAL_BUFFER
-  vec3 v_normal = texelFetch(u_face_normals, gl_PrimitiveID).xyz;
+  vec3 v_normal = face_normal();
 #endif
 #if PV_SHADING == 0
   vec3 I = phong_shade(u_material, v_position, v_normal, u_eye);

@@ -103,13 +103,15 @@ int run_render(const Args& args) {
   const OffscreenBackend backend = parse_backend(cli.value("--backend").value_or("auto"));
 
   const auto t0 = clock::now();
-  const Scene scene = load_input_scene(file, cli.overrides());
+  Scene scene = load_input_scene(file, cli.overrides());
   const auto t1 = clock::now();
   OffscreenSession session(backend, width, height);
   session.renderer().set_cull_proof_limit(kSingleFrameCullProofFaces);
   const auto t1b = clock::now();
   double encode_ms = 0;
-  const OffscreenImage img = render_png(session, scene, *out, encode_ms);  // large images: in bands
+  // One frame: the CPU meshes are freed before it is drawn when it draws only from the GPU's copy.
+  const OffscreenImage img =
+      render_png(session, scene, *out, encode_ms, 0, &scene);  // large images: in bands
   const auto t3 = clock::now();
   for (const auto& w : img.stats.depth.warnings) std::fprintf(stderr, "phongview: warning: %s\n", w.c_str());
   if (cli.flag("--stats")) {

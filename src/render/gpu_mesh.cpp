@@ -9,7 +9,9 @@
 #include <thread>
 #include <unordered_map>
 
-#include <glm/vec4.hpp>
+#include <glm/vec2.hpp>
+
+#include "geometry/octahedral_normal.hpp"
 
 namespace pv {
 namespace {
@@ -17,6 +19,9 @@ namespace {
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
+
+// Triangles per indexed draw call (see GpuMesh::draw).
+constexpr std::size_t kDrawChunkTriangles = 16384;
 
 bool all_triangles(const PolygonMesh& mesh) {
   const std::size_t nf = mesh.face_count();
@@ -42,14 +47,15 @@ void relative_positions(const PolygonMesh& mesh, const glm::dvec3& origin, glm::
   });
 }
 
-// One Newell normal (double, then float) per triangle, as the flat buffer computes it, written to n.
-void triangle_normals(const PolygonMesh& mesh, glm::vec4* n) {
+// One Newell normal per triangle, as the flat buffer computes it (double),
+// written to n in the octahedral encoding (8 bytes instead of an RGBA32F texel's 16).
+void triangle_normals(const PolygonMesh& mesh, glm::vec2* n) {
   const std::uint32_t* idx = mesh.face_indices.data();
   const glm::dvec3* pos = mesh.positions.data();
   parallel_range(mesh.face_count(), [&](std::size_t b, std::size_t e) {
     for (std::size_t f = b; f < e; ++f)
-      n[f] = glm::vec4(
-          glm::vec3(triangle_normal(pos[idx[3 * f]], pos[idx[3 * f + 1]], pos[idx[3 * f + 2]]).normal), 0.0f);
+      n[f] = encode_octahedral(
+          triangle_normal(pos[idx[3 * f]], pos[idx[3 * f + 1]], pos[idx[3 * f + 2]]).normal);
   });
 }
 
@@ -98,17 +104,16 @@ bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.face_indices.size() * sizeof(std::uint32_t)),
                mesh.face_indices.data(), GL_STATIC_DRAW);
-  indices_copy_ = mesh.face_indices;
   glBindVertexArray(0);
   const auto t1 = std::chrono::steady_clock::now();
   normal_buffer_ = gl::make_buffer();
   glBindBuffer(GL_TEXTURE_BUFFER, normal_buffer_.get());
-  glm::vec4* normals = map_new_buffer<glm::vec4>(GL_TEXTURE_BUFFER, mesh.face_count());
+  glm::vec2* normals = map_new_buffer<glm::vec2>(GL_TEXTURE_BUFFER, mesh.face_count());
   if (normals) triangle_normals(mesh, normals);
   if (!normals || !glUnmapBuffer(GL_TEXTURE_BUFFER)) {
-    std::vector<glm::vec4> copy(mesh.face_count());
+    std::vector<glm::vec2> copy(mesh.face_count());
     triangle_normals(mesh, copy.data());
-    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(copy.size() * sizeof(glm::vec4)), copy.data(), GL_STATIC_DRAW);
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(copy.size() * sizeof(glm::vec2)), copy.data(), GL_STATIC_DRAW);
   }
   t.normals_ms += ms_since(t1);
   t.upload_ms -= ms_since(t1);  // counted as normals, not upload
@@ -116,7 +121,7 @@ bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   glGenTextures(1, &tex);
   normal_texture_ = gl::Texture(tex);
   glBindTexture(GL_TEXTURE_BUFFER, tex);
-  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, normal_buffer_.get());
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, normal_buffer_.get());
   glBindTexture(GL_TEXTURE_BUFFER, 0);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
   PV_GL_CHECK("GpuMesh indexed upload");
@@ -187,9 +192,15 @@ bool GpuMesh::draw_with_adjacency() {
     // Directed edge (a, b) -> the third vertex of its triangle, or a marker when used twice.
     constexpr std::uint32_t kShared = 0xffffffffu;
     std::unordered_map<std::uint64_t, std::uint32_t> opposite;
-    opposite.reserve(indices_copy_.size());
+    // The triangles are read back from the index buffer: no CPU copy is kept for this rare pass.
+    std::vector<std::uint32_t> triangles(3 * triangles_);
+    glBindBuffer(GL_COPY_READ_BUFFER, indices_.get());
+    glGetBufferSubData(GL_COPY_READ_BUFFER, 0, GLsizeiptr(triangles.size() * sizeof(std::uint32_t)),
+                       triangles.data());
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    opposite.reserve(triangles.size());
     auto key = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; };
-    const std::uint32_t* t = indices_copy_.data();
+    const std::uint32_t* t = triangles.data();
     for (std::size_t f = 0; f < triangles_; ++f)
       for (int k = 0; k < 3; ++k) {
         auto [it, inserted] =
@@ -221,13 +232,37 @@ bool GpuMesh::draw_with_adjacency() {
   return true;
 }
 
+bool frame_reads_cpu_meshes(const std::vector<GpuMesh>& meshes, const Scene& scene,
+                            const EffectSet& effects) {
+  if (effects.normals_overlay || scene.render.show_edges) return true;
+  // An indexed mesh drawn per fragment (also the shadow volumes' case) needs only its GPU buffers.
+  return std::any_of(meshes.begin(), meshes.end(),
+                     [&](const GpuMesh& m) { return m.draws_from_cpu_mesh(effects.shading); });
+}
+
+void release_cpu_meshes(Scene& scene) {
+  for (auto& o : scene.objects) o.mesh = PolygonMesh{};
+}
+
 void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles) {
   const std::size_t n = max_triangles ? std::min(max_triangles, triangles_) : triangles_;
   if (uses_normal_buffer(shading)) {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_BUFFER, normal_texture_.get());
     glBindVertexArray(indexed_vao_.get());
-    glDrawElements(GL_TRIANGLES, GLsizei(n * 3), GL_UNSIGNED_INT, nullptr);
+    GLint program = 0;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+    const GLint face_base = glGetUniformLocation(GLuint(program), "u_face_base");
+    // In chunks, each finished before the next is sent: llvmpipe bins a whole
+    // draw before rasterising it, which held up to ~100 MiB for a 4M-triangle
+    // draw, against ~30 MiB in chunks (README "Speed"), for no measured loss of time.
+    for (std::size_t first = 0; first < n; first += kDrawChunkTriangles) {
+      const std::size_t count = std::min(kDrawChunkTriangles, n - first);
+      glUniform1i(face_base, GLint(first));  // gl_PrimitiveID counts from 0 in every draw call
+      glDrawElements(GL_TRIANGLES, GLsizei(count * 3), GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(first * 3 * sizeof(std::uint32_t)));
+      if (count < n - first) glFinish();
+    }
     return;
   }
   if (!flat_vao_) upload_flat(mesh, nullptr);

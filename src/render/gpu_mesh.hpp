@@ -1,6 +1,7 @@
 // One object's geometry on the GPU. Triangle meshes with finite coordinates
 // go up indexed: shared float positions plus one normal per triangle in a
-// buffer texture that the fragment shader reads by gl_PrimitiveID. Other
+// buffer texture (two floats, octahedral) that the fragment shader reads by
+// triangle number; nothing of the mesh stays on the CPU side. Other
 // meshes, and per-vertex or per-face shading, use the flat vertex buffer.
 #pragma once
 #include <vector>
@@ -9,6 +10,7 @@
 
 #include "geometry/flat_vertex_buffer.hpp"
 #include "gl/handles.hpp"
+#include "scene/effects.hpp"
 #include "scene/scene.hpp"
 
 namespace pv {
@@ -25,6 +27,8 @@ class GpuMesh {
   // then reads normals from the buffer texture (PV_NORMAL_BUFFER).
   bool indexed() const { return indexed_vao_.get() != 0; }
   bool uses_normal_buffer(ShadingFrequency s) const { return indexed() && s == ShadingFrequency::Fragment; }
+  // Whether draw() with this shading still reads the CPU mesh (the flat representation is built from it).
+  bool draws_from_cpu_mesh(ShadingFrequency s) const { return !uses_normal_buffer(s); }
   // Draws with the representation the shading frequency needs, building the
   // flat one (and per-face centroids) the first time it is asked for.
   // max_triangles: 0 draws all, otherwise at most that many (a warm-up draw).
@@ -50,12 +54,17 @@ class GpuMesh {
   gl::Texture normal_texture_;
   gl::VertexArray adjacency_vao_;
   gl::Buffer adjacency_;
-  std::vector<std::uint32_t> indices_copy_;  // indexed meshes: the triangles, for the adjacency build
   std::size_t triangles_ = 0, faces_ = 0;
   std::vector<std::uint32_t> triangle_face_;  // flat representation only
   std::vector<glm::dvec3> face_centroids_;
   std::vector<FaceNormal> face_normals_;
   glm::dvec3 origin_;
 };
+
+// Whether a frame with these effects draws anything from the scene's CPU
+// meshes (a flat representation, the normals or edges overlay).
+bool frame_reads_cpu_meshes(const std::vector<GpuMesh>& meshes, const Scene& scene, const EffectSet& effects);
+// Frees every object's CPU mesh (it is left empty, with no faces).
+void release_cpu_meshes(Scene& scene);
 
 }  // namespace pv

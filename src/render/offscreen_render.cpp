@@ -103,11 +103,12 @@ FrameOptions scene_frame_options(const Scene& scene) {
 }
 
 OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const std::string& path,
-                          double& encode_ms, int band_rows) {
+                          double& encode_ms, int band_rows, Scene* release_geometry) {
   using clock = std::chrono::steady_clock;
   const int w = session.width(), h = session.height();
-  const FrameOptions opt = scene_frame_options(scene);
+  FrameOptions opt = scene_frame_options(scene);
   if (band_rows <= 0 && static_cast<long long>(w) * h <= kBandedImagePixels) {
+    opt.release_geometry = release_geometry;
     OffscreenImage img = session.render(scene, opt);
     const auto t0 = clock::now();
     write_png(path, img.width, img.height, 3, img.rgb8.data());

@@ -67,7 +67,9 @@ FrameOptions scene_frame_options(const Scene& scene);
 // Renders scene (with scene_frame_options) and writes it as a PNG at path (scene/output_file.hpp: the old
 // file survives any failure); in bands of band_rows rows when band_rows > 0,
 // else when the image exceeds kBandedImagePixels. encode_ms: PNG time.
+// release_geometry (the same scene): a single image frees its CPU meshes once
+// they are no longer needed (FrameOptions::release_geometry); bands draw them again.
 OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const std::string& path,
-                          double& encode_ms, int band_rows = 0);
+                          double& encode_ms, int band_rows = 0, Scene* release_geometry = nullptr);
 
 }  // namespace pv

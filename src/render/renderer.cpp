@@ -187,6 +187,8 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     std::erase(e.needed, std::string("shadows"));
     e.skipped.push_back({"shadows", "the framebuffer has no 8-bit stencil"});
   }
+  if (opt.release_geometry && !frame_reads_cpu_meshes(meshes_, scene, stats_.effects))
+    release_cpu_meshes(*opt.release_geometry);
   set_shadow_gains(scene, -1);
   set_state(stats_.effects);
   stats_.program_ms = stats_.jit_ms = 0;

@@ -33,6 +33,9 @@ struct FrameOptions {
   bool full_shader = false;  // compile every term in (the unspecialised reference)
   bool clear = true;         // clear to the scene's background first
   ImageTile tile{};          // draw one tile of a larger image (draw's width, height: the tile's)
+  // A single frame of the scene being drawn: its CPU meshes are freed once the
+  // frame has read what it needs, unless a pass of this frame draws from them.
+  Scene* release_geometry = nullptr;
 };
 
 struct RenderStats {
