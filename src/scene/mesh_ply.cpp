@@ -234,6 +234,10 @@ struct PlyReader {
     mesh.face_indices.reserve(
         mesh.face_indices.size() +
         std::size_t(std::min<std::uint64_t>({3 * e.count, kMaxMeshCorners, (end - body.at) / isize})));
+    // A face takes at least its count and 3 indices: no more offsets than the bytes left can hold.
+    mesh.face_offsets.reserve(
+        mesh.face_offsets.size() +
+        std::size_t(std::min<std::uint64_t>(e.count, (end - body.at) / (csize + 3 * isize))));
     for (std::uint64_t k = 0; k < e.count; ++k) {
       std::size_t at = body.at;  // the face's first byte
       if (consumed && (k & 0xffff) == 0) consumed->release_before(d + at);

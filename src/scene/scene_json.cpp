@@ -78,7 +78,8 @@ SceneOverride parse_override(const std::string& arg) {
 Scene load_scene_file(const std::string& path, const std::vector<SceneOverride>& overrides) {
   if (is_mesh_path(path)) {
     Scene s = mesh_scene(path);
-    return overrides.empty() ? s : apply_overrides(s, overrides);
+    if (overrides.empty()) return s;  // moved: a conditional expression would copy the mesh
+    return apply_overrides(s, overrides);
   }
   if (lower_extension(path) != ".json")
     throw InputError(path, "",
