@@ -45,6 +45,11 @@ void PositionWelder::grow() {
   }
 }
 
+void PositionWelder::prefetch(glm::dvec3 p) const {
+  p += glm::dvec3(0.0);
+  __builtin_prefetch(&slots_[position_hash(p) & (slots_.size() - 1)]);
+}
+
 std::uint32_t PositionWelder::add(glm::dvec3 p) {
   p += glm::dvec3(0.0);  // -0 + 0 = +0
   const std::size_t mask = slots_.size() - 1;

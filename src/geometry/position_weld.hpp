@@ -17,6 +17,9 @@ class PositionWelder {
   // expected: about how many distinct positions will come (the table grows past it).
   PositionWelder(std::vector<glm::dvec3>& positions, std::size_t expected);
   std::uint32_t add(glm::dvec3 p);
+  // Starts fetching p's slot into the cache: a later add(p) then waits less
+  // on memory (the table is far larger than the cache above ~1M positions).
+  void prefetch(glm::dvec3 p) const;
 
  private:
   static constexpr std::uint32_t kEmpty = ~0u;

@@ -31,12 +31,18 @@ PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::str
   m.face_indices.resize(3 * std::size_t(n));
   m.face_offsets.resize(std::size_t(n) + 1);
   PositionWelder welder(m.positions, std::size_t(n) / 2 + 16);
+  auto corner = [&](std::size_t t, int k) -> glm::dvec3 {
+    const char* v = bytes.data() + 84 + 50 * t + 12 + 12 * k;  // past the stored normal
+    return {lef32(v), lef32(v + 4), lef32(v + 8)};
+  };
+  constexpr std::size_t kAhead = 8;  // triangles whose slots are fetched ahead of their welding
   for (std::size_t t = 0; t < n; ++t) {
-    const char* rec = bytes.data() + 84 + 50 * t + 12;  // skip the stored normal
+    const char* rec = bytes.data() + 84 + 50 * t + 12;
     if (consumed && (t & 0xffff) == 0) consumed->release_before(rec);
+    if (t + kAhead < n)
+      for (int k = 0; k < 3; ++k) welder.prefetch(corner(t + kAhead, k));
     for (int k = 0; k < 3; ++k) {
-      const char* v = rec + 12 * k;
-      const std::uint32_t i = welder.add({lef32(v), lef32(v + 4), lef32(v + 8)});
+      const std::uint32_t i = welder.add(corner(t, k));
       if (i == kMaxSceneVertices) check_counts(name, 0, std::uint64_t(i) + 1, 0);  // at most 1 past it
       m.face_indices[3 * t + std::size_t(k)] = i;
     }
