@@ -10,6 +10,7 @@ Usage: bench/ab_binaries.py A_BINARY B_BINARY [--runs 3] [--sizes 1000000]
 import argparse
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -58,7 +59,7 @@ def main():
             print(f"| {fmt} | {tris:,} | {fmt_s(med('a', 0))} | {med('a', 1):.0f} | "
                   f"{statistics.median(load['a']):.0f} | {fmt_s(med('b', 0))} | {med('b', 1):.0f} | "
                   f"{statistics.median(load['b']):.0f} | {rt:.3f} | {rm:.3f} |", flush=True)
-    os.rmdir(work)
+    shutil.rmtree(work)  # the meshes went as they were measured; the last image is left
 
 
 if __name__ == "__main__":

@@ -1,13 +1,18 @@
 // Uploading meshes: indexed positions with a per-triangle normal buffer, or flat vertices.
 #include "render/gpu_mesh.hpp"
+#include "context/gl_context.hpp"
 #include "gl/gl.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <thread>
 #include <unordered_map>
+
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <glm/vec2.hpp>
 
@@ -69,14 +74,43 @@ T* map_new_buffer(GLenum target, std::size_t count) {
                                           GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
 }
 
-}  // namespace
-
-GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings)
-    : faces_(mesh.face_count()), origin_(origin) {
-  if (!upload_indexed(mesh, timings)) upload_flat(mesh, &timings);
+// Copies indices into the bound element buffer. consumed (the same array):
+// its pages are given back to the system as they are copied, then it is
+// freed, so the CPU and the driver never hold the whole index list both.
+void upload_indices(const std::vector<std::uint32_t>& indices, std::vector<std::uint32_t>* consumed) {
+  std::uint32_t* dst =
+      consumed ? map_new_buffer<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, indices.size()) : nullptr;
+  if (!dst) {
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                 GL_STATIC_DRAW);
+    return;
+  }
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const std::uint32_t* src = indices.data();
+  constexpr std::size_t kChunk = std::size_t(1) << 20;  // indices (4 MiB) per step
+  for (std::size_t b = 0; b < indices.size(); b += kChunk) {
+    const std::size_t e = std::min(indices.size(), b + kChunk);
+    std::memcpy(dst + b, src + b, (e - b) * sizeof(std::uint32_t));
+    const auto lo = (reinterpret_cast<std::uintptr_t>(src + b) + page - 1) / page * page;
+    const auto hi = reinterpret_cast<std::uintptr_t>(src + e) / page * page;  // whole pages copied
+    if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
+  }
+  std::vector<std::uint32_t>().swap(*consumed);
+  // The CPU copy is gone: a mapping the driver lost cannot be refilled.
+  if (!glUnmapBuffer(GL_ELEMENT_ARRAY_BUFFER))
+    throw GlContextError("the driver lost the index buffer while it was mapped");
 }
 
-bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
+}  // namespace
+
+GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings,
+                 std::vector<std::uint32_t>* consumed_indices)
+    : faces_(mesh.face_count()), origin_(origin) {
+  if (!upload_indexed(mesh, timings, consumed_indices)) upload_flat(mesh, &timings);
+}
+
+bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t,
+                             std::vector<std::uint32_t>* consumed_indices) {
   GLint max_texels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
   if (!all_triangles(mesh) || mesh.face_count() == 0 || mesh.face_count() > std::size_t(max_texels))
@@ -101,9 +135,6 @@ bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   }
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.face_indices.size() * sizeof(std::uint32_t)),
-               mesh.face_indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   const auto t1 = std::chrono::steady_clock::now();
   normal_buffer_ = gl::make_buffer();
@@ -124,6 +155,11 @@ bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, normal_buffer_.get());
   glBindTexture(GL_TEXTURE_BUFFER, 0);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  // Last: the normals above read the CPU indices, which a consuming upload frees here.
+  glBindVertexArray(indexed_vao_.get());
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
+  upload_indices(mesh.face_indices, consumed_indices);
+  glBindVertexArray(0);
   PV_GL_CHECK("GpuMesh indexed upload");
   t.upload_ms += ms_since(t0);
   return true;
@@ -238,6 +274,11 @@ bool frame_reads_cpu_meshes(const std::vector<GpuMesh>& meshes, const Scene& sce
   // An indexed mesh drawn per fragment (also the shadow volumes' case) needs only its GPU buffers.
   return std::any_of(meshes.begin(), meshes.end(),
                      [&](const GpuMesh& m) { return m.draws_from_cpu_mesh(effects.shading); });
+}
+
+bool upload_may_consume_indices(const Scene& scene) {
+  return scene.render.shading == ShadingFrequency::Fragment && !scene.render.show_normals &&
+         !scene.render.show_edges;
 }
 
 void release_cpu_meshes(Scene& scene) {

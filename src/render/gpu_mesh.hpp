@@ -22,7 +22,11 @@ struct UploadTimings {
 
 class GpuMesh {
  public:
-  GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings);
+  // consumed_indices (mesh.face_indices itself, or null): an indexed upload frees
+  // them while they are copied, leaving mesh without its indices (only a frame
+  // that draws nothing from the CPU mesh may follow; see upload_may_consume_indices).
+  GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings,
+          std::vector<std::uint32_t>* consumed_indices = nullptr);
   // True when the indexed representation exists: the per-fragment program
   // then reads normals from the buffer texture (PV_NORMAL_BUFFER).
   bool indexed() const { return indexed_vao_.get() != 0; }
@@ -45,7 +49,8 @@ class GpuMesh {
   const std::vector<FaceNormal>& face_normals() const { return face_normals_; }      // after ensure_face_data
 
  private:
-  bool upload_indexed(const PolygonMesh& mesh, UploadTimings& t);
+  bool upload_indexed(const PolygonMesh& mesh, UploadTimings& t,
+                      std::vector<std::uint32_t>* consumed_indices);
   void upload_flat(const PolygonMesh& mesh, UploadTimings* t);
   void ensure_centroid_attribute(const PolygonMesh& mesh);
 
@@ -64,6 +69,9 @@ class GpuMesh {
 // Whether a frame with these effects draws anything from the scene's CPU
 // meshes (a flat representation, the normals or edges overlay).
 bool frame_reads_cpu_meshes(const std::vector<GpuMesh>& meshes, const Scene& scene, const EffectSet& effects);
+// Whether no frame of this scene reads the CPU indices of a mesh that went up
+// indexed (per-fragment shading, no normals or edges overlay).
+bool upload_may_consume_indices(const Scene& scene);
 // Frees every object's CPU mesh (it is left empty, with no faces).
 void release_cpu_meshes(Scene& scene);
 

@@ -25,7 +25,7 @@ OffscreenSession::~OffscreenSession() {
 OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& opt, bool upload) {
   using clock = std::chrono::steady_clock;
   context_->make_current();
-  if (upload) renderer_->upload(scene);
+  if (upload) renderer_->upload(scene, opt.release_geometry);
   gl::OffscreenFramebuffer& fb = bind_framebuffer(scene, height_);
   const auto t0 = clock::now();
   renderer_->draw(scene, effective_camera(scene), width_, height_, opt);

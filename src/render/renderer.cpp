@@ -74,7 +74,7 @@ void Renderer::assume_no_clip_control() {
   clip_control_ = false;
 }
 
-void Renderer::upload(const Scene& scene) {
+void Renderer::upload(const Scene& scene, Scene* release_geometry) {
   const Bounds b = scene_bounds(scene);
   origin_ = b.centre();  // double; every float position is relative to it
   scene_radius_ = b.empty() ? 1.0 : std::max(b.radius(), 1e-30);
@@ -96,8 +96,12 @@ void Renderer::upload(const Scene& scene) {
   meshes_.reserve(scene.objects.size());
   stats_.faces = stats_.triangles = 0;
   UploadTimings t;
-  for (const auto& o : scene.objects) {
-    meshes_.emplace_back(o.mesh, origin_, t);
+  // Not while the analysis reads the scene on its helper thread.
+  const bool consume = release_geometry && !geometry_job_.valid() && upload_may_consume_indices(scene);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& o = scene.objects[i];
+    meshes_.emplace_back(o.mesh, origin_, t,
+                         consume ? &release_geometry->objects[i].mesh.face_indices : nullptr);
     stats_.faces += meshes_.back().face_count();
     stats_.triangles += meshes_.back().triangle_count();
   }

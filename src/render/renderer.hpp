@@ -66,7 +66,9 @@ class Renderer {
   // lights and camera are read at every draw). The orientation analysis started
   // here reads the scene's geometry on a helper thread: it must stay alive and
   // unchanged until collect_analysis(), which the next draw calls.
-  void upload(const Scene& scene);
+  // release_geometry (the same scene, for one frame drawn with FrameOptions::release_geometry):
+  // where nothing can read them, the indices go to the GPU without staying on the CPU side.
+  void upload(const Scene& scene, Scene* release_geometry = nullptr);
   // Waits for the analysis of the last upload, if any; after it the scene
   // passed to upload() may be freed. Call it before freeing that scene.
   void collect_analysis();
