@@ -1,15 +1,22 @@
 // Uploading meshes: indexed positions with a per-triangle normal buffer, or flat vertices.
 #include "render/gpu_mesh.hpp"
+#include "context/gl_context.hpp"
 #include "gl/gl.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <thread>
 #include <unordered_map>
 
-#include <glm/vec4.hpp>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <glm/vec2.hpp>
+
+#include "geometry/octahedral_normal.hpp"
 
 namespace pv {
 namespace {
@@ -17,6 +24,9 @@ namespace {
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
+
+// Triangles per indexed draw call (see GpuMesh::draw).
+constexpr std::size_t kDrawChunkTriangles = 16384;
 
 bool all_triangles(const PolygonMesh& mesh) {
   const std::size_t nf = mesh.face_count();
@@ -42,14 +52,15 @@ void relative_positions(const PolygonMesh& mesh, const glm::dvec3& origin, glm::
   });
 }
 
-// One Newell normal (double, then float) per triangle, as the flat buffer computes it, written to n.
-void triangle_normals(const PolygonMesh& mesh, glm::vec4* n) {
+// One Newell normal per triangle, as the flat buffer computes it (double),
+// written to n in the octahedral encoding (8 bytes instead of an RGBA32F texel's 16).
+void triangle_normals(const PolygonMesh& mesh, glm::vec2* n) {
   const std::uint32_t* idx = mesh.face_indices.data();
   const glm::dvec3* pos = mesh.positions.data();
   parallel_range(mesh.face_count(), [&](std::size_t b, std::size_t e) {
     for (std::size_t f = b; f < e; ++f)
-      n[f] = glm::vec4(
-          glm::vec3(triangle_normal(pos[idx[3 * f]], pos[idx[3 * f + 1]], pos[idx[3 * f + 2]]).normal), 0.0f);
+      n[f] = encode_octahedral(
+          triangle_normal(pos[idx[3 * f]], pos[idx[3 * f + 1]], pos[idx[3 * f + 2]]).normal);
   });
 }
 
@@ -63,14 +74,43 @@ T* map_new_buffer(GLenum target, std::size_t count) {
                                           GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
 }
 
-}  // namespace
-
-GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings)
-    : faces_(mesh.face_count()), origin_(origin) {
-  if (!upload_indexed(mesh, timings)) upload_flat(mesh, &timings);
+// Copies indices into the bound element buffer. consumed (the same array):
+// its pages are given back to the system as they are copied, then it is
+// freed, so the CPU and the driver never hold the whole index list both.
+void upload_indices(const std::vector<std::uint32_t>& indices, std::vector<std::uint32_t>* consumed) {
+  std::uint32_t* dst =
+      consumed ? map_new_buffer<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, indices.size()) : nullptr;
+  if (!dst) {
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                 GL_STATIC_DRAW);
+    return;
+  }
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const std::uint32_t* src = indices.data();
+  constexpr std::size_t kChunk = std::size_t(1) << 20;  // indices (4 MiB) per step
+  for (std::size_t b = 0; b < indices.size(); b += kChunk) {
+    const std::size_t e = std::min(indices.size(), b + kChunk);
+    std::memcpy(dst + b, src + b, (e - b) * sizeof(std::uint32_t));
+    const auto lo = (reinterpret_cast<std::uintptr_t>(src + b) + page - 1) / page * page;
+    const auto hi = reinterpret_cast<std::uintptr_t>(src + e) / page * page;  // whole pages copied
+    if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
+  }
+  std::vector<std::uint32_t>().swap(*consumed);
+  // The CPU copy is gone: a mapping the driver lost cannot be refilled.
+  if (!glUnmapBuffer(GL_ELEMENT_ARRAY_BUFFER))
+    throw GlContextError("the driver lost the index buffer while it was mapped");
 }
 
-bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
+}  // namespace
+
+GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings,
+                 std::vector<std::uint32_t>* consumed_indices)
+    : faces_(mesh.face_count()), origin_(origin) {
+  if (!upload_indexed(mesh, timings, consumed_indices)) upload_flat(mesh, &timings);
+}
+
+bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t,
+                             std::vector<std::uint32_t>* consumed_indices) {
   GLint max_texels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
   if (!all_triangles(mesh) || mesh.face_count() == 0 || mesh.face_count() > std::size_t(max_texels))
@@ -95,20 +135,16 @@ bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   }
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.face_indices.size() * sizeof(std::uint32_t)),
-               mesh.face_indices.data(), GL_STATIC_DRAW);
-  indices_copy_ = mesh.face_indices;
   glBindVertexArray(0);
   const auto t1 = std::chrono::steady_clock::now();
   normal_buffer_ = gl::make_buffer();
   glBindBuffer(GL_TEXTURE_BUFFER, normal_buffer_.get());
-  glm::vec4* normals = map_new_buffer<glm::vec4>(GL_TEXTURE_BUFFER, mesh.face_count());
+  glm::vec2* normals = map_new_buffer<glm::vec2>(GL_TEXTURE_BUFFER, mesh.face_count());
   if (normals) triangle_normals(mesh, normals);
   if (!normals || !glUnmapBuffer(GL_TEXTURE_BUFFER)) {
-    std::vector<glm::vec4> copy(mesh.face_count());
+    std::vector<glm::vec2> copy(mesh.face_count());
     triangle_normals(mesh, copy.data());
-    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(copy.size() * sizeof(glm::vec4)), copy.data(), GL_STATIC_DRAW);
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(copy.size() * sizeof(glm::vec2)), copy.data(), GL_STATIC_DRAW);
   }
   t.normals_ms += ms_since(t1);
   t.upload_ms -= ms_since(t1);  // counted as normals, not upload
@@ -116,9 +152,14 @@ bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   glGenTextures(1, &tex);
   normal_texture_ = gl::Texture(tex);
   glBindTexture(GL_TEXTURE_BUFFER, tex);
-  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, normal_buffer_.get());
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, normal_buffer_.get());
   glBindTexture(GL_TEXTURE_BUFFER, 0);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  // Last: the normals above read the CPU indices, which a consuming upload frees here.
+  glBindVertexArray(indexed_vao_.get());
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
+  upload_indices(mesh.face_indices, consumed_indices);
+  glBindVertexArray(0);
   PV_GL_CHECK("GpuMesh indexed upload");
   t.upload_ms += ms_since(t0);
   return true;
@@ -187,9 +228,15 @@ bool GpuMesh::draw_with_adjacency() {
     // Directed edge (a, b) -> the third vertex of its triangle, or a marker when used twice.
     constexpr std::uint32_t kShared = 0xffffffffu;
     std::unordered_map<std::uint64_t, std::uint32_t> opposite;
-    opposite.reserve(indices_copy_.size());
+    // The triangles are read back from the index buffer: no CPU copy is kept for this rare pass.
+    std::vector<std::uint32_t> triangles(3 * triangles_);
+    glBindBuffer(GL_COPY_READ_BUFFER, indices_.get());
+    glGetBufferSubData(GL_COPY_READ_BUFFER, 0, GLsizeiptr(triangles.size() * sizeof(std::uint32_t)),
+                       triangles.data());
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    opposite.reserve(triangles.size());
     auto key = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; };
-    const std::uint32_t* t = indices_copy_.data();
+    const std::uint32_t* t = triangles.data();
     for (std::size_t f = 0; f < triangles_; ++f)
       for (int k = 0; k < 3; ++k) {
         auto [it, inserted] =
@@ -221,13 +268,42 @@ bool GpuMesh::draw_with_adjacency() {
   return true;
 }
 
+bool frame_reads_cpu_meshes(const std::vector<GpuMesh>& meshes, const Scene& scene,
+                            const EffectSet& effects) {
+  if (effects.normals_overlay || scene.render.show_edges) return true;
+  // An indexed mesh drawn per fragment (also the shadow volumes' case) needs only its GPU buffers.
+  return std::any_of(meshes.begin(), meshes.end(),
+                     [&](const GpuMesh& m) { return m.draws_from_cpu_mesh(effects.shading); });
+}
+
+bool upload_may_consume_indices(const Scene& scene) {
+  return scene.render.shading == ShadingFrequency::Fragment && !scene.render.show_normals &&
+         !scene.render.show_edges;
+}
+
+void release_cpu_meshes(Scene& scene) {
+  for (auto& o : scene.objects) o.mesh = PolygonMesh{};
+}
+
 void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles) {
   const std::size_t n = max_triangles ? std::min(max_triangles, triangles_) : triangles_;
   if (uses_normal_buffer(shading)) {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_BUFFER, normal_texture_.get());
     glBindVertexArray(indexed_vao_.get());
-    glDrawElements(GL_TRIANGLES, GLsizei(n * 3), GL_UNSIGNED_INT, nullptr);
+    GLint program = 0;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+    const GLint face_base = glGetUniformLocation(GLuint(program), "u_face_base");
+    // In chunks, each finished before the next is sent: llvmpipe bins a whole
+    // draw before rasterising it, which held up to ~100 MiB for a 4M-triangle
+    // draw, against ~30 MiB in chunks (README "Speed"), for no measured loss of time.
+    for (std::size_t first = 0; first < n; first += kDrawChunkTriangles) {
+      const std::size_t count = std::min(kDrawChunkTriangles, n - first);
+      glUniform1i(face_base, GLint(first));  // gl_PrimitiveID counts from 0 in every draw call
+      glDrawElements(GL_TRIANGLES, GLsizei(count * 3), GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(first * 3 * sizeof(std::uint32_t)));
+      if (count < n - first) glFinish();
+    }
     return;
   }
   if (!flat_vao_) upload_flat(mesh, nullptr);

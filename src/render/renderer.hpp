@@ -33,6 +33,9 @@ struct FrameOptions {
   bool full_shader = false;  // compile every term in (the unspecialised reference)
   bool clear = true;         // clear to the scene's background first
   ImageTile tile{};          // draw one tile of a larger image (draw's width, height: the tile's)
+  // A single frame of the scene being drawn: its CPU meshes are freed once the
+  // frame has read what it needs, unless a pass of this frame draws from them.
+  Scene* release_geometry = nullptr;
 };
 
 struct RenderStats {
@@ -63,7 +66,9 @@ class Renderer {
   // lights and camera are read at every draw). The orientation analysis started
   // here reads the scene's geometry on a helper thread: it must stay alive and
   // unchanged until collect_analysis(), which the next draw calls.
-  void upload(const Scene& scene);
+  // release_geometry (the same scene, for one frame drawn with FrameOptions::release_geometry):
+  // where nothing can read them, the indices go to the GPU without staying on the CPU side.
+  void upload(const Scene& scene, Scene* release_geometry = nullptr);
   // Waits for the analysis of the last upload, if any; after it the scene
   // passed to upload() may be freed. Call it before freeing that scene.
   void collect_analysis();
