@@ -4,6 +4,7 @@
 // in false colour, 4 lit with pixels where I is clamped above 1 marked magenta,
 // 5 shadow of light u_view_light: lit pale yellow, shadowed blue, facing away grey
 // (docs/contract.md, Light casters and shadows; the light's pass adds lit - shadowed).
+// PV_SHADOW_MAP (shaders/shadow_map.glsl): a shadow-map light pass, its terms times vis.
 // PV_PRIORITY: the coincident-faces pass (docs/contract.md, Visibility): only
 // fragments within a tolerance of the nearest depth (u_nearest_depth, from a
 // depth-only pass) are kept, and their depth becomes the drawing priority, so
@@ -76,6 +77,9 @@ void main() {
 #else
   I = facing ? lit : away;
 #endif
+#endif
+#if PV_SHADOW_MAP
+  I *= shadow_map_vis(v_position, v_normal);  // a light's pass: I is that light's direct terms alone
 #endif
   frag_color = vec4(clamp(I, 0.0, 1.0), 1.0);
 }

@@ -34,10 +34,12 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
   for (const auto& k : s.effects.skipped) skipped.push_back({{"effect", k.effect}, {"reason", k.reason}});
   // docs/contract.md, Light casters and shadows: each light's shadow pass, simulated or skipped.
   nlohmann::json shadow_passes = nlohmann::json::array();
-  for (std::size_t i = 0; i < s.effects.shadow_passes.size(); ++i)
-    shadow_passes.push_back({{"light", i},
-                             {"simulated", s.effects.shadow_passes[i].simulate},
-                             {"pass", describe_shadow_pass(s.effects.shadow_passes[i])}});
+  for (std::size_t i = 0; i < s.effects.shadow_passes.size(); ++i) {
+    const ShadowPassDecision& d = s.effects.shadow_passes[i];
+    nlohmann::json light{{"light", i}, {"simulated", d.simulate}, {"pass", describe_shadow_pass(d)}};
+    if (d.simulate) light["method"] = describe_shadow_method(d);  // which method ran, and why
+    shadow_passes.push_back(light);
+  }
   return {
       {"backend", img.backend},
       {"gl", img.gl_description},

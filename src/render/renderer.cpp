@@ -17,7 +17,7 @@
 #include "lighting/phong.hpp"
 
 namespace pv::shaders {
-extern const std::string_view phong_glsl, lit_vert, lit_frag;
+extern const std::string_view phong_glsl, lit_vert, lit_frag, shadow_map_glsl;
 }
 
 namespace pv {
@@ -28,8 +28,9 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 const gl::ProgramSource& lit_source() {
-  static const gl::ProgramSource src{
-      "lit", {shaders::phong_glsl, shaders::lit_vert}, {shaders::phong_glsl, shaders::lit_frag}};
+  static const gl::ProgramSource src{"lit",
+                                     {shaders::phong_glsl, shaders::lit_vert},
+                                     {shaders::phong_glsl, shaders::shadow_map_glsl, shaders::lit_frag}};
   return src;
 }
 
@@ -39,7 +40,8 @@ void set_vec3(GLuint prog, const std::string& name, const glm::dvec3& v) {
 
 }  // namespace
 
-gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view, bool normal_buffer, int priority) {
+gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view, bool normal_buffer, int priority,
+                                     ShadowMapKind shadow_map) {
   auto b = [](bool v) { return std::string(v ? "1" : "0"); };
   return {{"PV_LIGHT_COUNT", std::to_string(e.light_count)},
           {"PV_AMBIENT", b(e.ambient)},
@@ -57,7 +59,8 @@ gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view, bool nor
           {"PV_NORMAL_BUFFER", b(normal_buffer)},
           {"PV_VIEW", std::to_string(static_cast<int>(view))},
           {"PV_PRIORITY", std::to_string(priority)},
-          {"PV_SHADOWS", b(e.shadows)}};
+          {"PV_SHADOWS", b(e.shadows)},
+          {"PV_SHADOW_MAP", std::to_string(static_cast<int>(shadow_map))}};
 }
 
 Renderer::Renderer(GlLoader loader) {
@@ -180,13 +183,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     std::erase(e.needed, std::string("coincident-faces"));
     e.skipped.push_back({"coincident-faces", e.coincident_reason});
   }
-  if (e.shadows && (!bound.present || bound.stencil_bits < 8)) {
-    e.shadows = false;  // docs/contract.md, Light casters and shadows: the exact method counts in the stencil
-    for (auto& d : e.shadow_passes)
-      if (d.simulate) d = {false, "the framebuffer has no 8-bit stencil to count shadow volumes in"};
-    std::erase(e.needed, std::string("shadows"));
-    e.skipped.push_back({"shadows", "the framebuffer has no 8-bit stencil"});
-  }
+  if (e.shadows) choose_shadow_methods(scene, bound);
   set_shadow_gains(scene, -1);
   set_state(stats_.effects);
   stats_.program_ms = stats_.jit_ms = 0;
@@ -218,8 +215,10 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
 
 GLuint Renderer::program_for(const GpuMesh& mesh, const FrameOptions& opt, int priority) {
   const EffectSet& e = stats_.effects;
-  const gl::ShaderVariantKey key = lit_variant_key(e, opt.view, mesh.uses_normal_buffer(e.shading), priority);
-  if (&mesh == &meshes_.front() && priority == 0) stats_.variant = gl::describe_key(key);
+  const gl::ShaderVariantKey key =
+      lit_variant_key(e, opt.view, mesh.uses_normal_buffer(e.shading), priority, map_pass_);
+  if (&mesh == &meshes_.front() && priority == 0 && map_pass_ == ShadowMapKind::None)
+    stats_.variant = gl::describe_key(key);
   const auto t0 = std::chrono::steady_clock::now();
   const GLuint prog = programs_.get(lit_source(), key);
   stats_.program_ms += ms_since(t0);
@@ -255,6 +254,7 @@ void Renderer::set_frame_uniforms(GLuint prog, const Scene& scene, const Camera&
       glUniform1fv(glGetUniformLocation(prog, "u_direct_gain"), GLsizei(direct_gain_.size()),
                    direct_gain_.data());
     }
+    if (map_pass_ != ShadowMapKind::None) shadow_maps_.use(prog, scene.render.shadow_map_pcf);
   }
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const std::string p = "u_lights[" + std::to_string(i) + "].";

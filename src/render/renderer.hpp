@@ -18,6 +18,7 @@
 #include "render/gpu_mesh.hpp"
 #include "render/edges_overlay.hpp"
 #include "render/normals_overlay.hpp"
+#include "render/shadow_maps.hpp"
 #include "scene/depth_precision.hpp"
 #include "scene/effects.hpp"
 #include "scene/scene.hpp"
@@ -107,6 +108,10 @@ class Renderer {
   void set_shadow_gains(const Scene& scene, int light);  // light -1: the base pass
   void draw_shadow_passes(const Scene& scene, const Camera& camera, const FrameOptions& opt);
   void count_shadow_volumes(const Scene& scene, const Camera& camera, const PhongLight& light);
+  // The fast method (render/shadow_maps.cpp): light's map, rendered before its pass.
+  void render_shadow_map(const Scene& scene, const PhongLight& light);
+  // The method of each simulated pass (scene/shadow_analysis.hpp), from the bound framebuffer.
+  void choose_shadow_methods(const Scene& scene, const gl::BoundDepth& bound);
 
   std::string gl_description_;
   gl::ProgramCache programs_;
@@ -125,14 +130,17 @@ class Renderer {
   CoincidentPass coincident_pass_;
   float base_gain_ = 1;  // PV_SHADOWS' weights of this pass (see shaders/phong.glsl)
   std::vector<float> ambient_gain_, direct_gain_;
+  ShadowMaps shadow_maps_;
+  ShadowMapKind map_pass_ = ShadowMapKind::None;  // the map the current light pass samples
   bool clip_control_ = false;
   DepthMapping wanted_mapping_ = DepthMapping::Reversed, mapping_ = DepthMapping::Classic;
 };
 
 // The lit program's define set for an effect set (also shown by --stats).
 // normal_buffer: the mesh is indexed and its normals come from a buffer texture.
-// priority: 1 for the coincident-faces pass.
+// priority: 1 for the coincident-faces pass. shadow_map: a fast-method light pass's map.
 gl::ShaderVariantKey lit_variant_key(const EffectSet& effects, ViewMode view = ViewMode::Lit,
-                                     bool normal_buffer = false, int priority = 0);
+                                     bool normal_buffer = false, int priority = 0,
+                                     ShadowMapKind shadow_map = ShadowMapKind::None);
 
 }  // namespace pv

@@ -1,9 +1,11 @@
-// The exact shadow method (docs/contract.md, Light casters and shadows): stencil
-// shadow volumes, one closed volume per triangle, counted z-fail. The base pass
+// The shadow passes (docs/contract.md, Light casters and shadows). The base pass
 // has drawn m_e, m_a*g_a, every ambient term and the lights without a pass; per
-// shadowed light the volumes are counted into the stencil (depth tested, not
-// written), then that light's direct terms are added where the count is 0, on
-// exactly the depth the base pass left.
+// shadowed light its direct terms are then added on exactly the depth the base
+// pass left, either where no shadow volume encloses the point (the exact method:
+// stencil shadow volumes, one closed volume per triangle, counted z-fail, depth
+// tested and not written) or times the vis of the light's shadow map (the fast
+// method, render/shadow_maps.cpp).
+#include <algorithm>
 #include <cmath>
 #include <string_view>
 
@@ -46,6 +48,30 @@ void Renderer::set_shadow_gains(const Scene& scene, int light) {
   }
 }
 
+void Renderer::choose_shadow_methods(const Scene& scene, const gl::BoundDepth& bound) {
+  EffectSet& e = stats_.effects;
+  if (!bound.present) {
+    for (auto& d : e.shadow_passes)
+      if (d.simulate) d = {false, "the framebuffer has no depth buffer for the light passes"};
+  } else {
+    pv::choose_shadow_methods(e.shadow_passes, scene.render.shadow_method, stats_.triangles,
+                              bound.stencil_bits >= 8);
+  }
+  e.shadows = std::any_of(e.shadow_passes.begin(), e.shadow_passes.end(), [](auto& d) { return d.simulate; });
+  if (e.shadows) return;
+  std::erase(e.needed, std::string("shadows"));
+  e.skipped.push_back(
+      {"shadows", bound.present ? "the framebuffer has no 8-bit stencil" : "no depth buffer"});
+}
+
+void Renderer::render_shadow_map(const Scene& scene, const PhongLight& light) {
+  shadow_maps_.render(light, scene_bounds(scene), origin_, scene.render.shadow_map_size, mapping_, programs_,
+                      [&] {
+                        for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
+                          meshes_[i].draw(scene.objects[i].mesh, ShadingFrequency::Fragment);
+                      });
+}
+
 void Renderer::count_shadow_volumes(const Scene& scene, const Camera& camera, const PhongLight& light) {
   // The cap moves behind its triangle by more than the depth buffer resolves at
   // eye distance d: 2^-24 relative under reverse-Z, step * d^2 (f-n)/(n f) classic
@@ -66,6 +92,17 @@ void Renderer::count_shadow_volumes(const Scene& scene, const Camera& camera, co
     glUniform1f(glGetUniformLocation(prog, "u_offset_sq"),
                 reversed ? 0.0f : float(16.0 / 16777215.0 * (f - n) / (n * f)));
   };
+  // +1 for a back face behind the surface, -1 for a front face behind it.
+  glClearStencil(0);
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glDepthMask(GL_FALSE);
+  glDepthFunc(reversed ? GL_GREATER : GL_LESS);
+  glEnable(GL_DEPTH_CLAMP);  // the far caps at infinity land on the far plane instead of being clipped
+  glDisable(GL_CULL_FACE);
+  glStencilFunc(GL_ALWAYS, 0, 0xff);
+  glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
+  glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
   // Indexed triangle meshes go with their edge neighbours (sides only over silhouette
   // and open edges); the others one closed volume per triangle.
   use(true);
@@ -74,39 +111,36 @@ void Renderer::count_shadow_volumes(const Scene& scene, const Camera& camera, co
   use(false);
   for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
     if (!meshes_[i].indexed()) meshes_[i].draw(scene.objects[i].mesh, ShadingFrequency::Fragment);
+  glDisable(GL_DEPTH_CLAMP);
 }
 
 void Renderer::draw_shadow_passes(const Scene& scene, const Camera& camera, const FrameOptions& opt) {
   const std::vector<ShadowPassDecision>& passes = stats_.effects.shadow_passes;
   const GLenum depth_func = mapping_ == DepthMapping::Reversed ? GL_GREATER : GL_LESS;
-  glEnable(GL_STENCIL_TEST);
   for (std::size_t i = 0; i < passes.size() && i < scene.lights.size(); ++i) {
     if (!passes[i].simulate) continue;
     if (opt.view == ViewMode::Shadow && int(i) != opt.view_light) continue;  // the view shows one light
-    // 1. Count: +1 for a back face behind the surface, -1 for a front face behind it.
-    glClearStencil(0);
-    glClear(GL_STENCIL_BUFFER_BIT);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glDepthMask(GL_FALSE);
-    glDepthFunc(depth_func);
-    glEnable(GL_DEPTH_CLAMP);  // the far caps at infinity land on the far plane instead of being clipped
-    glDisable(GL_CULL_FACE);
-    glStencilFunc(GL_ALWAYS, 0, 0xff);
-    glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
-    glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
-    count_shadow_volumes(scene, camera, scene.lights[i]);
-    glDisable(GL_DEPTH_CLAMP);
-    // 2. Add light i's direct terms where no volume encloses the surface.
+    // 1. The light's map, or its volumes counted into the stencil.
+    if (passes[i].method == ShadowMethod::Map) {
+      render_shadow_map(scene, scene.lights[i]);
+      map_pass_ = shadow_maps_.kind();
+      glDisable(GL_STENCIL_TEST);
+    } else {
+      glEnable(GL_STENCIL_TEST);
+      count_shadow_volumes(scene, camera, scene.lights[i]);
+      glStencilFunc(GL_EQUAL, 0, 0xff);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    }
+    // 2. Add light i's direct terms where no volume encloses the surface, or times the map's vis.
     set_state(stats_.effects);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_FALSE);
     glDepthFunc(GL_EQUAL);
-    glStencilFunc(GL_EQUAL, 0, 0xff);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);  // both sums are of non-negative terms: clamp(a) + b clamps like a + b
     set_shadow_gains(scene, int(i));
     draw_lit(scene, camera, opt);
+    map_pass_ = ShadowMapKind::None;
   }
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_BLEND);

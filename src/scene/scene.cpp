@@ -58,6 +58,10 @@ SceneLighting scene_lighting(const Scene& scene) {
   return {scene.ambient, scene.render.specular_model, scene.render.two_sided};
 }
 
+const char* shadow_method_name(ShadowMethod m) {
+  return m == ShadowMethod::Exact ? "exact" : m == ShadowMethod::Map ? "map" : "auto";
+}
+
 const char* light_type_name(LightType type) {
   switch (type) {
     case LightType::Directional:

@@ -34,6 +34,10 @@ enum class ShadingFrequency { Fragment, Vertex, Face };  // Phong, Gouraud, flat
 // or lit / shadowed / facing away for one light (docs/contract.md, Light casters and shadows).
 enum class ViewMode { Lit = 0, CosNL = 1, CosVR = 2, SpecularFactor = 3, Saturation = 4, Shadow = 5 };
 
+// render.shadow_method (docs/contract.md, Light casters and shadows): stencil shadow
+// volumes (exact), shadow maps (fast, within the map tolerance) or by the scene's size.
+enum class ShadowMethod { Exact = 0, Map = 1, Auto = 2 };
+
 struct RenderSettings {
   bool two_sided = false;
   bool show_normals = false;
@@ -44,7 +48,10 @@ struct RenderSettings {
   ShadingFrequency shading = ShadingFrequency::Fragment;
   int msaa_samples = 0;  // 0 or 1: none
   SpecularModel specular_model = SpecularModel::Phong;
-  bool shadows = false;           // render.shadows: vis in the lighting sum
+  bool shadows = false;                             // render.shadows: vis in the lighting sum
+  ShadowMethod shadow_method = ShadowMethod::Auto;  // render.shadow_method
+  int shadow_map_size = 2048;     // render.shadow_map.size: texels a side, 2^k in [256, 8192]
+  int shadow_map_pcf = 1;         // render.shadow_map.pcf: the filter's width in texels, 1 (none), 3 or 5
   ViewMode view = ViewMode::Lit;  // render.view
   int view_light = 0;             // render.view_light: the light a false-colour view shows
   bool term_ambient = true, term_diffuse = true,
@@ -74,6 +81,9 @@ Camera effective_camera(const Scene& scene);
 
 // What the lighting equation reads from the scene besides lights and materials.
 SceneLighting scene_lighting(const Scene& scene);
+
+// "exact", "map", "auto": as scene files spell them.
+const char* shadow_method_name(ShadowMethod m);
 
 // "point", "directional", "spot": as scene files spell them.
 const char* light_type_name(LightType type);

@@ -114,6 +114,7 @@ RenderSettings read_render(const ErrorSite& site, const json& j) {
   read_opt(site, j, "render", "msaa", r.msaa_samples, read_msaa);
   read_opt(site, j, "render", "specular_model", r.specular_model, read_specular_model);
   read_opt(site, j, "render", "shadows", r.shadows, read_bool);
+  read_shadow_settings(site, j, r);
   if (const json* n = member(j, "normals")) {
     check_object(site, *n, "render.normals", schema_normals());
     read_opt(site, *n, "render.normals", "show", r.show_normals, read_bool);

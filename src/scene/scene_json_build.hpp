@@ -29,6 +29,9 @@ void read_light_caster(const ErrorSite& site, const json& j, const std::string& 
 // render.specular_model: "phong" or "blinn".
 SpecularModel read_specular_model(const ErrorSite& site, const json& j, const std::string& path);
 
+// render.shadow_method ("exact", "map", "auto") and render.shadow_map {size, pcf}.
+void read_shadow_settings(const ErrorSite& site, const json& render, RenderSettings& r);
+
 // Fails unless path names a regular file that can be opened for reading.
 // An empty key reports against file itself (a mesh given on the command line).
 void check_readable(const std::string& resolved, const std::string& file, const std::string& key,

@@ -74,4 +74,34 @@ SpecularModel read_specular_model(const ErrorSite& site, const json& j, const st
   return read_choice(site, j, path, {"phong", "blinn"}) == 0 ? SpecularModel::Phong : SpecularModel::Blinn;
 }
 
+namespace {
+
+// render.shadow_map.size: a power of two, so the map's texel grid halves and doubles cleanly.
+int read_map_size(const ErrorSite& site, const json& j, const std::string& path) {
+  const double v = read_number(site, j, path);
+  for (int size = 256; size <= 8192; size *= 2)
+    if (v == size) return size;
+  site.fail(path, "must be a power of two in [256, 8192] (texels a side), got " + format_number(v));
+}
+
+int read_pcf(const ErrorSite& site, const json& j, const std::string& path) {
+  const double v = read_number(site, j, path);
+  for (int ok : {1, 3, 5})
+    if (v == ok) return ok;
+  site.fail(path, "must be 1 (no filter), 3 or 5 (the filter's width in texels), got " + format_number(v));
+}
+
+}  // namespace
+
+void read_shadow_settings(const ErrorSite& site, const json& render, RenderSettings& r) {
+  if (const json* m = member(render, "shadow_method"))
+    r.shadow_method =
+        static_cast<ShadowMethod>(read_choice(site, *m, "render.shadow_method", {"exact", "map", "auto"}));
+  if (const json* m = member(render, "shadow_map")) {
+    check_object(site, *m, "render.shadow_map", schema_shadow_map());
+    read_opt(site, *m, "render.shadow_map", "size", r.shadow_map_size, read_map_size);
+    read_opt(site, *m, "render.shadow_map", "pcf", r.shadow_map_pcf, read_pcf);
+  }
+}
+
 }  // namespace pv::scene_json

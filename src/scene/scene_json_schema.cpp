@@ -81,6 +81,10 @@ const SchemaNode& schema_terms() {
   static const SchemaNode n = object_of({{"ambient", &kLeaf}, {"diffuse", &kLeaf}, {"specular", &kLeaf}});
   return n;
 }
+const SchemaNode& schema_shadow_map() {
+  static const SchemaNode n = object_of({{"size", &kLeaf}, {"pcf", &kLeaf}});
+  return n;
+}
 const SchemaNode& schema_render() {
   static const SchemaNode n = object_of({{"two_sided", &kLeaf},
                                          {"normals", &schema_normals()},
@@ -89,6 +93,8 @@ const SchemaNode& schema_render() {
                                          {"msaa", &kLeaf},
                                          {"specular_model", &kLeaf},
                                          {"shadows", &kLeaf},
+                                         {"shadow_method", &kLeaf},
+                                         {"shadow_map", &schema_shadow_map()},
                                          {"view", &kLeaf},
                                          {"view_light", &kLeaf},
                                          {"terms", &schema_terms()}});

@@ -29,6 +29,7 @@ const SchemaNode& schema_render();
 const SchemaNode& schema_normals();
 const SchemaNode& schema_edges();
 const SchemaNode& schema_terms();
+const SchemaNode& schema_shadow_map();
 
 // Levenshtein distance (insert, delete, substitute; each costs 1).
 std::size_t edit_distance(std::string_view a, std::string_view b);

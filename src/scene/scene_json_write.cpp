@@ -114,6 +114,8 @@ std::string scene_to_json(const Scene& scene, const std::string& save_dir) {
       {"msaa", r.msaa_samples},
       {"specular_model", r.specular_model == SpecularModel::Blinn ? "blinn" : "phong"},
       {"shadows", r.shadows},
+      {"shadow_method", shadow_method_name(r.shadow_method)},
+      {"shadow_map", {{"size", r.shadow_map_size}, {"pcf", r.shadow_map_pcf}}},
       {"view", view_name(r.view)},
       {"view_light", r.view_light},
       {"terms", {{"ambient", r.term_ambient}, {"diffuse", r.term_diffuse}, {"specular", r.term_specular}}}};

@@ -199,6 +199,34 @@ std::vector<ShadowPassDecision> decide_shadow_passes(const Scene& scene, const S
   return out;
 }
 
+void choose_shadow_methods(std::vector<ShadowPassDecision>& passes, ShadowMethod wanted,
+                           std::size_t triangles, bool has_stencil) {
+  const std::string count = std::to_string(triangles) + " triangles";
+  const std::string limit = std::to_string(kAutoShadowMapTriangles);
+  for (ShadowPassDecision& d : passes) {
+    if (!d.simulate) continue;
+    if (wanted == ShadowMethod::Exact && !has_stencil) {
+      d = {false, "the framebuffer has no 8-bit stencil to count shadow volumes in"};
+    } else if (wanted != ShadowMethod::Auto) {
+      d.method = wanted;
+      d.method_reason = "asked for";
+    } else if (!has_stencil) {
+      d.method = ShadowMethod::Map;
+      d.method_reason = "auto: no 8-bit stencil for shadow volumes";
+    } else if (triangles > kAutoShadowMapTriangles) {
+      d.method = ShadowMethod::Map;
+      d.method_reason = "auto: " + count + " > " + limit;
+    } else {
+      d.method = ShadowMethod::Exact;
+      d.method_reason = "auto: " + count + " <= " + limit;
+    }
+  }
+}
+
+std::string describe_shadow_method(const ShadowPassDecision& d) {
+  return std::string(shadow_method_name(d.method)) + " (" + d.method_reason + ")";
+}
+
 std::string describe_shadow_pass(const ShadowPassDecision& d) {
   return d.simulate ? "shadow pass: simulated (" + d.reason + ")" : "skipped: " + d.reason;
 }

@@ -3,6 +3,7 @@
 // cheap proofs that it cannot skip it. No GL here.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -32,13 +33,30 @@ struct SceneShadowFacts {
 SceneShadowFacts analyze_shadow_geometry(const Scene& scene, const std::vector<bool>& closed_outward_single);
 
 struct ShadowPassDecision {
+  ShadowPassDecision() = default;
+  ShadowPassDecision(bool simulate_pass, std::string why) : simulate(simulate_pass), reason(std::move(why)) {}
   bool simulate = true;
-  std::string reason;  // why it runs or why it cannot change the image
+  std::string reason;                         // why it runs or why it cannot change the image
+  ShadowMethod method = ShadowMethod::Exact;  // Exact or Map, once choose_shadow_methods has run
+  std::string method_reason;                  // "asked for", "auto: 120000 triangles > 20000", ...
 };
 
 // One decision per light, for the scene's lights, eye and geometry of this frame.
 std::vector<ShadowPassDecision> decide_shadow_passes(const Scene& scene, const SceneShadowFacts& facts,
                                                      const glm::dvec3& eye);
+
+// render.shadow_method "auto" picks shadow maps above this many drawn triangles:
+// there stencil shadow volumes cost more than a map pass (README, Shadows: the bench).
+inline constexpr std::size_t kAutoShadowMapTriangles = 20000;
+
+// The method of each simulated pass: the scene's choice, or for "auto" by the
+// drawn triangle count. has_stencil: the framebuffer has an 8-bit stencil, which
+// shadow volumes count in; without it "exact" skips the pass and "auto" takes maps.
+void choose_shadow_methods(std::vector<ShadowPassDecision>& passes, ShadowMethod wanted,
+                           std::size_t triangles, bool has_stencil);
+
+// --stats' wording of the method: "map (auto: 120000 triangles > 20000)".
+std::string describe_shadow_method(const ShadowPassDecision& d);
 
 // --stats' wording: "shadow pass: simulated" or "skipped: <reason>".
 std::string describe_shadow_pass(const ShadowPassDecision& d);

@@ -25,8 +25,11 @@ void stats_panel(const StatsView& view, UiState& ui) {
   ImGui::TextWrapped("back-face culling: %s (%s)", s.effects.cull_back_faces ? "on" : "off",
                      s.effects.cull_reason.c_str());
   ImGui::TextWrapped("depth: %s", depth_summary(s.depth).c_str());
-  for (std::size_t i = 0; i < s.effects.shadow_passes.size(); ++i)
-    ImGui::TextWrapped("light %zu: %s", i, describe_shadow_pass(s.effects.shadow_passes[i]).c_str());
+  for (std::size_t i = 0; i < s.effects.shadow_passes.size(); ++i) {
+    const ShadowPassDecision& d = s.effects.shadow_passes[i];
+    ImGui::TextWrapped("light %zu: %s", i, describe_shadow_pass(d).c_str());
+    if (d.simulate) ImGui::TextWrapped("  method: %s", describe_shadow_method(d).c_str());
+  }
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.7f, 0.2f, 1.0f));
   for (const auto& w : s.depth.warnings) ImGui::TextWrapped("warning: %s", w.c_str());
   ImGui::PopStyleColor();

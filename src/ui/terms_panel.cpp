@@ -61,6 +61,32 @@ static bool shading_selector(Scene& scene) {
   return changed;
 }
 
+// render.shadow_method and render.shadow_map: the method, the map's size and its filter.
+static bool shadow_settings(Scene& scene) {
+  RenderSettings& r = scene.render;
+  static const char* kMethods[] = {"exact (shadow volumes)", "map (shadow maps)", "auto (by triangle count)"};
+  int method = int(r.shadow_method);
+  bool changed = ImGui::Combo("shadow method", &method, kMethods, IM_ARRAYSIZE(kMethods));
+  note_item("shadow method");
+  r.shadow_method = ShadowMethod(method);
+  static const char* kSizes[] = {"256", "512", "1024", "2048", "4096", "8192"};
+  int size = 0;
+  while (size < 5 && (256 << size) < r.shadow_map_size) ++size;
+  if (ImGui::Combo("shadow map size", &size, kSizes, IM_ARRAYSIZE(kSizes))) {
+    r.shadow_map_size = 256 << size;
+    changed = true;
+  }
+  note_item("shadow map size");
+  static const char* kPcf[] = {"off", "3 x 3", "5 x 5"};
+  int pcf = (r.shadow_map_pcf - 1) / 2;
+  if (ImGui::Combo("shadow map PCF", &pcf, kPcf, IM_ARRAYSIZE(kPcf))) {
+    r.shadow_map_pcf = 2 * pcf + 1;
+    changed = true;
+  }
+  note_item("shadow map pcf");
+  return changed;
+}
+
 // Phong's R.V or Blinn's N.H, and the scene ambient g_a (docs/contract.md, Light casters and shadows).
 static bool model_selector(Scene& scene) {
   int model = int(scene.render.specular_model);
@@ -70,11 +96,12 @@ static bool model_selector(Scene& scene) {
   ImGui::SameLine();
   changed |= ImGui::RadioButton("Blinn: cos^a(N,H)", &model, int(SpecularModel::Blinn));
   note_item("blinn");
-  // docs/contract.md, Light casters and shadows: vis, by exact stencil shadow volumes.
+  // docs/contract.md, Light casters and shadows: vis, by stencil shadow volumes or shadow maps.
   ImGui::SameLine();
   changed |= ImGui::Checkbox("shadows", &scene.render.shadows);
   note_item("shadows");
   scene.render.specular_model = SpecularModel(model);
+  if (scene.render.shadows) changed |= shadow_settings(scene);
   changed |= colour_with_grey("g_a (scene ambient)", scene.ambient);
   return changed;
 }
