@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string_view>
 
 #include <glm/geometric.hpp>
@@ -37,11 +38,14 @@ glm::dvec3 unit_direction(const PhongLight& l) {
 }
 
 // Any up vector not parallel to the view direction d.
-glm::dvec3 up_for(const glm::dvec3& d) { return std::abs(d.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0); }
+glm::dvec3 up_for(const glm::dvec3& d) {
+  return std::abs(d.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
+}
 
 std::array<glm::dvec3, 8> corners(const Bounds& b) {
   std::array<glm::dvec3, 8> c;
-  for (int i = 0; i < 8; ++i) c[i] = {i & 1 ? b.hi.x : b.lo.x, i & 2 ? b.hi.y : b.lo.y, i & 4 ? b.hi.z : b.lo.z};
+  for (int i = 0; i < 8; ++i)
+    c[i] = {i & 1 ? b.hi.x : b.lo.x, i & 2 ? b.hi.y : b.lo.y, i & 4 ? b.hi.z : b.lo.z};
   return c;
 }
 
@@ -89,16 +93,35 @@ glm::dmat4 directional_matrix(const Bounds& b, const glm::dvec3& origin, const g
   return p * view;
 }
 
+struct FlatView {
+  glm::dvec3 dir;
+  double fov_deg;
+};
+
+// The narrower of the perspectives that hold every face a point or spot light
+// reaches, if one is within kMaxFlatFovDeg (with a margin for the texels at its rim).
+std::optional<FlatView> flat_perspective(const PhongLight& light, const Bounds& b) {
+  std::optional<FlatView> best;
+  if (light.type == LightType::Spot) best = FlatView{unit_direction(light), 2.0 * light.cutoff_deg + 2.0};
+  const glm::dvec3 to_centre = b.centre() - light.position;
+  const double d = glm::length(to_centre), r = b.radius();
+  if (d > 1.01 * r && d > 0.0) {
+    const double fov = 2.0 * glm::degrees(std::asin(r / d)) * 1.02;
+    if (!best || fov < best->fov_deg) best = FlatView{to_centre / d, fov};
+  }
+  if (best && best->fov_deg > kMaxFlatFovDeg) best.reset();
+  return best;
+}
+
 void set_vec3(gl::Id prog, const char* name, const glm::vec3& v) {
   glUniform3f(glGetUniformLocation(prog, name), v.x, v.y, v.z);
 }
 
 }  // namespace
 
-ShadowMapKind shadow_map_kind(const PhongLight& light) {
-  if (light.type == LightType::Directional) return ShadowMapKind::Flat;
-  if (light.type == LightType::Spot && light.cutoff_deg <= kMaxFlatSpotCutoffDeg) return ShadowMapKind::Flat;
-  return ShadowMapKind::Cube;
+ShadowMapKind shadow_map_kind(const PhongLight& light, const Bounds& bounds) {
+  return light.type == LightType::Directional || flat_perspective(light, bounds) ? ShadowMapKind::Flat
+                                                                                 : ShadowMapKind::Cube;
 }
 
 gl::Id ShadowMaps::ensure_texture(ShadowMapKind kind, int size) {
@@ -113,8 +136,8 @@ gl::Id ShadowMaps::ensure_texture(ShadowMapKind kind, int size) {
   have = size;
   glBindTexture(target, id);
   for (int face = 0; face < (cube ? 6 : 1); ++face)
-    glTexImage2D(cube ? GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face) : GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F,
-                 size, size, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+    glTexImage2D(cube ? GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face) : GL_TEXTURE_2D, 0,
+                 GL_DEPTH_COMPONENT32F, size, size, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
   glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // hard comparisons; PCF filters in the shader
   glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, 0);
@@ -128,7 +151,8 @@ gl::Id ShadowMaps::ensure_texture(ShadowMapKind kind, int size) {
 
 void ShadowMaps::render_face(gl::Id texture, int face, const glm::mat4& matrix, gl::Id prog,
                              const std::function<void()>& draw_geometry) {
-  const GLenum target = kind_ == ShadowMapKind::Cube ? GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face) : GL_TEXTURE_2D;
+  const GLenum target =
+      kind_ == ShadowMapKind::Cube ? GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face) : GL_TEXTURE_2D;
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, target, texture, 0);
   glClear(GL_DEPTH_BUFFER_BIT);
   glUniformMatrix4fv(glGetUniformLocation(prog, "u_light_matrix"), 1, GL_FALSE, glm::value_ptr(matrix));
@@ -138,7 +162,8 @@ void ShadowMaps::render_face(gl::Id texture, int face, const glm::mat4& matrix, 
 void ShadowMaps::render(const PhongLight& light, const Bounds& bounds, const glm::dvec3& origin, int size,
                         DepthMapping mapping, gl::ProgramCache& programs,
                         const std::function<void()>& draw_geometry) {
-  kind_ = shadow_map_kind(light);
+  const std::optional<FlatView> flat = flat_perspective(light, bounds);
+  kind_ = shadow_map_kind(light, bounds);
   size_ = size;
   reversed_ = mapping == DepthMapping::Reversed;
   directional_ = light.type == LightType::Directional;
@@ -150,17 +175,16 @@ void ShadowMaps::render(const PhongLight& light, const Bounds& bounds, const glm
     glm::dvec2 half;
     matrices_[0] = glm::mat4(directional_matrix(bounds, origin, dir, mapping, half));
     texel_ = {float(2.0 * std::max(half.x, half.y) / size), 0.0f};
-  } else if (kind_ == ShadowMapKind::Flat) {
-    // A spot's cone, and a texel's margin, inside the map.
-    const double fov = 2.0 * light.cutoff_deg + 2.0;
-    const Camera cam = light_camera(light, bounds, dir, fov, mapping);
+  } else if (flat) {
+    const double fov = flat->fov_deg;
+    const Camera cam = light_camera(light, bounds, flat->dir, fov, mapping);
     matrices_[0] = glm::mat4(projection_matrix(cam, 1.0, mapping) * view_matrix(cam, origin));
     texel_ = {0.0f, float(2.0 * std::tan(glm::radians(fov) * 0.5) / size)};
   } else {
     // GL's cube faces +X, -X, +Y, -Y, +Z, -Z with the up vectors their (s, t) run along.
-    static const glm::dvec3 kAxes[6][2] = {{{1, 0, 0}, {0, -1, 0}},  {{-1, 0, 0}, {0, -1, 0}},
-                                           {{0, 1, 0}, {0, 0, 1}},   {{0, -1, 0}, {0, 0, -1}},
-                                           {{0, 0, 1}, {0, -1, 0}},  {{0, 0, -1}, {0, -1, 0}}};
+    static const glm::dvec3 kAxes[6][2] = {{{1, 0, 0}, {0, -1, 0}}, {{-1, 0, 0}, {0, -1, 0}},
+                                           {{0, 1, 0}, {0, 0, 1}},  {{0, -1, 0}, {0, 0, -1}},
+                                           {{0, 0, 1}, {0, -1, 0}}, {{0, 0, -1}, {0, -1, 0}}};
     for (int f = 0; f < 6; ++f) {
       Camera cam = light_camera(light, bounds, kAxes[f][0], 90.0, mapping);
       cam.up = kAxes[f][1];

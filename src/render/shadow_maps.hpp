@@ -20,11 +20,14 @@ namespace pv {
 // PV_SHADOW_MAP's values: the map a light's pass samples.
 enum class ShadowMapKind { None = 0, Flat = 1, Cube = 2 };
 
-// Spot cones wider than this take a cube map: a perspective map's texels
-// stretch without bound as its field of view nears 180 degrees.
-inline constexpr double kMaxFlatSpotCutoffDeg = 60;
+// A perspective map's texels stretch without bound as its field of view nears
+// 180 degrees: a point or spot light whose faces need a wider one takes a cube map.
+inline constexpr double kMaxFlatFovDeg = 120;
 
-ShadowMapKind shadow_map_kind(const PhongLight& light);
+// Directional: 2D. Point and spot: 2D where one perspective map within
+// kMaxFlatFovDeg holds every face the light reaches (the spot's cone, or the
+// bounding sphere of the scene seen from a light outside it), else a cube map.
+ShadowMapKind shadow_map_kind(const PhongLight& light, const Bounds& bounds);
 
 class ShadowMaps {
  public:
