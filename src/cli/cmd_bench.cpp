@@ -7,6 +7,7 @@
 #include "report/normals_report.hpp"
 #include "report/report_writer.hpp"
 #include "report/shading_report.hpp"
+#include "report/shadow_report.hpp"
 #include "report/visibility_report.hpp"
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
@@ -54,6 +55,9 @@ int run_bench(const Args& args) {
     report.notes = std::move(s.notes);
     std::fprintf(stderr, "phongview bench: visibility...\n");
     report.visibility = run_visibility_bench(cfg);
+    std::fprintf(stderr, "phongview bench: shadows...\n");
+    report.shadows = run_shadow_bench(cfg);
+    report.shadow_size = std::to_string(cfg.shadow_width) + "x" + std::to_string(cfg.shadow_height);
   } catch (const GlContextError& e) {
     report.gl = std::string("no GL context: ") + e.what();
     std::fprintf(stderr, "phongview: error: shading part skipped, %s\n", e.what());

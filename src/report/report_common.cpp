@@ -14,6 +14,9 @@ BenchConfig bench_config(BenchMode mode) {
     c.runs = 5;
     c.width = c.height = 256;
     c.frames = 8;
+    c.shadow_triangles = {10000, 100000};
+    c.shadow_map_sizes = {512, 2048};
+    c.shadow_frames = 3;
   } else if (mode == BenchMode::Smoke) {
     c.faces_per_class = 300;
     c.runs = 3;
@@ -21,6 +24,12 @@ BenchConfig bench_config(BenchMode mode) {
     c.frames = 2;
     c.sphere_rings = 24;
     c.exponents = {8, 1000};
+    c.shadow_triangles = {1000};
+    c.shadow_map_sizes = {512};
+    c.shadow_pcf = {1};
+    c.shadow_width = 64;
+    c.shadow_height = 48;
+    c.shadow_frames = 1;
   }
   return c;
 }

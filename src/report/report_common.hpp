@@ -18,6 +18,12 @@ struct BenchConfig {
   int frames = 20;                // shading: timed frames per configuration
   int sphere_rings = 160;         // shading: sphere of 2 * rings * (2 * rings) ~ 100k triangles
   std::vector<double> exponents{8, 64, 1000};
+  // shadows: exact against maps of these sizes and PCF widths, on these scene sizes
+  std::vector<std::size_t> shadow_triangles{10000, 100000, 1000000};
+  std::vector<int> shadow_map_sizes{512, 1024, 2048, 4096};
+  std::vector<int> shadow_pcf{1, 3};
+  int shadow_width = 320, shadow_height = 240;  // small: the 1M-triangle reference traces every pixel
+  int shadow_frames = 5;
   std::string backend = "auto";
 };
 

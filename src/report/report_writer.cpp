@@ -88,6 +88,17 @@ void visibility_table(std::ostringstream& o, const BenchReport& r) {
   }
 }
 
+void shadows_table(std::ostringstream& o, const BenchReport& r) {
+  o << "\n| scene | method | frame ms median [min–max] | misclassified pixels | RMSE levels | max levels | "
+       "|\n|---|---|---|---|---|---|---|\n";
+  for (const auto& x : r.shadows) {
+    o << "| " << x.input << " | " << x.config << " | " << time_cell(x, 1e6, "%.2f") << " | "
+      << fmt("%.2f%%", 100.0 * x.share_above_1) << " | " << fmt("%.3f", x.err_rms) << " | "
+      << fmt("%.0f", x.err_max) << " | "
+      << (x.note.empty() ? (x.dominated ? "dominated" : "**Pareto**") : x.note) << " |\n";
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& bench_csv_columns() {
@@ -103,7 +114,7 @@ std::string bench_csv(const BenchReport& r) {
   std::ostringstream o;
   for (std::size_t i = 0; i < bench_csv_columns().size(); ++i) o << (i ? "," : "") << bench_csv_columns()[i];
   o << '\n';
-  for (const auto* rows : {&r.normals, &r.shading, &r.visibility})
+  for (const auto* rows : {&r.normals, &r.shading, &r.visibility, &r.shadows})
     for (const auto& x : *rows) {
       const bool normals = x.part == "normals";
       o << x.part << ',' << x.config << ',' << x.input << ',' << x.samples << ',' << fmt("%.6g", x.time_ns)
@@ -150,12 +161,24 @@ std::string bench_markdown(const BenchReport& r) {
        "where coplanar faces overlap.\n";
   if (r.visibility.empty()) o << "\nNot measured: " << r.gl << "\n";
   else visibility_table(o, r);
+  o << "\n## Shadows\n\nA sphere over a floor under a point light, at " << r.shadow_size
+    << ": the exact method (stencil shadow volumes) against shadow maps (a 2D map fitted to the scene, "
+       "size a side, PCF width). Misclassified: geometry pixels whose lit / shadowed / facing-away class in "
+       "the shadow view differs from the reference's shadow rays (boundaries included); RMSE and max: the "
+       "lit "
+       "image against the reference renderer, face interiors. Frame time: median, the exact method and each "
+       "map taking turns frame by frame (the exact row: over all its turns). Dominated within a scene by "
+       "misclassified share.\n";
+  if (r.shadows.empty()) o << "\nNot measured: " << r.gl << "\n";
+  else shadows_table(o, r);
   std::set<std::string> seen;
   for (const auto& n : r.notes)
     if (seen.insert(n).second) o << "\nNote: " << n << "\n";
   o << "\n## Columns of accuracy.csv\n\n";
   for (const auto& c : bench_csv_columns()) o << '`' << c << "` ";
-  o << "\n\npart = normals | shading | visibility (share_above_1: wrong-face pixels); time in ns (per face, "
+  o << "\n\npart = normals | shading | visibility (share_above_1: wrong-face pixels) | shadows "
+       "(share_above_1: "
+       "misclassified pixels); time in ns (per face, "
        "or per frame) with the fastest and slowest run; "
        "errors in radians (normals) or 8-bit levels (shading: median/p99/max over interior pixels of the "
        "worst channel, RMSE over channels; err_rms_float: the same RMSE from a float read-back, which shows "

@@ -12,8 +12,9 @@ struct BenchReport {
   std::string machine;  // CPU model and cores
   std::string gl;       // the GL context timed (or why there was none)
   double seconds = 0;   // wall time of the whole run
-  std::vector<BenchRow> normals, shading, visibility;
+  std::vector<BenchRow> normals, shading, visibility, shadows;
   std::vector<std::string> notes;
+  std::string shadow_size;  // the shadows part's image size, "320x240"
 };
 
 // The documented CSV header, in order.

@@ -24,7 +24,7 @@ awk -F, -v cols=18 '
   function num(s) { return s ~ /^-?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?$/ }
   NR == 1 { next }
   NF != cols { print "row " NR ": " NF " fields"; bad = 1; next }
-  $1 != "normals" && $1 != "shading" && $1 != "visibility" { print "row " NR ": part " $1; bad = 1 }
+  $1 != "normals" && $1 != "shading" && $1 != "visibility" && $1 != "shadows" { print "row " NR ": part " $1; bad = 1 }
   { parts[$1]++ }
   !num($4) || $4 <= 0 { print "row " NR ": samples " $4; bad = 1 }
   { for (i = 5; i <= 7; i++) if (!num($i) || $i <= 0) { print "row " NR ": time column " i " = " $i; bad = 1 } }
@@ -40,6 +40,7 @@ awk -F, -v cols=18 '
     if (parts["visibility"] < 21) { print "fewer than 21 visibility rows"; bad = 1 }
     if (parts["normals"] < 5) { print "fewer than 5 normals rows"; bad = 1 }
     if (parts["shading"] < 6) { print "fewer than 6 shading rows"; bad = 1 }
+    if (parts["shadows"] < 2) { print "fewer than 2 shadows rows (exact and a map)"; bad = 1 }
     exit bad
   }' "$tmp/out/accuracy.csv" >&2 || fail "accuracy.csv has bad rows"
 echo "bench_smoke: ok"

@@ -40,6 +40,24 @@ assert j['shadow_passes']==[], j['shadow_passes']
 assert {'effect':'shadows','reason':'not asked for'} in j['skipped']
 assert open('$tmp/off.png','rb').read()!=open('$tmp/plate.png','rb').read()"
 
+# The method per light: auto takes the exact method for 4 triangles; "map" is taken as asked,
+# and its image differs from the exact one only along the shadow's outline.
+check "auto: the exact method, with the count and the threshold" python3 -c "
+import json
+p=json.load(open('$tmp/plate.json'))['shadow_passes']
+assert p[0]['method']=='exact (auto: 4 triangles <= 20000)', p"
+"$PV" render "$ROOT/assets/scenes/shadows.json" -o "$tmp/map.png" --size 64x48 --stats \
+  --set 'render.shadow_method="map"' --set render.shadow_map.size=512 >"$tmp/map.json" 2>"$tmp/err"
+check "map renders" [ $? -eq 0 ]
+check "map: the method as asked for" python3 -c "
+import json
+p=json.load(open('$tmp/map.json'))['shadow_passes']
+assert p[0]['simulated'] and p[0]['method']=='map (asked for)', p"
+"$PV" render "$ROOT/assets/scenes/shadows.json" -o "$tmp/bad.png" --size 64x48 \
+  --set render.shadow_map.pcf=4 >/dev/null 2>"$tmp/err"
+check "a bad pcf exits 2" [ $? -eq 2 ]
+check "the error names the key" grep -q 'render.shadow_map.pcf: must be 1' "$tmp/err"
+
 # probe: a floor point under the plate names the plate as its blocker; rendered = expected.
 "$PV" probe "$ROOT/assets/scenes/shadows.json" --pixel 60,55 --size 160x120 >"$tmp/probe.json" 2>"$tmp/err"
 check "probe exits 0" [ $? -eq 0 ]

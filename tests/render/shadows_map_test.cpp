@@ -70,8 +70,8 @@ class MapShadows : public ::testing::TestWithParam<OffscreenBackend> {
                   name.c_str(), light, img.backend.c_str(), n.lit, n.shadowed, n.away, n.wrong,
                   n.wrongly_shadowed);
     }
-    std::printf("[ stats    ] %s on %s: %zu pixels (%zu shadowed), %zu above 1 level, RMSE %.3f\n", name.c_str(),
-                img.backend.c_str(), e.pixels, shadowed, e.above_1, e.rmse);
+    std::printf("[ stats    ] %s on %s: %zu pixels (%zu shadowed), %zu above 1 level, RMSE %.3f\n",
+                name.c_str(), img.backend.c_str(), e.pixels, shadowed, e.above_1, e.rmse);
   }
 };
 
@@ -263,9 +263,10 @@ TEST_P(MapShadows, ContactShadowPeterPansAtMostATexel) {
     }
   EXPECT_GT(floor_pixels, std::size_t(kW * kH / 3));
   EXPECT_GT(shadowed, 500u);
-  std::printf("[ stats    ] contact on %s: %zu floor pixels, %zu shadowed, %zu wrong, worst at %.2f of "
-              "(texel footprint %.3f + pixel)\n",
-              img.backend.c_str(), floor_pixels, shadowed, wrong, worst, footprint);
+  std::printf(
+      "[ stats    ] contact on %s: %zu floor pixels, %zu shadowed, %zu wrong, worst at %.2f of "
+      "(texel footprint %.3f + pixel)\n",
+      img.backend.c_str(), floor_pixels, shadowed, wrong, worst, footprint);
 }
 
 PV_INSTANTIATE_ON_BOTH_BACKENDS(MapShadows);

@@ -57,7 +57,8 @@ TEST(SceneJsonShadowMethod, BadValuesNameTheKey) {
     const std::string e = error_of(std::string(R"({"shadow_map": {"size": )") + size + "}}");
     EXPECT_NE(e.find("render.shadow_map.size"), std::string::npos) << size << ": " << e;
   }
-  EXPECT_NE(error_of(R"({"shadow_map": {"size": 300}})").find("power of two in [256, 8192]"), std::string::npos);
+  EXPECT_NE(error_of(R"({"shadow_map": {"size": 300}})").find("power of two in [256, 8192]"),
+            std::string::npos);
   for (const char* pcf : {"2", "0", "7", "true"}) {
     const std::string e = error_of(std::string(R"({"shadow_map": {"pcf": )") + pcf + "}}");
     EXPECT_NE(e.find("render.shadow_map.pcf"), std::string::npos) << pcf << ": " << e;
@@ -92,11 +93,13 @@ TEST(ShadowMethodChoice, AutoPicksByTriangleCountAndStencil) {
   const ShadowPassDecision small = one(ShadowMethod::Auto, kAutoShadowMapTriangles, true);
   EXPECT_EQ(small.method, ShadowMethod::Exact);
   EXPECT_EQ(describe_shadow_method(small), "exact (auto: " + std::to_string(kAutoShadowMapTriangles) +
-                                               " triangles <= " + std::to_string(kAutoShadowMapTriangles) + ")");
+                                               " triangles <= " + std::to_string(kAutoShadowMapTriangles) +
+                                               ")");
   const ShadowPassDecision large = one(ShadowMethod::Auto, kAutoShadowMapTriangles + 1, true);
   EXPECT_EQ(large.method, ShadowMethod::Map);
   EXPECT_EQ(describe_shadow_method(large), "map (auto: " + std::to_string(kAutoShadowMapTriangles + 1) +
-                                               " triangles > " + std::to_string(kAutoShadowMapTriangles) + ")");
+                                               " triangles > " + std::to_string(kAutoShadowMapTriangles) +
+                                               ")");
   EXPECT_EQ(one(ShadowMethod::Auto, 10, false).method, ShadowMethod::Map);
   EXPECT_EQ(one(ShadowMethod::Map, 10, true).method_reason, "asked for");
   EXPECT_EQ(one(ShadowMethod::Exact, 10000000, true).method, ShadowMethod::Exact);
