@@ -103,8 +103,9 @@ class Renderer {
   // priority: 0 the lit pass, 1 the coincident-faces pass.
   void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt,
                 std::size_t max_triangles = 0, int priority = 0);
-  // The exact shadow method (render/shadow_volumes.cpp): after the base pass, per
-  // shadowed light a stencil count of shadow volumes, then its direct terms where the count is 0.
+  // The shadow passes (render/shadow_volumes.cpp): after the base pass, per shadowed
+  // light a stencil count of shadow volumes (exact) or its shadow map (fast), then its
+  // direct terms where the count is 0, or times the map's vis.
   void set_shadow_gains(const Scene& scene, int light);  // light -1: the base pass
   void draw_shadow_passes(const Scene& scene, const Camera& camera, const FrameOptions& opt);
   void count_shadow_volumes(const Scene& scene, const Camera& camera, const PhongLight& light);

@@ -29,8 +29,8 @@ Scene sphere_over_floor(std::size_t triangles) {
   s.render.shadows = true;
   SceneObject floor;
   floor.name = "floor";
-  floor.mesh.add_polygon(std::array{glm::dvec3{-3, -3, 0}, glm::dvec3{3, -3, 0}, glm::dvec3{3, 3, 0},
-                                    glm::dvec3{-3, 3, 0}});
+  floor.mesh.add_polygon(
+      std::array{glm::dvec3{-3, -3, 0}, glm::dvec3{3, -3, 0}, glm::dvec3{3, 3, 0}, glm::dvec3{-3, 3, 0}});
   floor.material.diffuse = rgb(0.6, 0.7, 0.8);
   SceneObject ball;
   ball.name = "sphere";
