@@ -117,6 +117,45 @@ std::vector<PlaneTriangle> plane_triangles(const Scene& scene) {
   return out;
 }
 
+using P2 = std::array<double, 2>;
+
+std::array<P2, 3> project(const std::array<glm::dvec3, 3>& p, int axis) {
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  return {P2{p[0][u], p[0][v]}, P2{p[1][u], p[1][v]}, P2{p[2][u], p[2][v]}};
+}
+
+// Interiors overlap: no edge direction of either triangle separates them by
+// more than -eps (touching along an edge is a separation).
+bool interiors_overlap(const std::array<P2, 3>& a, const std::array<P2, 3>& b, double eps) {
+  for (const auto* tri : {&a, &b}) {
+    for (int e = 0; e < 3; ++e) {
+      const P2& p = (*tri)[e];
+      const P2& q = (*tri)[(e + 1) % 3];
+      const double ax = q[1] - p[1], ay = p[0] - q[0];  // edge normal
+      const double len = std::hypot(ax, ay);
+      if (!(len > 0.0)) continue;
+      double amin = INFINITY, amax = -INFINITY, bmin = INFINITY, bmax = -INFINITY;
+      for (int k = 0; k < 3; ++k) {
+        const double sa = (a[k][0] * ax + a[k][1] * ay) / len, sb = (b[k][0] * ax + b[k][1] * ay) / len;
+        amin = std::min(amin, sa), amax = std::max(amax, sa);
+        bmin = std::min(bmin, sb), bmax = std::max(bmax, sb);
+      }
+      if (std::min(amax, bmax) - std::max(amin, bmin) <= eps) return false;
+    }
+  }
+  return true;
+}
+
+double extent(const std::array<P2, 3>& t) {
+  return std::max({std::abs(t[1][0] - t[0][0]), std::abs(t[1][1] - t[0][1]), std::abs(t[2][0] - t[0][0]),
+                   std::abs(t[2][1] - t[0][1])});
+}
+
+// The overlap test of two projected triangles of one plane, as the sweep applies it.
+bool projections_overlap(const std::array<P2, 3>& a, const std::array<P2, 3>& b) {
+  return interiors_overlap(a, b, 1e-9 * std::max(extent(a), extent(b)));
+}
+
 // The cheap filter ahead of the plane records, 12 bytes per drawn triangle:
 // a 32-bit hash of its quantised normal, its offset d rounded to float, its
 // face over all objects. Triangles of one plane have one key, so one hash, and
@@ -143,10 +182,48 @@ void sort_by_hash(std::vector<PlaneHash>& r) {
   }
 }
 
+// The triangle faces of a scene by index over all objects, for the pair test of the cheap pass.
+class TriangleFaces {
+ public:
+  explicit TriangleFaces(const Scene& scene) : scene_(scene) {
+    std::uint32_t n = 0;
+    for (const auto& o : scene.objects)
+      first_.push_back(n), n += static_cast<std::uint32_t>(o.mesh.face_count());
+  }
+  // False only when the sweep could not record faces f and g (each one drawn
+  // triangle) as a pair: both are projected on one axis, as the sweep would
+  // project them, and the sweep's own overlap test fails. A quad's two halves
+  // lie on either side of their shared edge, which separates them.
+  bool may_overlap(std::uint32_t f, std::uint32_t g) const {
+    std::array<glm::dvec3, 3> pf, pg;
+    if (!triangle(f, pf) || !triangle(g, pg)) return true;  // polygons: left to the sweep
+    const int axis = plane_key(triangle_normal(pf[0], pf[1], pf[2]).normal).axis;
+    if (plane_key(triangle_normal(pg[0], pg[1], pg[2]).normal).axis != axis) return true;
+    return projections_overlap(project(pf, axis), project(pg, axis));
+  }
+
+ private:
+  bool triangle(std::uint32_t global, std::array<glm::dvec3, 3>& p) const {
+    const auto o =
+        static_cast<std::size_t>(std::upper_bound(first_.begin(), first_.end(), global) - first_.begin()) - 1;
+    const PolygonMesh& mesh = scene_.objects[o].mesh;
+    const auto face = mesh.face(global - first_[o]);
+    if (face.size() != 3) return false;
+    for (int k = 0; k < 3; ++k) p[k] = mesh.positions[face[k]];
+    return true;
+  }
+  const Scene& scene_;
+  std::vector<std::uint32_t> first_;  // each object's first face
+};
+
 // Marks the faces of each chain of offsets (floats at most their rounding plus
 // tol apart) within one hash that holds two faces or more: only they can be
-// coincident with anything.
-void mark_chains(std::span<PlaneHash> group, double tol, std::vector<char>& candidate) {
+// coincident with anything. A chain of two triangles that cannot overlap (a
+// quad's halves, the commonest case) marks nothing. Every run of the sweep
+// (one key, offsets chained within tol) lies within one chain, so the two are
+// the only pair the sweep could test there.
+void mark_chains(std::span<PlaneHash> group, double tol, const TriangleFaces& faces,
+                 std::vector<char>& candidate) {
   std::sort(group.begin(), group.end(), [](const PlaneHash& l, const PlaneHash& r) { return l.d < r.d; });
   // Offsets within tol round to floats within tol plus 2^-24 of each (2^-149
   // below the normal range): the slack covers that with room, and NaN (inf - inf) is near.
@@ -156,10 +233,11 @@ void mark_chains(std::span<PlaneHash> group, double tol, std::vector<char>& cand
   };
   for (std::size_t i = 0; i < group.size();) {
     std::size_t j = i + 1;
-    bool faces = false;
+    bool several = false;
     for (; j < group.size() && near(group[j - 1], group[j]); ++j)
-      faces = faces || group[j].face != group[i].face;
-    for (std::size_t k = i; faces && k < j; ++k) candidate[group[k].face] = 1;
+      several = several || group[j].face != group[i].face;
+    if (several && j - i == 2 && !faces.may_overlap(group[i].face, group[i + 1].face)) several = false;
+    for (std::size_t k = i; several && k < j; ++k) candidate[group[k].face] = 1;
     i = j;
   }
 }
@@ -191,48 +269,15 @@ Candidates candidate_faces(const Scene& scene) {
   c.triangles = records.size();
   sort_by_hash(records);
   c.face.assign(faces, 0);
+  const TriangleFaces triangle_faces(scene);
   const double tol = 1e-12 * c.max_abs;
   for (std::size_t i = 0; i < records.size();) {
     std::size_t j = i + 1;
     while (j < records.size() && records[j].hash == records[i].hash) ++j;
-    if (j - i > 1) mark_chains(std::span(records).subspan(i, j - i), tol, c.face);
+    if (j - i > 1) mark_chains(std::span(records).subspan(i, j - i), tol, triangle_faces, c.face);
     i = j;
   }
   return c;
-}
-
-using P2 = std::array<double, 2>;
-
-std::array<P2, 3> project(const PlaneTriangle& t, int axis) {
-  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-  return {P2{t.p[0][u], t.p[0][v]}, P2{t.p[1][u], t.p[1][v]}, P2{t.p[2][u], t.p[2][v]}};
-}
-
-// Interiors overlap: no edge direction of either triangle separates them by
-// more than -eps (touching along an edge is a separation).
-bool interiors_overlap(const std::array<P2, 3>& a, const std::array<P2, 3>& b, double eps) {
-  for (const auto* tri : {&a, &b}) {
-    for (int e = 0; e < 3; ++e) {
-      const P2& p = (*tri)[e];
-      const P2& q = (*tri)[(e + 1) % 3];
-      const double ax = q[1] - p[1], ay = p[0] - q[0];  // edge normal
-      const double len = std::hypot(ax, ay);
-      if (!(len > 0.0)) continue;
-      double amin = INFINITY, amax = -INFINITY, bmin = INFINITY, bmax = -INFINITY;
-      for (int k = 0; k < 3; ++k) {
-        const double sa = (a[k][0] * ax + a[k][1] * ay) / len, sb = (b[k][0] * ax + b[k][1] * ay) / len;
-        amin = std::min(amin, sa), amax = std::max(amax, sa);
-        bmin = std::min(bmin, sb), bmax = std::max(bmax, sb);
-      }
-      if (std::min(amax, bmax) - std::max(amin, bmin) <= eps) return false;
-    }
-  }
-  return true;
-}
-
-double extent(const std::array<P2, 3>& t) {
-  return std::max({std::abs(t[1][0] - t[0][0]), std::abs(t[1][1] - t[0][1]), std::abs(t[2][0] - t[0][0]),
-                   std::abs(t[2][1] - t[0][1])});
 }
 
 void note_object_pair(CoincidentFaces& out, std::uint32_t a, std::uint32_t b) {
@@ -267,7 +312,7 @@ void sweep_plane(const std::vector<PlaneTriangle>& tris, std::span<const std::si
   const int axis = tris[group[0]].axis;
   items.clear();
   for (std::size_t i : group) {
-    SweepItem it{project(tris[i], axis), 0, 0, 0, 0, i};
+    SweepItem it{project(tris[i].p, axis), 0, 0, 0, 0, i};
     it.ulo = std::min({it.q[0][0], it.q[1][0], it.q[2][0]}),
     it.uhi = std::max({it.q[0][0], it.q[1][0], it.q[2][0]});
     it.vlo = std::min({it.q[0][1], it.q[1][1], it.q[2][1]}),
@@ -284,8 +329,7 @@ void sweep_plane(const std::vector<PlaneTriangle>& tris, std::span<const std::si
       bool coplanar = true;
       for (const auto& p : tb.p) coplanar = coplanar && std::abs(glm::dot(ta.n, p) - ta.d) <= tol;
       if (!coplanar) continue;
-      if (interiors_overlap(a.q, b.q, 1e-9 * std::max(extent(a.q), extent(b.q))))
-        record(out, ta.face, tb.face);
+      if (projections_overlap(a.q, b.q)) record(out, ta.face, tb.face);
     }
   }
 }
@@ -415,6 +459,7 @@ CoincidentFaces find_coincident_faces(const Scene& scene, std::size_t* triangles
   if (triangles) *triangles = c.triangles;
   const double tol = 1e-12 * c.max_abs;
   const std::vector<PlaneTriangle> tris = candidate_triangles(scene, c.face);
+  out.plane_records = tris.size();
   const std::vector<PlaneEntry> e = plane_order(tris);
   // Runs of one quantised normal with offsets chained within tol; each run of two or more is swept.
   std::vector<std::size_t> run;

@@ -29,6 +29,7 @@ struct CoincidentFaces {
   std::vector<std::pair<FaceRef, FaceRef>> examples;                  // the lowest few, lower face first
   std::vector<std::pair<std::uint32_t, std::uint32_t>> object_pairs;  // distinct (a <= b), sorted
   std::vector<ClosePair> close_pairs;  // not coincident, but closer than 1e-2 of the scene's size
+  std::size_t plane_records = 0;       // triangles the cheap pass could not rule out
   bool any() const { return pairs > 0; }
 };
 
@@ -37,7 +38,8 @@ struct CoincidentFaces {
 // magnitude from the other's plane) and their interiors overlap by more than
 // 1e-9 of their size (triangles that only share an edge do not). Cost: a hash
 // of each triangle's quantised normal (8 bytes a triangle, sorted in linear
-// time), then plane records and a sweep only for the hashes shared by two faces.
+// time), then plane records and a sweep only for the hashes shared by two faces,
+// except two triangles alone in one plane that cannot overlap (a quad's halves).
 // triangles, when given, receives the number of drawn (non-degenerate) triangles.
 CoincidentFaces find_coincident_faces(const Scene& scene, std::size_t* triangles = nullptr);
 

@@ -163,6 +163,39 @@ TEST(CoincidentFaces, OneRepeatedTriangleInALargeMeshIsFound) {
   EXPECT_EQ(c.examples[0], std::make_pair(FaceRef{0, 100}, FaceRef{0, last}));
 }
 
+// A unit square split along its diagonal from (0,0) to (1,1) into ABC and ACD,
+// as a mesh's band quads are: B = (1,0) lies below the diagonal (y < x), D = (0,1)
+// above it, so the diagonal separates the halves. Folding D across it to
+// (0.9,0.2) (below, since 0.2 < 0.9) puts the second triangle inside the first.
+Scene split_square(const glm::dvec3& d) {
+  Scene s;
+  SceneObject o;
+  o.name = "square";
+  const glm::dvec3 a{0, 0, 0}, b{1, 0, 0}, c{1, 1, 0};
+  o.mesh.add_polygon(std::vector<glm::dvec3>{a, b, c});
+  o.mesh.add_polygon(std::vector<glm::dvec3>{a, c, d});
+  s.objects.push_back(o);
+  return s;
+}
+
+TEST(CoincidentFaces, TheHalvesOfAQuadAreRuledOutWithoutPlaneRecords) {
+  const CoincidentFaces c = find_coincident_faces(split_square({0, 1, 0}));
+  EXPECT_FALSE(c.any());
+  EXPECT_EQ(c.plane_records, 0u);  // one plane, two faces, but the shared edge separates them
+}
+
+TEST(CoincidentFaces, ATriangleFoldedOntoItsNeighbourOrRepeatedIsAPair) {
+  const CoincidentFaces folded = find_coincident_faces(split_square({0.9, 0.2, 0}));
+  EXPECT_EQ(folded.pairs, 1u);
+  EXPECT_EQ(folded.plane_records, 2u);
+  Scene repeated = split_square({0, 1, 0});
+  repeated.objects[0].mesh.add_polygon(
+      std::vector<glm::dvec3>{{1, 1, 0}, {1, 0, 0}, {0, 0, 0}});  // ABC reversed
+  const CoincidentFaces r = find_coincident_faces(repeated);
+  EXPECT_EQ(r.pairs, 1u);  // ABC with its reverse; ACD touches both only along AC
+  EXPECT_EQ(r.examples.at(0), std::make_pair(FaceRef{0, 0}, FaceRef{0, 2}));
+}
+
 TEST(CoincidentFaces, CoplanarSquaresOfOneObjectOverlapOrNot) {
   Scene s;
   SceneObject o;
