@@ -10,6 +10,7 @@
 #include "scene/scene_input.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
+#include "scene/effects.hpp"
 #include "scene/input_error.hpp"
 #include "scene/quote.hpp"
 
@@ -105,8 +106,13 @@ int run_render(const Args& args) {
   const auto t0 = clock::now();
   const Scene scene = load_input_scene(file, cli.overrides());
   const auto t1 = clock::now();
+  // Started before the context, so that it overlaps context creation, normals and upload.
+  auto analysis = scene_face_count(scene) <= kSingleFrameCullProofFaces
+                      ? start_geometry_analysis(scene)
+                      : std::future<std::pair<GeometryFacts, double>>{};
   OffscreenSession session(backend, width, height);
   session.renderer().set_cull_proof_limit(kSingleFrameCullProofFaces);
+  if (analysis.valid()) session.renderer().adopt_analysis(std::move(analysis));
   const auto t1b = clock::now();
   double encode_ms = 0;
   const OffscreenImage img = render_png(session, scene, *out, encode_ms);  // large images: in bands

@@ -82,15 +82,13 @@ void Renderer::upload(const Scene& scene) {
   geometry_ = {};
   stats_.analysis_ms = stats_.analysis_wait_ms = 0;
   const std::size_t faces = scene_face_count(scene);
-  if (faces > cull_proof_limit_) {
+  if (started_job_.valid()) {
+    geometry_job_ = std::move(started_job_);
+  } else if (faces > cull_proof_limit_) {
     geometry_.not_analysed = "not attempted: proving it for " + std::to_string(faces) +
                              " faces costs more than culling saves in one frame";
   } else {
-    geometry_job_ = std::async(std::launch::async, [&scene] {
-      const auto t0 = std::chrono::steady_clock::now();
-      GeometryFacts g = analyze_geometry(scene);
-      return std::make_pair(std::move(g), ms_since(t0));
-    });
+    geometry_job_ = start_geometry_analysis(scene);
   }
   meshes_.clear();
   meshes_.reserve(scene.objects.size());

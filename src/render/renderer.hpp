@@ -74,6 +74,9 @@ class Renderer {
   // Above this many faces upload() does not run the orientation analysis, so
   // nothing is culled: for a single frame the proof costs more than culling saves.
   void set_cull_proof_limit(std::size_t faces) { cull_proof_limit_ = faces; }
+  // The next upload() takes this analysis, already started on the scene it is
+  // given (start_geometry_analysis), instead of starting its own.
+  void adopt_analysis(std::future<std::pair<GeometryFacts, double>> job) { started_job_ = std::move(job); }
   // Reversed (the default) needs glClipControl; without it draws fall back to Classic.
   void set_depth_mapping(DepthMapping wanted) { wanted_mapping_ = wanted; }
   bool has_clip_control() const { return clip_control_; }
@@ -114,6 +117,7 @@ class Renderer {
   // Orientation facts for the culling proof: computed once per upload on a
   // helper thread (overlapping buffer building and upload), collected at the first draw.
   std::future<std::pair<GeometryFacts, double>> geometry_job_;  // facts, ms spent
+  std::future<std::pair<GeometryFacts, double>> started_job_;   // for the next upload
   GeometryFacts geometry_;
   std::size_t cull_proof_limit_ = SIZE_MAX;
   glm::dvec3 origin_{0.0};

@@ -1,7 +1,9 @@
 // What a scene calls for (docs/contract.md, Effects): the terms that can be non-zero,
 // the light count, sidedness, shading frequency, passes, depth test, culling. No GL here.
 #pragma once
+#include <future>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scene/coincident_faces.hpp"
@@ -39,6 +41,10 @@ struct GeometryFacts {
 // exact and distinct below this many triangles.
 inline constexpr std::size_t kMaxPriorityTriangles = std::size_t{1} << 22;
 GeometryFacts analyze_geometry(const Scene& scene);
+// analyze_geometry on a thread of its own, with the milliseconds it took: started
+// as soon as a scene is loaded, it runs beside context creation, normals and
+// upload. The scene must stay alive and unchanged until the future is read.
+std::future<std::pair<GeometryFacts, double>> start_geometry_analysis(const Scene& scene);
 
 struct EffectSet {
   bool ambient = true, diffuse = true, specular = true;

@@ -1,6 +1,7 @@
 // The geometric half of the effect analysis: orientation facts per mesh,
 // the back-face culling proof and the depth-test decision.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <future>
 #include <numbers>
@@ -47,6 +48,16 @@ GeometryFacts analyze_geometry(const Scene& scene) {
     g.shadow = analyze_shadow_geometry(scene, closed);
   }
   return g;
+}
+
+std::future<std::pair<GeometryFacts, double>> start_geometry_analysis(const Scene& scene) {
+  return std::async(std::launch::async, [&scene] {
+    const auto t0 = std::chrono::steady_clock::now();
+    GeometryFacts g = analyze_geometry(scene);
+    return std::make_pair(
+        std::move(g),
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  });
 }
 
 double near_rectangle_reach(const Camera& camera, double aspect) {
