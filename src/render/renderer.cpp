@@ -303,7 +303,7 @@ void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOpt
     const GLuint prog = program_for(meshes_[i], opt, priority);
     if (prog != current) {
       set_frame_uniforms(prog, scene, camera, opt);
-      if (priority) coincident_pass_.use(prog, 1, camera, mapping_);
+      if (priority) coincident_pass_.use(prog, 3, camera, mapping_);  // units 1 and 2: the shadow maps
     }
     current = prog;
     if (priority) glUniform1i(glGetUniformLocation(prog, "u_priority_base"), priority_base);

@@ -139,7 +139,19 @@ void Renderer::draw_shadow_passes(const Scene& scene, const Camera& camera, cons
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);  // both sums are of non-negative terms: clamp(a) + b clamps like a + b
     set_shadow_gains(scene, int(i));
-    draw_lit(scene, camera, opt);
+    if (stats_.effects.coincident_priority) {
+      // Coplanar overlapping faces would all pass GL_EQUAL and add the light once each.
+      // The priority pass again, added: within a pixel the winner (lowest object, then
+      // face) is drawn first, so every later fragment fails its priority depth test.
+      glDepthMask(GL_TRUE);
+      glClearDepth(1.0);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      glDepthFunc(GL_LESS);
+      draw_lit(scene, camera, opt, 0, 1);
+      coincident_pass_.restore_depth();  // the surfaces' depth, for the next light and the overlays
+    } else {
+      draw_lit(scene, camera, opt);
+    }
     map_pass_ = ShadowMapKind::None;
   }
   glDisable(GL_STENCIL_TEST);

@@ -151,6 +151,13 @@ TEST_P(MapShadows, CoplanarNeighboursNeverShadowEachOther) {
 
 // A point light low among three boxes: their shadows fall along +x, -x and -y, on
 // the cube's +X, -X and -Y faces, and the floor below it on -Z.
+// Coplanar overlapping faces: the light's pass adds it to the winner (the floor) only.
+TEST_P(MapShadows, CoincidentFacesGetEachLightOnce) {
+  Scene s = plate_and_box();
+  s.objects.push_back(test::square("patch", {-0.5, 0.3, 0}, 1.2, rgb(0.9, 0.2, 0.1)));
+  expect_map(s, "coincident patch", 200);
+}
+
 TEST_P(MapShadows, CubeMapShadowsOnSeveralFaces) {
   Scene s = plate_and_box();
   s.objects.resize(1);

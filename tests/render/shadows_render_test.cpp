@@ -131,6 +131,14 @@ TEST_P(ExactShadows, CoplanarNeighboursNeverShadowEachOther) {
   expect_exact(s, "coplanar neighbours", 0);
 }
 
+// Coplanar overlapping faces under a shadowed light: only the contract's winner (the
+// first object, the floor) may add the light, in the light's pass as in the base pass.
+TEST_P(ExactShadows, CoincidentFacesGetEachLightOnce) {
+  Scene s = plate_and_box();
+  s.objects.push_back(test::square("patch", {-0.5, 0.3, 0}, 1.2, rgb(0.9, 0.2, 0.1)));
+  expect_exact(s, "coincident patch", 200);
+}
+
 // An indexed, closed triangle mesh: its volumes get sides only over silhouette edges.
 TEST_P(ExactShadows, ClosedTriangleMeshCastsThroughItsSilhouette) {
   Scene s = plate_and_box();
