@@ -66,6 +66,65 @@ Scene plate_and_box() {
   return s;
 }
 
+Scene grazing_directional() {
+  Scene s = plate_and_box();
+  PhongLight sun = point_light({0, 0, 0});
+  sun.type = LightType::Directional;
+  sun.direction = {-1, -0.3, -0.0524};  // about 87 degrees from the floor's normal
+  s.lights = {sun};
+  return s;
+}
+
+Scene light_at_89_degrees() {
+  Scene s = plate_and_box();
+  s.objects.erase(s.objects.begin() + 1);      // floor and box: the box's shadow runs far along +x
+  s.lights = {point_light({-3000, 0, 52.4})};  // 89 degrees from the normal at the origin
+  s.lights[0].diffuse = rgb(40);               // bright enough that a wrongly shadowed pixel shows
+  return s;
+}
+
+Scene light_close_to_a_face() {
+  Scene s = plate_and_box();
+  s.lights = {point_light({-0.6, 0.2, 0.81})};  // 0.01 above the plate: its shadow covers most of the floor
+  return s;
+}
+
+Scene thin_wall(glm::dvec3 light) {
+  Scene s = plate_and_box();
+  s.objects.resize(1);
+  SceneObject wall;
+  wall.name = "wall";
+  const std::array<glm::dvec3, 4> q{glm::dvec3{0, -1, 0.2}, {0, 1, 0.2}, {0, 1, 1.2}, {0, -1, 1.2}};
+  wall.mesh.add_polygon(q);  // a single polygon in the plane x = 0
+  wall.material = s.objects[0].material;
+  s.objects.push_back(wall);
+  s.lights = {point_light(light)};
+  return s;
+}
+
+Scene coplanar_neighbours() {
+  Scene s = plate_and_box();
+  s.objects.erase(s.objects.begin() + 2);  // floor and plate
+  const std::array<glm::dvec3, 4> left{glm::dvec3{-3, -3, 0}, {0.1, -3, 0}, {0.1, 3, 0}, {-3, 3, 0}};
+  const std::array<glm::dvec3, 4> right{glm::dvec3{0.1, -3, 0}, {3, -3, 0}, {3, 3, 0}, {0.1, 3, 0}};
+  s.objects[0].mesh = PolygonMesh{};
+  s.objects[0].mesh.add_polygon(left);
+  SceneObject other = s.objects[0];
+  other.name = "floor, right";
+  other.mesh = PolygonMesh{};
+  other.mesh.add_polygon(right);
+  s.objects.push_back(other);
+  s.lights = {point_light({-3000, 0, 52.4})};
+  s.lights[0].diffuse = rgb(40);
+  return s;
+}
+
+Scene coincident_patch() {
+  Scene s = plate_and_box();
+  s.objects.push_back(square("patch", {-0.5, 0.3, 0}, 1.2, rgb(0.9, 0.2, 0.1)));
+  return s;
+}
+
 std::vector<std::uint8_t> away_from_shadow_edges(const Scene& s, const ReferenceImage& ref, int kW, int kH,
                                                  std::size_t& shadowed) {
   const SceneRaycaster caster(s);

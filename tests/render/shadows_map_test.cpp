@@ -95,69 +95,29 @@ TEST_P(MapShadows, FilteredWithPcf) {
 }
 
 TEST_P(MapShadows, GrazingDirectionalLight) {
-  Scene s = plate_and_box();
-  PhongLight sun = point_light({0, 0, 0});
-  sun.type = LightType::Directional;
-  sun.direction = {-1, -0.3, -0.0524};  // about 87 degrees from the floor's normal
-  s.lights = {sun};
-  expect_map(s, "grazing directional", 500);
+  expect_map(test::grazing_directional(), "grazing directional", 500);
 }
 
-TEST_P(MapShadows, LightAt89DegreesShowsNoAcne) {
-  Scene s = plate_and_box();
-  s.objects.erase(s.objects.begin() + 1);
-  s.lights = {point_light({-3000, 0, 52.4})};  // 89 degrees from the normal at the origin
-  s.lights[0].diffuse = rgb(40);
-  expect_map(s, "89 degrees", 0);
-}
+TEST_P(MapShadows, LightAt89DegreesShowsNoAcne) { expect_map(test::light_at_89_degrees(), "89 degrees", 0); }
 
-TEST_P(MapShadows, LightVeryCloseToAFace) {
-  Scene s = plate_and_box();
-  s.lights = {point_light({-0.6, 0.2, 0.81})};  // 0.01 above the plate
-  expect_map(s, "close light", 2000);
-}
+TEST_P(MapShadows, LightVeryCloseToAFace) { expect_map(test::light_close_to_a_face(), "close light", 2000); }
 
 TEST_P(MapShadows, ThinOccluderEdgeOnCastsNothingAndObliquelyABand) {
-  Scene s = plate_and_box();
-  s.objects.resize(1);
-  SceneObject wall;
-  wall.name = "wall";
-  const std::array<glm::dvec3, 4> q{glm::dvec3{0, -1, 0.2}, {0, 1, 0.2}, {0, 1, 1.2}, {0, -1, 1.2}};
-  wall.mesh.add_polygon(q);
-  wall.material = s.objects[0].material;
-  s.objects.push_back(wall);
-  s.lights = {point_light({0, 0.3, 3})};  // in the wall's plane
-  expect_map(s, "edge-on occluder", 0);
-  s.lights = {point_light({1, 0.3, 3})};
-  expect_map(s, "thin occluder", 150);
+  expect_map(test::thin_wall({0, 0.3, 3}), "edge-on occluder", 0);  // the light in the wall's plane
+  expect_map(test::thin_wall({1, 0.3, 3}), "thin occluder", 150);   // off it: a band x in [-0.67, -0.07]
 }
 
 TEST_P(MapShadows, CoplanarNeighboursNeverShadowEachOther) {
-  Scene s = plate_and_box();
-  s.objects.erase(s.objects.begin() + 2);
-  const std::array<glm::dvec3, 4> left{glm::dvec3{-3, -3, 0}, {0.1, -3, 0}, {0.1, 3, 0}, {-3, 3, 0}};
-  const std::array<glm::dvec3, 4> right{glm::dvec3{0.1, -3, 0}, {3, -3, 0}, {3, 3, 0}, {0.1, 3, 0}};
-  s.objects[0].mesh = PolygonMesh{};
-  s.objects[0].mesh.add_polygon(left);
-  SceneObject other = s.objects[0];
-  other.name = "floor, right";
-  other.mesh = PolygonMesh{};
-  other.mesh.add_polygon(right);
-  s.objects.push_back(other);
-  s.lights = {point_light({-3000, 0, 52.4})};
-  s.lights[0].diffuse = rgb(40);
-  expect_map(s, "coplanar neighbours", 0);
+  expect_map(test::coplanar_neighbours(), "coplanar neighbours", 0);
+}
+
+// Coplanar overlapping faces: the light's pass adds it to the winner (the floor) only.
+TEST_P(MapShadows, CoincidentFacesGetEachLightOnce) {
+  expect_map(test::coincident_patch(), "coincident patch", 200);
 }
 
 // A point light low among three boxes: their shadows fall along +x, -x and -y, on
 // the cube's +X, -X and -Y faces, and the floor below it on -Z.
-// Coplanar overlapping faces: the light's pass adds it to the winner (the floor) only.
-TEST_P(MapShadows, CoincidentFacesGetEachLightOnce) {
-  Scene s = plate_and_box();
-  s.objects.push_back(test::square("patch", {-0.5, 0.3, 0}, 1.2, rgb(0.9, 0.2, 0.1)));
-  expect_map(s, "coincident patch", 200);
-}
-
 TEST_P(MapShadows, CubeMapShadowsOnSeveralFaces) {
   Scene s = plate_and_box();
   s.objects.resize(1);

@@ -67,41 +67,20 @@ TEST_P(ExactShadows, PlateAndBoxOverAFloor) {
 }
 
 TEST_P(ExactShadows, GrazingDirectionalLight) {
-  Scene s = plate_and_box();
-  PhongLight sun = point_light({0, 0, 0});
-  sun.type = LightType::Directional;
-  sun.direction = {-1, -0.3, -0.0524};  // about 87 degrees from the floor's normal
-  s.lights = {sun};
-  expect_exact(s, "grazing directional", 500);
+  expect_exact(test::grazing_directional(), "grazing directional", 500);
 }
 
 TEST_P(ExactShadows, LightAt89DegreesShowsNoAcne) {
-  Scene s = plate_and_box();
-  s.objects.erase(s.objects.begin() + 1);      // floor and box: the box's shadow runs far along +x
-  s.lights = {point_light({-3000, 0, 52.4})};  // 89 degrees from the normal at the origin
-  s.lights[0].diffuse = rgb(40);               // bright enough that a wrongly shadowed pixel shows
-  expect_exact(s, "89 degrees", 0);
+  expect_exact(test::light_at_89_degrees(), "89 degrees", 0);
 }
 
 TEST_P(ExactShadows, LightVeryCloseToAFace) {
-  Scene s = plate_and_box();
-  s.lights = {point_light({-0.6, 0.2, 0.81})};  // 0.01 above the plate: its shadow covers most of the floor
-  expect_exact(s, "close light", 2000);
+  expect_exact(test::light_close_to_a_face(), "close light", 2000);
 }
 
 TEST_P(ExactShadows, ThinOccluderEdgeOnCastsNothingAndObliquelyABand) {
-  Scene s = plate_and_box();
-  s.objects.resize(1);
-  SceneObject wall;
-  wall.name = "wall";
-  const std::array<glm::dvec3, 4> q{glm::dvec3{0, -1, 0.2}, {0, 1, 0.2}, {0, 1, 1.2}, {0, -1, 1.2}};
-  wall.mesh.add_polygon(q);  // a single polygon in the plane x = 0
-  wall.material = s.objects[0].material;
-  s.objects.push_back(wall);
-  s.lights = {point_light({0, 0.3, 3})};  // in the wall's plane: it is seen edge-on
-  expect_exact(s, "edge-on occluder", 0);
-  s.lights = {point_light({1, 0.3, 3})};  // off the plane: a band x in [-0.67, -0.07] behind it
-  expect_exact(s, "thin occluder", 150);
+  expect_exact(test::thin_wall({0, 0.3, 3}), "edge-on occluder", 0);  // the light in the wall's plane
+  expect_exact(test::thin_wall({1, 0.3, 3}), "thin occluder", 150);   // off it: a band x in [-0.67, -0.07]
 }
 
 TEST_P(ExactShadows, EyeInsideAShadow) {
@@ -115,28 +94,13 @@ TEST_P(ExactShadows, EyeInsideAShadow) {
 // each) under a light 89 degrees from their normal; a segment leaving one never meets
 // the other, so no pixel of either may be shadowed except by the plate.
 TEST_P(ExactShadows, CoplanarNeighboursNeverShadowEachOther) {
-  Scene s = plate_and_box();
-  s.objects.erase(s.objects.begin() + 2);  // floor and plate
-  const std::array<glm::dvec3, 4> left{glm::dvec3{-3, -3, 0}, {0.1, -3, 0}, {0.1, 3, 0}, {-3, 3, 0}};
-  const std::array<glm::dvec3, 4> right{glm::dvec3{0.1, -3, 0}, {3, -3, 0}, {3, 3, 0}, {0.1, 3, 0}};
-  s.objects[0].mesh = PolygonMesh{};
-  s.objects[0].mesh.add_polygon(left);
-  SceneObject other = s.objects[0];
-  other.name = "floor, right";
-  other.mesh = PolygonMesh{};
-  other.mesh.add_polygon(right);
-  s.objects.push_back(other);
-  s.lights = {point_light({-3000, 0, 52.4})};
-  s.lights[0].diffuse = rgb(40);
-  expect_exact(s, "coplanar neighbours", 0);
+  expect_exact(test::coplanar_neighbours(), "coplanar neighbours", 0);
 }
 
 // Coplanar overlapping faces under a shadowed light: only the contract's winner (the
 // first object, the floor) may add the light, in the light's pass as in the base pass.
 TEST_P(ExactShadows, CoincidentFacesGetEachLightOnce) {
-  Scene s = plate_and_box();
-  s.objects.push_back(test::square("patch", {-0.5, 0.3, 0}, 1.2, rgb(0.9, 0.2, 0.1)));
-  expect_exact(s, "coincident patch", 200);
+  expect_exact(test::coincident_patch(), "coincident patch", 200);
 }
 
 // An indexed, closed triangle mesh: its volumes get sides only over silhouette edges.

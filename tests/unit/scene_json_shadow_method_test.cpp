@@ -5,8 +5,7 @@
 
 #include <string>
 
-#include "scene/input_error.hpp"
-#include "scene/scene_json.hpp"
+#include "render_section.hpp"
 #include "scene/shadow_analysis.hpp"
 
 namespace pv {
@@ -14,21 +13,12 @@ namespace {
 
 const std::string kBody = R"("objects": [{"polygons": [[[0,0,0],[1,0,0],[0,1,0]]]}])";
 
-Scene load(const std::string& render, std::vector<std::string> sets = {}) {
-  std::vector<SceneOverride> ov;
-  for (const auto& s : sets) ov.push_back(parse_override(s));
-  const std::string text = "{" + kBody + (render.empty() ? "" : ", \"render\": " + render) + "}";
-  return load_scene_json(text, "shadows.json", ".", ov);
+Scene load(const std::string& render, const std::vector<std::string>& sets = {}) {
+  return test::load_render_section(kBody, "shadows.json", render, sets);
 }
 
-std::string error_of(const std::string& render, std::vector<std::string> sets = {}) {
-  try {
-    load(render, sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error for: " << render;
-  return "";
+std::string error_of(const std::string& render, const std::vector<std::string>& sets = {}) {
+  return test::render_section_error(kBody, "shadows.json", render, sets);
 }
 
 TEST(SceneJsonShadowMethod, DefaultsAreAutoA2048MapAndNoFilter) {

@@ -5,29 +5,19 @@
 
 #include <string>
 
-#include "scene/input_error.hpp"
-#include "scene/scene_json.hpp"
+#include "render_section.hpp"
 
 namespace pv {
 namespace {
 
 const std::string kBody = R"("objects": [{"polygons": [[[0,0,0],[1,0,0],[0,1,0]]]}], "lights": [{}, {}])";
 
-Scene load(const std::string& render, std::vector<std::string> sets = {}) {
-  std::vector<SceneOverride> ov;
-  for (const auto& s : sets) ov.push_back(parse_override(s));
-  const std::string text = "{" + kBody + (render.empty() ? "" : ", \"render\": " + render) + "}";
-  return load_scene_json(text, "view.json", ".", ov);
+Scene load(const std::string& render, const std::vector<std::string>& sets = {}) {
+  return test::load_render_section(kBody, "view.json", render, sets);
 }
 
-std::string error_of(const std::string& render, std::vector<std::string> sets = {}) {
-  try {
-    load(render, sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error for: " << render;
-  return "";
+std::string error_of(const std::string& render, const std::vector<std::string>& sets = {}) {
+  return test::render_section_error(kBody, "view.json", render, sets);
 }
 
 TEST(SceneJsonView, DefaultsShowTheLitImageWithEveryTerm) {
