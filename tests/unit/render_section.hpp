@@ -22,7 +22,8 @@ inline Scene load_render_section(const std::string& body, const std::string& fil
 
 // The error loading it gives; a test failure (and "") when it loads.
 inline std::string render_section_error(const std::string& body, const std::string& file,
-                                        const std::string& render, const std::vector<std::string>& sets = {}) {
+                                        const std::string& render,
+                                        const std::vector<std::string>& sets = {}) {
   try {
     load_render_section(body, file, render, sets);
   } catch (const InputError& e) {
