@@ -20,6 +20,16 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bench_vs_f3d import fmt_s, timed  # noqa: E402
 
 
+def mesh_path(make_mesh, folder, n, fmt):
+    """The benchmark sphere of n triangles in folder, written once (under a temporary name, then renamed)."""
+    path = os.path.join(folder, f"sphere_{n}.{fmt}")
+    if not os.path.exists(path):
+        os.makedirs(folder, exist_ok=True)
+        subprocess.run([make_mesh, str(n), fmt, path + ".part"], check=True)
+        os.replace(path + ".part", path)
+    return path
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     ap = argparse.ArgumentParser()
@@ -30,6 +40,8 @@ def main():
     ap.add_argument("--formats", default="obj,ply,stl")
     ap.add_argument("--make-mesh", dest="make_mesh",
                     default=os.path.join(here, "..", "build", "bench", "pv_make_mesh"))
+    ap.add_argument("--meshes", default=None,
+                    help="keep the generated meshes in this folder and reuse them (default: a temporary one)")
     a = ap.parse_args()
     work = tempfile.mkdtemp(prefix="pv_ab_")
     print(f"A = {a.a}, B = {a.b}; median of {a.runs} alternating runs, 1280x720 PNG; ratio = median of B/A\n")
@@ -37,8 +49,7 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|---|")
     for fmt in a.formats.split(","):
         for n in [int(x) for x in a.sizes.split(",")]:
-            path = os.path.join(work, f"s.{fmt}")
-            subprocess.run([a.make_mesh, str(n), fmt, path], check=True)
+            path = mesh_path(a.make_mesh, a.meshes or work, n, fmt)
             res = {"a": [], "b": []}
             load = {"a": [], "b": []}
             tris = 0
@@ -52,7 +63,8 @@ def main():
                     tris = st["triangles"]
                     res[k].append((w, r))
                     load[k].append(st["timings_ms"]["load"])
-            os.unlink(path)
+            if not a.meshes:
+                os.unlink(path)
             med = lambda k, i: statistics.median(x[i] for x in res[k])
             rt = statistics.median(b[0] / x[0] for x, b in zip(res["a"], res["b"]))
             rm = statistics.median(b[1] / x[1] for x, b in zip(res["a"], res["b"]))

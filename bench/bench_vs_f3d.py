@@ -54,11 +54,20 @@ def fmt_s(x):
     return f"{x:.2f}" if x >= 1 else f"{x:.3f}"
 
 
+def mesh_path(make_mesh, folder, n, fmt):
+    """The benchmark sphere of n triangles in folder, written once (under a temporary name, then renamed)."""
+    path = os.path.join(folder, f"sphere_{n}.{fmt}")
+    if not os.path.exists(path):
+        os.makedirs(folder, exist_ok=True)
+        subprocess.run([make_mesh, str(n), fmt, path + ".part"], check=True)
+        os.replace(path + ".part", path)
+    return path
+
+
 def end_to_end(a, work, display_env, rows, stages):
     for fmt in a.formats:
         for n in a.sizes:
-            path = os.path.join(work, f"sphere_{n}.{fmt}")
-            subprocess.run([a.make_mesh, str(n), fmt, path], check=True)
+            path = mesh_path(a.make_mesh, a.meshes or work, n, fmt)
             subprocess.run(["cat", path], stdout=subprocess.DEVNULL, check=True)  # page cache for both
             pv, f3d, last_stats = [], [], None
             for _ in range(a.runs):
@@ -81,7 +90,8 @@ def end_to_end(a, work, display_env, rows, stages):
                          med(pv, 0) / (tris / 1e6)))
             t = last_stats["timings_ms"]
             stages.append((fmt, tris, t, last_stats["cull_back_faces"]))
-            os.unlink(path)
+            if not a.meshes:
+                os.unlink(path)
             print(f"  {fmt} {tris}: pv {med(pv, 0):.3f} s {med(pv, 1):.0f} MiB, f3d {med(f3d, 0):.3f} s "
                   f"{med(f3d, 1):.0f} MiB, ratios {ratio_t:.3f} {ratio_m:.3f}", file=sys.stderr, flush=True)
 
@@ -97,6 +107,8 @@ def main():
     ap.add_argument("--big", type=int, default=20000000, help="triangles of the phongview-only PLY (0: none)")
     ap.add_argument("--fps-frames", type=int, default=120)
     ap.add_argument("--out", default=None)
+    ap.add_argument("--meshes", default=None,
+                    help="keep the generated meshes in this folder and reuse them (default: a temporary one)")
     a = ap.parse_args()
     a.sizes = [int(x) for x in a.sizes.split(",") if x]
     a.formats = [x for x in a.formats.split(",") if x]
