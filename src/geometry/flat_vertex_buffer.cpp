@@ -1,6 +1,7 @@
 // Building the flat-shaded vertex buffer: parallel fast paths for meshes of
-// triangles and of triangles and convex quads (Newell in double), ear clipping
-// for the other polygons.
+// triangles and of polygons that each give size - 2 triangles (Newell in
+// double; convex ones fanned, concave ones ear-clipped in place), the general
+// path for the rest.
 #include "geometry/flat_vertex_buffer.hpp"
 
 #include <algorithm>
@@ -70,67 +71,98 @@ void build_triangles(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVert
   });
 }
 
-// Faces [begin, end) of a mesh of triangles and quads: face f's triangles
-// start at face_offsets[f] - 2f (each face before it gave its size - 2), and
-// each face gets the normal and triangles the general path would give it.
-// False at the first face for which that is not size - 2 triangles (a
-// non-finite face, a quad closed on its first vertex or with a collinear
-// corner dropped).
-bool tris_and_quads_range(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out,
-                          std::size_t begin, std::size_t end) {
+// The writers of one face's triangles from triangle t on, each with the
+// normal and the cut the general path would give it; false when that is not
+// size - 2 triangles (the mesh then takes the general path).
+struct FaceWriter {
+  const glm::dvec3& origin;
+  FlatVertexBuffer& out;
+
+  void put(std::size_t f, std::size_t t, const FaceNormal& fn, std::span<const glm::dvec3> pts,
+           std::span<const std::uint32_t> cut) {
+    const glm::vec3 n(fn.normal);
+    out.face_normals[f] = fn;
+    FlatVertex* v = out.vertices.data() + 3 * t;
+    for (std::size_t k = 0; k < cut.size(); ++k) {
+      if (k % 3 == 0) out.triangle_face[t + k / 3] = static_cast<std::uint32_t>(f);
+      v[k] = {glm::vec3(pts[cut[k]] - origin), n};
+    }
+  }
+  bool triangle(std::size_t f, std::size_t t, const std::array<glm::dvec3, 3>& p) {
+    const FaceNormal fn = triangle_normal(p[0], p[1], p[2]);
+    if (fn.non_finite) return false;
+    static constexpr std::array<std::uint32_t, 3> kCut = {0, 1, 2};
+    put(f, t, fn, p, kCut);
+    return true;
+  }
+  bool quad(std::size_t f, std::size_t t, const std::array<glm::dvec3, 4>& q) {
+    const FaceNormal fn = quad_normal(q[0], q[1], q[2], q[3]);  // face_normals' choice for a quad
+    if (fn.non_finite) return false;
+    std::array<std::uint32_t, 6> cut = {0, 1, 2, 0, 2, 3};  // a convex quad's fan
+    if (!quad_is_convex(q, fn.normal)) {                    // as triangulate_polygon cuts it, if into two
+      thread_local std::vector<std::uint32_t> ears;
+      ears.clear();
+      if (triangulate_polygon(q, fn.normal, ears) != 2) return false;
+      std::copy(ears.begin(), ears.end(), cut.begin());
+    }
+    put(f, t, fn, q, cut);
+    return true;
+  }
+  bool polygon(std::size_t f, std::size_t t, std::span<const glm::dvec3> pts) {
+    const FaceNormal fn = polygon_normal(pts);  // face_normals' choice above four corners
+    if (fn.non_finite) return false;
+    thread_local std::vector<std::uint32_t> cut;
+    cut.clear();
+    if (triangulate_polygon(pts, fn.normal, cut) != pts.size() - 2) return false;
+    put(f, t, fn, pts, cut);
+    return true;
+  }
+};
+
+// Faces [begin, end) of a mesh whose every face has at least 3 corners:
+// face f's triangles start at face_offsets[f] - 2f (each face before it gave
+// its size - 2). False at the first face that needs the general path (a
+// non-finite face, a polygon closed on its first vertex or with a repeated
+// corner, an ear-clipped one that loses a corner).
+bool fanned_faces_range(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out,
+                        std::size_t begin, std::size_t end) {
   const std::uint32_t* idx = mesh.face_indices.data();
   const std::uint32_t* off = mesh.face_offsets.data();
   const glm::dvec3* pos = mesh.positions.data();
-  FlatVertex* v = out.vertices.data();
+  FaceWriter w{origin, out};
+  thread_local std::vector<glm::dvec3> pts;
   for (std::size_t f = begin; f < end; ++f) {
     const std::uint32_t* i = idx + off[f];
+    const std::uint32_t corners = off[f + 1] - off[f];
     const std::size_t t = off[f] - 2 * f;
-    const auto face = static_cast<std::uint32_t>(f);
-    if (off[f + 1] - off[f] == 3) {
-      const glm::dvec3 &a = pos[i[0]], &b = pos[i[1]], &c = pos[i[2]];
-      const FaceNormal fn = triangle_normal(a, b, c);
-      if (fn.non_finite) return false;
-      const glm::vec3 n(fn.normal);
-      out.face_normals[f] = fn;
-      out.triangle_face[t] = face;
-      v[3 * t] = {glm::vec3(a - origin), n};
-      v[3 * t + 1] = {glm::vec3(b - origin), n};
-      v[3 * t + 2] = {glm::vec3(c - origin), n};
-      continue;
+    bool ok = false;
+    if (corners == 3) {
+      ok = w.triangle(f, t, {pos[i[0]], pos[i[1]], pos[i[2]]});
+    } else if (corners == 4) {
+      ok = w.quad(f, t, {pos[i[0]], pos[i[1]], pos[i[2]], pos[i[3]]});
+    } else {
+      pts.clear();
+      for (std::uint32_t k = 0; k < corners; ++k) pts.push_back(pos[i[k]]);
+      ok = w.polygon(f, t, pts);
     }
-    const std::array<glm::dvec3, 4> q = {pos[i[0]], pos[i[1]], pos[i[2]], pos[i[3]]};
-    const FaceNormal fn = quad_normal(q[0], q[1], q[2], q[3]);
-    if (fn.non_finite) return false;
-    std::array<std::uint32_t, 6> tri = {0, 1, 2, 0, 2, 3};  // a convex quad's fan
-    if (!quad_is_convex(q, fn.normal)) {                    // as triangulate_polygon cuts it, if into two
-      thread_local std::vector<std::uint32_t> cut;
-      cut.clear();
-      if (triangulate_polygon(q, fn.normal, cut) != 2) return false;
-      std::copy(cut.begin(), cut.end(), tri.begin());
-    }
-    const glm::vec3 n(fn.normal);
-    out.face_normals[f] = fn;
-    out.triangle_face[t] = out.triangle_face[t + 1] = face;
-    for (int k = 0; k < 6; ++k) v[3 * t + k] = {glm::vec3(q[tri[k]] - origin), n};
+    if (!ok) return false;
   }
   return true;
 }
 
-// Meshes of triangles and quads only, in place on two threads; false (the
-// buffer then half written) when a face needs the general path.
-bool build_tris_and_quads(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out) {
+// Meshes whose faces all have 3 or more corners, in place on two threads;
+// false (the buffer then half written) when a face needs the general path.
+bool build_fanned_faces(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out) {
   const std::size_t nf = mesh.face_count();
   const std::uint32_t* off = mesh.face_offsets.data();
-  for (std::size_t f = 0; f < nf; ++f) {
-    const std::uint32_t n = off[f + 1] - off[f];
-    if (n != 3 && n != 4) return false;
-  }
+  for (std::size_t f = 0; f < nf; ++f)
+    if (off[f + 1] - off[f] < 3) return false;
   const std::size_t triangles = mesh.face_indices.size() - 2 * nf;
   out.vertices.resize(3 * triangles);
   out.triangle_face.resize(triangles);
   out.face_normals.resize(nf);
   return over_faces(nf, [&](std::size_t begin, std::size_t end) {
-    return tris_and_quads_range(mesh, origin, out, begin, end);
+    return fanned_faces_range(mesh, origin, out, begin, end);
   });
 }
 
@@ -162,7 +194,7 @@ void build_polygons(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVerte
 void build_flat_vertex_buffer(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out,
                               NormalMethod method) {
   if (method == NormalMethod::NewellDouble && all_triangles(mesh)) build_triangles(mesh, origin, out);
-  else if (method != NormalMethod::NewellDouble || !build_tris_and_quads(mesh, origin, out))
+  else if (method != NormalMethod::NewellDouble || !build_fanned_faces(mesh, origin, out))
     build_polygons(mesh, origin, out, method);
 }
 

@@ -263,5 +263,66 @@ TEST(GeometryNormals, StarPentagramIsNotConvex) {
   EXPECT_FALSE(polygon_is_convex(star, n.normal));
 }
 
+TEST(GeometryNormals, PolygonsOfAnySizeInOneMesh) {
+  // Convex polygons are fanned from their first corner and a concave one is
+  // ear-clipped, each giving size - 2 triangles in face order, whichever path
+  // the mesh takes. With extra = true two more faces come: a pentagon with a
+  // collinear corner (still convex: fanned, its first triangle of zero area)
+  // and one with a repeated corner, which gives one triangle fewer and so
+  // sends the whole mesh to the general path. Areas by hand.
+  for (bool extra : {false, true}) {
+    PolygonMesh m;
+    // A regular hexagon of circumradius 1 about (0, 0): area 3 sqrt(3) / 2.
+    P hexagon;
+    for (int k = 0; k < 6; ++k) hexagon.push_back({std::cos(k * M_PI / 3.0), std::sin(k * M_PI / 3.0), 0.0});
+    // A house: the unit square with a roof to (3.5, 1.5): area 1.25.
+    const P house = {{3, 0, 0}, {4, 0, 0}, {4, 1, 0}, {3.5, 1.5, 0}, {3, 1, 0}};
+    // An arrow, concave at (6, 0.5): the 2x2 square's upper edge dented to
+    // it, area 4 - 0.5 * 2 * 1.5 = 2.5. A fan from (5, 0) would cover the notch.
+    const P arrow = {{5, 0, 0}, {7, 0, 0}, {7, 2, 0}, {6, 0.5, 0}, {5, 2, 0}};
+    // Unit squares listed with the midpoint of the lower edge, or a corner twice: area 1 each.
+    const P collinear = {{9, 0, 0}, {9.5, 0, 0}, {10, 0, 0}, {10, 1, 0}, {9, 1, 0}};
+    const P repeated = {{12, 0, 0}, {13, 0, 0}, {13, 0, 0}, {13, 1, 0}, {12, 1, 0}};
+    m.add_polygon(hexagon);
+    m.add_polygon(house);
+    m.add_polygon(arrow);
+    if (extra) {
+      m.add_polygon(collinear);
+      m.add_polygon(repeated);
+    }
+    FlatVertexBuffer b;
+    build_flat_vertex_buffer(m, {0, 0, 0}, b);
+    std::vector<std::uint32_t> faces = {0, 0, 0, 0, 1, 1, 1, 2, 2, 2};
+    if (extra) faces.insert(faces.end(), {3, 3, 3, 4, 4});
+    ASSERT_EQ(b.triangle_face, faces);
+    std::vector<double> area(m.face_count(), 0.0);
+    for (std::size_t t = 0; t < b.triangle_count(); ++t) {
+      if (t == 10) {
+        EXPECT_EQ(signed_area_z(b, t), 0.0) << "the collinear corner's triangle";
+      } else {
+        EXPECT_GT(signed_area_z(b, t), 0.0) << "triangle " << t;
+      }
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(b.vertices[3 * t + k].normal, glm::vec3(0, 0, 1));
+      area[b.triangle_face[t]] += signed_area_z(b, t);
+      if (b.triangle_face[t] == 2) {
+        EXPECT_FALSE(contains_xy(b, t, {6.0, 1.5})) << "the notch is covered";
+      }
+    }
+    // Float positions: the hexagon's corners are rounded to float.
+    EXPECT_NEAR(area[0], 1.5 * std::sqrt(3.0), 1e-6);
+    EXPECT_DOUBLE_EQ(area[1], 1.25);
+    EXPECT_DOUBLE_EQ(area[2], 2.5);
+    if (extra) {
+      EXPECT_DOUBLE_EQ(area[3], 1.0);
+      EXPECT_DOUBLE_EQ(area[4], 1.0);
+    }
+    // The hexagon's fan from corner 0: triangle k is (0, k + 1, k + 2).
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(b.vertices[3 * k].position, glm::vec3(hexagon[0]));
+      EXPECT_EQ(b.vertices[3 * k + 1].position, glm::vec3(hexagon[k + 1]));
+      EXPECT_EQ(b.vertices[3 * k + 2].position, glm::vec3(hexagon[k + 2]));
+    }
+  }
+}
 }  // namespace
 }  // namespace pv
