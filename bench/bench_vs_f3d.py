@@ -129,11 +129,15 @@ def main():
         out.append(f"End to end, 1280x720 PNG, median of {a.runs} alternating runs (wall clock, peak RSS "
                    "from /usr/bin/time -v); ratios are medians of the run-by-run ratios phongview/f3d\n")
         out.append("| format | triangles | phongview s | MiB | f3d 1.3.1 s | MiB | time ratio | memory ratio "
-                   "| phongview s per M triangles |")
-        out.append("|---|---|---|---|---|---|---|---|---|")
+                   "| phongview s per M triangles | since the size above |")
+        out.append("|---|---|---|---|---|---|---|---|---|---|")
+        last = {}  # format -> (triangles, seconds) of its previous row
         for fmt, tris, ps, pm, fs, fm, rt, rm, spm in rows:
+            # The marginal cost per million triangles, free of the fixed start-up.
+            marginal = f"{(ps - last[fmt][1]) / ((tris - last[fmt][0]) / 1e6):.3f}" if fmt in last else "-"
+            last[fmt] = (tris, ps)
             out.append(f"| {fmt} | {tris:,} | {fmt_s(ps)} | {pm:.0f} | {fmt_s(fs)} | {fm:.0f} | {rt:.3f} | "
-                       f"{rm:.3f} | {spm:.3f} |")
+                       f"{rm:.3f} | {spm:.3f} | {marginal} |")
         out.append("\nphongview's stages (render --stats of the last run, ms; analysis runs on a helper thread, "
                    "analysis_wait is what the frame waited for it)\n")
         keys = ["load", "context", "normals", "upload", "analysis", "analysis_wait", "compile", "jit",
@@ -145,13 +149,17 @@ def main():
             out.append(f"| {fmt} | {tris:,} | " + " | ".join(f"{t[k]:.0f}" for k in keys) +
                        f" | {'yes' if culled else 'no'} | {share:.2f} |")
         if a.big:
-            path = os.path.join(work, "big.ply")
-            subprocess.run([a.make_mesh, str(a.big), "ply", path], check=True)
+            path = mesh_path(a.make_mesh, a.meshes or work, a.big, "ply")
             w, r, rc, so = timed([a.pv, "render", path, "-o", os.path.join(work, "pv.png"), "--stats"])
             tris = json.loads(so)["triangles"] if rc == 0 else 0
-            os.unlink(path)
+            if not a.meshes:
+                os.unlink(path)
+            since = ""
+            if "ply" in last and tris > last["ply"][0]:
+                since = (f", {(w - last['ply'][1]) / ((tris - last['ply'][0]) / 1e6):.3f} s per M triangles "
+                         f"since the {last['ply'][0]:,}-triangle PLY")
             out.append(f"\nLargest: {tris:,}-triangle binary PLY, phongview alone, one run: exit {rc}, "
-                       f"{fmt_s(w)} s ({w / max(tris / 1e6, 1e-9):.3f} s per M triangles), {r:.0f} MiB peak")
+                       f"{fmt_s(w)} s ({w / max(tris / 1e6, 1e-9):.3f} s per M triangles{since}), {r:.0f} MiB peak")
         huge = os.path.join(work, "huge.ply")
         with open(huge, "wb") as f:
             f.write(b"ply\nformat binary_little_endian 1.0\nelement vertex 10500000\nproperty float x\n"
