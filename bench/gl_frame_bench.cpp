@@ -45,10 +45,24 @@ void BM_LegacyVsPhongview(benchmark::State& state) {
   legacy.draw(scene);
   std::vector<double> l, p, f;
   const bool culls = pv.stats().effects.cull_back_faces;  // of the specialised draw
+  // The three frames take turns in a rotating order: whichever follows the
+  // other context's frame pays for its caches and context switch.
+  int turn = 0;
   for (auto _ : state) {
-    l.push_back(legacy.draw(scene));
-    p.push_back(pv.draw(scene, {}));
-    f.push_back(pv.draw(scene, full()));
+    for (int k = 0; k < 3; ++k) {
+      switch ((turn + k) % 3) {
+        case 0:
+          l.push_back(legacy.draw(scene));
+          break;
+        case 1:
+          p.push_back(pv.draw(scene, {}));
+          break;
+        default:
+          f.push_back(pv.draw(scene, full()));
+          break;
+      }
+    }
+    ++turn;
   }
   {  // a baseline that drew nothing (GL calls served by the wrong library) would be absurdly fast
     const auto& px = legacy.rgba();
@@ -75,7 +89,7 @@ void BM_LegacyVsPhongview(benchmark::State& state) {
 BENCHMARK(BM_LegacyVsPhongview)
     ->Args({1000000, 0})
     ->Args({1000000, 1})
-    ->Iterations(7)
+    ->Iterations(9)
     ->Unit(benchmark::kMillisecond);
 
 // No specular anywhere: the specialised variant against the full shader.
