@@ -21,8 +21,9 @@ namespace pv::mesh_detail {
 // Reads whitespace-separated tokens; '\n' advances the line number.
 class TextCursor {
  public:
-  TextCursor(std::string_view text, const std::string& file)
-      : p_(text.data()), end_(text.data() + text.size()), file_(file) {}
+  // first_line: the line text starts on (a chunk of a file read in parts).
+  TextCursor(std::string_view text, const std::string& file, int first_line = 1)
+      : p_(text.data()), end_(text.data() + text.size()), file_(file), line_(first_line) {}
 
   bool at_end() const { return p_ >= end_; }
   int line() const { return line_; }
@@ -94,7 +95,7 @@ class TextCursor {
   const char* p_;
   const char* end_;
   const std::string& file_;
-  int line_ = 1;
+  int line_;
 };
 
 // Counts a reader is about to store, against the limits (scene_limits.hpp);

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "scene/mesh_import_detail.hpp"
+#include "scene/mesh_parallel.hpp"
 
 namespace pv::mesh_detail {
 namespace {
@@ -209,20 +210,79 @@ struct PlyReader {
     const std::size_t first = mesh.positions.size();
     mesh.positions.resize(first + std::size_t(e.count));
     glm::dvec3* out = mesh.positions.data() + first;
-    for (std::size_t k = 0; k < e.count; ++k) {
-      const char* rec = base + k * stride;
-      for (int a = 0; a < 3; ++a) out[k][a] = binary_value(rec + off[a], px[a]->size, px[a]->kind, big);
-    }
+    const auto read = [&](std::size_t k0, std::size_t k1) {
+      for (std::size_t k = k0; k < k1; ++k) {
+        const char* rec = base + k * stride;
+        for (int a = 0; a < 3; ++a) out[k][a] = binary_value(rec + off[a], px[a]->size, px[a]->kind, big);
+      }
+    };
+    const std::size_t n = std::size_t(e.count), half = n / 2;
+    if (use_two_threads(n)) run_two_parts([&](int part) { part ? read(half, n) : read(0, half); });
+    else read(0, n);
     body.at += std::size_t(e.count) * stride;
     if (consumed) consumed->release_before(bytes.data() + body.at);
     return true;
+  }
+
+  // A binary face element whose only property is the integer index list, every
+  // face with the count of the first: fixed-size records, read in two halves
+  // on two threads into the pre-sized arrays. Returns how many faces it read:
+  // all of them, or those before the first face (in file order) whose count
+  // differs or that the checks refuse, where the serial reader goes on.
+  std::uint64_t uniform_faces(Body& body, const Element& e) {
+    if (body.format == Format::Ascii || e.props.size() != 1 || e.props[0].kind == 'f' ||
+        !use_two_threads(std::size_t(e.count)))
+      return 0;
+    const Property& p = e.props[0];
+    const bool big = body.format == Format::Big;
+    const std::size_t isize = std::size_t(p.size), csize = std::size_t(p.count_size);
+    const std::uint64_t nv = mesh.positions.size(), sign = std::uint64_t(1) << (8 * isize - 1);
+    const char* d = bytes.data() + body.at;
+    const std::size_t left = bytes.size() - body.at;
+    if (csize > left) return 0;
+    const std::uint64_t n = binary_raw(d, p.count_size, big);
+    if (n < 3 || n > kMaxFaceVertices || (p.count_kind == 'i' && (n >> (8 * csize - 1)))) return 0;
+    const std::size_t rec = csize + std::size_t(n) * isize, count = std::size_t(e.count);
+    if (count > left / rec || mesh.face_indices.size() + count * n > kMaxMeshCorners) return 0;
+    // Mixed counts are usually seen at once: the middle and last records' counts.
+    for (std::size_t k : {count / 2, count - 1})
+      if (binary_raw(d + k * rec, p.count_size, big) != n) return 0;
+    const std::size_t base_i = mesh.face_indices.size(), base_f = mesh.face_offsets.size() - 1;
+    mesh.face_indices.resize(base_i + count * n);
+    mesh.face_offsets.resize(base_f + 1 + count);
+    std::size_t refused[2] = {count, count};  // each half's first face refused
+    run_two_parts([&](int part) {
+      const std::size_t k0 = part ? count / 2 : 0, k1 = part ? count : count / 2;
+      for (std::size_t k = k0; k < k1; ++k) {
+        const char* r = d + k * rec;
+        if (part == 0 && consumed && (k & 0xffff) == 0) consumed->release_before(r);
+        std::uint32_t* out = mesh.face_indices.data() + base_i + k * n;
+        bool ok = binary_raw(r, p.count_size, big) == n;
+        for (std::size_t j = 0; ok && j < n; ++j) {
+          const std::uint64_t idx = binary_raw(r + csize + j * isize, p.size, big);
+          ok = !(p.kind == 'i' && (idx & sign)) && idx < nv;
+          out[j] = static_cast<std::uint32_t>(idx);
+        }
+        if (!ok) {
+          refused[part] = k;
+          return;
+        }
+        mesh.face_offsets[base_f + 1 + k] = static_cast<std::uint32_t>(base_i + (k + 1) * n);
+      }
+    });
+    // Half 1 read from the middle assuming fixed records: right only when half 0 had them all.
+    const std::size_t done = refused[0] < count / 2 ? refused[0] : refused[1];
+    mesh.face_indices.resize(base_i + done * n);
+    mesh.face_offsets.resize(base_f + 1 + done);
+    body.at += done * rec;
+    return done;
   }
 
   // A binary face element whose only property is the integer index list: one
   // pass with the checks of the general reader. Returns how many faces it read;
   // at the first face it would refuse it stops at that face's first byte and
   // leaves the face (and its error) to the general reader.
-  std::uint64_t fast_faces(Body& body, const Element& e) {
+  std::uint64_t fast_faces(Body& body, const Element& e, std::uint64_t from) {
     if (body.format == Format::Ascii || e.props.size() != 1 || e.props[0].kind == 'f') return 0;
     const Property& p = e.props[0];
     const bool big = body.format == Format::Big;
@@ -231,14 +291,14 @@ struct PlyReader {
     const std::uint64_t csign = p.count_kind == 'i' ? std::uint64_t(1) << (8 * csize - 1) : 0;
     const char* d = bytes.data();
     const std::size_t end = bytes.size();
+    const std::uint64_t faces = e.count - from;
     mesh.face_indices.reserve(
         mesh.face_indices.size() +
-        std::size_t(std::min<std::uint64_t>({3 * e.count, kMaxMeshCorners, (end - body.at) / isize})));
+        std::size_t(std::min<std::uint64_t>({3 * faces, kMaxMeshCorners, (end - body.at) / isize})));
     // A face takes at least its count and 3 indices: no more offsets than the bytes left can hold.
-    mesh.face_offsets.reserve(
-        mesh.face_offsets.size() +
-        std::size_t(std::min<std::uint64_t>(e.count, (end - body.at) / (csize + 3 * isize))));
-    for (std::uint64_t k = 0; k < e.count; ++k) {
+    mesh.face_offsets.reserve(mesh.face_offsets.size() + std::size_t(std::min<std::uint64_t>(
+                                                             faces, (end - body.at) / (csize + 3 * isize))));
+    for (std::uint64_t k = from; k < e.count; ++k) {
       std::size_t at = body.at;  // the face's first byte
       if (consumed && (k & 0xffff) == 0) consumed->release_before(d + at);
       if (csize > end - at) return k;
@@ -273,7 +333,8 @@ struct PlyReader {
     if (is_face && face_list < 0) cur.fail("the face element has no vertex_indices list");
     if (is_vertex && fast_vertices(body, e, xyz)) return;
     if (is_face) mesh.face_offsets.reserve(e.count + 1);
-    const std::uint64_t done = is_face ? fast_faces(body, e) : 0;  // the general reader goes on from there
+    const std::uint64_t done =
+        is_face ? fast_faces(body, e, uniform_faces(body, e)) : 0;  // the general reader goes on
     if (is_vertex) mesh.positions.reserve(e.count);
     for (std::uint64_t k = done; k < e.count; ++k) {
       if (body.format == Format::Ascii) cur.skip_space_and_comments();

@@ -1,0 +1,281 @@
+// The two-thread readers (OBJ in two chunks of lines, binary PLY in two
+// halves of fixed-size records) give exactly the serial reader's mesh and
+// its first error.
+#include <algorithm>
+#include <initializer_list>
+#include <string_view>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "scene/input_error.hpp"
+#include "scene/mesh_import.hpp"
+#include "scene/mesh_parallel.hpp"
+
+namespace pv {
+namespace {
+
+struct Loaded {
+  PolygonMesh mesh;
+  std::vector<std::string> warnings;
+  std::string error;  // the InputError's message, "" when it loaded
+};
+
+// Loads bytes with the two-thread threshold at min_elements (0: every reader
+// that can split does), restoring the default after.
+Loaded load_with(const std::string& bytes, const char* ext, std::size_t min_elements) {
+  mesh_detail::set_parallel_min_elements(min_elements);
+  Loaded r;
+  try {
+    r.mesh = load_mesh_memory(bytes, ext, "m", &r.warnings);
+  } catch (const InputError& e) {
+    r.error = e.what();
+  }
+  mesh_detail::set_parallel_min_elements(mesh_detail::kParallelMinElements);
+  return r;
+}
+
+constexpr std::size_t kSerial = std::numeric_limits<std::size_t>::max();
+
+// The two-thread read equals the serial one, mesh, warnings and error alike.
+Loaded expect_same_as_serial(const std::string& bytes, const char* ext) {
+  const Loaded serial = load_with(bytes, ext, kSerial), two = load_with(bytes, ext, 0);
+  EXPECT_EQ(two.error, serial.error);
+  EXPECT_EQ(two.warnings, serial.warnings);
+  // Bit for bit (NaN coordinates included).
+  EXPECT_TRUE(
+      two.mesh.positions.size() == serial.mesh.positions.size() &&
+      (two.mesh.positions.empty() || std::memcmp(two.mesh.positions.data(), serial.mesh.positions.data(),
+                                                 two.mesh.positions.size() * sizeof(glm::dvec3)) == 0));
+  EXPECT_EQ(two.mesh.face_offsets, serial.mesh.face_offsets);
+  EXPECT_EQ(two.mesh.face_indices, serial.mesh.face_indices);
+  return two;
+}
+
+// The line (1-based) on which text's byte `at` lies.
+int line_of(const std::string& text, std::size_t at) {
+  return 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n'));
+}
+
+// Where the OBJ reader splits: the first line break at or past the middle.
+std::size_t split_of(const std::string& text) { return text.find('\n', text.size() / 2) + 1; }
+
+// A strip of n quads along x: vertices 2 per column, every face given with
+// negative indices counting back from the vertices so far, in all four
+// corner forms, with comments, blank lines, leading blanks, n-gons and
+// ignored statements between.
+std::string obj_strip(int n) {
+  std::string s = "# a strip\nmtllib x.mtl\n";
+  for (int i = 0; i <= n; ++i) {
+    s += "v " + std::to_string(i) + " 0 0\n  v " + std::to_string(i) + " 1 0.5\n";
+    if (i == 0) continue;
+    const char* forms[] = {"f -4 -3 -1 -2\n", "f -4/1 -3/2 -1/3 -2/4\n", "\tf -4//7 -3//7 -1//7\n",
+                           "fo -4/1/1 -3/2/2 -1/3/3 -2/1/1 # a quad\n"};
+    s += forms[i % 4];
+    if (i % 7 == 0) s += "\nl 1 2\nvt 0 0\n";
+  }
+  return s;
+}
+
+// The lines before byte `at` whose first word is one of `words`.
+int statements_before(const std::string& text, std::size_t at,
+                      std::initializer_list<std::string_view> words) {
+  int n = 0;
+  for (std::size_t b = 0; b < at; b = text.find('\n', b) + 1) {
+    const std::size_t w = text.find_first_not_of(" \t", b), e = text.find_first_of(" \t\n", w);
+    for (const auto word : words) n += text.compare(w, e - w, word) == 0;
+    if (text.find('\n', b) == std::string::npos) break;
+  }
+  return n;
+}
+
+// The first byte of the first face line (after blanks) at or after `at`.
+std::size_t face_line_at(const std::string& text, std::size_t at) {
+  std::size_t b = text.rfind('\n', at) + 1;
+  while (text.compare(text.find_first_not_of(" \t", b), 2, "f ") != 0) b = text.find('\n', b) + 1;
+  return b;
+}
+
+TEST(MeshParallel, ObjChunksGiveTheSerialMesh) {
+  const std::string obj = obj_strip(300);
+  const Loaded two = expect_same_as_serial(obj, "obj");
+  ASSERT_TRUE(two.error.empty()) << two.error;
+  ASSERT_EQ(two.mesh.positions.size(), 602u);  // 2 per column, 301 columns
+  EXPECT_EQ(two.mesh.face_count(), 300u);
+  EXPECT_EQ(two.warnings.size(), 1u);
+  // The first face after the split counts back past the first 2 vertices of its column, into the first chunk.
+  const std::size_t f = face_line_at(obj, split_of(obj));
+  ASSERT_LT(statements_before(obj, f, {"v"}) - statements_before(obj, split_of(obj), {"v"}), 4);
+  const int face = statements_before(obj, f, {"f", "fo"}), vertices = statements_before(obj, f, {"v"});
+  EXPECT_EQ(two.mesh.face(std::size_t(face))[0], std::uint32_t(vertices - 4));  // "f -4 ...", 0-based
+}
+
+// text with the line at byte `at` replaced by `bad`.
+std::string with_line_replaced(std::string text, std::size_t at, const std::string& bad) {
+  return text.replace(at, text.find('\n', at) - at, bad);
+}
+
+TEST(MeshParallel, ObjErrorInTheSecondChunkNamesItsLine) {
+  const std::string strip = obj_strip(300);
+  const std::size_t at = face_line_at(strip, strip.size() * 3 / 4);  // well inside the second chunk
+  const std::string obj = with_line_replaced(strip, at, "f 1 2");
+  ASSERT_GT(at, split_of(obj));
+  const Loaded two = expect_same_as_serial(obj, "obj");
+  EXPECT_NE(
+      two.error.find("m:" + std::to_string(line_of(obj, at)) + ": a face needs at least 3 vertices, got 2"),
+      std::string::npos)
+      << two.error;
+  // A negative index reaching before the first vertex names the vertices so far, counted over both chunks.
+  const std::string back = with_line_replaced(strip, at, "f -1 -2 -100000");
+  const Loaded b = expect_same_as_serial(back, "obj");
+  EXPECT_NE(b.error.find("m:" + std::to_string(line_of(back, at)) +
+                         ": face vertex index -100000 is out of range (" +
+                         std::to_string(statements_before(back, at, {"v"})) + " vertices so far)"),
+            std::string::npos)
+      << b.error;
+}
+
+TEST(MeshParallel, ObjErrorsInBothChunksNameTheFirst) {
+  const std::string strip = obj_strip(300);
+  const std::size_t early = face_line_at(strip, strip.size() / 4),
+                    late = face_line_at(strip, strip.size() * 3 / 4);
+  ASSERT_LT(early, split_of(strip));
+  ASSERT_GT(late, split_of(strip));
+  // Replaced from the end, so that `early` still points at its line.
+  const std::string obj =
+      with_line_replaced(with_line_replaced(strip, late, "v 1 2 x"), early, "f 1 2 99999999 0");
+  const Loaded two = expect_same_as_serial(obj, "obj");
+  EXPECT_NE(
+      two.error.find("m:" + std::to_string(line_of(obj, early)) + ": face vertex index 0 is out of range"),
+      std::string::npos)
+      << two.error;
+  // Forward references out of range in both chunks: checked once all is read, the first named.
+  const std::string fwd =
+      with_line_replaced(with_line_replaced(strip, late, "f 1 2 700"), early, "f 1 2 650");
+  const Loaded f = expect_same_as_serial(fwd, "obj");
+  EXPECT_NE(f.error.find("m:" + std::to_string(line_of(fwd, early)) +
+                         ": face vertex index 650 is out of range (602 "),
+            std::string::npos)
+      << f.error;
+}
+
+// A binary little-endian PLY of a w x w grid: faces are quads split into two
+// triangles, except the cells listed in `quads` (kept as one quad).
+std::string ply_grid(int w, const std::vector<int>& quads = {}) {
+  std::vector<std::vector<std::int32_t>> faces;
+  for (int y = 0; y + 1 < w; ++y)
+    for (int x = 0; x + 1 < w; ++x) {
+      const std::int32_t a = y * w + x, b = a + 1, c = a + w + 1, d = a + w;
+      if (std::find(quads.begin(), quads.end(), y * (w - 1) + x) != quads.end()) {
+        faces.push_back({a, b, c, d});
+      } else {
+        faces.push_back({a, b, c});
+        faces.push_back({a, c, d});
+      }
+    }
+  std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(w * w) +
+                  "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                  std::to_string(faces.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (int i = 0; i < w * w; ++i) {
+    const float p[3] = {float(i % w), float(i / w), 0.25f * float(i % 3)};
+    s.append(reinterpret_cast<const char*>(p), sizeof p);
+  }
+  for (const auto& f : faces) {
+    s += char(f.size());
+    s.append(reinterpret_cast<const char*>(f.data()), 4 * f.size());
+  }
+  return s;
+}
+
+TEST(MeshParallel, BinaryPlyHalvesGiveTheSerialMesh) {
+  const Loaded two = expect_same_as_serial(ply_grid(40), "ply");
+  ASSERT_TRUE(two.error.empty()) << two.error;
+  EXPECT_EQ(two.mesh.positions.size(), 1600u);
+  EXPECT_EQ(two.mesh.face_count(), 2u * 39 * 39);
+  EXPECT_EQ(two.mesh.positions[41],
+            glm::dvec3(1, 1, 0.5));  // i = 41: x 41 % 40, y 41 / 40, z 0.25 * (41 % 3)
+  // The last face: the second triangle of the last cell, (a, c, d) with a = 38 * 40 + 38.
+  const auto last = two.mesh.face(two.mesh.face_count() - 1);
+  EXPECT_EQ(std::vector<std::uint32_t>(last.begin(), last.end()),
+            (std::vector<std::uint32_t>{1558, 1599, 1598}));
+}
+
+TEST(MeshParallel, BinaryPlyMixedFaceSizesFallBackToSerial) {
+  // A quad in the first half, one in the second, one as the very last face.
+  const int cells = 39 * 39;
+  for (const std::vector<int>& quads :
+       {std::vector<int>{10}, std::vector<int>{cells * 3 / 4}, std::vector<int>{cells - 1},
+        std::vector<int>{5, cells / 2, cells - 1}}) {
+    const Loaded two = expect_same_as_serial(ply_grid(40, quads), "ply");
+    ASSERT_TRUE(two.error.empty()) << two.error;
+    EXPECT_EQ(two.mesh.face_count(), 2u * cells - quads.size());
+  }
+}
+
+TEST(MeshParallel, BinaryPlyErrorInEitherHalfIsTheSerialReaders) {
+  std::string ply = ply_grid(40);
+  const std::size_t face_bytes = 13, faces = 2 * 39 * 39, body = ply.size() - faces * face_bytes;
+  for (std::size_t face : {std::size_t(100), faces * 3 / 4}) {
+    std::string bad = ply;
+    const std::int32_t out = 1600;  // one past the last vertex
+    std::memcpy(&bad[body + face * face_bytes + 1 + 4], &out, 4);
+    const Loaded two = expect_same_as_serial(bad, "ply");
+    EXPECT_NE(two.error.find("face vertex index 1600 is out of range (1600 vertices)"), std::string::npos)
+        << two.error;
+  }
+}
+
+}  // namespace
+}  // namespace pv
+
+namespace pv {
+namespace {
+
+// Damaged files (bytes overwritten, cut short) read alike on both paths:
+// the same mesh or the same first error, wherever the split falls.
+TEST(MeshParallel, DamagedFilesReadAlikeOnBothPaths) {
+  const std::pair<std::string, const char*> files[] = {
+      {obj_strip(60), "obj"}, {ply_grid(12), "ply"}, {ply_grid(12, {3, 50, 120}), "ply"}};
+  std::uint64_t rng = 0x9e3779b97f4a7c15ull;
+  const auto next = [&] { return (rng = rng * 6364136223846793005ull + 1442695040888963407ull) >> 33; };
+  const char bytes[] = {'\n', ' ', '-', '/', '0', '3', 'v', 'f', '\0', '\x7f', '\x04', '\xff'};
+  for (const auto& [file, ext] : files)
+    for (int round = 0; round < 150; ++round) {
+      std::string bad = file;
+      for (int k = 0; k < 1 + round % 4; ++k) bad[next() % bad.size()] = bytes[next() % sizeof bytes];
+      if (round % 5 == 0) bad.resize(next() % bad.size());
+      SCOPED_TRACE(std::string(ext) + " round " + std::to_string(round));
+      expect_same_as_serial(bad, ext);
+    }
+}
+
+}  // namespace
+}  // namespace pv
+
+namespace pv {
+namespace {
+
+TEST(MeshParallel, TwoPartsReportTheFirstPartsError) {
+  const auto thrown = [](bool fail0, bool fail1) -> std::string {
+    try {
+      mesh_detail::run_two_parts([&](int part) {
+        if (part == 0 && fail0) throw InputError("a", "", "part 0");
+        if (part == 1 && fail1) throw InputError("b", "", "part 1");
+      });
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(thrown(false, false), "");
+  EXPECT_NE(thrown(false, true).find("part 1"), std::string::npos);
+  EXPECT_NE(thrown(true, false).find("part 0"), std::string::npos);
+  EXPECT_NE(thrown(true, true).find("part 0"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pv
