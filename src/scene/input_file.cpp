@@ -2,11 +2,15 @@
 #include "scene/input_file.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
+#include <algorithm>
 #include <cstring>
+#include <mutex>
 
 #include "scene/input_error.hpp"
 #include "scene/quote.hpp"
@@ -82,6 +86,58 @@ std::string InputFile::read_prefix(std::size_t n) const {
   }
   out.resize(got);
   return out;
+}
+
+namespace {
+
+// The SIGBUS guard of mapped files: the message names the last file mapped
+// (mappings are held one at a time, while a mesh is parsed); the handler only
+// writes it and exits, which is safe in a signal handler.
+std::mutex g_guard_mutex;
+int g_guards = 0;
+struct sigaction g_previous {};
+char g_message[1200];
+std::size_t g_message_size = 0;
+
+extern "C" void on_sigbus(int) {
+  [[maybe_unused]] const auto n = ::write(2, g_message, g_message_size);
+  ::_exit(2);
+}
+
+void guard_sigbus(const std::string& path) {
+  const std::lock_guard<std::mutex> lock(g_guard_mutex);
+  const std::string m = "phongview: error: " + quote_input(path, 1000) +
+                        ": the file changed while it was read (it was cut short)\n";
+  g_message_size = std::min(m.size(), sizeof g_message);
+  std::memcpy(g_message, m.data(), g_message_size);
+  if (g_guards++ > 0) return;
+  struct sigaction sa {};
+  sa.sa_handler = on_sigbus;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGBUS, &sa, &g_previous);
+}
+
+void unguard_sigbus() {
+  const std::lock_guard<std::mutex> lock(g_guard_mutex);
+  if (--g_guards == 0) ::sigaction(SIGBUS, &g_previous, nullptr);
+}
+
+}  // namespace
+
+MappedFile::MappedFile(const InputFile& file) : size_(static_cast<std::size_t>(file.size())) {
+  if (size_ == 0) return;  // nothing to map: an empty view
+  void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, file.fd(), 0);
+  if (p == MAP_FAILED)
+    throw InputError(file.path(), "", std::string("cannot map the file: ") + std::strerror(errno));
+  data_ = static_cast<char*>(p);
+  ::madvise(data_, size_, MADV_SEQUENTIAL);  // read ahead; pages behind the reader can go
+  guard_sigbus(file.path());
+  guarded_ = true;
+}
+
+MappedFile::~MappedFile() {
+  if (data_) ::munmap(data_, size_);
+  if (guarded_) unguard_sigbus();
 }
 
 std::string read_input_file(const std::string& path, std::uintmax_t max_bytes, const char* kind) {

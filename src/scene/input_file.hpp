@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace pv {
 
@@ -28,11 +29,36 @@ class InputFile {
   std::string read_prefix(std::size_t n) const;
   // The whole file, at most size() bytes: the size known before allocating.
   std::string read_all() const { return read_prefix(static_cast<std::size_t>(size_)); }
+  int fd() const { return fd_; }
+  const std::string& path() const { return path_; }
 
  private:
   std::string path_;
   int fd_ = -1;
   std::uintmax_t size_ = 0;
+};
+
+// An open input file's bytes mapped read-only: no buffer is zeroed and no
+// byte copied, the pages come from the page cache as they are first read, and
+// those a reader has passed can be dropped (madvise) and would read again from
+// the file. A file cut short by another program while it is mapped would make
+// the next read of a lost page a SIGBUS: while a mapping is held, that signal
+// ends the process with "the file changed while it was read" and exit status 2.
+class MappedFile {
+ public:
+  explicit MappedFile(const InputFile& file);
+  ~MappedFile();
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+
+  char* data() const { return data_; }
+  std::size_t size() const { return size_; }
+  std::string_view bytes() const { return {data_, size_}; }
+
+ private:
+  char* data_ = nullptr;
+  std::size_t size_ = 0;
+  bool guarded_ = false;
 };
 
 // InputFile(path, max_bytes, kind).read_all().

@@ -1,4 +1,4 @@
-// Mesh file import: reads the file, picks the reader by extension, checks the
+// Mesh file import: maps the file, picks the reader by extension, checks the
 // result has faces; welding of STL corners.
 #include "scene/mesh_import.hpp"
 
@@ -24,15 +24,6 @@ std::string lower_ext(const std::string& path_or_ext) {
   std::string e = dot == std::string::npos ? path_or_ext : path_or_ext.substr(dot + 1);
   for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return e;
-}
-
-// A PLY header states its counts: they are checked on the first bytes, before
-// the whole file is read (a 21M-face file is refused without reading it).
-std::string read_file(const std::string& path) {
-  const InputFile file(path, kMaxMeshFileBytes, "mesh files");
-  if (lower_ext(path) == "ply" && file.size() > mesh_detail::kPlyHeaderProbeBytes)
-    mesh_detail::check_ply_header(file.read_prefix(mesh_detail::kPlyHeaderProbeBytes), path);
-  return file.read_all();
 }
 
 }  // namespace
@@ -70,10 +61,17 @@ PolygonMesh load_mesh_memory(std::string_view bytes, const std::string& ext, con
 
 PolygonMesh load_mesh_file(const std::string& path) {
   if (!is_mesh_path(path)) throw InputError(path, "", "not a mesh file (expected .obj .ply .stl .off)");
-  std::string bytes = read_file(path);
+  // The file is mapped, not copied. A PLY header states its counts: they are
+  // checked on the first bytes, before the rest is read (a 21M-face file is
+  // refused without reading it).
+  const InputFile file(path, kMaxMeshFileBytes, "mesh files");
+  const MappedFile bytes(file);
+  if (lower_ext(path) == "ply" && bytes.size() > mesh_detail::kPlyHeaderProbeBytes)
+    mesh_detail::check_ply_header(bytes.bytes().substr(0, mesh_detail::kPlyHeaderProbeBytes), path);
   std::vector<std::string> warnings;
-  mesh_detail::ConsumedInput consumed(bytes);  // the readers give back what they have read
-  PolygonMesh m = parse_mesh(bytes, path, path, &warnings, &consumed);
+  mesh_detail::ConsumedInput consumed(bytes.data(),
+                                      bytes.size());  // the readers give back what they have read
+  PolygonMesh m = parse_mesh(bytes.bytes(), path, path, &warnings, &consumed);
   for (const auto& w : warnings)
     std::fprintf(stderr, "phongview: warning: %s\n", quote_input(w, 1000).c_str());
   return m;
@@ -81,13 +79,18 @@ PolygonMesh load_mesh_file(const std::string& path) {
 
 namespace mesh_detail {
 
+ConsumedInput ConsumedInput::from(const char* p) const {
+  if (!begin_ || p < begin_ || p > end_) return {};
+  return {begin_ + (p - begin_), static_cast<std::size_t>(end_ - p)};
+}
+
 void ConsumedInput::release_before(const char* p) {
   if (!begin_ || p < begin_ || p > end_) return;
   const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
   const auto lo = (reinterpret_cast<std::uintptr_t>(begin_ + released_) + page - 1) / page * page;
   const auto hi = reinterpret_cast<std::uintptr_t>(p) / page * page;  // whole pages strictly below p
   if (hi < lo + kStep) return;
-  ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);  // they read as zeros from now on
+  ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);  // read again from the file if need be
   released_ = static_cast<std::size_t>(reinterpret_cast<const char*>(hi) - begin_);
 }
 

@@ -123,12 +123,16 @@ void check_ply_header(std::string_view prefix, const std::string& name);
 // Input bytes a reader has passed and will not read again, handed back to the
 // system while it reads on (the file's bytes and the mesh built from them are
 // then never both held whole). release_before(p) drops the whole pages below p
-// once they add up to kStep; without a buffer of its own it does nothing.
+// once they add up to kStep; without bytes of its own it does nothing. The
+// bytes are a mapped file's: a dropped page would read again from the file.
 class ConsumedInput {
  public:
   ConsumedInput() = default;
-  explicit ConsumedInput(std::string& owned) : begin_(owned.data()), end_(owned.data() + owned.size()) {}
+  ConsumedInput(char* begin, std::size_t size) : begin_(begin), end_(begin + size) {}
   void release_before(const char* p);
+  // The bytes from p on, for a reader that starts there: each gives back
+  // only the pages of its own part.
+  ConsumedInput from(const char* p) const;
 
  private:
   static constexpr std::size_t kStep = 8u << 20;

@@ -219,13 +219,14 @@ PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vect
     first.run(consumed);
   } else {
     // The second chunk's error waits: the first chunk's corners may have put
-    // it past the corner limit earlier. It gives back no pages, so that it can
-    // then be read again, placed, to name the line where it passed the limit.
+    // it past the corner limit earlier, and it is then read again, placed
+    // after the first, to name the line where it passed the limit.
     std::exception_ptr rest_error;
+    ConsumedInput rest_consumed = consumed ? consumed->from(s.chunk[1].data()) : ConsumedInput{};
     run_two_parts([&](int i) {
       if (i == 0) return first.run(consumed);
       try {
-        rest.run(nullptr);
+        rest.run(&rest_consumed);
       } catch (...) {
         rest_error = std::current_exception();
       }
