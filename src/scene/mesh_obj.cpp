@@ -158,9 +158,12 @@ Split split_lines(std::string_view bytes) {
         s.parts = 2;
         return s;
       }
+      // Long lines and few elements: one chunk after all, with both counts.
       s.counts[0] = {s.counts[0].vertices + s.counts[1].vertices, s.counts[0].faces + s.counts[1].faces,
                      s.counts[0].newlines + s.counts[1].newlines};
+      s.counts[1] = {};
       s.chunk[0] = bytes;
+      s.chunk[1] = {};
       return s;
     }
   }

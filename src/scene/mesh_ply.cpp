@@ -283,7 +283,7 @@ struct PlyReader {
   // at the first face it would refuse it stops at that face's first byte and
   // leaves the face (and its error) to the general reader.
   std::uint64_t fast_faces(Body& body, const Element& e, std::uint64_t from) {
-    if (body.format == Format::Ascii || e.props.size() != 1 || e.props[0].kind == 'f') return 0;
+    if (body.format == Format::Ascii || e.props.size() != 1 || e.props[0].kind == 'f') return from;
     const Property& p = e.props[0];
     const bool big = body.format == Format::Big;
     const std::size_t isize = std::size_t(p.size), csize = std::size_t(p.count_size);

@@ -41,9 +41,10 @@ Loaded load_with(const std::string& bytes, const char* ext, std::size_t min_elem
 
 constexpr std::size_t kSerial = std::numeric_limits<std::size_t>::max();
 
-// The two-thread read equals the serial one, mesh, warnings and error alike.
-Loaded expect_same_as_serial(const std::string& bytes, const char* ext) {
-  const Loaded serial = load_with(bytes, ext, kSerial), two = load_with(bytes, ext, 0);
+// The two-thread read (with the threshold at min_elements) equals the serial
+// one, mesh, warnings and error alike.
+Loaded expect_same_as_serial(const std::string& bytes, const char* ext, std::size_t min_elements = 0) {
+  const Loaded serial = load_with(bytes, ext, kSerial), two = load_with(bytes, ext, min_elements);
   EXPECT_EQ(two.error, serial.error);
   EXPECT_EQ(two.warnings, serial.warnings);
   // Bit for bit (NaN coordinates included).
@@ -112,6 +113,11 @@ TEST(MeshParallel, ObjChunksGiveTheSerialMesh) {
   ASSERT_LT(statements_before(obj, f, {"v"}) - statements_before(obj, split_of(obj), {"v"}), 4);
   const int face = statements_before(obj, f, {"f", "fo"}), vertices = statements_before(obj, f, {"v"});
   EXPECT_EQ(two.mesh.face(std::size_t(face))[0], std::uint32_t(vertices - 4));  // "f -4 ...", 0-based
+  // A file of more bytes than twice the threshold but no more elements: split, counted, then read as one.
+  const std::size_t elements = 602 + 300;
+  ASSERT_GT(obj.size() / 2, elements);
+  const Loaded one = expect_same_as_serial(obj, "obj", elements);
+  EXPECT_EQ(one.mesh.positions.size(), 602u);
 }
 
 // text with the line at byte `at` replaced by `bad`.
