@@ -21,8 +21,9 @@ namespace pv::mesh_detail {
 // Reads whitespace-separated tokens; '\n' advances the line number.
 class TextCursor {
  public:
-  TextCursor(std::string_view text, const std::string& file)
-      : p_(text.data()), end_(text.data() + text.size()), file_(file) {}
+  // first_line: the line text starts on (a chunk of a file read in parts).
+  TextCursor(std::string_view text, const std::string& file, int first_line = 1)
+      : p_(text.data()), end_(text.data() + text.size()), file_(file), line_(first_line) {}
 
   bool at_end() const { return p_ >= end_; }
   int line() const { return line_; }
@@ -94,7 +95,7 @@ class TextCursor {
   const char* p_;
   const char* end_;
   const std::string& file_;
-  int line_ = 1;
+  int line_;
 };
 
 // Counts a reader is about to store, against the limits (scene_limits.hpp);
@@ -122,12 +123,16 @@ void check_ply_header(std::string_view prefix, const std::string& name);
 // Input bytes a reader has passed and will not read again, handed back to the
 // system while it reads on (the file's bytes and the mesh built from them are
 // then never both held whole). release_before(p) drops the whole pages below p
-// once they add up to kStep; without a buffer of its own it does nothing.
+// once they add up to kStep; without bytes of its own it does nothing. The
+// bytes are a mapped file's: a dropped page would read again from the file.
 class ConsumedInput {
  public:
   ConsumedInput() = default;
-  explicit ConsumedInput(std::string& owned) : begin_(owned.data()), end_(owned.data() + owned.size()) {}
+  ConsumedInput(char* begin, std::size_t size) : begin_(begin), end_(begin + size) {}
   void release_before(const char* p);
+  // The bytes from p on, for a reader that starts there: each gives back
+  // only the pages of its own part.
+  ConsumedInput from(const char* p) const;
 
  private:
   static constexpr std::size_t kStep = 8u << 20;
