@@ -12,7 +12,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "geometry/position_weld.hpp"
+#include "geometry/sorted_weld.hpp"
 
 namespace pv {
 namespace {
@@ -34,18 +34,30 @@ struct EdgeBuckets {
   std::vector<EdgeUse> uses;
 };
 
-template <class OnEdge>
-void for_each_face_edge(const PolygonMesh& mesh, const std::vector<std::uint32_t>& canon, OnEdge on_edge) {
+template <class Id, class OnEdge>
+void face_edges(const PolygonMesh& mesh, Id id, OnEdge on_edge) {
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     const auto idx = mesh.face(f);
     if (idx.empty()) continue;
-    std::uint32_t a = canon[idx.back()];
+    std::uint32_t a = id(idx.back());
     for (const std::uint32_t i : idx) {
-      const std::uint32_t b = canon[i];
+      const std::uint32_t b = id(i);
       if (a != b) on_edge(a, b, static_cast<std::uint32_t>(f));  // a repeated vertex makes no edge
       a = b;
     }
   }
+}
+
+// Edges between welded vertices; where every position is distinct (the
+// common case) the mesh's own indices are the welded ones.
+template <class OnEdge>
+void for_each_face_edge(const PolygonMesh& mesh, const VertexWeld& weld, OnEdge on_edge) {
+  if (weld.identity())
+    face_edges(
+        mesh, [](std::uint32_t v) { return v; }, on_edge);
+  else
+    face_edges(
+        mesh, [&](std::uint32_t v) { return weld.canon[v]; }, on_edge);
 }
 
 void sort_bucket(EdgeUse* b, EdgeUse* e) {
@@ -57,14 +69,14 @@ void sort_bucket(EdgeUse* b, EdgeUse* e) {
 
 EdgeBuckets edge_buckets(const PolygonMesh& mesh) {
   if (mesh.face_count() >= (std::size_t(1) << 31)) throw std::length_error("too many faces to pair edges");
-  const std::vector<std::uint32_t> canon = canonical_vertices(mesh.positions);
+  const VertexWeld weld = weld_exact_positions(mesh.positions);
   EdgeBuckets eb;
   eb.start.assign(mesh.positions.size() + 2, 0);  // counts at v + 2, then write cursors at v + 1
   for_each_face_edge(
-      mesh, canon, [&](std::uint32_t a, std::uint32_t b, std::uint32_t) { ++eb.start[std::min(a, b) + 2]; });
+      mesh, weld, [&](std::uint32_t a, std::uint32_t b, std::uint32_t) { ++eb.start[std::min(a, b) + 2]; });
   for (std::size_t v = 2; v < eb.start.size(); ++v) eb.start[v] += eb.start[v - 1];
   eb.uses.resize(eb.start.back());
-  for_each_face_edge(mesh, canon, [&](std::uint32_t a, std::uint32_t b, std::uint32_t f) {
+  for_each_face_edge(mesh, weld, [&](std::uint32_t a, std::uint32_t b, std::uint32_t f) {
     eb.uses[eb.start[std::min(a, b) + 1]++] = {std::max(a, b), f, a < b};
   });
   eb.start.pop_back();
@@ -190,9 +202,11 @@ Labels label_faces(const Adjacency& adj, std::size_t nf) {
 // Faces joined by the constraints of manifold edges, each face with its flip
 // relative to its root (union-find with parity): the BFS's components and
 // contradictions without a link list or a queue, where no edge is non-manifold.
+// Joined by rank, so that finds stay short (neither the components nor the
+// contradictions depend on which face is a root).
 class ParityForest {
  public:
-  explicit ParityForest(std::size_t n) : parent_(n), parity_(n, 0) {
+  explicit ParityForest(std::size_t n) : parent_(n), parity_(n, 0), rank_(n, 0) {
     for (std::size_t f = 0; f < n; ++f) parent_[f] = static_cast<std::uint32_t>(f);
   }
   // The root of f and f's flip relative to it; compresses the path.
@@ -213,13 +227,16 @@ class ParityForest {
     const auto [ra, pa] = find(a);
     const auto [rb, pb] = find(b);
     if (ra == rb) return (pa ^ pb) == parity;
-    parent_[rb] = ra, parity_[rb] = pa ^ pb ^ parity;
+    const auto [root, child] = rank_[ra] < rank_[rb] ? std::pair(rb, ra) : std::pair(ra, rb);
+    parent_[child] = root, parity_[child] = pa ^ pb ^ parity;  // the relation is symmetric
+    if (rank_[ra] == rank_[rb]) ++rank_[root];
     return true;
   }
 
  private:
   std::vector<std::uint32_t> parent_;
   std::vector<std::uint8_t> parity_;
+  std::vector<std::uint8_t> rank_;  // at most log2 of the faces
 };
 
 // Six times the signed volume of the cone from o over face f (fanned about
