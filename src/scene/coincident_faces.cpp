@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/face_normals.hpp"
+#include "geometry/radix_sort.hpp"
 #include "geometry/triangulate.hpp"
 
 namespace pv {
@@ -41,12 +42,21 @@ struct PlaneKey {
   std::uint32_t hash;  // of key: compared first
 };
 
+// std::llround(x), inline: the library call was a tenth of the cheap pass.
+// Below 2^52 the truncation is exact and so is the fraction x - t.
+std::int64_t round_half_away(double x) {
+  if (!(std::abs(x) < 0x1p52)) return std::llround(x);
+  const auto t = static_cast<std::int64_t>(x);  // toward zero
+  const double r = x - static_cast<double>(t);
+  return t + (r >= 0.5) - (r <= -0.5);
+}
+
 PlaneKey plane_key(const glm::dvec3& normal) {
   PlaneKey k;
   const glm::dvec3 a = glm::abs(normal);
   k.axis = a.x >= a.y ? (a.x >= a.z ? 0 : 2) : (a.y >= a.z ? 1 : 2);
   k.n = normal[k.axis] < 0.0 ? -normal : normal;
-  for (int c = 0; c < 3; ++c) k.key[c] = std::llround(k.n[c] * 1048576.0);
+  for (int c = 0; c < 3; ++c) k.key[c] = round_half_away(k.n[c] * 1048576.0);
   k.hash = key_hash(k.key);
   return k;
 }
@@ -158,29 +168,23 @@ bool projections_overlap(const std::array<P2, 3>& a, const std::array<P2, 3>& b)
 
 // The cheap filter ahead of the plane records, 12 bytes per drawn triangle:
 // a 32-bit hash of its quantised normal, its offset d rounded to float, its
-// face over all objects. Triangles of one plane have one key, so one hash, and
+// face over all objects and its projection axis. Triangles of one plane have one key, so one hash, and
 // offsets chained within the tolerance, so floats chained within that plus
 // their rounding.
 struct PlaneHash {
   std::uint32_t hash;
   float d;
-  std::uint32_t face;
+  std::uint32_t face : 30;
+  std::uint32_t axis : 2;  // the plane key's: what the pair test projects on
 };
 
-// Stable LSD radix sort on the hash.
-void sort_by_hash(std::vector<PlaneHash>& r) {
-  std::vector<PlaneHash> tmp(r.size());
-  constexpr int kBits = 11;
-  std::vector<std::size_t> count(std::size_t(1) << kBits);
-  for (int shift = 0; shift < 32; shift += kBits) {
-    std::fill(count.begin(), count.end(), 0);
-    for (const auto& x : r) ++count[(x.hash >> shift) & (count.size() - 1)];
-    std::size_t sum = 0;
-    for (auto& c : count) sum += std::exchange(c, sum);
-    for (const auto& x : r) tmp[count[(x.hash >> shift) & (count.size() - 1)]++] = x;
-    r.swap(tmp);
-  }
-}
+// Two faces (over all objects) alone in a chain of the cheap pass, with their axes.
+struct FacePair {
+  std::uint32_t f : 30;
+  std::uint32_t axis_f : 2;
+  std::uint32_t g : 30;
+  std::uint32_t axis_g : 2;
+};
 
 // The triangle faces of a scene by index over all objects, for the pair test of the cheap pass.
 class TriangleFaces {
@@ -191,15 +195,15 @@ class TriangleFaces {
       first_.push_back(n), n += static_cast<std::uint32_t>(o.mesh.face_count());
   }
   // False only when the sweep could not record faces f and g (each one drawn
-  // triangle) as a pair: both are projected on one axis, as the sweep would
-  // project them, and the sweep's own overlap test fails. A quad's two halves
-  // lie on either side of their shared edge, which separates them.
-  bool may_overlap(std::uint32_t f, std::uint32_t g) const {
+  // triangle, projected on axis_f and axis_g, their plane keys' axes) as a
+  // pair: both are projected on one axis, as the sweep would project them,
+  // and the sweep's own overlap test fails. A quad's two halves lie on either
+  // side of their shared edge, which separates them.
+  bool may_overlap(std::uint32_t f, int axis_f, std::uint32_t g, int axis_g) const {
     std::array<glm::dvec3, 3> pf, pg;
     if (!triangle(f, pf) || !triangle(g, pg)) return true;  // polygons: left to the sweep
-    const int axis = plane_key(triangle_normal(pf[0], pf[1], pf[2]).normal).axis;
-    if (plane_key(triangle_normal(pg[0], pg[1], pg[2]).normal).axis != axis) return true;
-    return projections_overlap(project(pf, axis), project(pg, axis));
+    if (axis_f != axis_g) return true;
+    return projections_overlap(project(pf, axis_f), project(pg, axis_f));
   }
 
  private:
@@ -218,12 +222,13 @@ class TriangleFaces {
 
 // Marks the faces of each chain of offsets (floats at most their rounding plus
 // tol apart) within one hash that holds two faces or more: only they can be
-// coincident with anything. A chain of two triangles that cannot overlap (a
-// quad's halves, the commonest case) marks nothing. Every run of the sweep
-// (one key, offsets chained within tol) lies within one chain, so the two are
-// the only pair the sweep could test there.
-void mark_chains(std::span<PlaneHash> group, double tol, const TriangleFaces& faces,
-                 std::vector<char>& candidate) {
+// coincident with anything. A chain of exactly two triangles is left in pairs
+// instead, for the pair test (a quad's halves, the commonest case, cannot
+// overlap and mark nothing). Every run of the sweep (one key, offsets chained
+// within tol) lies within one chain, so the two are the only pair the sweep
+// could test there.
+void mark_chains(std::span<PlaneHash> group, double tol, std::vector<char>& candidate,
+                 std::vector<FacePair>& pairs) {
   std::sort(group.begin(), group.end(), [](const PlaneHash& l, const PlaneHash& r) { return l.d < r.d; });
   // Offsets within tol round to floats within tol plus 2^-24 of each (2^-149
   // below the normal range): the slack covers that with room, and NaN (inf - inf) is near.
@@ -236,10 +241,25 @@ void mark_chains(std::span<PlaneHash> group, double tol, const TriangleFaces& fa
     bool several = false;
     for (; j < group.size() && near(group[j - 1], group[j]); ++j)
       several = several || group[j].face != group[i].face;
-    if (several && j - i == 2 && !faces.may_overlap(group[i].face, group[i + 1].face)) several = false;
-    for (std::size_t k = i; several && k < j; ++k) candidate[group[k].face] = 1;
+    if (several && j - i == 2)
+      pairs.push_back({group[i].face, group[i].axis, group[i + 1].face, group[i + 1].axis});
+    else
+      for (std::size_t k = i; several && k < j; ++k) candidate[group[k].face] = 1;
     i = j;
   }
+}
+
+// The pair test of the two-face chains, in the order of their first face: the
+// records came sorted by hash, in no order of faces, and the test reads both
+// faces' vertices, which then come from nearby memory (a quad's halves are
+// neighbours in the face list). may_overlap is symmetric in its two faces.
+void mark_overlapping_pairs(std::vector<FacePair>& pairs, const TriangleFaces& faces,
+                            std::vector<char>& candidate) {
+  for (auto& p : pairs)
+    if (p.g < p.f) p = {p.g, p.axis_g, p.f, p.axis_f};
+  radix_sort_by_key(pairs, [](const FacePair& p) { return std::uint32_t{p.f}; });
+  for (const FacePair& p : pairs)
+    if (faces.may_overlap(p.f, p.axis_f, p.g, p.axis_g)) candidate[p.f] = candidate[p.g] = 1;
 }
 
 struct Candidates {
@@ -251,7 +271,7 @@ struct Candidates {
 Candidates candidate_faces(const Scene& scene) {
   std::size_t faces = 0, corners = 0;
   for (const auto& o : scene.objects) faces += o.mesh.face_count(), corners += o.mesh.face_indices.size();
-  if (faces > UINT32_MAX) throw std::length_error("too many faces to group by plane");
+  if (faces >= (std::size_t(1) << 30)) throw std::length_error("too many faces to group by plane");
   std::vector<PlaneHash> records;
   records.reserve(std::max(corners, 2 * faces) - 2 * faces);  // the triangles of a triangulation
   Candidates c;
@@ -264,19 +284,22 @@ Candidates candidate_faces(const Scene& scene) {
           [&](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& q, const glm::dvec3& normal) {
             for (const auto* p : {&a, &b, &q}) widen(c.max_abs, *p);
             const PlaneKey k = plane_key(normal);
-            records.push_back({k.hash, static_cast<float>(glm::dot(k.n, (a + b + q) / 3.0)), global});
+            records.push_back({k.hash, static_cast<float>(glm::dot(k.n, (a + b + q) / 3.0)), global,
+                               static_cast<std::uint32_t>(k.axis)});
           });
   c.triangles = records.size();
-  sort_by_hash(records);
+  radix_sort_by_key(records, [](const PlaneHash& r) { return r.hash; });
   c.face.assign(faces, 0);
-  const TriangleFaces triangle_faces(scene);
   const double tol = 1e-12 * c.max_abs;
+  std::vector<FacePair> pairs;
   for (std::size_t i = 0; i < records.size();) {
     std::size_t j = i + 1;
     while (j < records.size() && records[j].hash == records[i].hash) ++j;
-    if (j - i > 1) mark_chains(std::span(records).subspan(i, j - i), tol, triangle_faces, c.face);
+    if (j - i > 1) mark_chains(std::span(records).subspan(i, j - i), tol, c.face, pairs);
     i = j;
   }
+  std::vector<PlaneHash>().swap(records);
+  mark_overlapping_pairs(pairs, TriangleFaces(scene), c.face);
   return c;
 }
 
