@@ -37,9 +37,10 @@ struct CoincidentFaces {
 // within about 1e-6 rad, every vertex within 1e-12 of the largest coordinate
 // magnitude from the other's plane) and their interiors overlap by more than
 // 1e-9 of their size (triangles that only share an edge do not). Cost: a hash
-// of each triangle's quantised normal (8 bytes a triangle, sorted in linear
-// time), then plane records and a sweep only for the hashes shared by two faces,
-// except two triangles alone in one plane that cannot overlap (a quad's halves).
+// of each triangle's quantised normal (12 bytes a triangle with its offset,
+// face and axis, radix-sorted), then plane records and a sweep only for the
+// hashes shared by two faces, except two triangles alone in one plane that
+// cannot overlap (a quad's halves, tested in face order).
 // triangles, when given, receives the number of drawn (non-degenerate) triangles.
 CoincidentFaces find_coincident_faces(const Scene& scene, std::size_t* triangles = nullptr);
 

@@ -19,7 +19,8 @@ namespace {
 
 TEST(SortedWeld, DistinctPositionsAreTheIdentity) {
   // Differ in one coordinate each, including by one ulp and by sign.
-  const std::vector<glm::dvec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {std::nextafter(1.0, 2.0), 0, 0}};
+  const std::vector<glm::dvec3> p{{0, 0, 0}, {1, 0, 0},  {0, 1, 0},
+                                  {0, 0, 1}, {-1, 0, 0}, {std::nextafter(1.0, 2.0), 0, 0}};
   const VertexWeld w = weld_exact_positions(p);
   EXPECT_TRUE(w.identity());
   for (std::uint32_t v = 0; v < p.size(); ++v) EXPECT_EQ(w[v], v);
@@ -60,7 +61,8 @@ TEST(RadixSort, SortsByKeyStablyLikeStdStableSort) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> v(20000);
   for (std::uint32_t i = 0; i < v.size(); ++i) v[i] = {static_cast<std::uint32_t>(rng()) % 500 * 8654321u, i};
   auto expected = v;
-  std::stable_sort(expected.begin(), expected.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+  std::stable_sort(expected.begin(), expected.end(),
+                   [](const auto& l, const auto& r) { return l.first < r.first; });
   radix_sort_by_key(v, [](const auto& x) { return x.first; });
   EXPECT_EQ(v, expected);
 }
