@@ -1,6 +1,5 @@
 // Welding positions by exact bit pattern in linear time: a flat open-addressing
-// table of indices (no node per position), used by the STL reader and by the
-// orientation analysis.
+// table of indices (no node per position), used by the STL reader.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -28,7 +27,10 @@ class PositionWelder {
   std::vector<std::uint32_t> slots_;
 };
 
-// canon[v]: the lowest index whose position has v's bit pattern (-0 == +0).
+// canon[v]: the lowest index whose position has v's bit pattern (-0 == +0),
+// through the hash table. The orientation analysis uses the sorted weld
+// (geometry/sorted_weld.hpp) instead; this is the independent computation its
+// tests compare it with.
 std::vector<std::uint32_t> canonical_vertices(const std::vector<glm::dvec3>& positions);
 
 }  // namespace pv
