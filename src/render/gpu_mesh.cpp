@@ -8,8 +8,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <memory>
 #include <thread>
 #include <unordered_map>
+#include <utility>
 
 #include <sys/mman.h>
 #include <unistd.h>
@@ -45,124 +47,235 @@ void parallel_range(std::size_t n, Body body) {
   helper.join();
 }
 
-// Float positions relative to the origin, written to out.
-void relative_positions(const PolygonMesh& mesh, const glm::dvec3& origin, glm::vec3* out) {
-  parallel_range(mesh.positions.size(), [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) out[i] = glm::vec3(mesh.positions[i] - origin);
+// A float position relative to the origin, from a double (or a float equal to it).
+template <typename P>
+glm::vec3 relative(const P& p, const glm::dvec3& origin) {
+  return glm::vec3(glm::dvec3(p) - origin);
+}
+
+// out[i - b] = relative(pos[i]) for i in [b, e).
+template <typename P>
+void relative_positions(const P* pos, std::size_t b, std::size_t e, const glm::dvec3& origin,
+                        glm::vec3* out) {
+  parallel_range(e - b, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = b + lo; i < b + hi; ++i) out[i - b] = relative(pos[i], origin);
   });
 }
 
-// One Newell normal per triangle, as the flat buffer computes it (double),
-// written to n in the octahedral encoding (8 bytes instead of an RGBA32F texel's 16).
-void triangle_normals(const PolygonMesh& mesh, glm::vec2* n) {
-  const std::uint32_t* idx = mesh.face_indices.data();
-  const glm::dvec3* pos = mesh.positions.data();
-  parallel_range(mesh.face_count(), [&](std::size_t b, std::size_t e) {
-    for (std::size_t f = b; f < e; ++f)
-      n[f] = encode_octahedral(
-          triangle_normal(pos[idx[3 * f]], pos[idx[3 * f + 1]], pos[idx[3 * f + 2]]).normal);
+// One Newell normal per triangle, as the flat buffer computes it (double), in
+// the octahedral encoding (8 bytes instead of an RGBA32F texel's 16): out[f - b]
+// for triangle f in [b, e). pos: the double positions, or float copies equal to them.
+template <typename P>
+void triangle_normals(const P* pos, const std::uint32_t* idx, std::size_t b, std::size_t e, glm::vec2* out) {
+  parallel_range(e - b, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t f = b + lo; f < b + hi; ++f)
+      out[f - b] =
+          encode_octahedral(triangle_normal(glm::dvec3(pos[idx[3 * f]]), glm::dvec3(pos[idx[3 * f + 1]]),
+                                            glm::dvec3(pos[idx[3 * f + 2]]))
+                                .normal);
   });
 }
 
-// Allocates the bound buffer of target with bytes and maps it for writing:
-// the data is computed straight into the driver's copy, with no CPU-side
-// staging array. nullptr when the driver cannot map it.
+// Whether every coordinate is exactly a float (binary PLY and STL data always
+// are): then float copies, promoted back, give every double computation the same bits.
+bool float_exact(const std::vector<glm::dvec3>& positions) {
+  auto exact = [](double v) { return double(float(v)) == v; };
+  return std::all_of(positions.begin(), positions.end(),
+                     [&](const glm::dvec3& p) { return exact(p.x) && exact(p.y) && exact(p.z); });
+}
+
+// Gives the whole pages of [begin, end) back to the system (they read as zeros after).
 template <typename T>
-T* map_new_buffer(GLenum target, std::size_t count) {
-  glBufferData(target, GLsizeiptr(count * sizeof(T)), nullptr, GL_STATIC_DRAW);
-  return static_cast<T*>(glMapBufferRange(target, 0, GLsizeiptr(count * sizeof(T)),
-                                          GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
+void give_back_pages(const T* begin, const T* end) {
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto lo = (reinterpret_cast<std::uintptr_t>(begin) + page - 1) / page * page;
+  const auto hi = reinterpret_cast<std::uintptr_t>(end) / page * page;
+  if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
 }
 
-// Copies indices into the bound element buffer. consumed (the same array):
-// its pages are given back to the system as they are copied, then it is
-// freed, so the CPU and the driver never hold the whole index list both.
-void upload_indices(const std::vector<std::uint32_t>& indices, std::vector<std::uint32_t>* consumed) {
-  std::uint32_t* dst =
-      consumed ? map_new_buffer<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, indices.size()) : nullptr;
-  if (!dst) {
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
-                 GL_STATIC_DRAW);
+// Elements of T in one step of a copy (4 MiB).
+template <typename T>
+constexpr std::size_t kStep = (std::size_t(4) << 20) / sizeof(T);
+
+// Runs body(b, e) over [0, n) in steps of step elements.
+template <typename Body>
+void in_steps(std::size_t n, std::size_t step, Body body) {
+  for (std::size_t b = 0; b < n; b += step) body(b, std::min(n, b + step));
+}
+
+// Fills the bound buffer of target with count T in steps of 4 MiB through
+// glBufferSubData: fill(b, e, staging) returns where elements [b, e) are
+// (staging, which it filled, or its own source). No mapping: a mapping the
+// driver loses could not be filled again once the consuming upload has
+// freed the source.
+template <typename T, typename Fill>
+void fill_buffer(GLenum target, std::size_t count, Fill fill) {
+  glBufferData(target, GLsizeiptr(count * sizeof(T)), nullptr, GL_STATIC_DRAW);
+  std::vector<T> staging(std::min(count, kStep<T>));
+  in_steps(count, kStep<T>, [&](std::size_t b, std::size_t e) {
+    const T* data = fill(b, e, staging.data());
+    glBufferSubData(target, GLintptr(b * sizeof(T)), GLsizeiptr((e - b) * sizeof(T)), data);
+  });
+}
+
+// convert(src[i]) for every element, giving src's pages back as they are read
+// (the copy and its source are never both held whole).
+template <typename T, typename S, typename Convert>
+std::unique_ptr<T[]> consuming_copy(const S* src, std::size_t n, Convert convert) {
+  auto out = std::make_unique_for_overwrite<T[]>(n);  // untouched until written
+  in_steps(n, kStep<S>, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) out[i] = convert(src[i]);
+    give_back_pages(src + b, src + e);
+  });
+  return out;
+}
+
+// Runs body(indices) on the contents of an index buffer: mapped for reading
+// where the driver allows it, else read back into a CPU copy.
+template <typename Body>
+void read_index_buffer(GLuint buffer, std::size_t n, Body body) {
+  glBindBuffer(GL_COPY_READ_BUFFER, buffer);
+  const auto bytes = GLsizeiptr(n * sizeof(std::uint32_t));
+  if (const auto* mapped = static_cast<const std::uint32_t*>(
+          glMapBufferRange(GL_COPY_READ_BUFFER, 0, bytes, GL_MAP_READ_BIT))) {
+    body(mapped);
+    const bool intact = glUnmapBuffer(GL_COPY_READ_BUFFER);
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    if (!intact) throw GlContextError("the driver lost the index buffer while it was mapped");
     return;
   }
-  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-  const std::uint32_t* src = indices.data();
-  constexpr std::size_t kChunk = std::size_t(1) << 20;  // indices (4 MiB) per step
-  for (std::size_t b = 0; b < indices.size(); b += kChunk) {
-    const std::size_t e = std::min(indices.size(), b + kChunk);
-    std::memcpy(dst + b, src + b, (e - b) * sizeof(std::uint32_t));
-    const auto lo = (reinterpret_cast<std::uintptr_t>(src + b) + page - 1) / page * page;
-    const auto hi = reinterpret_cast<std::uintptr_t>(src + e) / page * page;  // whole pages copied
-    if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
-  }
-  std::vector<std::uint32_t>().swap(*consumed);
-  // The CPU copy is gone: a mapping the driver lost cannot be refilled.
-  if (!glUnmapBuffer(GL_ELEMENT_ARRAY_BUFFER))
-    throw GlContextError("the driver lost the index buffer while it was mapped");
+  std::vector<std::uint32_t> copy(n);
+  glGetBufferSubData(GL_COPY_READ_BUFFER, 0, bytes, copy.data());
+  glBindBuffer(GL_COPY_READ_BUFFER, 0);
+  body(copy.data());
+}
+
+// Frees a vector's storage (clear() keeps it).
+template <typename T>
+void free_vector(std::vector<T>& v) {
+  std::vector<T>().swap(v);
 }
 
 }  // namespace
 
-GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings,
-                 std::vector<std::uint32_t>* consumed_indices)
+GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings)
     : faces_(mesh.face_count()), origin_(origin) {
-  if (!upload_indexed(mesh, timings, consumed_indices)) upload_flat(mesh, &timings);
+  if (can_index(mesh)) upload_indexed(mesh, timings);
+  else upload_flat(mesh, &timings);
 }
 
-bool GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t,
-                             std::vector<std::uint32_t>* consumed_indices) {
+GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings& timings)
+    : faces_(consumed.face_count()), origin_(origin) {
+  PolygonMesh mesh = std::exchange(consumed, PolygonMesh{});  // freed here, whatever happens
+  if (!can_index(mesh)) {
+    upload_flat(mesh, &timings);
+    return;
+  }
+  // Mesa's llvmpipe zero-fills a GL buffer when it is made: each buffer is
+  // resident whole from then on, however it is filled. The order below holds
+  // the fewest CPU arrays at each buffer's making (README "Speed").
+  const auto t0 = std::chrono::steady_clock::now();
+  free_vector(mesh.face_offsets);  // all triangles: offsets 3f, known without them
+  begin_indexed();
+  const std::size_t n = mesh.positions.size();
+  // Exactly floats: float copies (half the size) stand for the doubles in every computation.
+  std::unique_ptr<glm::vec3[]> floats;
+  if (float_exact(mesh.positions)) {
+    floats =
+        consuming_copy<glm::vec3>(mesh.positions.data(), n, [](const glm::dvec3& p) { return glm::vec3(p); });
+    free_vector(mesh.positions);
+  }
+  // The indices first, beside the positions alone; the normals read them back from the GPU.
+  upload_indices(mesh.face_indices);
+  free_vector(mesh.face_indices);
+  read_index_buffer(indices_.get(), 3 * triangles_, [&](const std::uint32_t* idx) {
+    if (floats) upload_normals(floats.get(), idx, timings);
+    else upload_normals(mesh.positions.data(), idx, timings);
+  });
+  // The relative float positions replace their source before the position buffer is made.
+  auto rel = [&](const auto& p) { return relative(p, origin_); };
+  const std::unique_ptr<glm::vec3[]> positions =
+      floats ? consuming_copy<glm::vec3>(floats.get(), n, rel)
+             : consuming_copy<glm::vec3>(mesh.positions.data(), n, rel);
+  floats.reset();
+  free_vector(mesh.positions);
+  upload_positions(n, [&](std::size_t b, std::size_t, glm::vec3*) { return positions.get() + b; });
+  end_indexed(timings, t0);
+}
+
+bool GpuMesh::can_index(const PolygonMesh& mesh) {
   GLint max_texels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
   if (!all_triangles(mesh) || mesh.face_count() == 0 || mesh.face_count() > std::size_t(max_texels))
     return false;
-  if (!std::all_of(mesh.positions.begin(), mesh.positions.end(), [](const glm::dvec3& p) {
-        return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-      }))
-    return false;  // the flat path collapses such faces
+  return std::all_of(mesh.positions.begin(), mesh.positions.end(), [](const glm::dvec3& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  });  // otherwise the flat path, which collapses such faces
+}
+
+void GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   const auto t0 = std::chrono::steady_clock::now();
-  triangles_ = mesh.face_count();
+  begin_indexed();
+  const glm::dvec3* pos = mesh.positions.data();
+  upload_positions(mesh.positions.size(), [&](std::size_t b, std::size_t e, glm::vec3* out) {
+    relative_positions(pos, b, e, origin_, out);
+    return out;
+  });
+  upload_normals(pos, mesh.face_indices.data(), t);
+  upload_indices(mesh.face_indices);
+  end_indexed(t, t0);
+}
+
+void GpuMesh::begin_indexed() {
+  triangles_ = faces_;
   indexed_vao_ = gl::make_vertex_array();
   positions_ = gl::make_buffer();
   indices_ = gl::make_buffer();
-  glBindVertexArray(indexed_vao_.get());
-  glBindBuffer(GL_ARRAY_BUFFER, positions_.get());
-  glm::vec3* pos = map_new_buffer<glm::vec3>(GL_ARRAY_BUFFER, mesh.positions.size());
-  if (pos) relative_positions(mesh, origin_, pos);
-  if (!pos || !glUnmapBuffer(GL_ARRAY_BUFFER)) {  // no mapping: upload from a CPU copy
-    std::vector<glm::vec3> copy(mesh.positions.size());
-    relative_positions(mesh, origin_, copy.data());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(copy.size() * sizeof(glm::vec3)), copy.data(), GL_STATIC_DRAW);
-  }
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-  glBindVertexArray(0);
-  const auto t1 = std::chrono::steady_clock::now();
   normal_buffer_ = gl::make_buffer();
-  glBindBuffer(GL_TEXTURE_BUFFER, normal_buffer_.get());
-  glm::vec2* normals = map_new_buffer<glm::vec2>(GL_TEXTURE_BUFFER, mesh.face_count());
-  if (normals) triangle_normals(mesh, normals);
-  if (!normals || !glUnmapBuffer(GL_TEXTURE_BUFFER)) {
-    std::vector<glm::vec2> copy(mesh.face_count());
-    triangle_normals(mesh, copy.data());
-    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(copy.size() * sizeof(glm::vec2)), copy.data(), GL_STATIC_DRAW);
-  }
-  t.normals_ms += ms_since(t1);
-  t.upload_ms -= ms_since(t1);  // counted as normals, not upload
   GLuint tex = 0;
   glGenTextures(1, &tex);
   normal_texture_ = gl::Texture(tex);
-  glBindTexture(GL_TEXTURE_BUFFER, tex);
-  glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, normal_buffer_.get());
-  glBindTexture(GL_TEXTURE_BUFFER, 0);
-  glBindBuffer(GL_TEXTURE_BUFFER, 0);
-  // Last: the normals above read the CPU indices, which a consuming upload frees here.
-  glBindVertexArray(indexed_vao_.get());
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
-  upload_indices(mesh.face_indices, consumed_indices);
+}
+
+void GpuMesh::end_indexed(UploadTimings& t, std::chrono::steady_clock::time_point t0) {
   glBindVertexArray(0);
   PV_GL_CHECK("GpuMesh indexed upload");
   t.upload_ms += ms_since(t0);
-  return true;
+}
+
+template <typename Fill>
+void GpuMesh::upload_positions(std::size_t n, Fill fill) {
+  glBindVertexArray(indexed_vao_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, positions_.get());
+  fill_buffer<glm::vec3>(GL_ARRAY_BUFFER, n, fill);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+  glBindVertexArray(0);
+}
+
+template <typename P>
+void GpuMesh::upload_normals(const P* pos, const std::uint32_t* indices, UploadTimings& t) {
+  const auto t1 = std::chrono::steady_clock::now();
+  glBindBuffer(GL_TEXTURE_BUFFER, normal_buffer_.get());
+  fill_buffer<glm::vec2>(GL_TEXTURE_BUFFER, triangles_, [&](std::size_t b, std::size_t e, glm::vec2* out) {
+    triangle_normals(pos, indices, b, e, out);
+    return out;
+  });
+  glBindTexture(GL_TEXTURE_BUFFER, normal_texture_.get());
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, normal_buffer_.get());
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  t.normals_ms += ms_since(t1);
+  t.upload_ms -= ms_since(t1);  // counted as normals, not upload
+}
+
+void GpuMesh::upload_indices(const std::vector<std::uint32_t>& indices) {
+  glBindVertexArray(indexed_vao_.get());
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
+  const std::uint32_t* src = indices.data();
+  fill_buffer<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, indices.size(),
+                             [&](std::size_t b, std::size_t, std::uint32_t*) { return src + b; });
+  glBindVertexArray(0);
 }
 
 void GpuMesh::upload_flat(const PolygonMesh& mesh, UploadTimings* t) {
@@ -276,9 +389,11 @@ bool frame_reads_cpu_meshes(const std::vector<GpuMesh>& meshes, const Scene& sce
                      [&](const GpuMesh& m) { return m.draws_from_cpu_mesh(effects.shading); });
 }
 
-bool upload_may_consume_indices(const Scene& scene) {
+bool upload_may_consume(const Scene& scene) {
   return scene.render.shading == ShadingFrequency::Fragment && !scene.render.show_normals &&
-         !scene.render.show_edges;
+         !scene.render.show_edges &&
+         std::all_of(scene.objects.begin(), scene.objects.end(),
+                     [](const SceneObject& o) { return GpuMesh::can_index(o.mesh); });
 }
 
 void release_cpu_meshes(Scene& scene) {

@@ -4,6 +4,7 @@
 // triangle number; nothing of the mesh stays on the CPU side. Other
 // meshes, and per-vertex or per-face shading, use the flat vertex buffer.
 #pragma once
+#include <chrono>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -22,11 +23,15 @@ struct UploadTimings {
 
 class GpuMesh {
  public:
-  // consumed_indices (mesh.face_indices itself, or null): an indexed upload frees
-  // them while they are copied, leaving mesh without its indices (only a frame
-  // that draws nothing from the CPU mesh may follow; see upload_may_consume_indices).
-  GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings,
-          std::vector<std::uint32_t>* consumed_indices = nullptr);
+  GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings);
+  // The consuming upload: takes the mesh (leaving it empty) and frees it while
+  // it goes up, so that the CPU mesh and the driver's copies are never both
+  // held whole (README "Speed"). The GPU buffers are bit for bit those of the
+  // upload above; only a frame that draws nothing from the CPU mesh may follow.
+  GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings& timings);
+  // Whether the mesh goes up indexed (triangles only, finite, within the buffer
+  // texture's size); needs a current context.
+  static bool can_index(const PolygonMesh& mesh);
   // True when the indexed representation exists: the per-fragment program
   // then reads normals from the buffer texture (PV_NORMAL_BUFFER).
   bool indexed() const { return indexed_vao_.get() != 0; }
@@ -49,8 +54,16 @@ class GpuMesh {
   const std::vector<FaceNormal>& face_normals() const { return face_normals_; }      // after ensure_face_data
 
  private:
-  bool upload_indexed(const PolygonMesh& mesh, UploadTimings& t,
-                      std::vector<std::uint32_t>* consumed_indices);
+  void upload_indexed(const PolygonMesh& mesh, UploadTimings& t);
+  // The indexed upload's steps. fill(b, e, staging) returns where the relative float
+  // positions [b, e) are; P: glm::dvec3, or glm::vec3 copies equal to the doubles.
+  void begin_indexed();
+  template <typename Fill>
+  void upload_positions(std::size_t n, Fill fill);
+  template <typename P>
+  void upload_normals(const P* pos, const std::uint32_t* indices, UploadTimings& t);
+  void upload_indices(const std::vector<std::uint32_t>& indices);
+  void end_indexed(UploadTimings& t, std::chrono::steady_clock::time_point t0);
   void upload_flat(const PolygonMesh& mesh, UploadTimings* t);
   void ensure_centroid_attribute(const PolygonMesh& mesh);
 
@@ -69,9 +82,9 @@ class GpuMesh {
 // Whether a frame with these effects draws anything from the scene's CPU
 // meshes (a flat representation, the normals or edges overlay).
 bool frame_reads_cpu_meshes(const std::vector<GpuMesh>& meshes, const Scene& scene, const EffectSet& effects);
-// Whether no frame of this scene reads the CPU indices of a mesh that went up
-// indexed (per-fragment shading, no normals or edges overlay).
-bool upload_may_consume_indices(const Scene& scene);
+// Whether no frame of this scene reads its CPU meshes once they are uploaded:
+// every object goes up indexed, drawn per fragment, no normals or edges overlay.
+bool upload_may_consume(const Scene& scene);
 // Frees every object's CPU mesh (it is left empty, with no faces).
 void release_cpu_meshes(Scene& scene);
 

@@ -32,7 +32,8 @@ class OffscreenSession {
   int height() const { return height_; }
   // Uploads (when upload is true), draws and reads back. draw_ms covers the
   // frame up to glFinish, less the waits that stats report on their own
-  // (analysis_wait_ms, program_ms, jit_ms).
+  // (analysis_wait_ms, program_ms, jit_ms, and a consuming upload's normals_ms
+  // and upload_ms: RenderStats::upload_in_frame).
   OffscreenImage render(const Scene& scene, const FrameOptions& opt = {}, bool upload = true);
   // The depth buffer of later renders (32-bit float unless asked otherwise; the bench compares).
   void set_depth_format(DepthFormat format) { depth_format_ = format; }

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <string_view>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -78,9 +79,9 @@ void Renderer::assume_no_clip_control() {
 }
 
 void Renderer::upload(const Scene& scene, Scene* release_geometry) {
-  const Bounds b = scene_bounds(scene);
-  origin_ = b.centre();  // double; every float position is relative to it
-  scene_radius_ = b.empty() ? 1.0 : std::max(b.radius(), 1e-30);
+  bounds_ = scene_bounds(scene);
+  origin_ = bounds_.centre();  // double; every float position is relative to it
+  scene_radius_ = bounds_.empty() ? 1.0 : std::max(bounds_.radius(), 1e-30);
   if (geometry_job_.valid()) geometry_job_.wait();  // it reads the previous geometry
   geometry_ = {};
   stats_.analysis_ms = stats_.analysis_wait_ms = 0;
@@ -96,16 +97,34 @@ void Renderer::upload(const Scene& scene, Scene* release_geometry) {
   meshes_.clear();
   meshes_.reserve(scene.objects.size());
   stats_.faces = stats_.triangles = 0;
-  UploadTimings t;
+  stats_.upload_in_frame = false;
   // Not while the analysis reads the scene on its helper thread.
-  const bool consume = release_geometry && !geometry_job_.valid() && upload_may_consume_indices(scene);
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const SceneObject& o = scene.objects[i];
-    meshes_.emplace_back(o.mesh, origin_, t,
-                         consume ? &release_geometry->objects[i].mesh.face_indices : nullptr);
+  consume_at_draw_ =
+      release_geometry && !geometry_job_.valid() && upload_may_consume(scene) ? release_geometry : nullptr;
+  if (consume_at_draw_) {
+    // Every object goes up indexed: one triangle per face, known now.
+    stats_.faces = stats_.triangles = faces;
+    stats_.normals_ms = stats_.upload_ms = 0;
+    return;  // the next draw uploads, once it has read what it needs of the meshes
+  }
+  UploadTimings t;
+  for (const SceneObject& o : scene.objects) {
+    meshes_.emplace_back(o.mesh, origin_, t);
     stats_.faces += meshes_.back().face_count();
     stats_.triangles += meshes_.back().triangle_count();
   }
+  finish_upload(t);
+}
+
+void Renderer::upload_consuming() {
+  Scene& scene = *std::exchange(consume_at_draw_, nullptr);
+  UploadTimings t;
+  for (SceneObject& o : scene.objects) meshes_.emplace_back(std::move(o.mesh), origin_, t);
+  finish_upload(t);
+  stats_.upload_in_frame = true;
+}
+
+void Renderer::finish_upload(const UploadTimings& t) {
   const auto t0 = std::chrono::steady_clock::now();
   glFinish();
   stats_.normals_ms = t.normals_ms;
@@ -186,6 +205,8 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     e.skipped.push_back({"coincident-faces", e.coincident_reason});
   }
   if (e.shadows) choose_shadow_methods(scene, bound);
+  // Everything above that reads the scene's meshes has read them: they can go up and leave the CPU.
+  if (consume_at_draw_) upload_consuming();
   if (opt.release_geometry && !frame_reads_cpu_meshes(meshes_, scene, stats_.effects))
     release_cpu_meshes(*opt.release_geometry);
   set_shadow_gains(scene, -1);

@@ -44,8 +44,9 @@ struct RenderStats {
   DepthReport depth;
   std::string variant;  // the lit program's define set
   std::size_t faces = 0, triangles = 0;
-  double normals_ms = 0;   // face normals, triangulation, expansion (CPU, at upload)
-  double upload_ms = 0;    // GL buffer creation and transfer, glFinish-bounded
+  double normals_ms = 0;         // face normals, triangulation, expansion (CPU, at upload)
+  double upload_ms = 0;          // GL buffer creation and transfer, glFinish-bounded
+  bool upload_in_frame = false;  // a consuming upload: normals_ms and upload_ms were spent inside draw()
   double analysis_ms = 0;  // orientation analysis for the culling proof (once per upload, on a helper thread)
   double analysis_wait_ms = 0;  // how long the first draw waited for it
   double shadow_analysis_ms =
@@ -68,7 +69,10 @@ class Renderer {
   // here reads the scene's geometry on a helper thread: it must stay alive and
   // unchanged until collect_analysis(), which the next draw calls.
   // release_geometry (the same scene, for one frame drawn with FrameOptions::release_geometry):
-  // where nothing can read them, the indices go to the GPU without staying on the CPU side.
+  // where no frame reads the CPU meshes (upload_may_consume) and no analysis runs, the
+  // upload waits for that draw, which first reads what the frame needs of the meshes
+  // (face counts, bounds, the effect decisions), then uploads them consuming
+  // (GpuMesh's consuming constructor, stats().upload_in_frame), leaving them empty.
   void upload(const Scene& scene, Scene* release_geometry = nullptr);
   // Waits for the analysis of the last upload, if any; after it the scene
   // passed to upload() may be freed. Call it before freeing that scene.
@@ -101,6 +105,8 @@ class Renderer {
 
  private:
   void set_state(const EffectSet& e);
+  void upload_consuming();                     // the upload deferred to this draw
+  void finish_upload(const UploadTimings& t);  // glFinish, the upload's stats
   void choose_depth();
   void draw_coincident(const Scene& scene, const Camera& camera, const FrameOptions& opt, int width,
                        int height);
@@ -132,6 +138,8 @@ class Renderer {
   GeometryFacts geometry_;
   std::size_t cull_proof_limit_ = SIZE_MAX;
   glm::dvec3 origin_{0.0};
+  Bounds bounds_;                     // the scene's at upload (its meshes may be gone since)
+  Scene* consume_at_draw_ = nullptr;  // upload() deferred: the next draw uploads this scene consuming
   double scene_radius_ = 1.0;
   glm::mat4 view_projection_{1.0f};
   RenderStats stats_;

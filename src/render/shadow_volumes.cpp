@@ -65,11 +65,10 @@ void Renderer::choose_shadow_methods(const Scene& scene, const gl::BoundDepth& b
 }
 
 void Renderer::render_shadow_map(const Scene& scene, const PhongLight& light) {
-  shadow_maps_.render(light, scene_bounds(scene), origin_, scene.render.shadow_map_size, mapping_, programs_,
-                      [&] {
-                        for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
-                          meshes_[i].draw(scene.objects[i].mesh, ShadingFrequency::Fragment);
-                      });
+  shadow_maps_.render(light, bounds_, origin_, scene.render.shadow_map_size, mapping_, programs_, [&] {
+    for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
+      meshes_[i].draw(scene.objects[i].mesh, ShadingFrequency::Fragment);
+  });
 }
 
 void Renderer::count_shadow_volumes(const Scene& scene, const Camera& camera, const PhongLight& light) {
