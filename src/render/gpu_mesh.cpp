@@ -53,26 +53,23 @@ glm::vec3 relative(const P& p, const glm::dvec3& origin) {
   return glm::vec3(glm::dvec3(p) - origin);
 }
 
-// out[i - b] = relative(pos[i]) for i in [b, e).
-template <typename P>
-void relative_positions(const P* pos, std::size_t b, std::size_t e, const glm::dvec3& origin,
-                        glm::vec3* out) {
-  parallel_range(e - b, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = b + lo; i < b + hi; ++i) out[i - b] = relative(pos[i], origin);
+// out[i] = relative(pos[i]) for i in [0, n).
+void relative_positions(const glm::dvec3* pos, std::size_t n, const glm::dvec3& origin, glm::vec3* out) {
+  parallel_range(n, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) out[i] = relative(pos[i], origin);
   });
 }
 
 // One Newell normal per triangle, as the flat buffer computes it (double), in
-// the octahedral encoding (8 bytes instead of an RGBA32F texel's 16): out[f - b]
-// for triangle f in [b, e). pos: the double positions, or float copies equal to them.
+// the octahedral encoding (8 bytes instead of an RGBA32F texel's 16), for the
+// triangles [0, n). pos: the double positions, or float copies equal to them.
 template <typename P>
-void triangle_normals(const P* pos, const std::uint32_t* idx, std::size_t b, std::size_t e, glm::vec2* out) {
-  parallel_range(e - b, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t f = b + lo; f < b + hi; ++f)
-      out[f - b] =
-          encode_octahedral(triangle_normal(glm::dvec3(pos[idx[3 * f]]), glm::dvec3(pos[idx[3 * f + 1]]),
-                                            glm::dvec3(pos[idx[3 * f + 2]]))
-                                .normal);
+void triangle_normals(const P* pos, const std::uint32_t* idx, std::size_t n, glm::vec2* out) {
+  parallel_range(n, [&](std::size_t b, std::size_t e) {
+    for (std::size_t f = b; f < e; ++f)
+      out[f] = encode_octahedral(triangle_normal(glm::dvec3(pos[idx[3 * f]]), glm::dvec3(pos[idx[3 * f + 1]]),
+                                                 glm::dvec3(pos[idx[3 * f + 2]]))
+                                     .normal);
   });
 }
 
@@ -103,19 +100,22 @@ void in_steps(std::size_t n, std::size_t step, Body body) {
   for (std::size_t b = 0; b < n; b += step) body(b, std::min(n, b + step));
 }
 
-// Fills the bound buffer of target with count T in steps of 4 MiB through
-// glBufferSubData: fill(b, e, staging) returns where elements [b, e) are
-// (staging, which it filled, or its own source). No mapping: a mapping the
-// driver loses could not be filled again once the consuming upload has
-// freed the source.
+// Fills the bound buffer of target with count T written by fill(out): straight
+// into the driver's copy through a mapping (no CPU staging array), else, when the
+// driver gives no mapping or loses its contents, through a CPU copy (fill's
+// source must still be there when this returns).
 template <typename T, typename Fill>
 void fill_buffer(GLenum target, std::size_t count, Fill fill) {
-  glBufferData(target, GLsizeiptr(count * sizeof(T)), nullptr, GL_STATIC_DRAW);
-  std::vector<T> staging(std::min(count, kStep<T>));
-  in_steps(count, kStep<T>, [&](std::size_t b, std::size_t e) {
-    const T* data = fill(b, e, staging.data());
-    glBufferSubData(target, GLintptr(b * sizeof(T)), GLsizeiptr((e - b) * sizeof(T)), data);
-  });
+  const auto bytes = GLsizeiptr(count * sizeof(T));
+  glBufferData(target, bytes, nullptr, GL_STATIC_DRAW);
+  if (T* dst = static_cast<T*>(
+          glMapBufferRange(target, 0, bytes, GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT))) {
+    fill(dst);
+    if (glUnmapBuffer(target)) return;
+  }
+  std::vector<T> copy(count);
+  fill(copy.data());
+  glBufferData(target, bytes, copy.data(), GL_STATIC_DRAW);
 }
 
 // convert(src[i]) for every element, giving src's pages back as they are read
@@ -199,7 +199,7 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
              : consuming_copy<glm::vec3>(mesh.positions.data(), n, rel);
   floats.reset();
   free_vector(mesh.positions);
-  upload_positions(n, [&](std::size_t b, std::size_t, glm::vec3*) { return positions.get() + b; });
+  upload_positions(n, [&](glm::vec3* out) { std::copy(positions.get(), positions.get() + n, out); });
   end_indexed(timings, t0);
 }
 
@@ -217,10 +217,8 @@ void GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   const auto t0 = std::chrono::steady_clock::now();
   begin_indexed();
   const glm::dvec3* pos = mesh.positions.data();
-  upload_positions(mesh.positions.size(), [&](std::size_t b, std::size_t e, glm::vec3* out) {
-    relative_positions(pos, b, e, origin_, out);
-    return out;
-  });
+  upload_positions(mesh.positions.size(),
+                   [&](glm::vec3* out) { relative_positions(pos, mesh.positions.size(), origin_, out); });
   upload_normals(pos, mesh.face_indices.data(), t);
   upload_indices(mesh.face_indices);
   end_indexed(t, t0);
@@ -257,10 +255,8 @@ template <typename P>
 void GpuMesh::upload_normals(const P* pos, const std::uint32_t* indices, UploadTimings& t) {
   const auto t1 = std::chrono::steady_clock::now();
   glBindBuffer(GL_TEXTURE_BUFFER, normal_buffer_.get());
-  fill_buffer<glm::vec2>(GL_TEXTURE_BUFFER, triangles_, [&](std::size_t b, std::size_t e, glm::vec2* out) {
-    triangle_normals(pos, indices, b, e, out);
-    return out;
-  });
+  fill_buffer<glm::vec2>(GL_TEXTURE_BUFFER, triangles_,
+                         [&](glm::vec2* out) { triangle_normals(pos, indices, triangles_, out); });
   glBindTexture(GL_TEXTURE_BUFFER, normal_texture_.get());
   glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, normal_buffer_.get());
   glBindTexture(GL_TEXTURE_BUFFER, 0);
@@ -272,9 +268,8 @@ void GpuMesh::upload_normals(const P* pos, const std::uint32_t* indices, UploadT
 void GpuMesh::upload_indices(const std::vector<std::uint32_t>& indices) {
   glBindVertexArray(indexed_vao_.get());
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
-  const std::uint32_t* src = indices.data();
   fill_buffer<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, indices.size(),
-                             [&](std::size_t b, std::size_t, std::uint32_t*) { return src + b; });
+                             [&](std::uint32_t* out) { std::copy(indices.begin(), indices.end(), out); });
   glBindVertexArray(0);
 }
 

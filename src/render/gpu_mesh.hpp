@@ -55,8 +55,8 @@ class GpuMesh {
 
  private:
   void upload_indexed(const PolygonMesh& mesh, UploadTimings& t);
-  // The indexed upload's steps. fill(b, e, staging) returns where the relative float
-  // positions [b, e) are; P: glm::dvec3, or glm::vec3 copies equal to the doubles.
+  // The indexed upload's steps. fill(out) writes the relative float positions;
+  // P: glm::dvec3, or glm::vec3 copies equal to the doubles.
   void begin_indexed();
   template <typename Fill>
   void upload_positions(std::size_t n, Fill fill);

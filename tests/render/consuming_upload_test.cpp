@@ -17,8 +17,8 @@ class ConsumingUpload : public ::testing::TestWithParam<OffscreenBackend> {};
 
 constexpr int kW = 80, kH = 60;
 
-// v rounded to a float, through memory: at -O3 GCC 12 folded the plain round
-// trip double(float(v)) in this file to v.
+// v rounded to a float, through memory: in this file, at -O3, GCC 12 left the
+// plain round trip double(float(v)) out of the code (the values stayed doubles).
 double nearest_float(double v) {
   volatile float f = float(v);
   return f;
@@ -44,7 +44,8 @@ Scene two_spheres(bool float_exact, bool shadows) {
     SceneObject o;
     o.name = "sphere " + std::to_string(k);
     o.mesh = uv_sphere(7, 11);
-    for (auto& p : o.mesh.positions) p = p * (0.7 + 0.3 * k) + glm::dvec3(1.3 * k + 0.1, 0.2 - 0.45 * k, 0.3 * k);
+    for (auto& p : o.mesh.positions)
+      p = p * (0.7 + 0.3 * k) + glm::dvec3(1.3 * k + 0.1, 0.2 - 0.45 * k, 0.3 * k);
     if (float_exact)
       for (auto& p : o.mesh.positions) p = {nearest_float(p.x), nearest_float(p.y), nearest_float(p.z)};
     o.material.diffuse = rgb(0.7, 0.5, 0.3);
