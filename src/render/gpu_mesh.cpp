@@ -90,16 +90,6 @@ void give_back_pages(const T* begin, const T* end) {
   if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
 }
 
-// Elements of T in one step of a copy (4 MiB).
-template <typename T>
-constexpr std::size_t kStep = (std::size_t(4) << 20) / sizeof(T);
-
-// Runs body(b, e) over [0, n) in steps of step elements.
-template <typename Body>
-void in_steps(std::size_t n, std::size_t step, Body body) {
-  for (std::size_t b = 0; b < n; b += step) body(b, std::min(n, b + step));
-}
-
 // Fills the bound buffer of target with count T written by fill(out): straight
 // into the driver's copy through a mapping (no CPU staging array), else, when the
 // driver gives no mapping or loses its contents, through a CPU copy (fill's
@@ -118,15 +108,17 @@ void fill_buffer(GLenum target, std::size_t count, Fill fill) {
   glBufferData(target, bytes, copy.data(), GL_STATIC_DRAW);
 }
 
-// convert(src[i]) for every element, giving src's pages back as they are read
-// (the copy and its source are never both held whole).
+// convert(src[i]) for every element, giving src's pages back 4 MiB at a time
+// as they are read (the copy and its source are never both held whole).
 template <typename T, typename S, typename Convert>
 std::unique_ptr<T[]> consuming_copy(const S* src, std::size_t n, Convert convert) {
   auto out = std::make_unique_for_overwrite<T[]>(n);  // untouched until written
-  in_steps(n, kStep<S>, [&](std::size_t b, std::size_t e) {
+  constexpr std::size_t step = (std::size_t(4) << 20) / sizeof(S);
+  for (std::size_t b = 0; b < n; b += step) {
+    const std::size_t e = std::min(n, b + step);
     for (std::size_t i = b; i < e; ++i) out[i] = convert(src[i]);
     give_back_pages(src + b, src + e);
-  });
+  }
   return out;
 }
 
