@@ -396,15 +396,17 @@ void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_
     GLint program = 0;
     glGetIntegerv(GL_CURRENT_PROGRAM, &program);
     const GLint face_base = glGetUniformLocation(GLuint(program), "u_face_base");
-    // In chunks, each finished before the next is sent: llvmpipe bins a whole
-    // draw before rasterising it, which held up to ~100 MiB for a 4M-triangle
-    // draw, against ~30 MiB in chunks (README "Speed"), for no measured loss of time.
+    // In chunks, each flushed after it is sent: llvmpipe bins a whole draw
+    // before rasterising it, which held up to ~100 MiB for a 4M-triangle draw,
+    // against ~30 MiB in chunks (README "Speed"). A flush, not a finish: the
+    // next chunk is binned while the last one is rasterised (a quarter off the
+    // 4M and 10M frames, for 4-12 MiB more).
     for (std::size_t first = 0; first < n; first += kDrawChunkTriangles) {
       const std::size_t count = std::min(kDrawChunkTriangles, n - first);
       glUniform1i(face_base, GLint(first));  // gl_PrimitiveID counts from 0 in every draw call
       glDrawElements(GL_TRIANGLES, GLsizei(count * 3), GL_UNSIGNED_INT,
                      reinterpret_cast<const void*>(first * 3 * sizeof(std::uint32_t)));
-      if (count < n - first) glFinish();
+      if (count < n - first) glFlush();
     }
     return;
   }
