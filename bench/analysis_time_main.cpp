@@ -28,7 +28,8 @@ void timed(const char* what, F f) {
   const double c0 = cpu_ms();
   const auto t0 = std::chrono::steady_clock::now();
   f();
-  const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double wall =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%-12s wall %8.1f ms  cpu %8.1f ms\n", what, wall, cpu_ms() - c0);
 }
 
