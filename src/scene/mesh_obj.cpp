@@ -33,7 +33,10 @@ struct LineCounts {
   std::size_t vertices = 0, faces = 0, newlines = 0;
 };
 
-LineCounts count_lines(std::string_view text) {
+// consumed (optional): the counted pages are given back as the count passes
+// them, so that counting a mapped file does not bring all of it in at once
+// (the read after it maps them again from the page cache).
+LineCounts count_lines(std::string_view text, ConsumedInput consumed = {}) {
   LineCounts c;
   for (const char *p = text.data(), *end = p + text.size(); p < end;) {
     while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
@@ -44,6 +47,7 @@ LineCounts count_lines(std::string_view text) {
     if (!nl) break;
     ++c.newlines;
     p = static_cast<const char*>(nl) + 1;
+    if ((c.newlines & 0xffff) == 0) consumed.release_before(p);
   }
   return c;
 }
@@ -143,7 +147,17 @@ struct Split {
   int parts = 1;
 };
 
-Split split_lines(std::string_view bytes) {
+// Above this size the counted pages of a mapped file are given back as they
+// are counted: measured at 10M triangles (a 400 MB file) the load's peak was
+// the whole file resident, 562 MiB against 430; at 4M (160 MB) the peak is
+// the upload whichever way, and mapping the pages twice made the load slower.
+constexpr std::size_t kCountGivesBackBytes = std::size_t(256) << 20;
+
+Split split_lines(std::string_view bytes, const ConsumedInput* consumed) {
+  const bool give_back = consumed && bytes.size() > kCountGivesBackBytes;
+  const auto part = [&](std::string_view chunk) {
+    return give_back ? consumed->from(chunk.data()) : ConsumedInput{};
+  };
   Split s;
   s.chunk[0] = bytes;
   // A line is at least 2 bytes: a file of fewer bytes than twice the threshold has fewer lines.
@@ -152,7 +166,7 @@ Split split_lines(std::string_view bytes) {
     if (nl != std::string_view::npos && nl + 1 < bytes.size()) {
       s.chunk[0] = bytes.substr(0, nl + 1);
       s.chunk[1] = bytes.substr(nl + 1);
-      run_two_parts([&](int i) { s.counts[i] = count_lines(s.chunk[i]); });
+      run_two_parts([&](int i) { s.counts[i] = count_lines(s.chunk[i], part(s.chunk[i])); });
       if (use_two_threads(s.counts[0].vertices + s.counts[0].faces + s.counts[1].vertices +
                           s.counts[1].faces)) {
         s.parts = 2;
@@ -167,7 +181,7 @@ Split split_lines(std::string_view bytes) {
       return s;
     }
   }
-  s.counts[0] = count_lines(bytes);
+  s.counts[0] = count_lines(bytes, part(bytes));
   return s;
 }
 
@@ -208,7 +222,7 @@ void join_chunks(ObjReader& first, const ObjReader& rest, PolygonMesh& mesh,
 
 PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
                       ConsumedInput* consumed) {
-  const Split s = split_lines(bytes);
+  const Split s = split_lines(bytes, consumed);
   PolygonMesh mesh;
   std::vector<std::uint32_t> second;  // the second chunk's corners, appended at the end
   size_for(s, mesh, second);
