@@ -169,17 +169,18 @@ def main():
         w, r, rc, _ = timed([a.pv, "render", huge, "-o", os.path.join(work, "pv.png")])
         out.append(f"\nRefused: a PLY whose header claims 21,000,000 faces: exit {rc} in {w * 1000:.0f} ms "
                    f"(whole process), {r:.0f} MiB peak")
-        fps = []
-        for label, scene in (("default scene", None), ("100k-triangle sphere", 100000)):
-            cmd = [a.pv, "--size", "1280x720", "--frames", str(a.fps_frames), "--report-frames"]
-            if scene:
-                path = os.path.join(work, "fps.obj")
-                subprocess.run([a.make_mesh, str(scene), "obj", path], check=True)
-                cmd.insert(1, path)
-            p = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-            line = [x for x in p.stderr.splitlines() if "fps" in x]
-            fps.append(f"{label}: {line[-1].split(' at ')[-1] if line else 'no rate (exit %d)' % p.returncode}")
-        out.append("\nViewer under Xvfb, 1280x720 with the UI, " + str(a.fps_frames) + " frames: " + "; ".join(fps))
+        if a.fps_frames:  # 0: no viewer frame count
+            fps = []
+            for label, scene in (("default scene", None), ("100k-triangle sphere", 100000)):
+                cmd = [a.pv, "--size", "1280x720", "--frames", str(a.fps_frames), "--report-frames"]
+                if scene:
+                    path = os.path.join(work, "fps.obj")
+                    subprocess.run([a.make_mesh, str(scene), "obj", path], check=True)
+                    cmd.insert(1, path)
+                p = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                line = [x for x in p.stderr.splitlines() if "fps" in x]
+                fps.append(f"{label}: {line[-1].split(' at ')[-1] if line else 'no rate (exit %d)' % p.returncode}")
+            out.append("\nViewer under Xvfb, 1280x720 with the UI, " + str(a.fps_frames) + " frames: " + "; ".join(fps))
     finally:
         xvfb.terminate()
         shutil.rmtree(work, ignore_errors=True)
