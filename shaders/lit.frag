@@ -14,8 +14,8 @@ in vec3 v_position;
 // One normal per triangle, texture unit 0: octahedral (geometry/octahedral_normal.hpp),
 // x above 1 for the zero normal of a degenerate triangle.
 uniform samplerBuffer u_face_normals;
-uniform int u_face_base;  // indexed meshes are drawn in chunks: this chunk's first triangle
-#define PV_FACE (u_face_base + gl_PrimitiveID)
+flat in int v_face;  // the triangle's number in its mesh (lit.vert)
+#define PV_FACE v_face
 
 vec3 face_normal() {
   vec2 e = texelFetch(u_face_normals, PV_FACE).xy;

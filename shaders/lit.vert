@@ -1,9 +1,16 @@
 // Flat-shaded geometry: positions relative to the scene origin, one normal per polygon.
 // PV_SHADING: 0 per fragment (Phong), 1 per vertex (Gouraud), 2 per face (at the centroid).
-// PV_NORMAL_BUFFER: indexed triangles; the fragment shader reads each
-// triangle's normal by gl_PrimitiveID, so no normal passes through here.
+// PV_NORMAL_BUFFER: indexed triangles drawn as plain triangles whose corners
+// are pulled here: corner gl_VertexID's vertex from the index buffer, its
+// position from the float positions, and the triangle's number,
+// gl_VertexID / 3, passed on flat for the fragment shader's normal lookup.
+// (llvmpipe makes gl_PrimitiveID cost about half of a 1M-triangle frame.)
+#if PV_NORMAL_BUFFER
+uniform usamplerBuffer u_corner_vertex;  // the index buffer, one texel per corner
+uniform samplerBuffer u_vertex_floats;   // the float positions, three texels per vertex
+flat out int v_face;
+#else
 layout(location = 0) in vec3 a_position;
-#if !PV_NORMAL_BUFFER
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 a_centroid;   // only read per face
 #endif
@@ -24,6 +31,12 @@ flat out vec3 v_color;
 #endif
 
 void main() {
+#if PV_NORMAL_BUFFER
+  int v = 3 * int(texelFetch(u_corner_vertex, gl_VertexID).r);
+  vec3 a_position = vec3(texelFetch(u_vertex_floats, v).r, texelFetch(u_vertex_floats, v + 1).r,
+                         texelFetch(u_vertex_floats, v + 2).r);
+  v_face = gl_VertexID / 3;
+#endif
   v_position = a_position;
 #if !PV_NORMAL_BUFFER
   v_normal = a_normal;

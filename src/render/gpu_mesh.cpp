@@ -29,6 +29,9 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 // Triangles per indexed draw call (see GpuMesh::draw).
 constexpr std::size_t kDrawChunkTriangles = 16384;
+// Texture units of the pulled draw's index and position views (0: the normals,
+// 1 and 2: the shadow maps, 3: the coincident pass's depth).
+constexpr GLint kCornerUnit = 4, kVertexUnit = 5;
 
 bool all_triangles(const PolygonMesh& mesh) {
   const std::size_t nf = mesh.face_count();
@@ -198,7 +201,10 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
 bool GpuMesh::can_index(const PolygonMesh& mesh) {
   GLint max_texels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
-  if (!all_triangles(mesh) || mesh.face_count() == 0 || mesh.face_count() > std::size_t(max_texels))
+  // Buffer textures: a normal per triangle, a texel per corner, three per vertex (the pulled draw).
+  const auto texels = std::size_t(max_texels);
+  if (!all_triangles(mesh) || mesh.face_count() == 0 || 3 * mesh.face_count() > texels ||
+      3 * mesh.positions.size() > texels)
     return false;
   return std::all_of(mesh.positions.begin(), mesh.positions.end(), [](const glm::dvec3& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
@@ -227,8 +233,22 @@ void GpuMesh::begin_indexed() {
   normal_texture_ = gl::Texture(tex);
 }
 
+// A buffer texture over buf with one format-sized texel per element.
+static gl::Texture buffer_texture(GLuint buf, GLenum format) {
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_BUFFER, tex);
+  glTexBuffer(GL_TEXTURE_BUFFER, format, buf);
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+  return gl::Texture(tex);
+}
+
 void GpuMesh::end_indexed(UploadTimings& t, std::chrono::steady_clock::time_point t0) {
   glBindVertexArray(0);
+  // The lit passes pull their corners through these (shaders/lit.vert): no copy, views of the buffers.
+  corner_texture_ = buffer_texture(indices_.get(), GL_R32UI);
+  vertex_texture_ = buffer_texture(positions_.get(), GL_R32F);
+  pull_vao_ = gl::make_vertex_array();  // no attributes: the vertex shader fetches its own
   PV_GL_CHECK("GpuMesh indexed upload");
   t.upload_ms += ms_since(t0);
 }
@@ -390,12 +410,23 @@ void release_cpu_meshes(Scene& scene) {
 void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles) {
   const std::size_t n = max_triangles ? std::min(max_triangles, triangles_) : triangles_;
   if (uses_normal_buffer(shading)) {
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_BUFFER, normal_texture_.get());
-    glBindVertexArray(indexed_vao_.get());
     GLint program = 0;
     glGetIntegerv(GL_CURRENT_PROGRAM, &program);
-    const GLint face_base = glGetUniformLocation(GLuint(program), "u_face_base");
+    const GLint corners = glGetUniformLocation(GLuint(program), "u_corner_vertex");
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, normal_texture_.get());
+    if (corners >= 0) {  // the lit passes: corners pulled by gl_VertexID, no gl_PrimitiveID
+      glUniform1i(corners, kCornerUnit);
+      glUniform1i(glGetUniformLocation(GLuint(program), "u_vertex_floats"), kVertexUnit);
+      glActiveTexture(GL_TEXTURE0 + kCornerUnit);
+      glBindTexture(GL_TEXTURE_BUFFER, corner_texture_.get());
+      glActiveTexture(GL_TEXTURE0 + kVertexUnit);
+      glBindTexture(GL_TEXTURE_BUFFER, vertex_texture_.get());
+      glActiveTexture(GL_TEXTURE0);
+      glBindVertexArray(pull_vao_.get());
+    } else {  // a depth-only pass with its own vertex shader (the shadow maps): indexed
+      glBindVertexArray(indexed_vao_.get());
+    }
     // In chunks, each flushed after it is sent: llvmpipe bins a whole draw
     // before rasterising it, which held up to ~100 MiB for a 4M-triangle draw,
     // against ~30 MiB in chunks (README "Speed"). A flush, not a finish: the
@@ -403,9 +434,11 @@ void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_
     // 4M and 10M frames, for 4-12 MiB more).
     for (std::size_t first = 0; first < n; first += kDrawChunkTriangles) {
       const std::size_t count = std::min(kDrawChunkTriangles, n - first);
-      glUniform1i(face_base, GLint(first));  // gl_PrimitiveID counts from 0 in every draw call
-      glDrawElements(GL_TRIANGLES, GLsizei(count * 3), GL_UNSIGNED_INT,
-                     reinterpret_cast<const void*>(first * 3 * sizeof(std::uint32_t)));
+      if (corners >= 0)  // gl_VertexID counts from first: the corner's number in the mesh
+        glDrawArrays(GL_TRIANGLES, GLint(first * 3), GLsizei(count * 3));
+      else
+        glDrawElements(GL_TRIANGLES, GLsizei(count * 3), GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(first * 3 * sizeof(std::uint32_t)));
       if (count < n - first) glFlush();
     }
     return;

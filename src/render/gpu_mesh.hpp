@@ -69,7 +69,8 @@ class GpuMesh {
 
   gl::VertexArray indexed_vao_, flat_vao_;
   gl::Buffer positions_, indices_, normal_buffer_, flat_vbo_, centroid_vbo_;
-  gl::Texture normal_texture_;
+  gl::Texture normal_texture_, corner_texture_, vertex_texture_;  // views of normal, index, position buffers
+  gl::VertexArray pull_vao_;                                      // the lit passes' draw: no attributes
   gl::VertexArray adjacency_vao_;
   gl::Buffer adjacency_;
   std::size_t triangles_ = 0, faces_ = 0;
