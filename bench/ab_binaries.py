@@ -17,17 +17,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from bench_vs_f3d import fmt_s, timed  # noqa: E402
-
-
-def mesh_path(make_mesh, folder, n, fmt):
-    """The benchmark sphere of n triangles in folder, written once (under a temporary name, then renamed)."""
-    path = os.path.join(folder, f"sphere_{n}.{fmt}")
-    if not os.path.exists(path):
-        os.makedirs(folder, exist_ok=True)
-        subprocess.run([make_mesh, str(n), fmt, path + ".part"], check=True)
-        os.replace(path + ".part", path)
-    return path
+from bench_vs_f3d import fmt_s, mesh_path, timed  # noqa: E402
 
 
 def main():

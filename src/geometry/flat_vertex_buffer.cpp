@@ -6,21 +6,12 @@
 
 #include <algorithm>
 #include <array>
-#include <thread>
 
 #include "geometry/triangulate.hpp"
+#include "geometry/two_halves.hpp"
 
 namespace pv {
 namespace {
-
-bool all_triangles(const PolygonMesh& mesh) {
-  const std::size_t nf = mesh.face_count();
-  if (mesh.face_indices.size() != 3 * nf) return false;
-  const std::uint32_t* off = mesh.face_offsets.data();
-  for (std::size_t f = 0; f <= nf; ++f)
-    if (off[f] != 3 * f) return false;
-  return true;
-}
 
 // Faces [begin, end) of a triangle mesh: normal, then 3 vertices relative to
 // the origin. A face with NaN/Inf coordinates collapses to the origin with a
@@ -46,26 +37,12 @@ void triangles_range(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVert
   }
 }
 
-// Runs range(begin, end) over faces [0, nf): in two halves on two threads
-// from 200k faces, else at once; true when every call returned true.
-template <class Range>
-bool over_faces(std::size_t nf, const Range& range) {
-  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 2);
-  if (nf < 200000 || threads < 2) return range(0, nf);
-  const std::size_t mid = nf / 2;
-  bool upper = false;
-  std::thread helper([&] { upper = range(mid, nf); });
-  const bool lower = range(0, mid);
-  helper.join();
-  return lower && upper;
-}
-
 void build_triangles(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVertexBuffer& out) {
   const std::size_t nf = mesh.face_count();
   out.vertices.resize(3 * nf);  // a no-op when the buffer is rebuilt at the same size
   out.triangle_face.resize(nf);
   out.face_normals.resize(nf);
-  over_faces(nf, [&](std::size_t begin, std::size_t end) {
+  in_two_halves(nf, [&](std::size_t begin, std::size_t end) {
     triangles_range(mesh, origin, out, begin, end);
     return true;
   });
@@ -161,7 +138,7 @@ bool build_fanned_faces(const PolygonMesh& mesh, const glm::dvec3& origin, FlatV
   out.vertices.resize(3 * triangles);
   out.triangle_face.resize(triangles);
   out.face_normals.resize(nf);
-  return over_faces(nf, [&](std::size_t begin, std::size_t end) {
+  return in_two_halves(nf, [&](std::size_t begin, std::size_t end) {
     return fanned_faces_range(mesh, origin, out, begin, end);
   });
 }

@@ -1,4 +1,4 @@
-// Bounding boxes of polygon meshes.
+// Bounding boxes of polygon meshes, and whether a mesh is all triangles.
 #include "geometry/polygon_mesh.hpp"
 
 #include <cmath>
@@ -15,6 +15,14 @@ void Bounds::add(const glm::dvec3& p) {
 }
 
 double Bounds::radius() const { return empty() ? 0.0 : 0.5 * glm::length(hi - lo); }
+
+bool all_triangles(const PolygonMesh& mesh) {
+  const std::size_t nf = mesh.face_count();
+  if (mesh.face_indices.size() != 3 * nf) return false;
+  for (std::size_t f = 0; f <= nf; ++f)
+    if (mesh.face_offsets[f] != 3 * f) return false;
+  return true;
+}
 
 Bounds mesh_bounds(const PolygonMesh& mesh) {
   Bounds b;

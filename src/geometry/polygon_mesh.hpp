@@ -48,4 +48,7 @@ struct Bounds {
 
 Bounds mesh_bounds(const PolygonMesh& mesh);
 
+// Whether every face is a triangle (offsets 0, 3, 6, ...).
+bool all_triangles(const PolygonMesh& mesh);
+
 }  // namespace pv

@@ -9,7 +9,6 @@
 #include <cstddef>
 #include <cstring>
 #include <memory>
-#include <thread>
 #include <unordered_map>
 #include <utility>
 
@@ -19,6 +18,7 @@
 #include <glm/vec2.hpp>
 
 #include "geometry/octahedral_normal.hpp"
+#include "geometry/two_halves.hpp"
 
 namespace pv {
 namespace {
@@ -33,23 +33,6 @@ constexpr std::size_t kDrawChunkTriangles = 16384;
 // 1 and 2: the shadow maps, 3: the coincident pass's depth).
 constexpr GLint kCornerUnit = 4, kVertexUnit = 5;
 
-bool all_triangles(const PolygonMesh& mesh) {
-  const std::size_t nf = mesh.face_count();
-  if (mesh.face_indices.size() != 3 * nf) return false;
-  for (std::size_t f = 0; f <= nf; ++f)
-    if (mesh.face_offsets[f] != 3 * f) return false;
-  return true;
-}
-
-// Runs body(begin, end) over [0, n) on two threads when n is large.
-template <typename Body>
-void parallel_range(std::size_t n, Body body) {
-  if (n < 200000 || std::thread::hardware_concurrency() < 2) return body(std::size_t(0), n);
-  std::thread helper([&] { body(n / 2, n); });
-  body(std::size_t(0), n / 2);
-  helper.join();
-}
-
 // A float position relative to the origin, from a double (or a float equal to it).
 template <typename P>
 glm::vec3 relative(const P& p, const glm::dvec3& origin) {
@@ -58,8 +41,9 @@ glm::vec3 relative(const P& p, const glm::dvec3& origin) {
 
 // out[i] = relative(pos[i]) for i in [0, n).
 void relative_positions(const glm::dvec3* pos, std::size_t n, const glm::dvec3& origin, glm::vec3* out) {
-  parallel_range(n, [&](std::size_t b, std::size_t e) {
+  in_two_halves(n, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) out[i] = relative(pos[i], origin);
+    return true;
   });
 }
 
@@ -68,11 +52,12 @@ void relative_positions(const glm::dvec3* pos, std::size_t n, const glm::dvec3& 
 // triangles [0, n). pos: the double positions, or float copies equal to them.
 template <typename P>
 void triangle_normals(const P* pos, const std::uint32_t* idx, std::size_t n, glm::vec2* out) {
-  parallel_range(n, [&](std::size_t b, std::size_t e) {
+  in_two_halves(n, [&](std::size_t b, std::size_t e) {
     for (std::size_t f = b; f < e; ++f)
       out[f] = encode_octahedral(triangle_normal(glm::dvec3(pos[idx[3 * f]]), glm::dvec3(pos[idx[3 * f + 1]]),
                                                  glm::dvec3(pos[idx[3 * f + 2]]))
                                      .normal);
+    return true;
   });
 }
 
