@@ -11,6 +11,7 @@
 
 #include "gl_legacy.hpp"
 #include "gl_pv_frame.hpp"
+#include "render/gpu_mesh.hpp"
 #include "render/png_write.hpp"
 #include "geometry/uv_sphere.hpp"
 #include "render/renderer.hpp"
@@ -91,6 +92,37 @@ BENCHMARK(BM_LegacyVsPhongview)
     ->Args({1000000, 1})
     ->Iterations(9)
     ->Unit(benchmark::kMillisecond);
+
+// The pulled corners' positions: one RGB32F texel per vertex (GL 4.0) against
+// three R32F texels (the fallback), the unculled full-shader frame of each in
+// turn, and their images compared.
+void BM_PulledPositions(benchmark::State& state) {
+  Scene scene = sphere_scene(std::size_t(state.range(0)), 0.5);
+  open_up(scene);
+  GpuMesh::allow_rgb32_positions(false);
+  PvFrame three(OffscreenBackend::OSMesa, scene);
+  GpuMesh::allow_rgb32_positions(true);
+  PvFrame one(OffscreenBackend::OSMesa, scene);
+  three.draw(scene, full());
+  one.draw(scene, full());
+  if (three.stats().variant.find("PV_PULL_RGB32=0") == std::string::npos ||
+      one.stats().variant.find("PV_PULL_RGB32=1") == std::string::npos) {
+    state.SkipWithError("the two frames did not use the two layouts");
+    return;
+  }
+  std::vector<double> a, b;
+  int turn = 0;
+  for (auto _ : state) {
+    for (int k = 0; k < 2; ++k)
+      ((turn + k) % 2 ? b : a).push_back(((turn + k) % 2 ? one : three).draw(scene, full()));
+    ++turn;
+  }
+  if (three.read_rgb8() != one.read_rgb8()) state.SkipWithError("the two layouts drew different images");
+  state.counters["three_texels_ms"] = median(a);
+  state.counters["one_texel_ms"] = median(b);
+  state.counters["three_over_one"] = median(a) / median(b);
+}
+BENCHMARK(BM_PulledPositions)->Arg(1000000)->Iterations(15)->Unit(benchmark::kMillisecond);
 
 // No specular anywhere: the specialised variant against the full shader.
 // open_mesh: one triangle removed, so neither culls and only the terms differ.

@@ -4,10 +4,11 @@
 // are pulled here: corner gl_VertexID's vertex from the index buffer, its
 // position from the float positions, and the triangle's number,
 // gl_VertexID / 3, passed on flat for the fragment shader's normal lookup.
+// PV_PULL_RGB32: a position is one RGB32F texel (GL 4.0), else three R32F ones.
 // (llvmpipe makes gl_PrimitiveID cost about half of a 1M-triangle frame.)
 #if PV_NORMAL_BUFFER
 uniform usamplerBuffer u_corner_vertex;  // the index buffer, one texel per corner
-uniform samplerBuffer u_vertex_floats;   // the float positions, three texels per vertex
+uniform samplerBuffer u_vertex_floats;   // the float positions: one RGB32F or three R32F texels per vertex
 flat out int v_face;
 #else
 layout(location = 0) in vec3 a_position;
@@ -32,9 +33,13 @@ flat out vec3 v_color;
 
 void main() {
 #if PV_NORMAL_BUFFER
+#if PV_PULL_RGB32
+  vec3 a_position = texelFetch(u_vertex_floats, int(texelFetch(u_corner_vertex, gl_VertexID).r)).xyz;
+#else
   int v = 3 * int(texelFetch(u_corner_vertex, gl_VertexID).r);
   vec3 a_position = vec3(texelFetch(u_vertex_floats, v).r, texelFetch(u_vertex_floats, v + 1).r,
                          texelFetch(u_vertex_floats, v + 2).r);
+#endif
   v_face = gl_VertexID / 3;
 #endif
   v_position = a_position;

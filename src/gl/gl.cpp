@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 namespace pv::gl {
 
@@ -15,6 +16,18 @@ bool has_clip_control() {
   glGetIntegerv(GL_MINOR_VERSION, &minor);
   const bool core = major > 4 || (major == 4 && minor >= 5);
   return (GLAD_GL_ARB_clip_control || core) && glad_glClipControl != nullptr;
+}
+
+bool has_rgb32_buffer_textures() {
+  GLint major = 0, count = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  if (major >= 4) return true;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    const auto* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i)));
+    if (name && std::strcmp(name, "GL_ARB_texture_buffer_object_rgb32") == 0) return true;
+  }
+  return false;
 }
 
 std::string describe_context() {

@@ -12,6 +12,10 @@ bool load(GLADloadfunc loader);
 // Whether glClipControl can be called: GL 4.5, or GL_ARB_clip_control (after load()).
 bool has_clip_control();
 
+// Whether a buffer texture may have the GL_RGB32F format (one texel per vec3):
+// GL 4.0, or GL_ARB_texture_buffer_object_rgb32 (after load()).
+bool has_rgb32_buffer_textures();
+
 // "OpenGL 3.3 core: llvmpipe (LLVM 15.0.6, 256 bits)" style description.
 std::string describe_context();
 

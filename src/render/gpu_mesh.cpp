@@ -32,6 +32,7 @@ constexpr std::size_t kDrawChunkTriangles = 16384;
 // Texture units of the pulled draw's index and position views (0: the normals,
 // 1 and 2: the shadow maps, 3: the coincident pass's depth).
 constexpr GLint kCornerUnit = 4, kVertexUnit = 5;
+bool g_rgb32_allowed = true;  // GpuMesh::allow_rgb32_positions
 
 // A float position relative to the origin, from a double (or a float equal to it).
 template <typename P>
@@ -183,6 +184,8 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
   end_indexed(timings, t0);
 }
 
+void GpuMesh::allow_rgb32_positions(bool allowed) { g_rgb32_allowed = allowed; }
+
 bool GpuMesh::can_index(const PolygonMesh& mesh) {
   GLint max_texels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
@@ -232,7 +235,8 @@ void GpuMesh::end_indexed(UploadTimings& t, std::chrono::steady_clock::time_poin
   glBindVertexArray(0);
   // The lit passes pull their corners through these (shaders/lit.vert): no copy, views of the buffers.
   corner_texture_ = buffer_texture(indices_.get(), GL_R32UI);
-  vertex_texture_ = buffer_texture(positions_.get(), GL_R32F);
+  rgb32_positions_ = g_rgb32_allowed && gl::has_rgb32_buffer_textures();
+  vertex_texture_ = buffer_texture(positions_.get(), rgb32_positions_ ? GL_RGB32F : GL_R32F);
   pull_vao_ = gl::make_vertex_array();  // no attributes: the vertex shader fetches its own
   PV_GL_CHECK("GpuMesh indexed upload");
   t.upload_ms += ms_since(t0);

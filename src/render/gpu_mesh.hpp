@@ -36,6 +36,12 @@ class GpuMesh {
   // then reads normals from the buffer texture (PV_NORMAL_BUFFER).
   bool indexed() const { return indexed_vao_.get() != 0; }
   bool uses_normal_buffer(ShadingFrequency s) const { return indexed() && s == ShadingFrequency::Fragment; }
+  // Whether the pulled corners read a position as one RGB32F texel (GL 4.0 or
+  // its extension) rather than three R32F ones (PV_PULL_RGB32).
+  bool pulls_rgb32_positions() const { return rgb32_positions_; }
+  // For tests and benchmarks: false makes later uploads use the three-texel
+  // positions of a context without RGB32F buffer textures.
+  static void allow_rgb32_positions(bool allowed);
   // Whether draw() with this shading still reads the CPU mesh (the flat representation is built from it).
   bool draws_from_cpu_mesh(ShadingFrequency s) const { return !uses_normal_buffer(s); }
   // Draws with the representation the shading frequency needs, building the
@@ -74,6 +80,7 @@ class GpuMesh {
   gl::VertexArray adjacency_vao_;
   gl::Buffer adjacency_;
   std::size_t triangles_ = 0, faces_ = 0;
+  bool rgb32_positions_ = false;
   std::vector<std::uint32_t> triangle_face_;  // flat representation only
   std::vector<glm::dvec3> face_centroids_;
   std::vector<FaceNormal> face_normals_;

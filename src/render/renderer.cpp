@@ -42,7 +42,7 @@ void set_vec3(GLuint prog, const std::string& name, const glm::dvec3& v) {
 }  // namespace
 
 gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view, bool normal_buffer, int priority,
-                                     ShadowMapKind shadow_map) {
+                                     ShadowMapKind shadow_map, bool rgb32_positions) {
   auto b = [](bool v) { return std::string(v ? "1" : "0"); };
   return {{"PV_LIGHT_COUNT", std::to_string(e.light_count)},
           {"PV_AMBIENT", b(e.ambient)},
@@ -58,6 +58,7 @@ gl::ShaderVariantKey lit_variant_key(const EffectSet& e, ViewMode view, bool nor
           {"PV_SPECULAR_MODEL", std::to_string(e.specular_model)},
           {"PV_SHADING", std::to_string(static_cast<int>(e.shading))},
           {"PV_NORMAL_BUFFER", b(normal_buffer)},
+          {"PV_PULL_RGB32", b(normal_buffer && rgb32_positions)},
           {"PV_VIEW", std::to_string(static_cast<int>(view))},
           {"PV_PRIORITY", std::to_string(priority)},
           {"PV_SHADOWS", b(e.shadows)},
@@ -240,8 +241,8 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
 
 GLuint Renderer::program_for(const GpuMesh& mesh, const FrameOptions& opt, int priority) {
   const EffectSet& e = stats_.effects;
-  const gl::ShaderVariantKey key =
-      lit_variant_key(e, opt.view, mesh.uses_normal_buffer(e.shading), priority, map_pass_);
+  const gl::ShaderVariantKey key = lit_variant_key(e, opt.view, mesh.uses_normal_buffer(e.shading), priority,
+                                                   map_pass_, mesh.pulls_rgb32_positions());
   if (&mesh == &meshes_.front() && priority == 0 && map_pass_ == ShadowMapKind::None)
     stats_.variant = gl::describe_key(key);
   const auto t0 = std::chrono::steady_clock::now();

@@ -157,8 +157,10 @@ class Renderer {
 // The lit program's define set for an effect set (also shown by --stats).
 // normal_buffer: the mesh is indexed and its normals come from a buffer texture.
 // priority: 1 for the coincident-faces pass. shadow_map: a fast-method light pass's map.
+// rgb32_positions: the pulled corners read each position as one RGB32F texel.
 gl::ShaderVariantKey lit_variant_key(const EffectSet& effects, ViewMode view = ViewMode::Lit,
                                      bool normal_buffer = false, int priority = 0,
-                                     ShadowMapKind shadow_map = ShadowMapKind::None);
+                                     ShadowMapKind shadow_map = ShadowMapKind::None,
+                                     bool rgb32_positions = false);
 
 }  // namespace pv
