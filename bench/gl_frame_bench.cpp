@@ -124,6 +124,31 @@ void BM_PulledPositions(benchmark::State& state) {
 }
 BENCHMARK(BM_PulledPositions)->Arg(1000000)->Iterations(15)->Unit(benchmark::kMillisecond);
 
+// Triangles per flushed draw call: the unculled full-shader frame of one
+// upload drawn in turn with each chunk size (0: one call, no flush).
+void BM_DrawChunks(benchmark::State& state) {
+  Scene scene = sphere_scene(std::size_t(state.range(0)), 0.5);
+  open_up(scene);
+  PvFrame pv(OffscreenBackend::OSMesa, scene);
+  const std::size_t sizes[] = {16384, 32768, 65536, 262144, std::size_t(1) << 40};
+  constexpr int kSizes = 5;
+  std::vector<double> t[kSizes];
+  for (std::size_t c : sizes) GpuMesh::set_draw_chunk(c), pv.draw(scene, full());
+  int turn = 0;
+  for (auto _ : state) {
+    for (int k = 0; k < kSizes; ++k) {
+      const int i = (turn + k) % kSizes;
+      GpuMesh::set_draw_chunk(sizes[i]);
+      t[i].push_back(pv.draw(scene, full()));
+    }
+    ++turn;
+  }
+  GpuMesh::set_draw_chunk(0);
+  const char* names[] = {"c16k_ms", "c32k_ms", "c64k_ms", "c256k_ms", "one_call_ms"};
+  for (int i = 0; i < kSizes; ++i) state.counters[names[i]] = median(t[i]);
+}
+BENCHMARK(BM_DrawChunks)->Arg(1000000)->Arg(4000000)->Iterations(10)->Unit(benchmark::kMillisecond);
+
 // No specular anywhere: the specialised variant against the full shader.
 // open_mesh: one triangle removed, so neither culls and only the terms differ.
 // The 2000-triangle sphere has large triangles: the frame is fragment-bound.

@@ -27,8 +27,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Triangles per indexed draw call (see GpuMesh::draw).
-constexpr std::size_t kDrawChunkTriangles = 16384;
+// Triangles per indexed draw call (see GpuMesh::draw); benchmarks may change it.
+std::size_t g_draw_chunk = GpuMesh::kDrawChunkTriangles;  // GpuMesh::set_draw_chunk
 // Texture units of the pulled draw's index and position views (0: the normals,
 // 1 and 2: the shadow maps, 3: the coincident pass's depth).
 constexpr GLint kCornerUnit = 4, kVertexUnit = 5;
@@ -185,6 +185,10 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
 }
 
 void GpuMesh::allow_rgb32_positions(bool allowed) { g_rgb32_allowed = allowed; }
+
+void GpuMesh::set_draw_chunk(std::size_t triangles) {
+  g_draw_chunk = triangles ? triangles : kDrawChunkTriangles;
+}
 
 bool GpuMesh::can_index(const PolygonMesh& mesh) {
   GLint max_texels = 0;
@@ -421,8 +425,8 @@ void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_
     // against ~30 MiB in chunks (README "Speed"). A flush, not a finish: the
     // next chunk is binned while the last one is rasterised (a quarter off the
     // 4M and 10M frames, for 4-12 MiB more).
-    for (std::size_t first = 0; first < n; first += kDrawChunkTriangles) {
-      const std::size_t count = std::min(kDrawChunkTriangles, n - first);
+    for (std::size_t first = 0; first < n; first += g_draw_chunk) {
+      const std::size_t count = std::min(g_draw_chunk, n - first);
       if (corners >= 0)  // gl_VertexID counts from first: the corner's number in the mesh
         glDrawArrays(GL_TRIANGLES, GLint(first * 3), GLsizei(count * 3));
       else

@@ -42,6 +42,10 @@ class GpuMesh {
   // For tests and benchmarks: false makes later uploads use the three-texel
   // positions of a context without RGB32F buffer textures.
   static void allow_rgb32_positions(bool allowed);
+  // Triangles per draw call of the indexed draws, each call flushed (see
+  // draw()); for benchmarks: 0 restores the default.
+  static constexpr std::size_t kDrawChunkTriangles = 16384;
+  static void set_draw_chunk(std::size_t triangles);
   // Whether draw() with this shading still reads the CPU mesh (the flat representation is built from it).
   bool draws_from_cpu_mesh(ShadingFrequency s) const { return !uses_normal_buffer(s); }
   // Draws with the representation the shading frequency needs, building the
