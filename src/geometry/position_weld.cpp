@@ -2,6 +2,7 @@
 #include "geometry/position_weld.hpp"
 
 #include <cstring>
+#include <stdexcept>
 
 namespace pv {
 namespace {
@@ -12,7 +13,13 @@ std::uint64_t position_hash(const glm::dvec3& p) {
   std::uint64_t h = b[0] * 0x9e3779b97f4a7c15ull;
   h = (h ^ (h >> 29) ^ b[1]) * 0xbf58476d1ce4e5b9ull;
   h = (h ^ (h >> 31) ^ b[2]) * 0x94d049bb133111ebull;
-  return h ^ (h >> 32);
+  // A final avalanche: a double read from a float has 29 zero low bits, and
+  // without it such positions crowd into a few slots (long probe runs).
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  return h ^ (h >> 33);
 }
 
 bool same_bits(const glm::dvec3& a, const glm::dvec3& b) {
@@ -31,7 +38,11 @@ std::size_t table_size(std::size_t expected) {
 }  // namespace
 
 PositionWelder::PositionWelder(std::vector<glm::dvec3>& positions, std::size_t expected)
-    : positions_(positions), slots_(table_size(expected), kEmpty) {}
+    : positions_(positions), slots_(table_size(expected), kEmpty), recent_(kRecent) {}
+
+namespace {
+std::uint32_t slot_tag(std::uint64_t hash) { return std::uint32_t(hash >> 57) << 25; }  // the top 7 bits
+}  // namespace
 
 void PositionWelder::grow() {
   const std::size_t size = 2 * slots_.size();
@@ -39,26 +50,43 @@ void PositionWelder::grow() {
   slots_.assign(size, kEmpty);
   const std::size_t mask = size - 1;
   for (std::uint32_t i = 0; i < positions_.size(); ++i) {
-    std::size_t s = position_hash(positions_[i]) & mask;
+    const std::uint64_t h = position_hash(positions_[i]);
+    std::size_t s = h & mask;
     while (slots_[s] != kEmpty) s = (s + 1) & mask;
-    slots_[s] = i;
+    slots_[s] = slot_tag(h) | i;
   }
 }
 
 void PositionWelder::prefetch(glm::dvec3 p) const {
   p += glm::dvec3(0.0);
-  __builtin_prefetch(&slots_[position_hash(p) & (slots_.size() - 1)]);
+  const std::uint64_t h = position_hash(p);
+  const Recent& r = recent_[(h >> 40) & (kRecent - 1)];
+  if (r.index != kEmpty && same_bits(r.p, p)) return;  // add(p) will not reach the table
+  __builtin_prefetch(&slots_[h & (slots_.size() - 1)]);
 }
 
 std::uint32_t PositionWelder::add(glm::dvec3 p) {
   p += glm::dvec3(0.0);  // -0 + 0 = +0
+  const std::uint64_t h = position_hash(p);
+  Recent& r = recent_[(h >> 40) & (kRecent - 1)];
+  if (r.index != kEmpty && same_bits(r.p, p)) return r.index;
+  r.index = add_to_table(p, h);
+  r.p = p;
+  return r.index;
+}
+
+std::uint32_t PositionWelder::add_to_table(const glm::dvec3& p, std::uint64_t hash) {
   const std::size_t mask = slots_.size() - 1;
-  std::size_t s = position_hash(p) & mask;
-  for (; slots_[s] != kEmpty; s = (s + 1) & mask)
-    if (same_bits(positions_[slots_[s]], p)) return slots_[s];
+  const std::uint32_t tag = slot_tag(hash);
+  std::size_t s = hash & mask;
+  for (; slots_[s] != kEmpty; s = (s + 1) & mask) {
+    const std::uint32_t i = slots_[s] & kIndexMask;
+    if ((slots_[s] & ~kIndexMask) == tag && same_bits(positions_[i], p)) return i;
+  }
   const auto i = static_cast<std::uint32_t>(positions_.size());
+  if (i > kIndexMask - 1) throw std::length_error("PositionWelder: more than 2^25 - 1 positions");
   positions_.push_back(p);
-  slots_[s] = i;
+  slots_[s] = tag | i;
   if (2 * positions_.size() > slots_.size()) grow();
   return i;
 }

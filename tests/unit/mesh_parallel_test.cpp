@@ -285,3 +285,52 @@ TEST(MeshParallel, TwoPartsReportTheFirstPartsError) {
 
 }  // namespace
 }  // namespace pv
+
+namespace pv {
+namespace {
+
+// A binary STL of a w x w grid of quads as triangle pairs, every corner stored
+// apart (as STL does), with -0 for +0 in the upper half's copies of one row
+// and a NaN corner in each half: the halves' welds, merged, number every
+// position where it first appears, as the serial weld does.
+std::string stl_grid(int w) {
+  std::string s(80, ' ');
+  const auto n = static_cast<std::uint32_t>(2 * (w - 1) * (w - 1));
+  s.append(reinterpret_cast<const char*>(&n), 4);
+  std::uint32_t t = 0;
+  const auto corner = [&](int x, int y) {
+    float p[3] = {float(x), float(y), 0.0f};
+    if (t >= n / 2 && y == w / 2) p[2] = -0.0f;  // the row the two halves share
+    if (t == 7 || t == n - 5) p[0] = std::numeric_limits<float>::quiet_NaN();
+    s.append(reinterpret_cast<const char*>(p), sizeof p);
+  };
+  for (int y = 0; y + 1 < w; ++y)
+    for (int x = 0; x + 1 < w; ++x)
+      for (int k = 0; k < 2; ++k, ++t) {
+        s.append(12, '\0');  // the stored normal, ignored
+        corner(x, y);
+        k == 0 ? corner(x + 1, y) : corner(x + 1, y + 1);
+        k == 0 ? corner(x + 1, y + 1) : corner(x, y + 1);
+        s.append(2, '\0');
+      }
+  return s;
+}
+
+TEST(MeshParallel, BinaryStlHalvesWeldToTheSerialMesh) {
+  const std::string stl = stl_grid(30);
+  const Loaded two = expect_same_as_serial(stl, "stl");
+  ASSERT_TRUE(two.error.empty()) << two.error;
+  EXPECT_EQ(two.mesh.face_count(), 2u * 29 * 29);
+  // 900 grid points, plus the NaN-x corners of triangles 7 (y = 0, 1, 1) and
+  // n - 5 (y = 28, 29, 29): 2 distinct bit patterns each, 904 in all.
+  EXPECT_EQ(two.mesh.positions.size(), 904u);
+  // The shared row: the upper half's -0 copies are the lower half's +0 positions.
+  const glm::dvec3 mid(7, 15, 0);
+  EXPECT_EQ(std::count(two.mesh.positions.begin(), two.mesh.positions.end(), mid), 1);
+  // Positions are numbered in order of first appearance: the first triangle's corners are 0, 1, 2.
+  const auto first = two.mesh.face(0);
+  EXPECT_EQ(std::vector<std::uint32_t>(first.begin(), first.end()), (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
+}  // namespace
+}  // namespace pv
