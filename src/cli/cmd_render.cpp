@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/usage.hpp"
 #include "scene/scene_input.hpp"
+#include "render/gpu_mesh.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
 #include "scene/effects.hpp"
@@ -114,6 +115,8 @@ int run_render(const Args& args) {
                       : std::future<std::pair<GeometryFacts, double>>{};
   OffscreenSession session(backend, width, height);
   session.renderer().set_cull_proof_limit(kSingleFrameCullProofFaces);
+  if (scene_face_count(scene) > GpuMesh::kSingleFrameLargeTriangles)  // one frame: fewer, larger chunks
+    GpuMesh::set_draw_chunk(GpuMesh::kSingleFrameDrawChunkTriangles);
   if (analysis.valid()) session.renderer().adopt_analysis(std::move(analysis));
   const auto t1b = clock::now();
   double encode_ms = 0;

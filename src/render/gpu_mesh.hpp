@@ -43,8 +43,13 @@ class GpuMesh {
   // positions of a context without RGB32F buffer textures.
   static void allow_rgb32_positions(bool allowed);
   // Triangles per draw call of the indexed draws, each call flushed (see
-  // draw()); for benchmarks: 0 restores the default.
+  // draw()); 0 restores the default. The default suits frames drawn again
+  // and again (the viewer); a process's one frame of a large mesh goes
+  // faster in larger chunks (render sets kSingleFrameDrawChunkTriangles above
+  // kSingleFrameLargeTriangles; README "Speed").
   static constexpr std::size_t kDrawChunkTriangles = 16384;
+  static constexpr std::size_t kSingleFrameDrawChunkTriangles = 65536;
+  static constexpr std::size_t kSingleFrameLargeTriangles = 2'000'000;
   static void set_draw_chunk(std::size_t triangles);
   // Whether draw() with this shading still reads the CPU mesh (the flat representation is built from it).
   bool draws_from_cpu_mesh(ShadingFrequency s) const { return !uses_normal_buffer(s); }
