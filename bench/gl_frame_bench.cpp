@@ -26,6 +26,18 @@ FrameOptions full() {
   return o;
 }
 
+// Each iteration runs draw(0) .. draw(n - 1), starting one later than the
+// iteration before: whichever frame follows another pays for its caches (and,
+// across contexts, the switch), so no frame always comes first.
+template <class Draw>
+void in_rotating_order(benchmark::State& state, int n, Draw draw) {
+  int turn = 0;
+  for (auto _ : state) {
+    for (int k = 0; k < n; ++k) draw((turn + k) % n);
+    ++turn;
+  }
+}
+
 // One triangle removed: the sphere is open, so nothing may be culled.
 void open_up(Scene& scene) {
   PolygonMesh& m = scene.objects[0].mesh;
@@ -46,25 +58,11 @@ void BM_LegacyVsPhongview(benchmark::State& state) {
   legacy.draw(scene);
   std::vector<double> l, p, f;
   const bool culls = pv.stats().effects.cull_back_faces;  // of the specialised draw
-  // The three frames take turns in a rotating order: whichever follows the
-  // other context's frame pays for its caches and context switch.
-  int turn = 0;
-  for (auto _ : state) {
-    for (int k = 0; k < 3; ++k) {
-      switch ((turn + k) % 3) {
-        case 0:
-          l.push_back(legacy.draw(scene));
-          break;
-        case 1:
-          p.push_back(pv.draw(scene, {}));
-          break;
-        default:
-          f.push_back(pv.draw(scene, full()));
-          break;
-      }
-    }
-    ++turn;
-  }
+  in_rotating_order(state, 3, [&](int i) {
+    if (i == 0) l.push_back(legacy.draw(scene));
+    else if (i == 1) p.push_back(pv.draw(scene, {}));
+    else f.push_back(pv.draw(scene, full()));
+  });
   {  // a baseline that drew nothing (GL calls served by the wrong library) would be absurdly fast
     const auto& px = legacy.rgba();
     const std::size_t centre = (std::size_t(kH / 2) * kW + kW / 2) * 4;
@@ -111,12 +109,7 @@ void BM_PulledPositions(benchmark::State& state) {
     return;
   }
   std::vector<double> a, b;
-  int turn = 0;
-  for (auto _ : state) {
-    for (int k = 0; k < 2; ++k)
-      ((turn + k) % 2 ? b : a).push_back(((turn + k) % 2 ? one : three).draw(scene, full()));
-    ++turn;
-  }
+  in_rotating_order(state, 2, [&](int i) { (i ? b : a).push_back((i ? one : three).draw(scene, full())); });
   if (three.read_rgb8() != one.read_rgb8()) state.SkipWithError("the two layouts drew different images");
   state.counters["three_texels_ms"] = median(a);
   state.counters["one_texel_ms"] = median(b);
@@ -125,7 +118,7 @@ void BM_PulledPositions(benchmark::State& state) {
 BENCHMARK(BM_PulledPositions)->Arg(1000000)->Iterations(15)->Unit(benchmark::kMillisecond);
 
 // Triangles per flushed draw call: the unculled full-shader frame of one
-// upload drawn in turn with each chunk size (0: one call, no flush).
+// upload drawn in turn with each chunk size (the last: one call, no flush).
 void BM_DrawChunks(benchmark::State& state) {
   Scene scene = sphere_scene(std::size_t(state.range(0)), 0.5);
   open_up(scene);
@@ -134,15 +127,10 @@ void BM_DrawChunks(benchmark::State& state) {
   constexpr int kSizes = 5;
   std::vector<double> t[kSizes];
   for (std::size_t c : sizes) GpuMesh::set_draw_chunk(c), pv.draw(scene, full());
-  int turn = 0;
-  for (auto _ : state) {
-    for (int k = 0; k < kSizes; ++k) {
-      const int i = (turn + k) % kSizes;
-      GpuMesh::set_draw_chunk(sizes[i]);
-      t[i].push_back(pv.draw(scene, full()));
-    }
-    ++turn;
-  }
+  in_rotating_order(state, kSizes, [&](int i) {
+    GpuMesh::set_draw_chunk(sizes[i]);
+    t[i].push_back(pv.draw(scene, full()));
+  });
   GpuMesh::set_draw_chunk(0);
   const char* names[] = {"c16k_ms", "c32k_ms", "c64k_ms", "c256k_ms", "one_call_ms"};
   for (int i = 0; i < kSizes; ++i) state.counters[names[i]] = median(t[i]);

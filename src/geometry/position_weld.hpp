@@ -36,6 +36,8 @@ class PositionWelder {
     std::uint32_t index = kEmpty;
   };
   void grow();
+  // The cache entry of a position with this hash (bits the table's slot does not start from).
+  static std::size_t recent_slot(std::uint64_t hash) { return (hash >> 40) & (kRecent - 1); }
   std::uint32_t add_to_table(const glm::dvec3& p, std::uint64_t hash);
   std::vector<glm::dvec3>& positions_;
   std::vector<std::uint32_t> slots_;  // tag << kIndexBits | index, or kEmpty

@@ -26,8 +26,7 @@ float lef32(const char* p) {
 // the 3 corners of every triangle are never stored apart. Triangles [t0, t1)
 // go to welder; their indices are the welder's.
 void weld_triangles(std::string_view bytes, std::size_t t0, std::size_t t1, PositionWelder& welder,
-                    std::size_t welded_before, PolygonMesh& m, const std::string& name,
-                    ConsumedInput* consumed) {
+                    PolygonMesh& m, const std::string& name, ConsumedInput* consumed) {
   auto corner = [&](std::size_t t, int k) -> glm::dvec3 {
     const char* v = bytes.data() + 84 + 50 * t + 12 + 12 * k;  // past the stored normal
     return {lef32(v), lef32(v + 4), lef32(v + 8)};
@@ -40,8 +39,7 @@ void weld_triangles(std::string_view bytes, std::size_t t0, std::size_t t1, Posi
       for (int k = 0; k < 3; ++k) welder.prefetch(corner(t + kAhead, k));
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t i = welder.add(corner(t, k));
-      if (welded_before + i == kMaxSceneVertices)
-        check_counts(name, 0, std::uint64_t(kMaxSceneVertices) + 1, 0);  // at most 1 past it
+      if (i == kMaxSceneVertices) check_counts(name, 0, std::uint64_t(i) + 1, 0);  // at most 1 past it
       m.face_indices[3 * t + std::size_t(k)] = i;
     }
     m.face_offsets[t + 1] = static_cast<std::uint32_t>(3 * t + 3);
@@ -61,7 +59,7 @@ PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::str
   m.face_offsets.resize(std::size_t(n) + 1);
   PositionWelder lower(m.positions, std::size_t(n) / 2 + 16);
   if (!use_two_threads(n)) {
-    weld_triangles(bytes, 0, n, lower, 0, m, name, consumed);
+    weld_triangles(bytes, 0, n, lower, m, name, consumed);
     return m;
   }
   const std::size_t mid = n / 2;
@@ -70,8 +68,8 @@ PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::str
   PositionWelder upper(upper_positions, (n - mid) / 2 + 16);
   ConsumedInput upper_consumed = consumed ? consumed->from(bytes.data() + 84 + 50 * mid) : ConsumedInput{};
   run_two_parts([&](int part) {
-    if (part == 0) weld_triangles(bytes, 0, mid, lower, 0, m, name, consumed);
-    else weld_triangles(bytes, mid, n, upper, 0, m, name, consumed ? &upper_consumed : nullptr);
+    if (part == 0) weld_triangles(bytes, 0, mid, lower, m, name, consumed);
+    else weld_triangles(bytes, mid, n, upper, m, name, consumed ? &upper_consumed : nullptr);
   });
   std::vector<std::uint32_t> remap(upper_positions.size());
   constexpr std::size_t kAhead = 16;
