@@ -1,15 +1,16 @@
 // Times the effect analysis of a mesh or scene file outside any GL: the
 // culling proof's orientation analysis, the coincident-faces check, and the
 // two together on two threads (analyze_geometry, what render and the viewer
-// run), each in wall and process CPU milliseconds. The first call of each
-// faults its arrays in fresh, as render's single call does; later calls reuse
-// the freed memory. Usage: pv_analysis_time FILE [CALLS]
+// run), the quick closed-surface proof that render uses above 200k faces, each in wall and process CPU
+// milliseconds. The first call of each faults its arrays in fresh, as render's single call does; later calls
+// reuse the freed memory. Usage: pv_analysis_time FILE [CALLS]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <string>
 
+#include "geometry/closed_surface.hpp"
 #include "geometry/orientation.hpp"
 #include "scene/coincident_faces.hpp"
 #include "scene/effects.hpp"
@@ -49,6 +50,12 @@ int main(int argc, char** argv) {
       for (const auto& o : scene.objects) (void)pv::analyze_orientation(o.mesh);
     });
     timed("coincident", [&] { (void)pv::find_coincident_faces(scene); });
+    timed("quick proof", [&] {
+      for (const auto& o : scene.objects) {
+        const pv::ClosedSurfaceProof p = pv::prove_closed_outward(o.mesh);
+        if (!p.proven) std::printf("  not proven: %s\n", p.why_not.c_str());
+      }
+    });
   }
   return 0;
 }

@@ -110,9 +110,11 @@ int run_render(const Args& args) {
   Scene scene = load_input_scene(file, cli.overrides());
   const auto t1 = clock::now();
   // Started before the context, so that it overlaps context creation, normals and upload.
-  auto analysis = scene_face_count(scene) <= kSingleFrameCullProofFaces
-                      ? start_geometry_analysis(scene)
-                      : std::future<std::pair<GeometryFacts, double>>{};
+  // Above the limit only the quick culling proof runs (not with shadows, whose facts it lacks).
+  const bool small = scene_face_count(scene) <= kSingleFrameCullProofFaces;
+  auto analysis = small                   ? start_geometry_analysis(scene)
+                  : !scene.render.shadows ? start_quick_geometry_analysis(scene)
+                                          : std::future<std::pair<GeometryFacts, double>>{};
   OffscreenSession session(backend, width, height);
   session.renderer().set_cull_proof_limit(kSingleFrameCullProofFaces);
   if (scene_face_count(scene) > GpuMesh::kSingleFrameLargeTriangles)  // one frame: fewer, larger chunks

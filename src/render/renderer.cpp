@@ -99,9 +99,9 @@ void Renderer::upload(const Scene& scene, Scene* release_geometry) {
   meshes_.reserve(scene.objects.size());
   stats_.faces = stats_.triangles = 0;
   stats_.upload_in_frame = false;
-  // Not while the analysis reads the scene on its helper thread.
-  consume_at_draw_ =
-      release_geometry && !geometry_job_.valid() && upload_may_consume(scene) ? release_geometry : nullptr;
+  // The draw reads the analysis's result (which waits for its helper thread)
+  // before it consumes the meshes that the analysis reads.
+  consume_at_draw_ = release_geometry && upload_may_consume(scene) ? release_geometry : nullptr;
   if (consume_at_draw_) {
     // Every object goes up indexed: one triangle per face, known now.
     stats_.faces = stats_.triangles = faces;

@@ -57,6 +57,7 @@ static void decide_depth(EffectSet& e, const Scene& s, const GeometryFacts& g, b
 // Coincident faces need their own pass only where the analysis found coplanar overlaps.
 static void decide_coincident(EffectSet& e, const Scene& s, const GeometryFacts& g) {
   if (!e.depth_test) e.coincident_reason = "no depth test";
+  else if (!g.coincident_not_analysed.empty()) e.coincident_reason = g.coincident_not_analysed;
   else if (g.meshes.size() != s.objects.size())
     e.coincident_reason = g.not_analysed.empty() ? "no geometry analysed" : g.not_analysed;
   else if (!g.coincident.any()) e.coincident_reason = "no coplanar overlapping faces";

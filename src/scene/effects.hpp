@@ -27,14 +27,18 @@ struct MeshFacts {
   std::size_t components = 0;
   bool single_convex_polygon = false;  // exactly one planar convex face: its triangles never overlap
   Bounds bounds;
+  // Set by the quick analysis (analyze_geometry_quickly) where its proof fails:
+  // why the mesh is not proven closed and outward (its edge counts are then unknown).
+  std::string unproven;
 };
 
 struct GeometryFacts {
-  std::vector<MeshFacts> meshes;  // one per scene object, in order
-  CoincidentFaces coincident;     // coplanar overlapping faces (docs/contract.md, Visibility)
-  std::size_t triangles = 0;      // drawn triangles over every object
-  std::string not_analysed;       // when meshes is empty on purpose: why
-  SceneShadowFacts shadow;        // the shadow-pass proofs' facts (only when render.shadows is on)
+  std::vector<MeshFacts> meshes;        // one per scene object, in order
+  CoincidentFaces coincident;           // coplanar overlapping faces (docs/contract.md, Visibility)
+  std::size_t triangles = 0;            // drawn triangles over every object
+  std::string not_analysed;             // when meshes is empty on purpose: why
+  std::string coincident_not_analysed;  // when the coincident-faces check was left out: why
+  SceneShadowFacts shadow;              // the shadow-pass proofs' facts (only when render.shadows is on)
 };
 
 // The coincident-faces pass encodes a priority per triangle in 32-bit float depth:
@@ -45,6 +49,12 @@ GeometryFacts analyze_geometry(const Scene& scene);
 // as soon as a scene is loaded, it runs beside context creation, normals and
 // upload. The scene must stay alive and unchanged until the future is read.
 std::future<std::pair<GeometryFacts, double>> start_geometry_analysis(const Scene& scene);
+// What one frame of a large scene needs, cheaply: each mesh's culling facts
+// from the quick closed-surface proof (geometry/closed_surface.hpp) and its
+// bounds; the coincident-faces check and the shadow facts are left out (the
+// scene must not ask for shadows). Same threading and lifetime as above.
+GeometryFacts analyze_geometry_quickly(const Scene& scene);
+std::future<std::pair<GeometryFacts, double>> start_quick_geometry_analysis(const Scene& scene);
 
 struct EffectSet {
   bool ambient = true, diffuse = true, specular = true;

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <future>
 #include <numbers>
+#include <stdexcept>
 
+#include "geometry/closed_surface.hpp"
 #include "geometry/face_normals.hpp"
 #include "geometry/orientation.hpp"
 #include "scene/effects.hpp"
@@ -50,14 +52,47 @@ GeometryFacts analyze_geometry(const Scene& scene) {
   return g;
 }
 
-std::future<std::pair<GeometryFacts, double>> start_geometry_analysis(const Scene& scene) {
-  return std::async(std::launch::async, [&scene] {
+// From this many faces the quick proof takes two threads: below it one thread
+// finishes within the time render's context creation takes on the other core
+// (README "Speed").
+constexpr std::size_t kQuickProofTwoThreadFaces = 2'000'000;
+
+GeometryFacts analyze_geometry_quickly(const Scene& scene) {
+  if (scene.render.shadows) throw std::logic_error("the quick analysis leaves out the shadow facts");
+  GeometryFacts g;
+  g.coincident_not_analysed = "not checked: finding coincident pairs among " +
+                              std::to_string(scene_face_count(scene)) + " faces costs more than one frame";
+  for (const auto& o : scene.objects) {
+    MeshFacts m;
+    const ClosedSurfaceProof p =
+        prove_closed_outward(o.mesh, o.mesh.face_count() >= kQuickProofTwoThreadFaces);
+    m.closed_consistent_outward = p.proven;
+    m.components = p.components;
+    if (!p.proven)
+      m.unproven = "is not proven closed and outward by the quick check of large meshes: it " + p.why_not;
+    m.bounds = mesh_bounds(o.mesh);
+    g.meshes.push_back(std::move(m));
+  }
+  return g;
+}
+
+template <class Analysis>
+static std::future<std::pair<GeometryFacts, double>> start_timed(const Scene& scene, Analysis analysis) {
+  return std::async(std::launch::async, [&scene, analysis] {
     const auto t0 = std::chrono::steady_clock::now();
-    GeometryFacts g = analyze_geometry(scene);
+    GeometryFacts g = analysis(scene);
     return std::make_pair(
         std::move(g),
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   });
+}
+
+std::future<std::pair<GeometryFacts, double>> start_geometry_analysis(const Scene& scene) {
+  return start_timed(scene, analyze_geometry);
+}
+
+std::future<std::pair<GeometryFacts, double>> start_quick_geometry_analysis(const Scene& scene) {
+  return start_timed(scene, analyze_geometry_quickly);
 }
 
 double near_rectangle_reach(const Camera& camera, double aspect) {
@@ -72,6 +107,7 @@ static double distance_to_box(const glm::dvec3& p, const Bounds& b) {
 
 // Why the mesh stops culling, or "" when it allows it.
 static std::string mesh_blocks_culling(const MeshFacts& m) {
+  if (!m.unproven.empty()) return m.unproven;
   if (m.boundary_edges) return "is open (" + std::to_string(m.boundary_edges) + " boundary edges)";
   if (m.inconsistent_edges)
     return "is inconsistently oriented (" + std::to_string(m.inconsistent_edges) + " edges)";
