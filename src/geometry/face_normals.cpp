@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include <glm/geometric.hpp>
@@ -43,6 +45,21 @@ double diff_of_products(double a, double b, double c, double d) {
   return f + e;
 }
 
+// 2^-floor(log2 s) for finite s > 0: built from s's exponent bits where it
+// is a normal double with a normal inverse (no library call), else by ldexp.
+double inverse_power_of_two(double s) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &s, sizeof bits);
+  const auto biased = static_cast<int>((bits >> 52) & 0x7ff);  // 1023 + floor(log2 s) for normal s
+  if (biased > 1 && biased < 2046) {
+    const std::uint64_t inverse = std::uint64_t(2046 - biased) << 52;  // 1023 - floor(log2 s), biased
+    double k;
+    std::memcpy(&k, &inverse, sizeof k);
+    return k;
+  }
+  return std::ldexp(1.0, -std::ilogb(s));
+}
+
 // Newell's sum about the centroid: A = sum_i (p_i - c) x (p_{i+1} - c), with
 // the p_i - c scaled by 2^-k (exact) so the largest coordinate is in [1, 2).
 FaceNormal newell_double(std::span<const glm::dvec3> pts) {
@@ -56,7 +73,7 @@ FaceNormal newell_double(std::span<const glm::dvec3> pts) {
     s = std::max({s, d.x, d.y, d.z});
   }
   if (!(s > 0.0) || !std::isfinite(s)) return FaceNormal{};
-  const double k = std::ldexp(1.0, -std::ilogb(s));  // a power of two: exact scaling
+  const double k = inverse_power_of_two(s);  // a power of two: exact scaling
   glm::dvec3 v(0.0);
   glm::dvec3 prev = (pts[n - 1] - c) * k;
   for (std::size_t i = 0; i < n; ++i) {
@@ -141,12 +158,9 @@ std::size_t open_point_count(std::span<const glm::dvec3> pts) {
   return n;
 }
 
-FaceNormal triangle_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-  FaceNormal f;  // Newell about a: the other two terms vanish
-  if (cross_normal(b - a, c - a, 3.0, f)) {
-    if (f.degenerate) f.non_finite = !finite3(a) || !finite3(b) || !finite3(c);
-    return f;
-  }
+// triangle_normal (inline in the header: Newell about a, where the other two
+// terms vanish, is cross_normal(b - a, c - a, 3)) beyond cross_normal's range.
+FaceNormal detail::triangle_normal_scaled(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 tri[3] = {a, b, c};
   if (!finite3(a) || !finite3(b) || !finite3(c)) return non_finite_face();
   return newell_double(tri);
@@ -231,10 +245,10 @@ bool polygon_is_convex(std::span<const glm::dvec3> all, const glm::dvec3& normal
   if (n < 3) return false;
   int x_sign_changes = 0, last_sign = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const glm::dvec2 &a = q[(i + n - 1) % n], &b = q[i], &c = q[(i + 1) % n];
+    const glm::dvec2 &a = q[i == 0 ? n - 1 : i - 1], &b = q[i], &c = q[i + 1 == n ? 0 : i + 1];
     const double turn = orient2d(a, b, c);  // (b-a) x (c-b): left turn > 0
-    const double scale = glm::length(b - a) * glm::length(c - b);
-    if (turn < -1e-12 * scale) return false;  // a reflex vertex
+    // A reflex vertex; the scale (>= 0) matters only for a right turn.
+    if (turn < 0.0 && turn < -1e-12 * (glm::length(b - a) * glm::length(c - b))) return false;
     const double dx = c.x - b.x;
     const int sgn = (dx > 0.0) - (dx < 0.0);
     if (sgn != 0) {
@@ -244,7 +258,7 @@ bool polygon_is_convex(std::span<const glm::dvec3> all, const glm::dvec3& normal
   }
   // Closing the loop: the first non-zero sign against the last one.
   for (std::size_t i = 0; i < n; ++i) {
-    const double dx = q[(i + 1) % n].x - q[i].x;
+    const double dx = q[i + 1 == n ? 0 : i + 1].x - q[i].x;
     const int sgn = (dx > 0.0) - (dx < 0.0);
     if (sgn != 0) {
       if (sgn != last_sign) ++x_sign_changes;

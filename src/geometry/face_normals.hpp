@@ -1,9 +1,13 @@
 // Flat face normals: one unit vector per polygon, oriented by its winding.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "geometry/polygon_mesh.hpp"
@@ -44,7 +48,30 @@ FaceNormal polygon_normal(std::span<const glm::dvec3> pts, NormalMethod method =
 
 // Newell's normal of a triangle in double: the fast path that polygon_normal
 // and the flat vertex buffer share. About A, Newell's sum reduces to (B-A)x(C-A).
-FaceNormal triangle_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+// Inline (every triangle of a mesh passes here): the cross product while the
+// edges' squares stay far from under- and overflow, else the scaled sum.
+namespace detail {
+FaceNormal triangle_normal_scaled(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+}  // namespace detail
+inline FaceNormal triangle_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 e1 = b - a, e2 = c - a;
+  const glm::dvec3 v = glm::cross(e1, e2);
+  const double vv = glm::dot(v, v);
+  const double m = std::max(glm::dot(e1, e1), glm::dot(e2, e2));                     // size squared
+  if (!(m >= 1e-140 && m <= 1e140)) return detail::triangle_normal_scaled(a, b, c);  // NaN too
+  const double tol = kDegenerateUlps * 3.0 * std::numeric_limits<double>::epsilon() * m;
+  FaceNormal f;
+  if (vv > tol * tol) {
+    f.normal = v * (1.0 / std::sqrt(vv));
+    f.degenerate = false;
+  } else {
+    auto finite = [](const glm::dvec3& p) {
+      return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    };
+    f.non_finite = !finite(a) || !finite(b) || !finite(c);
+  }
+  return f;
+}
 
 // Newell's normal of a quadrilateral ABCD in double: its four-term sum is
 // exactly (C-A)x(D-B), the cross product of the diagonals (expand both). The

@@ -25,8 +25,18 @@ bool all_triangles(const PolygonMesh& mesh) {
 }
 
 Bounds mesh_bounds(const PolygonMesh& mesh) {
+  // Bounds::add for every position, as one loop the compiler can keep in registers.
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& p : mesh.positions) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = p[i] < lo[i] ? p[i] : lo[i];
+      hi[i] = hi[i] < p[i] ? p[i] : hi[i];
+    }
+  }
   Bounds b;
-  for (const auto& p : mesh.positions) b.add(p);
+  b.lo = {lo[0], lo[1], lo[2]};
+  b.hi = {hi[0], hi[1], hi[2]};
   return b;
 }
 

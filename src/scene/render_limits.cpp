@@ -23,12 +23,16 @@ void check_colour(const Scene& s, const glm::dvec3& c, const std::string& key) {
                        "must be <= 1e6 (the colour range phongview draws), got " + num(c[i]));
 }
 
+bool in_range(const glm::dvec3& p) {
+  return std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate &&
+         std::abs(p.z) <= kMaxCoordinate;
+}
+
 void check_point(const Scene& s, const glm::dvec3& p, const std::string& key, const std::string& what) {
-  for (int i = 0; i < 3; ++i)
-    if (!(std::abs(p[i]) <= kMaxCoordinate))
-      throw InputError(s.file, key,
-                       what + " (" + num(p.x) + ", " + num(p.y) + ", " + num(p.z) +
-                           ") is outside the coordinate range +-1e15 that phongview draws");
+  if (!in_range(p))
+    throw InputError(s.file, key,
+                     what + " (" + num(p.x) + ", " + num(p.y) + ", " + num(p.z) +
+                         ") is outside the coordinate range +-1e15 that phongview draws");
 }
 
 }  // namespace
@@ -52,7 +56,7 @@ void check_render_ranges(const Scene& s) {
       throw InputError(s.file, k + ".material.shininess", "must be <= 1e6, got " + num(m.shininess));
     const auto& pos = s.objects[o].mesh.positions;
     for (std::size_t v = 0; v < pos.size(); ++v)  // after the object's transform
-      check_point(s, pos[v], k, "vertex " + std::to_string(v));
+      if (!in_range(pos[v])) check_point(s, pos[v], k, "vertex " + std::to_string(v));  // throws
   }
   if (!s.has_camera) return;
   check_point(s, s.camera.eye, "camera.eye", "the eye");

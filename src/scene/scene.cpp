@@ -44,9 +44,13 @@ Scene default_scene() {
 }
 
 Bounds scene_bounds(const Scene& scene) {
-  Bounds b;
-  for (const auto& o : scene.objects)
-    for (const auto& p : o.mesh.positions) b.add(p);
+  Bounds b;  // the same as adding every position: min and max are exact, ties keep the first
+  for (const auto& o : scene.objects) {
+    const Bounds m = mesh_bounds(o.mesh);
+    if (m.empty()) continue;
+    b.add(m.lo);
+    b.add(m.hi);
+  }
   return b;
 }
 
