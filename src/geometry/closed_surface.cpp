@@ -90,6 +90,7 @@ class VertexForest {
     for (std::size_t v = 0; v < parent_.size(); ++v) parent_[v] = parent_[parent_[v]];
   }
   std::uint32_t root(std::uint32_t v) const { return parent_[v]; }  // after flatten()
+  std::uint32_t parent(std::uint32_t v) const { return parent_[v]; }
 
  private:
   std::vector<std::uint32_t> parent_;
@@ -156,12 +157,19 @@ struct FanPass {
         const Corner* c = fan.data() + start[v];
         const auto self = static_cast<std::uint32_t>(v0 + v);
         if (!one_cycle(c, d, by_next)) return self;
-        // Each edge is a next at both of its ends (the cycle holds every neighbour): joined once, from above.
-        for (std::size_t j = 0; j < d; ++j)
-          if (c[j].next < self) {
-            if (c[j].next >= cross_below) forest.join(self, c[j].next);
-            else cross.emplace_back(self, c[j].next);
+        // Each edge is a next at both of its ends (the cycle holds every neighbour): joined once, from
+        // above. Most neighbours already hang off the root the first join gave self: one read.
+        std::uint32_t root = kNone;
+        for (std::size_t j = 0; j < d; ++j) {
+          const std::uint32_t w = c[j].next;
+          if (w >= self) continue;
+          if (w < cross_below) {
+            cross.emplace_back(self, w);
+          } else if (forest.parent(w) != root) {
+            forest.join(self, w);
+            root = forest.find(self);
           }
+        }
       }
     }
     return kNone;

@@ -68,9 +68,9 @@ FaceNormal newell_double(std::span<const glm::dvec3> pts) {
   glm::dvec3 c(0.0);
   for (const auto& p : pts) c += p * inv_n;  // scaled before summing: no overflow
   double s = 0.0;
-  for (const auto& p : pts) {
-    const glm::dvec3 d = glm::abs(p - c);
-    s = std::max({s, d.x, d.y, d.z});
+  for (const auto& p : pts) {  // branch-free: the values are finite or infinite, never NaN
+    const glm::dvec3 d = p - c;
+    s = std::max(s, std::max(std::fabs(d.x), std::max(std::fabs(d.y), std::fabs(d.z))));
   }
   if (!(s > 0.0) || !std::isfinite(s)) return FaceNormal{};
   const double k = inverse_power_of_two(s);  // a power of two: exact scaling

@@ -85,9 +85,12 @@ struct FaceWriter {
     put(f, t, fn, q, cut);
     return true;
   }
+  bool fan_if_simple_and_convex(std::size_t f, std::size_t t, const FaceNormal& fn,
+                                std::span<const glm::dvec3> pts);
   bool polygon(std::size_t f, std::size_t t, std::span<const glm::dvec3> pts) {
     const FaceNormal fn = polygon_normal(pts);  // face_normals' choice above four corners
     if (fn.non_finite) return false;
+    if (fan_if_simple_and_convex(f, t, fn, pts)) return true;
     thread_local std::vector<std::uint32_t> cut;
     cut.clear();
     if (triangulate_polygon(pts, fn.normal, cut) != pts.size() - 2) return false;
@@ -95,6 +98,31 @@ struct FaceWriter {
     return true;
   }
 };
+
+// A polygon of five or more corners, none equal to the next (nor the last to
+// the first), that polygon_is_convex accepts: triangulate_polygon fans it as
+// (0, i, i + 1), written here straight, each corner's float position made once.
+bool FaceWriter::fan_if_simple_and_convex(std::size_t f, std::size_t t, const FaceNormal& fn,
+                                          std::span<const glm::dvec3> pts) {
+  const std::size_t n = pts.size();
+  constexpr std::size_t kMaxDirect = 64;
+  if (n < 5 || n > kMaxDirect || pts[n - 1] == pts[0]) return false;
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    if (pts[i] == pts[i + 1]) return false;
+  if (!polygon_is_convex(pts, fn.normal)) return false;
+  glm::vec3 rel[kMaxDirect];
+  for (std::size_t i = 0; i < n; ++i) rel[i] = glm::vec3(pts[i] - origin);
+  const glm::vec3 nf(fn.normal);
+  out.face_normals[f] = fn;
+  FlatVertex* v = out.vertices.data() + 3 * t;
+  for (std::size_t i = 1; i + 1 < n; ++i, v += 3) {
+    out.triangle_face[t + i - 1] = static_cast<std::uint32_t>(f);
+    v[0] = {rel[0], nf};
+    v[1] = {rel[i], nf};
+    v[2] = {rel[i + 1], nf};
+  }
+  return true;
+}
 
 // Faces [begin, end) of a mesh whose every face has at least 3 corners:
 // face f's triangles start at face_offsets[f] - 2f (each face before it gave

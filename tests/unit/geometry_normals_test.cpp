@@ -2,6 +2,7 @@
 // non-finite input, and scale extremes.
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -10,6 +11,7 @@
 
 #include "geometry/face_normals.hpp"
 #include "geometry/flat_vertex_buffer.hpp"
+#include "geometry/triangulate.hpp"
 
 namespace pv {
 namespace {
@@ -321,6 +323,56 @@ TEST(GeometryNormals, PolygonsOfAnySizeInOneMesh) {
       EXPECT_EQ(b.vertices[3 * k].position, glm::vec3(hexagon[0]));
       EXPECT_EQ(b.vertices[3 * k + 1].position, glm::vec3(hexagon[k + 1]));
       EXPECT_EQ(b.vertices[3 * k + 2].position, glm::vec3(hexagon[k + 2]));
+    }
+  }
+}
+TEST(GeometryNormals, PolygonFastPathIsTheTriangulation) {
+  // Random 5- to 12-gons on a tilted plane: convex ones (points on an ellipse
+  // in angle order), concave ones (radii varying), and some with a repeated
+  // or closing corner (with them the mesh takes the general path, without
+  // them the in-place one). Each face's triangles must be those
+  // triangulate_polygon gives with polygon_normal's normal, in face order, at
+  // float positions relative to the origin.
+  for (const bool repeats : {false, true}) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    PolygonMesh m;
+    const glm::dvec3 ex = glm::normalize(glm::dvec3(1, 0.3, 0.2)),
+                     ey = glm::normalize(glm::cross(glm::dvec3(0.1, 0.2, 1), ex));
+    for (int f = 0; f < 400; ++f) {
+      const int n = 5 + f % 8;
+      P pts;
+      for (int k = 0; k < n; ++k) {
+        const double a = 2 * M_PI * (k + 0.4 * u(rng)) / n;
+        const double r = f % 3 == 1 ? 0.3 + 0.7 * u(rng) : 1.0;
+        pts.push_back(glm::dvec3(f, 2 * f, 0) + r * (std::cos(a) * ex + 0.6 * std::sin(a) * ey));
+      }
+      if (repeats && f % 11 == 5) pts[3] = pts[2];
+      if (repeats && f % 13 == 7) pts.back() = pts.front();
+      m.add_polygon(pts);
+    }
+    const glm::dvec3 origin(100, 200, 0);
+    FlatVertexBuffer b;
+    build_flat_vertex_buffer(m, origin, b);
+    std::vector<std::uint32_t> faces;
+    std::vector<glm::vec3> corners, normals;
+    P pts;
+    for (std::size_t f = 0; f < m.face_count(); ++f) {
+      m.face_points(f, pts);
+      const FaceNormal fn = polygon_normal(pts);
+      std::vector<std::uint32_t> cut;
+      triangulate_polygon(pts, fn.normal, cut);
+      for (std::size_t k = 0; k < cut.size(); ++k) {
+        if (k % 3 == 0) faces.push_back(static_cast<std::uint32_t>(f));
+        corners.push_back(glm::vec3(pts[cut[k]] - origin));
+        normals.push_back(glm::vec3(fn.normal));
+      }
+    }
+    ASSERT_EQ(b.triangle_face, faces);
+    ASSERT_EQ(b.vertices.size(), corners.size());
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      EXPECT_EQ(b.vertices[i].position, corners[i]) << "corner " << i;
+      EXPECT_EQ(b.vertices[i].normal, normals[i]) << "corner " << i;
     }
   }
 }
