@@ -6,6 +6,7 @@
 #include "geometry/closed_surface.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
@@ -31,6 +32,10 @@ struct Corner {
 // sorted by next (only for large fans; small ones are scanned).
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr std::size_t kScanFan = 16;
+// A component's volume counts as positive only above this fraction of the sum
+// of its terms' magnitudes: far above the sum's rounding, so that no other
+// order or origin of the sum could give it the other sign.
+constexpr double kFlatVolume = 1e-9;
 
 std::uint32_t successor(const Corner* c, std::size_t d, std::uint32_t i,
                         const std::vector<std::uint32_t>& by_next) {
@@ -176,21 +181,27 @@ struct FanPass {
   }
 };
 
-// Six times a component's signed volume, about its root vertex.
-using Volumes = std::unordered_map<std::uint32_t, double>;
+// Six times a component's signed volume, about its root vertex, and the sum
+// of its terms' magnitudes (what bounds the sum's rounding).
+struct Volume {
+  double v6 = 0.0, magnitude = 0.0;
+};
+using Volumes = std::unordered_map<std::uint32_t, Volume>;
 
 void add_volumes(const PolygonMesh& mesh, const VertexForest& forest, std::size_t fb, std::size_t fe,
                  Volumes& out) {
   const std::uint32_t* idx = mesh.face_indices.data();
   const glm::dvec3* p = mesh.positions.data();
   std::uint32_t last_root = kNone;
-  double* current = nullptr;
+  Volume* current = nullptr;
   glm::dvec3 o(0.0);
   for (std::size_t f = fb; f < fe; ++f) {
     const std::uint32_t* t = idx + 3 * f;
     const std::uint32_t root = forest.root(t[0]);
     if (root != last_root) current = &out[root], last_root = root, o = p[root];  // nodes stay put
-    *current += glm::dot(p[t[0]] - o, glm::cross(p[t[1]] - o, p[t[2]] - o));
+    const double term = glm::dot(p[t[0]] - o, glm::cross(p[t[1]] - o, p[t[2]] - o));
+    current->v6 += term;
+    current->magnitude += std::abs(term);
   }
 }
 
@@ -269,10 +280,14 @@ ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_thread
   in_two_parts(two_threads, nf, [&](int part) {
     add_volumes(mesh, forest, part ? nf / 2 : 0, part ? nf : nf / 2, volumes[part]);
   });
-  for (const auto& [root, v6] : volumes[1]) volumes[0][root] += v6;
+  for (const auto& [root, v] : volumes[1]) {
+    Volume& w = volumes[0][root];
+    w.v6 += v.v6;
+    w.magnitude += v.magnitude;
+  }
   std::uint32_t inward = kNone;
-  for (const auto& [root, v6] : volumes[0])
-    if (!(v6 > 0.0)) inward = std::min(inward, root);
+  for (const auto& [root, v] : volumes[0])
+    if (!(v.v6 > kFlatVolume * v.magnitude)) inward = std::min(inward, root);
   if (inward != kNone)
     return not_proven("has a component (the one of vertex " + std::to_string(inward) +
                       ") enclosing no positive volume: oriented inward, flat or not finite");

@@ -25,11 +25,12 @@ inline constexpr int kClosedSurfaceRangeShift = 16;
 // traverse it oppositely, and every vertex is a manifold one), and every
 // connected component encloses a positive signed volume (six times it: the
 // sum of det(a - o, b - o, c - o) over its triangles, o its lowest vertex,
-// summed over each half of the faces and then added). Sound, not complete: it works on the mesh's indices, so
-// a surface closed only once equal positions are welded is not proven, nor one whose faces are so scattered
-// through the file that the pass would read them more than kMaxFaceRereads times over. Memory: 4 bytes a
-// vertex and one vertex range's corners (8 bytes each) per thread; time: linear. two_threads: each pass in
-// two parts on two threads (the result is the same).
+// summed over each half of the faces and then added; positive means above
+// 1e-9 of the sum of the terms' magnitudes, far above its rounding). Sound, not complete: it works on the
+// mesh's indices, so a surface closed only once equal positions are welded is not proven, nor one whose faces
+// are so scattered through the file that the pass would read them more than kMaxFaceRereads times over.
+// Memory: 4 bytes a vertex and one vertex range's corners (8 bytes each) per thread; time: linear.
+// two_threads: each pass in two parts on two threads (the result is the same).
 ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_threads = true,
                                         int range_shift = kClosedSurfaceRangeShift);
 

@@ -1,6 +1,7 @@
 // libFuzzer target: the render pipeline on small inputs, without GL: a scene
 // (JSON), a mesh file it may name as "m.obj", and a --set; then the drawing
-// range check, the flat vertex buffer the GPU would get, the effect analysis,
+// range check, the flat vertex buffer the GPU would get, the quick culling
+// proof against the full orientation analysis, the effect analysis,
 // an 8x6 reference render and a probe. Input: scene \x01 mesh bytes \x02 --set.
 // Any exception other than InputError, a NaN or Inf in a pixel, any crash,
 // leak or hang is a finding.
@@ -13,7 +14,10 @@
 #include <cstdio>
 #include <string>
 
+#include "geometry/closed_surface.hpp"
 #include "geometry/flat_vertex_buffer.hpp"
+#include "geometry/orientation.hpp"
+#include "geometry/position_weld.hpp"
 #include "reference/probe.hpp"
 #include "reference/reference_renderer.hpp"
 #include "scene/effects.hpp"
@@ -59,6 +63,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& o : s.objects) {
       pv::FlatVertexBuffer buf;
       pv::build_flat_vertex_buffer(o.mesh, glm::dvec3(0.0), buf);
+    }
+    for (const auto& o : s.objects) {
+      // The quick culling proof never proves what the full analysis rejects,
+      // where every position is distinct (the full one welds equal positions).
+      const pv::ClosedSurfaceProof quick = pv::prove_closed_outward(o.mesh, false, 2);
+      const std::vector<std::uint32_t> canon = pv::canonical_vertices(o.mesh.positions);
+      bool distinct = true;
+      for (std::uint32_t v = 0; v < canon.size(); ++v) distinct = distinct && canon[v] == v;
+      if (quick.proven && distinct && !pv::analyze_orientation(o.mesh).closed_consistent_outward)
+        __builtin_trap();
     }
     pv::analyze_effects(s);
     pv::ReferenceOptions opt;
