@@ -10,7 +10,6 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
-#include <thread>
 #include <utility>
 #include <unordered_map>
 #include <vector>
@@ -94,8 +93,7 @@ class VertexForest {
   void flatten() {
     for (std::size_t v = 0; v < parent_.size(); ++v) parent_[v] = parent_[parent_[v]];
   }
-  std::uint32_t root(std::uint32_t v) const { return parent_[v]; }  // after flatten()
-  std::uint32_t parent(std::uint32_t v) const { return parent_[v]; }
+  std::uint32_t parent(std::uint32_t v) const { return parent_[v]; }  // the root, after flatten()
 
  private:
   std::vector<std::uint32_t> parent_;
@@ -197,25 +195,12 @@ void add_volumes(const PolygonMesh& mesh, const VertexForest& forest, std::size_
   glm::dvec3 o(0.0);
   for (std::size_t f = fb; f < fe; ++f) {
     const std::uint32_t* t = idx + 3 * f;
-    const std::uint32_t root = forest.root(t[0]);
+    const std::uint32_t root = forest.parent(t[0]);
     if (root != last_root) current = &out[root], last_root = root, o = p[root];  // nodes stay put
     const double term = glm::dot(p[t[0]] - o, glm::cross(p[t[1]] - o, p[t[2]] - o));
     current->v6 += term;
     current->magnitude += std::abs(term);
   }
-}
-
-// Runs part(0) and part(1) on two threads when asked and there is work
-// enough and two cores, else in turn.
-template <class Part>
-void in_two_parts(bool threads, std::size_t work, const Part& part) {
-  if (!threads || work < kTwoHalvesMinItems || std::thread::hardware_concurrency() < 2) {
-    part(0), part(1);
-    return;
-  }
-  std::thread helper([&] { part(1); });
-  part(0);
-  helper.join();
 }
 
 ClosedSurfaceProof not_proven(std::string why) {
@@ -237,10 +222,13 @@ ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_thread
   const auto mid_face = static_cast<std::uint32_t>(nf / 2);
   Ranges ranges(nr), upper(nr);
   std::uint32_t bad[2] = {kNone, kNone};
-  in_two_parts(two_threads, nf, [&](int part) {
-    bad[part] = part ? scan_faces(idx, nv, shift, mid_face, static_cast<std::uint32_t>(nf), upper)
-                     : scan_faces(idx, nv, shift, 0, mid_face, ranges);
-  });
+  in_two_parts(
+      nf,
+      [&](int part) {
+        bad[part] = part ? scan_faces(idx, nv, shift, mid_face, static_cast<std::uint32_t>(nf), upper)
+                         : scan_faces(idx, nv, shift, 0, mid_face, ranges);
+      },
+      two_threads);
   const std::uint32_t bad_face = std::min(bad[0], bad[1]);
   if (bad_face != kNone)
     return not_proven("has a triangle that repeats a vertex or names a missing one (face " +
@@ -264,9 +252,12 @@ ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_thread
   const auto mid_vertex = static_cast<std::uint32_t>(std::min(nv, mid_range << shift));
   const FanPass pass{idx, nv, shift, ranges, forest};
   std::vector<std::pair<std::uint32_t, std::uint32_t>> cross, none;
-  in_two_parts(two_threads, 3 * nf, [&](int part) {
-    bad[part] = part ? pass.run(mid_range, nr, mid_vertex, cross) : pass.run(0, mid_range, 0, none);
-  });
+  in_two_parts(
+      3 * nf,
+      [&](int part) {
+        bad[part] = part ? pass.run(mid_range, nr, mid_vertex, cross) : pass.run(0, mid_range, 0, none);
+      },
+      two_threads);
   const std::uint32_t bad_vertex = std::min(bad[0], bad[1]);
   if (bad_vertex != kNone)
     return not_proven("is open, inconsistently oriented or not manifold at vertex " +
@@ -277,9 +268,9 @@ ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_thread
 
   // Pass 3, faces in two halves: each component's volume.
   Volumes volumes[2];
-  in_two_parts(two_threads, nf, [&](int part) {
-    add_volumes(mesh, forest, part ? nf / 2 : 0, part ? nf : nf / 2, volumes[part]);
-  });
+  in_two_parts(
+      nf, [&](int part) { add_volumes(mesh, forest, part ? nf / 2 : 0, part ? nf : nf / 2, volumes[part]); },
+      two_threads);
   for (const auto& [root, v] : volumes[1]) {
     Volume& w = volumes[0][root];
     w.v6 += v.v6;

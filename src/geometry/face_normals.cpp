@@ -19,7 +19,8 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr float kEpsF = std::numeric_limits<float>::epsilon();
 
-bool finite3(const glm::dvec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+using detail::cross_normal;
+using detail::finite3;
 
 FaceNormal non_finite_face() {
   FaceNormal f;
@@ -117,23 +118,6 @@ FaceNormal newell_float(std::span<const glm::dvec3> pts) {
   return finish(glm::dvec3(v), static_cast<double>(glm::length(v)), static_cast<double>(tol));
 }
 
-// The fast path of the triangle and the quad: the vector area v of edges or
-// diagonals e1, e2 while their squares stay far from under/overflow (NaN fails
-// the range test). False when the caller must take the scaled Newell sum.
-bool cross_normal(const glm::dvec3& e1, const glm::dvec3& e2, double n, FaceNormal& f) {
-  const glm::dvec3 v = glm::cross(e1, e2);
-  const double vv = glm::dot(v, v);
-  const double m = std::max(glm::dot(e1, e1), glm::dot(e2, e2));  // size squared
-  if (!(m >= 1e-140 && m <= 1e140)) return false;
-  const double tol = kDegenerateUlps * n * kEps * m;
-  f = FaceNormal{};
-  if (vv > tol * tol) {
-    f.normal = v * (1.0 / std::sqrt(vv));
-    f.degenerate = false;
-  }
-  return true;
-}
-
 }  // namespace
 
 const char* normal_method_name(NormalMethod m) {
@@ -158,8 +142,7 @@ std::size_t open_point_count(std::span<const glm::dvec3> pts) {
   return n;
 }
 
-// triangle_normal (inline in the header: Newell about a, where the other two
-// terms vanish, is cross_normal(b - a, c - a, 3)) beyond cross_normal's range.
+// triangle_normal (inline in the header) beyond cross_normal's range.
 FaceNormal detail::triangle_normal_scaled(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 tri[3] = {a, b, c};
   if (!finite3(a) || !finite3(b) || !finite3(c)) return non_finite_face();

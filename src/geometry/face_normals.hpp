@@ -51,25 +51,32 @@ FaceNormal polygon_normal(std::span<const glm::dvec3> pts, NormalMethod method =
 // Inline (every triangle of a mesh passes here): the cross product while the
 // edges' squares stay far from under- and overflow, else the scaled sum.
 namespace detail {
-FaceNormal triangle_normal_scaled(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
-}  // namespace detail
-inline FaceNormal triangle_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-  const glm::dvec3 e1 = b - a, e2 = c - a;
+inline bool finite3(const glm::dvec3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+// The fast path of the triangle and the quad: the vector area v of edges or
+// diagonals e1, e2 of a face of n corners while their squares stay far from
+// under/overflow (NaN fails the range test). False when the caller must take
+// the scaled Newell sum.
+inline bool cross_normal(const glm::dvec3& e1, const glm::dvec3& e2, double n, FaceNormal& f) {
   const glm::dvec3 v = glm::cross(e1, e2);
   const double vv = glm::dot(v, v);
-  const double m = std::max(glm::dot(e1, e1), glm::dot(e2, e2));                     // size squared
-  if (!(m >= 1e-140 && m <= 1e140)) return detail::triangle_normal_scaled(a, b, c);  // NaN too
-  const double tol = kDegenerateUlps * 3.0 * std::numeric_limits<double>::epsilon() * m;
-  FaceNormal f;
+  const double m = std::max(glm::dot(e1, e1), glm::dot(e2, e2));  // size squared
+  if (!(m >= 1e-140 && m <= 1e140)) return false;
+  const double tol = kDegenerateUlps * n * std::numeric_limits<double>::epsilon() * m;
+  f = FaceNormal{};
   if (vv > tol * tol) {
     f.normal = v * (1.0 / std::sqrt(vv));
     f.degenerate = false;
-  } else {
-    auto finite = [](const glm::dvec3& p) {
-      return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-    };
-    f.non_finite = !finite(a) || !finite(b) || !finite(c);
   }
+  return true;
+}
+FaceNormal triangle_normal_scaled(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+}  // namespace detail
+inline FaceNormal triangle_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  FaceNormal f;  // Newell about a: the other two terms vanish
+  if (!detail::cross_normal(b - a, c - a, 3.0, f)) return detail::triangle_normal_scaled(a, b, c);
+  if (f.degenerate) f.non_finite = !detail::finite3(a) || !detail::finite3(b) || !detail::finite3(c);
   return f;
 }
 

@@ -8,12 +8,6 @@
 
 namespace pv {
 
-void Bounds::add(const glm::dvec3& p) {
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
-  lo = glm::min(lo, p);
-  hi = glm::max(hi, p);
-}
-
 double Bounds::radius() const { return empty() ? 0.0 : 0.5 * glm::length(hi - lo); }
 
 bool all_triangles(const PolygonMesh& mesh) {
@@ -25,18 +19,8 @@ bool all_triangles(const PolygonMesh& mesh) {
 }
 
 Bounds mesh_bounds(const PolygonMesh& mesh) {
-  // Bounds::add for every position, as one loop the compiler can keep in registers.
-  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for (const auto& p : mesh.positions) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    for (int i = 0; i < 3; ++i) {
-      lo[i] = p[i] < lo[i] ? p[i] : lo[i];
-      hi[i] = hi[i] < p[i] ? p[i] : hi[i];
-    }
-  }
   Bounds b;
-  b.lo = {lo[0], lo[1], lo[2]};
-  b.hi = {hi[0], hi[1], hi[2]};
+  for (const auto& p : mesh.positions) b.add(p);
   return b;
 }
 

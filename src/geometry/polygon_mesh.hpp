@@ -1,9 +1,11 @@
 // A polygon mesh in double precision: positions plus variable-size faces (CSR).
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/vec3.hpp>
 
 namespace pv {
@@ -41,7 +43,12 @@ struct PolygonMesh {
 struct Bounds {
   glm::dvec3 lo{1e300}, hi{-1e300};
   bool empty() const { return lo.x > hi.x; }
-  void add(const glm::dvec3& p);
+  // Inline: every position of a mesh passes here (the bounds of 10M-triangle meshes).
+  void add(const glm::dvec3& p) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
   glm::dvec3 centre() const { return empty() ? glm::dvec3(0.0) : (lo + hi) * 0.5; }
   double radius() const;  // half the diagonal; 0 when empty
 };
