@@ -3,6 +3,21 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(PV_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# The tests are most of the build. Two things halve it: their own code (not the
+# code under test, which keeps its flags) is optimised at -O1, and the headers
+# nearly every test includes are compiled once per test binary. Measured on
+# three of the largest tests: 7.8-9.6 s each before, 4.9-5.1 s after.
+set(PV_TEST_OPT $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+set(PV_TEST_PCH <gtest/gtest.h> <nlohmann/json.hpp> <glm/glm.hpp> <glm/gtc/matrix_transform.hpp>
+  <algorithm> <array> <cmath> <cstdint> <cstdio> <cstdlib> <cstring> <filesystem> <fstream>
+  <random> <sstream> <string> <vector>)
+# Through a precompiled header GCC 12 reports std::string's inlined copies as
+# out of bounds (the false positives of GCC bug 105329, no longer recognised as
+# inside a system header); the two warnings are off for the test binaries only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(PV_TEST_PCH_FLAGS -Wno-array-bounds -Wno-stringop-overflow)
+endif()
 set(PV_ASSETS ${PROJECT_SOURCE_DIR}/assets)
 
 # Unit tests link only the GL-free core: the layering is checked by the linker.
@@ -10,6 +25,8 @@ file(GLOB PV_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(pv_unit_tests ${PV_UNIT_TESTS})
 target_link_libraries(pv_unit_tests PRIVATE phongview_core GTest::gtest_main pv_warnings)
 target_compile_definitions(pv_unit_tests PRIVATE PV_TEST_DATA="${PV_TEST_DATA}" PV_ASSETS="${PV_ASSETS}")
+target_precompile_headers(pv_unit_tests PRIVATE ${PV_TEST_PCH})
+target_compile_options(pv_unit_tests PRIVATE ${PV_TEST_OPT} ${PV_TEST_PCH_FLAGS})
 gtest_discover_tests(pv_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # A GoogleTest binary of every .cpp in DIR that needs a GL context; LABEL
@@ -23,6 +40,8 @@ function(pv_gl_test_binary target dir label)
   target_link_libraries(${target} PRIVATE phongview_app GTest::gtest_main pv_warnings)
   target_compile_definitions(${target} PRIVATE PV_TEST_DATA="${PV_TEST_DATA}" PV_ASSETS="${PV_ASSETS}"
     PV_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/${label}_out")
+  target_precompile_headers(${target} PRIVATE ${PV_TEST_PCH})
+  target_compile_options(${target} PRIVATE ${PV_TEST_OPT} ${PV_TEST_PCH_FLAGS})
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endfunction()
 
