@@ -1,7 +1,11 @@
 // STL reader: binary when the size is exactly 84 + 50 * (the header's
 // triangle count), ASCII when the text parses as solid/facet/endsolid; the
 // word "solid" alone decides nothing (binary headers often start with it).
+#include <algorithm>
 #include <cstring>
+#include <span>
+
+#include "geometry/corner_weld.hpp"
 
 #include "scene/mesh_import_detail.hpp"
 #include "scene/mesh_parallel.hpp"
@@ -15,71 +19,38 @@ std::uint32_t le32(const char* p) {
          std::uint32_t(u[3]) << 24;
 }
 
-float lef32(const char* p) {
-  const std::uint32_t u = le32(p);
-  float f;
-  std::memcpy(&f, &u, 4);
-  return f;
-}
-
-// Corners are welded while they are read (a flat hash of bit patterns), so
-// the 3 corners of every triangle are never stored apart. Triangles [t0, t1)
-// go to welder; their indices are the welder's.
-void weld_triangles(std::string_view bytes, std::size_t t0, std::size_t t1, PositionWelder& welder,
-                    PolygonMesh& m, const std::string& name, ConsumedInput* consumed) {
-  auto corner = [&](std::size_t t, int k) -> glm::dvec3 {
-    const char* v = bytes.data() + 84 + 50 * t + 12 + 12 * k;  // past the stored normal
-    return {lef32(v), lef32(v + 4), lef32(v + 8)};
-  };
-  constexpr std::size_t kAhead = 8;  // triangles whose slots are fetched ahead of their welding
-  for (std::size_t t = t0; t < t1; ++t) {
-    const char* rec = bytes.data() + 84 + 50 * t + 12;
-    if (consumed && (t & 0xffff) == 0) consumed->release_before(rec);
-    if (t + kAhead < t1)
-      for (int k = 0; k < 3; ++k) welder.prefetch(corner(t + kAhead, k));
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t i = welder.add(corner(t, k));
-      if (i == kMaxSceneVertices) check_counts(name, 0, std::uint64_t(i) + 1, 0);  // at most 1 past it
-      m.face_indices[3 * t + std::size_t(k)] = i;
-    }
-    m.face_offsets[t + 1] = static_cast<std::uint32_t>(3 * t + 3);
-  }
-}
-
-// Large files are welded in two halves on two threads, each with its own
-// table; the upper half's positions are then welded into the lower half's
-// table in their order, which gives the serial weld's positions and indices
-// exactly (each position is numbered where it first appears in the file).
+// Corners are welded while they are read (geometry/corner_weld.hpp), so the
+// 3 corners of every triangle are never stored apart. Large files are read in
+// two halves on two threads; either way each position is numbered where it
+// first appears in the file, as a serial weld would.
 PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::string& name,
                          ConsumedInput* consumed) {
   check_counts(name, 0, 0, n, 3ull * n);
   PolygonMesh m;
-  m.positions.reserve(std::size_t(n) / 2 + 16);  // a closed triangle mesh has about n/2 vertices
   m.face_indices.resize(3 * std::size_t(n));
   m.face_offsets.resize(std::size_t(n) + 1);
-  PositionWelder lower(m.positions, std::size_t(n) / 2 + 16);
-  if (!use_two_threads(n)) {
-    weld_triangles(bytes, 0, n, lower, m, name, consumed);
-    return m;
-  }
-  const std::size_t mid = n / 2;
-  std::vector<glm::dvec3> upper_positions;
-  upper_positions.reserve((n - mid) / 2 + 16);
-  PositionWelder upper(upper_positions, (n - mid) / 2 + 16);
-  ConsumedInput upper_consumed = consumed ? consumed->from(bytes.data() + 84 + 50 * mid) : ConsumedInput{};
-  run_two_parts([&](int part) {
-    if (part == 0) weld_triangles(bytes, 0, mid, lower, m, name, consumed);
-    else weld_triangles(bytes, mid, n, upper, m, name, consumed ? &upper_consumed : nullptr);
-  });
-  std::vector<std::uint32_t> remap(upper_positions.size());
-  constexpr std::size_t kAhead = 16;
-  for (std::size_t j = 0; j < remap.size(); ++j) {
-    if (j + kAhead < remap.size()) lower.prefetch(upper_positions[j + kAhead]);
-    remap[j] = lower.add(upper_positions[j]);
-    if (m.positions.size() > kMaxSceneVertices) check_counts(name, 0, m.positions.size(), 0);
-  }
-  std::vector<glm::dvec3>().swap(upper_positions);
-  for (std::size_t c = 3 * mid; c < m.face_indices.size(); ++c) m.face_indices[c] = remap[m.face_indices[c]];
+  for (std::size_t t = 0; t <= n; ++t) m.face_offsets[t] = static_cast<std::uint32_t>(3 * t);
+  const bool two = use_two_threads(n);
+  const std::size_t mid = two ? n / 2 : n;
+  CornerWelder welder(3 * mid, 3 * (n - mid));
+  const auto* records =
+      reinterpret_cast<const unsigned char*>(bytes.data()) + 84 + 12;  // past the stored normal
+  ConsumedInput upper_consumed =
+      consumed && two ? consumed->from(bytes.data() + 84 + 50 * mid) : ConsumedInput{};
+  auto weld_part = [&](int part) {
+    ConsumedInput* input = part == 0 ? consumed : consumed ? &upper_consumed : nullptr;
+    const std::size_t t1 = part == 0 ? mid : n;
+    constexpr std::size_t kChunk = 65536;  // triangles between releases of the input read
+    for (std::size_t t = part == 0 ? 0 : mid; t < t1; t += kChunk) {
+      if (input) input->release_before(reinterpret_cast<const char*>(records + 50 * t));
+      welder.add_triangles(part, records + 50 * t, std::min(kChunk, t1 - t), 50, &m.face_indices[3 * t]);
+    }
+  };
+  if (two) run_two_parts(weld_part);
+  else weld_part(0);
+  const std::span<std::uint32_t> ids(m.face_indices);
+  if (!welder.finish(m.positions, ids.first(3 * mid), ids.subspan(3 * mid), two, kMaxSceneVertices))
+    check_counts(name, 0, kMaxSceneVertices + 1, 0);  // more distinct positions than the limit
   return m;
 }
 

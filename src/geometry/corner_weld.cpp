@@ -1,0 +1,165 @@
+// Corner welding: a recent-corner cache in front, a radix sort of what it misses.
+#include "geometry/corner_weld.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+
+#include "geometry/radix_sort.hpp"
+#include "geometry/two_halves.hpp"
+
+namespace pv {
+namespace {
+
+std::uint32_t le32(const unsigned char* p) {
+  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
+         std::uint32_t(p[3]) << 24;
+}
+
+// -0 (sign bit alone) is +0; every other pattern is itself.
+std::uint32_t plus_zero(std::uint32_t b) { return b == 0x80000000u ? 0u : b; }
+
+float to_float(std::uint32_t bits) {
+  float f;
+  static_assert(sizeof f == sizeof bits);
+  __builtin_memcpy(&f, &bits, sizeof f);
+  return f;
+}
+
+constexpr std::size_t kMaxRecent = 1u << 16;  // 1 MiB of cache a part
+
+}  // namespace
+
+// A multiply-xorshift mix of all 96 bits.
+std::uint64_t CornerWelder::hash_bits(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  std::uint64_t h = (std::uint64_t(y) << 32 | x) * 0x9e3779b97f4a7c15ull;
+  h = ((h ^ (h >> 32)) ^ z) * 0xbf58476d1ce4e5b9ull;
+  h = (h ^ (h >> 29)) * 0x94d049bb133111ebull;
+  return h ^ (h >> 32);
+}
+
+CornerWelder::CornerWelder(std::size_t corners_hint0, std::size_t corners_hint1) {
+  const std::size_t hints[2] = {corners_hint0, corners_hint1};
+  for (int p = 0; p < 2; ++p) {
+    Part& part = parts_[p];
+    std::size_t size = 64;
+    int bits = 6;
+    while (size < kMaxRecent && size < hints[p]) size *= 2, ++bits;
+    part.recent.resize(size);
+    part.recent_shift = 64 - bits;
+    // A closed triangle mesh has about a sixth as many positions as corners;
+    // the cache keeps a few more than that.
+    part.keys.reserve(hints[p] / 5 + 16);
+    part.entries.reserve(hints[p] / 5 + 16);
+  }
+}
+
+void CornerWelder::add_triangles(int p, const unsigned char* records, std::size_t count, std::size_t stride,
+                                 std::uint32_t* ids) {
+  Part& part = parts_[p];
+  Recent* const recent = part.recent.data();
+  const int shift = part.recent_shift;
+  for (std::size_t t = 0; t < count; ++t) {
+    const unsigned char* c = records + t * stride;
+    for (int k = 0; k < 3; ++k, c += 12) {
+      const Key key{plus_zero(le32(c)), plus_zero(le32(c + 4)), plus_zero(le32(c + 8))};
+      const std::uint64_t h = hash_bits(key.x, key.y, key.z);
+      Recent& r = recent[h >> shift];
+      if (r.id != ~0u && r.key.x == key.x && r.key.y == key.y && r.key.z == key.z) {
+        *ids++ = r.id;
+        continue;
+      }
+      const auto id = static_cast<std::uint32_t>(part.keys.size());
+      part.keys.push_back(key);
+      part.entries.push_back({static_cast<std::uint32_t>(h), id});
+      r = {key, id};
+      *ids++ = id;
+    }
+  }
+}
+
+bool CornerWelder::finish(std::vector<glm::dvec3>& positions, std::span<std::uint32_t> ids0,
+                          std::span<std::uint32_t> ids1, bool threads, std::size_t max_positions) {
+  const std::size_t n0 = parts_[0].keys.size(), n = n0 + parts_[1].keys.size();
+  for (Part& part : parts_) std::vector<Recent>().swap(part.recent);
+  // Each part's kept corners sorted by hash on its own thread (stable: ids ascend within a hash).
+  in_two_parts(
+      n, [&](int p) { radix_sort_by_key(parts_[p].entries, [](const Entry& e) { return e.hash; }); },
+      threads);
+  // Merged, part 0 first on equal hashes: one hash's ids then ascend in file order.
+  std::vector<Entry> sorted(n);
+  {
+    const std::vector<Entry>&a = parts_[0].entries, &b = parts_[1].entries;
+    std::size_t i = 0, j = 0, o = 0;
+    while (i < a.size() && j < b.size())
+      sorted[o++] =
+          b[j].hash < a[i].hash ? Entry{b[j].hash, static_cast<std::uint32_t>(n0 + b[j++].id)} : a[i++];
+    while (i < a.size()) sorted[o++] = a[i++];
+    while (j < b.size()) sorted[o++] = {b[j].hash, static_cast<std::uint32_t>(n0 + b[j++].id)};
+  }
+  for (Part& part : parts_) std::vector<Entry>().swap(part.entries);
+  auto key_of = [&](std::uint32_t g) -> const Key& {
+    return g < n0 ? parts_[0].keys[g] : parts_[1].keys[g - n0];
+  };
+  auto same = [](const Key& a, const Key& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+
+  // canon[g]: the first kept corner with g's bits. Runs of one hash are
+  // welded by comparing bits; a long run (only a crafted file makes one) is
+  // sorted by bits first, so no run costs more than n log n.
+  std::vector<std::uint32_t> canon(n);
+  std::iota(canon.begin(), canon.end(), 0u);
+  std::size_t repeats = 0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i + 1;
+    while (j < n && sorted[j].hash == sorted[i].hash) ++j;
+    if (j - i <= 8) {
+      for (std::size_t k = i + 1; k < j; ++k)
+        for (std::size_t f = i; f < k; ++f)
+          if (canon[sorted[f].id] == sorted[f].id && same(key_of(sorted[f].id), key_of(sorted[k].id))) {
+            canon[sorted[k].id] = sorted[f].id;
+            ++repeats;
+            break;
+          }
+    } else {
+      auto run = std::span(sorted).subspan(i, j - i);
+      std::stable_sort(run.begin(), run.end(), [&](const Entry& l, const Entry& r) {
+        const Key &a = key_of(l.id), &b = key_of(r.id);
+        return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+      });
+      for (std::size_t k = 1; k < run.size(); ++k)
+        if (same(key_of(run[k].id), key_of(run[k - 1].id))) {
+          canon[run[k].id] = canon[run[k - 1].id];
+          ++repeats;
+        }
+    }
+    i = j;
+  }
+  std::vector<Entry>().swap(sorted);
+  if (n - repeats > max_positions) return false;
+
+  // Numbered in file order: a corner's first keeping is its first appearance.
+  positions.reserve(positions.size() + (n - repeats));
+  auto next = static_cast<std::uint32_t>(positions.size());
+  for (std::uint32_t g = 0; g < n; ++g) {
+    if (canon[g] != g) {
+      canon[g] = canon[canon[g]];  // an earlier corner's, already numbered
+      continue;
+    }
+    const Key& k = key_of(g);
+    positions.emplace_back(to_float(k.x), to_float(k.y), to_float(k.z));
+    canon[g] = next++;
+  }
+  for (Part& part : parts_) std::vector<Key>().swap(part.keys);
+  in_two_parts(
+      ids0.size() + ids1.size(),
+      [&](int p) {
+        if (p == 0)
+          for (std::uint32_t& id : ids0) id = canon[id];
+        else
+          for (std::uint32_t& id : ids1) id = canon[n0 + id];
+      },
+      threads);
+  return true;
+}
+
+}  // namespace pv
