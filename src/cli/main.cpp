@@ -12,6 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/usage.hpp"
+#include "context/driver_pinning.hpp"
 #include "context/gl_context.hpp"
 #include "scene/input_error.hpp"
 #include "scene/quote.hpp"
@@ -48,7 +49,7 @@ int dispatch(const std::vector<std::string>& argv) {
 // when an input file is large enough for that to pay (the second start-up
 // costs about as much as 8 MB of page faults). PHONGVIEW_NO_HUGEPAGES=1 opts
 // out; sanitizer builds (their own allocator) skip it.
-#if !defined(__SANITIZE_ADDRESS__)
+#if !PV_ADDRESS_SANITIZER
 constexpr std::uintmax_t kHugePageInputBytes = 8u << 20;
 
 bool has_large_input(int argc, char** argv) {
@@ -62,7 +63,7 @@ bool has_large_input(int argc, char** argv) {
 #endif
 
 void reexec_with_huge_pages(int argc, char** argv) {
-#if !defined(__SANITIZE_ADDRESS__)
+#if !PV_ADDRESS_SANITIZER
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (std::getenv("PHONGVIEW_NO_HUGEPAGES") || (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")))
     return;

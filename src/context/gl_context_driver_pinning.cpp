@@ -1,7 +1,7 @@
 // Sanitizer builds: keep Mesa's driver libraries loaded until exit.
 #include "context/driver_pinning.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
+#if PV_ADDRESS_SANITIZER
 #include <dlfcn.h>
 #include <link.h>
 
@@ -11,7 +11,7 @@
 namespace pv {
 
 void pin_driver_libraries() {
-#if defined(__SANITIZE_ADDRESS__)
+#if PV_ADDRESS_SANITIZER
   dl_iterate_phdr(
       [](dl_phdr_info* info, std::size_t, void*) {
         const char* name = info->dlpi_name;

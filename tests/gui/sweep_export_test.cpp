@@ -25,9 +25,9 @@ TEST_F(GuiTest, KeySOverTheExponentExportsItsSweep) {
   // of m_d made just before it shows there.
   const auto before = pixel(640, 360);
   core_->scene().objects[0].material.diffuse = rgb(0.0);
-  io.KeysDown['S'] = true;
+  io.KeysDown[int('S')] = true;
   frame(x, y, false);
-  io.KeysDown['S'] = false;
+  io.KeysDown[int('S')] = false;
   EXPECT_NE(pixel(640, 360), before) << "the exporting frame drew elsewhere";
   const ui::ContactSheet& s = core_->last_sheet();
   ASSERT_EQ(s.cols, 5);
