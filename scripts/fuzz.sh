@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang, ASan+UBSan) in build-fuzz/, replays the
+# Builds the libFuzzer targets (clang, ASan+UBSan) in build-asan/, the tree
+# scripts/sanitize.sh builds (scripts/configure-sanitized.sh), replays the
 # regression inputs, then fuzzes each target for a bounded time. Fails on any
 # crash, leak, timeout or out-of-memory; prints the executions per target.
 #   PV_FUZZ_SECONDS   seconds per target (default: PV_FUZZ_TOTAL_SECONDS shared out)
@@ -9,15 +10,12 @@
 #   PV_FUZZ_JOBS      build parallelism (default 2)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build="$root/build-fuzz"
+build="$root/build-asan"
 jobs=${PV_FUZZ_JOBS:-2}
 read -r -a targets <<< "${PV_FUZZ_TARGETS:-scene_json mesh_obj mesh_ply mesh_stl mesh_off cli_args pipeline}"
 secs=${PV_FUZZ_SECONDS:-$(( ${PV_FUZZ_TOTAL_SECONDS:-70} / ${#targets[@]} ))}
 
-cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONGVIEW_FUZZ=ON -DPHONGVIEW_TESTS=ON \
-  -DPHONGVIEW_BENCH=OFF -DPHONGVIEW_WERROR=ON > "$build.configure.log" 2>&1 ||
-  { cat "$build.configure.log"; exit 1; }
+"$root/scripts/configure-sanitized.sh" "$build"
 cmake --build "$build" -j"$jobs" --target "${targets[@]/#/fuzz_}"
 
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1

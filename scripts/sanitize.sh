@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Builds everything with AddressSanitizer + UBSan in build-asan/ (clang: it
-# builds the sanitized tree in about 4.5 minutes here, GCC in about 8) and
-# runs the unit, render, gui and cli tests there with leak detection on. Reports from
+# Builds everything with AddressSanitizer + UBSan in build-asan/ (clang, see
+# scripts/configure-sanitized.sh: the sanitized tree builds in about 4.5
+# minutes here, with GCC in about 8) and runs the unit, render, gui and cli
+# tests there with leak detection on. Reports from
 # inside Mesa/llvmpipe are suppressed by scripts/lsan-mesa.supp (driver
 # libraries only; our code is never suppressed).
 #   PV_SANITIZE_JOBS   build and ctest parallelism (default 2)
@@ -12,11 +13,8 @@ build="$root/build-asan"
 jobs=${PV_SANITIZE_JOBS:-2}
 labels=${PV_SANITIZE_LABELS:-unit|render|gui|cli}
 
-cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DPHONGVIEW_SANITIZE=ON -DPHONGVIEW_TESTS=ON -DPHONGVIEW_BENCH=OFF \
-  -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" "-DCMAKE_C_FLAGS=-O1" -DPHONGVIEW_WERROR=ON > "$build.configure.log" 2>&1 ||
-  { cat "$build.configure.log"; exit 1; }
-cmake --build "$build" -j"$jobs"
+"$root/scripts/configure-sanitized.sh" "$build"
+cmake --build "$build" -j"$jobs"  # the fuzz targets too: scripts/fuzz.sh then builds nothing
 
 # intercept_tls_get_addr=0: the sanitizer runtime (seen with GCC 12's) takes a dynamic TLS block of a
 # dlopen()ed library (Mesa's driver) for an old-glibc TLS header when its
