@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Builds everything with AddressSanitizer + UBSan in build-asan/ (clang, see
 # scripts/configure-sanitized.sh: the sanitized tree builds in about 4.5
-# minutes here, with GCC in about 8) and runs the unit, render, gui and cli
-# tests there with leak detection on. Reports from
-# inside Mesa/llvmpipe are suppressed by scripts/lsan-mesa.supp (driver
-# libraries only; our code is never suppressed).
+# minutes on 2 cores, with GCC in about 8) and runs the unit, render, gui and
+# cli tests there with leak detection on. Reports from inside Mesa/llvmpipe
+# are suppressed by scripts/lsan-mesa.supp (driver libraries only; our code
+# is never suppressed).
 #   PV_SANITIZE_JOBS   build and ctest parallelism (default 2)
 #   PV_SANITIZE_LABELS ctest label regex (default unit|render|gui|cli)
 set -euo pipefail
@@ -16,8 +16,8 @@ labels=${PV_SANITIZE_LABELS:-unit|render|gui|cli}
 "$root/scripts/configure-sanitized.sh" "$build"
 cmake --build "$build" -j"$jobs"  # the fuzz targets too: scripts/fuzz.sh then builds nothing
 
-# intercept_tls_get_addr=0: the sanitizer runtime (seen with GCC 12's) takes a dynamic TLS block of a
-# dlopen()ed library (Mesa's driver) for an old-glibc TLS header when its
+# intercept_tls_get_addr=0: the sanitizer runtime (seen with GCC 12's) takes a
+# dynamic TLS block of a dlopen()ed library (Mesa's driver) for an old-glibc TLS header when its
 # address happens to sit at a certain page offset, and LeakSanitizer's
 # exit-time tracer then reads a bogus range and dies with SIGSEGV after the
 # test has passed ("Tracer caught signal 11"); it depends on the allocation

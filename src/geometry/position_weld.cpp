@@ -57,14 +57,6 @@ void PositionWelder::grow() {
   }
 }
 
-void PositionWelder::prefetch(glm::dvec3 p) const {
-  p += glm::dvec3(0.0);
-  const std::uint64_t h = position_hash(p);
-  const Recent& r = recent_[recent_slot(h)];
-  if (r.index != kEmpty && same_bits(r.p, p)) return;  // add(p) will not reach the table
-  __builtin_prefetch(&slots_[h & (slots_.size() - 1)]);
-}
-
 std::uint32_t PositionWelder::add(glm::dvec3 p) {
   p += glm::dvec3(0.0);  // -0 + 0 = +0
   const std::uint64_t h = position_hash(p);

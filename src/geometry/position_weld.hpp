@@ -1,5 +1,6 @@
 // Welding positions by exact bit pattern in linear time: a flat open-addressing
-// table of indices (no node per position), used by the STL reader.
+// table of indices (no node per position), used by the ASCII STL reader (the
+// binary one welds its float corners with geometry/corner_weld.hpp).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -22,9 +23,6 @@ class PositionWelder {
   // expected: about how many distinct positions will come (the table grows past it).
   PositionWelder(std::vector<glm::dvec3>& positions, std::size_t expected);
   std::uint32_t add(glm::dvec3 p);
-  // Starts fetching p's slot into the cache: a later add(p) then waits less
-  // on memory (the table is far larger than the cache above ~1M positions).
-  void prefetch(glm::dvec3 p) const;
 
  private:
   static constexpr std::uint32_t kEmpty = ~0u;

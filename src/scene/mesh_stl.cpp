@@ -2,7 +2,6 @@
 // triangle count), ASCII when the text parses as solid/facet/endsolid; the
 // word "solid" alone decides nothing (binary headers often start with it).
 #include <algorithm>
-#include <cstring>
 #include <span>
 
 #include "geometry/corner_weld.hpp"
