@@ -7,7 +7,7 @@ set(PV_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # The tests are most of the build. Two things halve it: their own code (not the
 # code under test, which keeps its flags) is optimised at -O1, and the headers
 # nearly every test includes are compiled once per test binary. Measured on
-# three of the largest tests: 7.8-9.6 s each before, 4.9-5.1 s after.
+# three of the largest tests: 7.2-9.6 s each before, 3.9-5.1 s after.
 set(PV_TEST_OPT $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
 set(PV_TEST_PCH <gtest/gtest.h> <nlohmann/json.hpp> <glm/glm.hpp> <glm/gtc/matrix_transform.hpp>
   <algorithm> <array> <cmath> <cstdint> <cstdio> <cstdlib> <cstring> <filesystem> <fstream>
