@@ -5,16 +5,12 @@
 #include <cstdint>
 #include <numeric>
 
+#include "geometry/little_endian.hpp"
 #include "geometry/radix_sort.hpp"
 #include "geometry/two_halves.hpp"
 
 namespace pv {
 namespace {
-
-std::uint32_t le32(const unsigned char* p) {
-  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
-         std::uint32_t(p[3]) << 24;
-}
 
 // -0 (sign bit alone) is +0; every other pattern is itself.
 std::uint32_t plus_zero(std::uint32_t b) { return b == 0x80000000u ? 0u : b; }
@@ -82,21 +78,22 @@ bool CornerWelder::finish(std::vector<glm::dvec3>& positions, std::span<std::uin
                           std::span<std::uint32_t> ids1, bool threads, std::size_t max_positions) {
   const std::size_t n0 = parts_[0].keys.size(), n = n0 + parts_[1].keys.size();
   for (Part& part : parts_) std::vector<Recent>().swap(part.recent);
-  // Each part's kept corners sorted by hash on its own thread (stable: ids ascend within a hash).
+  // Each part's kept corners numbered after the parts before it and sorted by
+  // hash on its own thread (stable: ids ascend within a hash).
   in_two_parts(
-      n, [&](int p) { radix_sort_by_key(parts_[p].entries, [](const Entry& e) { return e.hash; }); },
+      n,
+      [&](int p) {
+        std::vector<Entry>& entries = parts_[p].entries;
+        if (p == 1)
+          for (Entry& e : entries) e.id += static_cast<std::uint32_t>(n0);
+        radix_sort_by_key(entries, [](const Entry& e) { return e.hash; });
+      },
       threads);
-  // Merged, part 0 first on equal hashes: one hash's ids then ascend in file order.
+  // Merged (std::merge is stable: part 0 first on equal hashes), so one hash's ids ascend in file order.
   std::vector<Entry> sorted(n);
-  {
-    const std::vector<Entry>&a = parts_[0].entries, &b = parts_[1].entries;
-    std::size_t i = 0, j = 0, o = 0;
-    while (i < a.size() && j < b.size())
-      sorted[o++] =
-          b[j].hash < a[i].hash ? Entry{b[j].hash, static_cast<std::uint32_t>(n0 + b[j++].id)} : a[i++];
-    while (i < a.size()) sorted[o++] = a[i++];
-    while (j < b.size()) sorted[o++] = {b[j].hash, static_cast<std::uint32_t>(n0 + b[j++].id)};
-  }
+  std::merge(parts_[0].entries.begin(), parts_[0].entries.end(), parts_[1].entries.begin(),
+             parts_[1].entries.end(), sorted.begin(),
+             [](const Entry& l, const Entry& r) { return l.hash < r.hash; });
   for (Part& part : parts_) std::vector<Entry>().swap(part.entries);
   auto key_of = [&](std::uint32_t g) -> const Key& {
     return g < n0 ? parts_[0].keys[g] : parts_[1].keys[g - n0];

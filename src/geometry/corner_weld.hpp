@@ -53,7 +53,7 @@ class CornerWelder {
     std::uint32_t x, y, z;  // float bits, -0 made +0
   };
   struct Entry {
-    std::uint32_t hash, id;  // id: the kept corner's place in its part
+    std::uint32_t hash, id;  // id: the kept corner's place in its part (in finish, among all)
   };
   struct Recent {
     Key key{0, 0, 0};

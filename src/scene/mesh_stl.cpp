@@ -5,18 +5,13 @@
 #include <span>
 
 #include "geometry/corner_weld.hpp"
+#include "geometry/little_endian.hpp"
 
 #include "scene/mesh_import_detail.hpp"
 #include "scene/mesh_parallel.hpp"
 
 namespace pv::mesh_detail {
 namespace {
-
-std::uint32_t le32(const char* p) {
-  const auto* u = reinterpret_cast<const unsigned char*>(p);
-  return std::uint32_t(u[0]) | std::uint32_t(u[1]) << 8 | std::uint32_t(u[2]) << 16 |
-         std::uint32_t(u[3]) << 24;
-}
 
 // Corners are welded while they are read (geometry/corner_weld.hpp), so the
 // 3 corners of every triangle are never stored apart. Large files are read in
