@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -37,12 +38,12 @@ bool is_mesh_path(const std::string& path) {
 namespace {
 
 PolygonMesh parse_mesh(std::string_view bytes, const std::string& ext, const std::string& name,
-                       std::vector<std::string>* warnings, mesh_detail::ConsumedInput* consumed) {
+                       std::vector<std::string>* warnings, mesh_detail::MappedInput* input) {
   const std::string e = lower_ext(ext);
   PolygonMesh m;
-  if (e == "obj") m = mesh_detail::parse_obj(bytes, name, warnings, consumed);
-  else if (e == "ply") m = mesh_detail::parse_ply(bytes, name, consumed);
-  else if (e == "stl") m = mesh_detail::parse_stl(bytes, name, consumed);
+  if (e == "obj") m = mesh_detail::parse_obj(bytes, name, warnings, input);
+  else if (e == "ply") m = mesh_detail::parse_ply(bytes, name, input);
+  else if (e == "stl") m = mesh_detail::parse_stl(bytes, name, input);
   else if (e == "off") m = mesh_detail::parse_off(bytes, name);
   else throw InputError(name, "", "unknown mesh format '" + ext + "' (expected .obj .ply .stl .off)");
   if (m.face_count() == 0)
@@ -69,9 +70,9 @@ PolygonMesh load_mesh_file(const std::string& path) {
   if (lower_ext(path) == "ply" && bytes.size() > mesh_detail::kPlyHeaderProbeBytes)
     mesh_detail::check_ply_header(bytes.bytes().substr(0, mesh_detail::kPlyHeaderProbeBytes), path);
   std::vector<std::string> warnings;
-  mesh_detail::ConsumedInput consumed(bytes.data(),
-                                      bytes.size());  // the readers give back what they have read
-  PolygonMesh m = parse_mesh(bytes.bytes(), path, path, &warnings, &consumed);
+  // The binary readers copy pieces from the file; the text readers give back what they have read.
+  mesh_detail::MappedInput input(bytes.data(), bytes.size(), file.fd(), &path);
+  PolygonMesh m = parse_mesh(bytes.bytes(), path, path, &warnings, &input);
   for (const auto& w : warnings)
     std::fprintf(stderr, "phongview: warning: %s\n", quote_input(w, 1000).c_str());
   return m;
@@ -79,12 +80,30 @@ PolygonMesh load_mesh_file(const std::string& path) {
 
 namespace mesh_detail {
 
-ConsumedInput ConsumedInput::from(const char* p) const {
+MappedInput MappedInput::from(const char* p) const {
   if (!begin_ || p < begin_ || p > end_) return {};
-  return {begin_ + (p - begin_), static_cast<std::size_t>(end_ - p)};
+  MappedInput rest = *this;
+  rest.begin_ = begin_ + (p - begin_);
+  rest.released_ = 0;
+  return rest;
 }
 
-void ConsumedInput::release_before(const char* p) {
+const char* MappedInput::read(const char* p, std::size_t n, std::vector<char>& buffer) const {
+  if (fd_ < 0 || !begin_ || p < file_ || n > static_cast<std::size_t>(end_ - p)) return p;
+  if (buffer.size() < n) buffer.resize(n);
+  const auto offset = static_cast<off_t>(p - file_);
+  for (std::size_t got = 0; got < n;) {
+    const ssize_t r = ::pread(fd_, buffer.data() + got, n - got, offset + static_cast<off_t>(got));
+    if (r < 0 && errno == EINTR) continue;
+    const std::string file = name_ ? *name_ : std::string();
+    if (r < 0) throw InputError(file, "", std::string("cannot read: ") + std::strerror(errno));
+    if (r == 0) throw InputError(file, "", "the file changed while it was read (it was cut short)");
+    got += static_cast<std::size_t>(r);
+  }
+  return buffer.data();
+}
+
+void MappedInput::release_before(const char* p) {
   if (!begin_ || p < begin_ || p > end_) return;
   const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
   const auto lo = (reinterpret_cast<std::uintptr_t>(begin_ + released_) + page - 1) / page * page;

@@ -120,33 +120,63 @@ inline constexpr std::size_t kPlyHeaderProbeBytes = 64 << 10;
 // of the file); does nothing when the header does not end within prefix.
 void check_ply_header(std::string_view prefix, const std::string& name);
 
-// Input bytes a reader has passed and will not read again, handed back to the
-// system while it reads on (the file's bytes and the mesh built from them are
-// then never both held whole). release_before(p) drops the whole pages below p
-// once they add up to kStep; without bytes of its own it does nothing. The
-// bytes are a mapped file's: a dropped page would read again from the file.
-class ConsumedInput {
+// A mapped input file as its readers see it. Two services:
+// - read(p, n, buffer): the n bytes at p, copied from the file with pread into
+//   a buffer the reader reuses, when the input has a file; p itself when it is
+//   bytes in memory. The fixed-record binary readers (STL, PLY) go through it:
+//   copying a piece into a buffer that stays in the cache is several times
+//   faster than first reads of the mapping's 4 KiB pages (README "Reading
+//   binary records with pread"), and the file's pages then never count in the
+//   process's memory.
+// - release_before(p): for the readers that read the mapping itself (text),
+//   the input bytes they have passed and will not read again are handed back
+//   to the system while they read on (the file's bytes and the mesh built from
+//   them are then never both held whole): the whole pages below p, once they
+//   add up to kStep. A dropped page would read again from the file.
+// Without bytes of its own (default-constructed) it does neither.
+class MappedInput {
  public:
-  ConsumedInput() = default;
-  ConsumedInput(char* begin, std::size_t size) : begin_(begin), end_(begin + size) {}
+  MappedInput() = default;
+  // begin: the mapping of file offset 0; fd: the open file, or -1 for bytes
+  // in memory; name: the file named in errors.
+  MappedInput(char* begin, std::size_t size, int fd = -1, const std::string* name = nullptr)
+      : file_(begin), begin_(begin), end_(begin + size), fd_(fd), name_(name) {}
   void release_before(const char* p);
   // The bytes from p on, for a reader that starts there: each gives back
   // only the pages of its own part.
-  ConsumedInput from(const char* p) const;
+  MappedInput from(const char* p) const;
+  // The n bytes at p, which must lie within the input: a copy in buffer (grown
+  // to n when smaller) when there is a file, else p. A short read (the file
+  // cut while it was read) or a read error is an InputError naming the file.
+  const char* read(const char* p, std::size_t n, std::vector<char>& buffer) const;
 
  private:
   static constexpr std::size_t kStep = 8u << 20;
+  char* file_ = nullptr;  // file offset 0
   char* begin_ = nullptr;
   char* end_ = nullptr;
   std::size_t released_ = 0;  // bytes from begin_ already given back
+  int fd_ = -1;
+  const std::string* name_ = nullptr;
 };
 
+// input ? input->read(p, n, buffer) : p.
+inline const char* read_input(const MappedInput* input, const char* p, std::size_t n,
+                              std::vector<char>& buffer) {
+  return input ? input->read(p, n, buffer) : p;
+}
+
+// Bytes per piece a binary reader copies at a time with MappedInput::read:
+// small enough to stay in the cache, large enough that the calls cost little.
+inline constexpr std::size_t kReadPieceBytes = 1u << 20;
+
 // The readers: bytes in, polygon mesh out (indices validated), or InputError.
-// consumed (optional) is told how far the reader has got.
+// input (optional): the mapped file the bytes are, read through it in pieces
+// by the binary readers and told by the text readers how far they have got.
 PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
-                      ConsumedInput* consumed = nullptr);
-PolygonMesh parse_ply(std::string_view bytes, const std::string& name, ConsumedInput* consumed = nullptr);
-PolygonMesh parse_stl(std::string_view bytes, const std::string& name, ConsumedInput* consumed = nullptr);
+                      MappedInput* input = nullptr);
+PolygonMesh parse_ply(std::string_view bytes, const std::string& name, MappedInput* input = nullptr);
+PolygonMesh parse_stl(std::string_view bytes, const std::string& name, MappedInput* input = nullptr);
 PolygonMesh parse_off(std::string_view bytes, const std::string& name);
 
 // Merges bit-identical positions (STL stores each triangle's corners apart)

@@ -36,7 +36,7 @@ struct LineCounts {
 // consumed (optional): the counted pages are given back as the count passes
 // them, so that counting a mapped file does not bring all of it in at once
 // (the read after it maps them again from the page cache).
-LineCounts count_lines(std::string_view text, ConsumedInput consumed = {}) {
+LineCounts count_lines(std::string_view text, MappedInput consumed = {}) {
   LineCounts c;
   for (const char *p = text.data(), *end = p + text.size(); p < end;) {
     while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
@@ -128,7 +128,7 @@ struct ObjReader {
     cur.next_line();  // the rest of the line (w, comments, ignored data)
   }
 
-  void run(ConsumedInput* consumed) {
+  void run(MappedInput* consumed) {
     for (std::size_t n = 0; !cur.at_end(); ++n) {
       if (consumed && (n & 0xffff) == 0) consumed->release_before(cur.pos());
       cur.skip_blanks();
@@ -153,10 +153,10 @@ struct Split {
 // the upload whichever way, and mapping the pages twice made the load slower.
 constexpr std::size_t kCountGivesBackBytes = std::size_t(256) << 20;
 
-Split split_lines(std::string_view bytes, const ConsumedInput* consumed) {
+Split split_lines(std::string_view bytes, const MappedInput* consumed) {
   const bool give_back = consumed && bytes.size() > kCountGivesBackBytes;
   const auto part = [&](std::string_view chunk) {
-    return give_back ? consumed->from(chunk.data()) : ConsumedInput{};
+    return give_back ? consumed->from(chunk.data()) : MappedInput{};
   };
   Split s;
   s.chunk[0] = bytes;
@@ -221,7 +221,7 @@ void join_chunks(ObjReader& first, const ObjReader& rest, PolygonMesh& mesh,
 }  // namespace
 
 PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
-                      ConsumedInput* consumed) {
+                      MappedInput* consumed) {
   const Split s = split_lines(bytes, consumed);
   PolygonMesh mesh;
   std::vector<std::uint32_t> second;  // the second chunk's corners, appended at the end
@@ -239,7 +239,7 @@ PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vect
     // it past the corner limit earlier, and it is then read again, placed
     // after the first, to name the line where it passed the limit.
     std::exception_ptr rest_error;
-    ConsumedInput rest_consumed = consumed ? consumed->from(s.chunk[1].data()) : ConsumedInput{};
+    MappedInput rest_consumed = consumed ? consumed->from(s.chunk[1].data()) : MappedInput{};
     run_two_parts([&](int i) {
       if (i == 0) return first.run(consumed);
       try {

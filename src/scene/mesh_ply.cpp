@@ -186,9 +186,9 @@ struct PlyReader {
   PolygonMesh mesh;
   const std::string& name;
   std::string_view bytes;
-  ConsumedInput* consumed = nullptr;
-  PlyReader(std::string_view data, const std::string& n, ConsumedInput* c)
-      : cur(data, n), name(n), bytes(data), consumed(c) {}
+  MappedInput* input = nullptr;
+  PlyReader(std::string_view data, const std::string& n, MappedInput* in)
+      : cur(data, n), name(n), bytes(data), input(in) {}
 
   // Binary vertices without lists: a fixed stride, the bytes checked once for
   // the whole element. false: left to the general reader (which names the byte).
@@ -211,16 +211,21 @@ struct PlyReader {
     mesh.positions.resize(first + std::size_t(e.count));
     glm::dvec3* out = mesh.positions.data() + first;
     const auto read = [&](std::size_t k0, std::size_t k1) {
-      for (std::size_t k = k0; k < k1; ++k) {
-        const char* rec = base + k * stride;
-        for (int a = 0; a < 3; ++a) out[k][a] = binary_value(rec + off[a], px[a]->size, px[a]->kind, big);
+      const std::size_t piece = std::max<std::size_t>(1, kReadPieceBytes / stride);  // records at a time
+      std::vector<char> buffer;
+      for (std::size_t p0 = k0; p0 < k1; p0 += piece) {
+        const std::size_t p1 = std::min(k1, p0 + piece);
+        const char* recs = read_input(input, base + p0 * stride, (p1 - p0) * stride, buffer);
+        for (std::size_t k = p0; k < p1; ++k) {
+          const char* rec = recs + (k - p0) * stride;
+          for (int a = 0; a < 3; ++a) out[k][a] = binary_value(rec + off[a], px[a]->size, px[a]->kind, big);
+        }
       }
     };
     const std::size_t n = std::size_t(e.count), half = n / 2;
     if (use_two_threads(n)) run_two_parts([&](int part) { part ? read(half, n) : read(0, half); });
     else read(0, n);
     body.at += std::size_t(e.count) * stride;
-    if (consumed) consumed->release_before(bytes.data() + body.at);
     return true;
   }
 
@@ -253,21 +258,26 @@ struct PlyReader {
     std::size_t refused[2] = {count, count};  // each half's first face refused
     run_two_parts([&](int part) {
       const std::size_t k0 = part ? count / 2 : 0, k1 = part ? count : count / 2;
-      for (std::size_t k = k0; k < k1; ++k) {
-        const char* r = d + k * rec;
-        if (part == 0 && consumed && (k & 0xffff) == 0) consumed->release_before(r);
-        std::uint32_t* out = mesh.face_indices.data() + base_i + k * n;
-        bool ok = binary_raw(r, p.count_size, big) == n;
-        for (std::size_t j = 0; ok && j < n; ++j) {
-          const std::uint64_t idx = binary_raw(r + csize + j * isize, p.size, big);
-          ok = !(p.kind == 'i' && (idx & sign)) && idx < nv;
-          out[j] = static_cast<std::uint32_t>(idx);
+      const std::size_t piece = std::max<std::size_t>(1, kReadPieceBytes / rec);  // records at a time
+      std::vector<char> buffer;
+      for (std::size_t p0 = k0; p0 < k1; p0 += piece) {
+        const std::size_t p1 = std::min(k1, p0 + piece);
+        const char* recs = read_input(input, d + p0 * rec, (p1 - p0) * rec, buffer);
+        for (std::size_t k = p0; k < p1; ++k) {
+          const char* r = recs + (k - p0) * rec;
+          std::uint32_t* out = mesh.face_indices.data() + base_i + k * n;
+          bool ok = binary_raw(r, p.count_size, big) == n;
+          for (std::size_t j = 0; ok && j < n; ++j) {
+            const std::uint64_t idx = binary_raw(r + csize + j * isize, p.size, big);
+            ok = !(p.kind == 'i' && (idx & sign)) && idx < nv;
+            out[j] = static_cast<std::uint32_t>(idx);
+          }
+          if (!ok) {
+            refused[part] = k;
+            return;
+          }
+          mesh.face_offsets[base_f + 1 + k] = static_cast<std::uint32_t>(base_i + (k + 1) * n);
         }
-        if (!ok) {
-          refused[part] = k;
-          return;
-        }
-        mesh.face_offsets[base_f + 1 + k] = static_cast<std::uint32_t>(base_i + (k + 1) * n);
       }
     });
     // Half 1 read from the middle assuming fixed records: right only when half 0 had them all.
@@ -300,7 +310,7 @@ struct PlyReader {
                                                              faces, (end - body.at) / (csize + 3 * isize))));
     for (std::uint64_t k = from; k < e.count; ++k) {
       std::size_t at = body.at;  // the face's first byte
-      if (consumed && (k & 0xffff) == 0) consumed->release_before(d + at);
+      if (input && (k & 0xffff) == 0) input->release_before(d + at);
       if (csize > end - at) return k;
       const std::uint64_t n = binary_raw(d + at, p.count_size, big);
       at += csize;
@@ -402,8 +412,8 @@ void check_ply_header(std::string_view prefix, const std::string& name) {
   check_header_counts(parse_header(cur), cur);
 }
 
-PolygonMesh parse_ply(std::string_view bytes, const std::string& name, ConsumedInput* consumed) {
-  PlyReader r(bytes, name, consumed);
+PolygonMesh parse_ply(std::string_view bytes, const std::string& name, MappedInput* input) {
+  PlyReader r(bytes, name, input);
   r.run();
   return std::move(r.mesh);
 }

@@ -3,6 +3,7 @@
 // word "solid" alone decides nothing (binary headers often start with it).
 #include <algorithm>
 #include <span>
+#include <vector>
 
 #include "geometry/corner_weld.hpp"
 #include "geometry/little_endian.hpp"
@@ -15,10 +16,11 @@ namespace {
 
 // Corners are welded while they are read (geometry/corner_weld.hpp), so the
 // 3 corners of every triangle are never stored apart. Large files are read in
-// two halves on two threads; either way each position is numbered where it
-// first appears in the file, as a serial weld would.
+// two halves on two threads, each in pieces copied from the file
+// (MappedInput::read); either way each position is numbered where it first
+// appears in the file, as a serial weld would.
 PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::string& name,
-                         ConsumedInput* consumed) {
+                         const MappedInput* input) {
   check_counts(name, 0, 0, n, 3ull * n);
   PolygonMesh m;
   m.face_indices.resize(3 * std::size_t(n));
@@ -27,17 +29,16 @@ PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::str
   const bool two = use_two_threads(n);
   const std::size_t mid = two ? n / 2 : n;
   CornerWelder welder(3 * mid, 3 * (n - mid));
-  const auto* records =
-      reinterpret_cast<const unsigned char*>(bytes.data()) + 84 + 12;  // past the stored normal
-  ConsumedInput upper_consumed =
-      consumed && two ? consumed->from(bytes.data() + 84 + 50 * mid) : ConsumedInput{};
+  const char* records = bytes.data() + 84;
   auto weld_part = [&](int part) {
-    ConsumedInput* input = part == 0 ? consumed : consumed ? &upper_consumed : nullptr;
+    constexpr std::size_t kPiece = kReadPieceBytes / 50;  // triangles read at a time
+    std::vector<char> buffer;
     const std::size_t t1 = part == 0 ? mid : n;
-    constexpr std::size_t kChunk = 65536;  // triangles between releases of the input read
-    for (std::size_t t = part == 0 ? 0 : mid; t < t1; t += kChunk) {
-      if (input) input->release_before(reinterpret_cast<const char*>(records + 50 * t));
-      welder.add_triangles(part, records + 50 * t, std::min(kChunk, t1 - t), 50, &m.face_indices[3 * t]);
+    for (std::size_t t = part == 0 ? 0 : mid; t < t1; t += kPiece) {
+      const std::size_t count = std::min(kPiece, t1 - t);
+      const char* piece = read_input(input, records + 50 * t, 50 * count, buffer);
+      welder.add_triangles(part, reinterpret_cast<const unsigned char*>(piece) + 12, count, 50,
+                           &m.face_indices[3 * t]);  // + 12: past the stored normal
     }
   };
   if (two) run_two_parts(weld_part);
@@ -92,7 +93,7 @@ PolygonMesh parse_ascii(std::string_view bytes, const std::string& name) {
 
 }  // namespace
 
-PolygonMesh parse_stl(std::string_view bytes, const std::string& name, ConsumedInput* consumed) {
+PolygonMesh parse_stl(std::string_view bytes, const std::string& name, MappedInput* input) {
   PolygonMesh m;
   const bool sized_binary =
       bytes.size() >= 84 && 84 + 50 * std::uint64_t(le32(bytes.data() + 80)) == bytes.size();
@@ -101,7 +102,7 @@ PolygonMesh parse_stl(std::string_view bytes, const std::string& name, ConsumedI
     ++b;
   const bool says_solid = bytes.substr(b, 5) == "solid";
   if (sized_binary) {
-    m = parse_binary(bytes, le32(bytes.data() + 80), name, consumed);
+    m = parse_binary(bytes, le32(bytes.data() + 80), name, input);
   } else if (says_solid && bytes.find('\0') == std::string_view::npos) {
     m = parse_ascii(bytes, name);
     weld_positions(m);

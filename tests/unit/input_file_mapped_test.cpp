@@ -1,4 +1,5 @@
-// Mesh files are mapped, not copied: the bytes read through the mapping, and
+// Mesh files are mapped, not copied: the bytes read through the mapping (or in
+// pieces copied with pread, MappedInput), and
 // a file cut short while it is mapped ends the process with a clear error
 // (exit status 2) instead of a bare SIGBUS.
 #include <unistd.h>
@@ -6,10 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "scene/input_error.hpp"
 #include "scene/input_file.hpp"
+#include "scene/mesh_import_detail.hpp"
 
 namespace pv {
 namespace {
@@ -50,6 +54,48 @@ TEST(MappedFileDeathTest, FileCutShortWhileMappedIsAClearError) {
         ::_exit(0);
       },
       testing::ExitedWithCode(2), "the file changed while it was read");
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace pv
+
+namespace pv {
+namespace {
+
+// The binary readers' pieces: copies of the file's bytes read with pread, the
+// mapping's pages untouched; a file cut short while it is read is an error
+// that names it, not a signal.
+TEST(MappedInput, ReadsPiecesFromTheFile) {
+  std::string text(3 << 20, '\0');
+  for (std::size_t i = 0; i < text.size(); ++i)
+    text[i] = static_cast<char>((i * 2654435761u) >> 13);  // no period
+  const std::string path = write_temp("pieces.bin", text);
+  const InputFile file(path, 8 << 20, "mesh files");
+  const MappedFile mapped(file);
+  const mesh_detail::MappedInput input(mapped.data(), mapped.size(), file.fd(), &path);
+  std::vector<char> buffer;
+  for (const std::size_t at : {std::size_t(0), std::size_t(4095), std::size_t(2 << 20)}) {
+    const char* p = input.read(mapped.data() + at, 1 << 20, buffer);
+    EXPECT_EQ(p, buffer.data());
+    EXPECT_EQ(std::string(p, 1 << 20), text.substr(at, 1 << 20)) << at;
+  }
+  // A part that starts in the middle reads the same file offsets.
+  const mesh_detail::MappedInput upper = input.from(mapped.data() + (1 << 20));
+  EXPECT_EQ(std::string(upper.read(mapped.data() + 2500000, 1000, buffer), 1000), text.substr(2500000, 1000));
+  // Bytes in memory are their own pieces.
+  const mesh_detail::MappedInput memory(text.data(), text.size());
+  EXPECT_EQ(memory.read(text.data() + 10, 100, buffer), text.data() + 10);
+  // Cut short by another program: the read past the new end is refused, naming the file.
+  std::filesystem::resize_file(path, 1 << 20);
+  try {
+    input.read(mapped.data() + (2 << 20), 4096, buffer);
+    ADD_FAILURE() << "read past the end";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file, path);
+    EXPECT_NE(std::string(e.what()).find("the file changed while it was read"), std::string::npos)
+        << e.what();
+  }
   std::filesystem::remove(path);
 }
 

@@ -6,6 +6,8 @@
 #include <string_view>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@
 
 #include "scene/input_error.hpp"
 #include "scene/mesh_import.hpp"
+#include "scene/mesh_import_detail.hpp"
 #include "scene/mesh_parallel.hpp"
 
 namespace pv {
@@ -330,6 +333,58 @@ TEST(MeshParallel, BinaryStlHalvesWeldToTheSerialMesh) {
   // Positions are numbered in order of first appearance: the first triangle's corners are 0, 1, 2.
   const auto first = two.mesh.face(0);
   EXPECT_EQ(std::vector<std::uint32_t>(first.begin(), first.end()), (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
+}  // namespace
+}  // namespace pv
+
+namespace pv {
+namespace {
+
+// Files are read in pieces copied from the file (binary STL and PLY, several
+// pieces of kReadPieceBytes here, on two threads): the mesh, or the first
+// error, of the same bytes read from memory by the serial reader.
+TEST(MeshParallel, FilesReadInPiecesGiveTheMemoryMesh) {
+  std::string bad_ply = ply_grid(300);
+  const std::size_t faces = 2 * 299 * 299, body = bad_ply.size() - faces * 13;
+  const std::int32_t out =
+      90000;  // one past the last vertex, in face 150,000 (the second half's third piece)
+  std::memcpy(&bad_ply[body + 150000 * 13 + 1 + 8], &out, 4);
+  const std::pair<std::string, const char*> files[] = {
+      {stl_grid(200), "stl"}, {ply_grid(300), "ply"}, {bad_ply, "ply"}};
+  for (const auto& [bytes, ext] : files) {
+    ASSERT_GT(bytes.size(), 2 * mesh_detail::kReadPieceBytes);
+    const std::string path =
+        (std::filesystem::temp_directory_path() / (std::string("pv_pieces.") + ext)).string();
+    std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+    mesh_detail::set_parallel_min_elements(kSerial);
+    Loaded memory;
+    try {
+      memory.mesh = load_mesh_memory(bytes, ext, path, &memory.warnings);
+    } catch (const InputError& e) {
+      memory.error = e.what();
+    }
+    mesh_detail::set_parallel_min_elements(0);
+    Loaded file;
+    try {
+      file.mesh = load_mesh_file(path);
+    } catch (const InputError& e) {
+      file.error = e.what();
+    }
+    mesh_detail::set_parallel_min_elements(mesh_detail::kParallelMinElements);
+    std::filesystem::remove(path);
+    const bool damaged = &bytes == &files[2].first;
+    SCOPED_TRACE(path + (damaged ? " (damaged)" : ""));
+    EXPECT_EQ(file.error, memory.error);
+    if (damaged) EXPECT_NE(file.error.find("face vertex index 90000 is out of range"), std::string::npos);
+    else EXPECT_EQ(file.mesh.face_count(), ext == std::string("stl") ? 2u * 199 * 199 : faces);
+    EXPECT_TRUE(file.mesh.positions.size() == memory.mesh.positions.size() &&
+                (file.mesh.positions.empty() ||
+                 std::memcmp(file.mesh.positions.data(), memory.mesh.positions.data(),
+                             file.mesh.positions.size() * sizeof(glm::dvec3)) == 0));  // bit for bit, NaN too
+    EXPECT_EQ(file.mesh.face_offsets, memory.mesh.face_offsets);
+    EXPECT_EQ(file.mesh.face_indices, memory.mesh.face_indices);
+  }
 }
 
 }  // namespace
