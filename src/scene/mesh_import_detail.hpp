@@ -1,6 +1,7 @@
 // Internals of mesh import shared by the format readers: a text cursor that
 // counts lines, errors naming file and line, and the per-format parsers.
 #pragma once
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <string>
@@ -24,6 +25,12 @@ class TextCursor {
   // first_line: the line text starts on (a chunk of a file read in parts).
   TextCursor(std::string_view text, const std::string& file, int first_line = 1)
       : p_(text.data()), end_(text.data() + text.size()), file_(file), line_(first_line) {}
+  // Goes on in the next piece of the same file, which starts on first_line.
+  void restart(std::string_view text, int first_line) {
+    p_ = text.data();
+    end_ = text.data() + text.size();
+    line_ = first_line;
+  }
 
   bool at_end() const { return p_ >= end_; }
   int line() const { return line_; }
@@ -123,16 +130,17 @@ void check_ply_header(std::string_view prefix, const std::string& name);
 // A mapped input file as its readers see it. Two services:
 // - read(p, n, buffer): the n bytes at p, copied from the file with pread into
 //   a buffer the reader reuses, when the input has a file; p itself when it is
-//   bytes in memory. The fixed-record binary readers (STL, PLY) go through it:
-//   copying a piece into a buffer that stays in the cache is several times
-//   faster than first reads of the mapping's 4 KiB pages (README "Reading
-//   binary records with pread"), and the file's pages then never count in the
-//   process's memory.
-// - release_before(p): for the readers that read the mapping itself (text),
-//   the input bytes they have passed and will not read again are handed back
-//   to the system while they read on (the file's bytes and the mesh built from
-//   them are then never both held whole): the whole pages below p, once they
-//   add up to kStep. A dropped page would read again from the file.
+//   bytes in memory. The OBJ reader (in pieces of whole lines) and the
+//   fixed-record binary readers (STL, PLY) go through it: copying a piece into
+//   a buffer that stays in the cache is several times faster than first reads
+//   of the mapping's 4 KiB pages (README "Mapped, and read in pieces"), and
+//   the file's pages then never count in the process's memory.
+// - release_before(p): for a reader that reads the mapping itself (binary
+//   PLY's face lists of mixed sizes), the input bytes it has passed and will
+//   not read again are handed back to the system while it reads on (the
+//   file's bytes and the mesh built from them are then never both held
+//   whole): the whole pages below p, once they add up to kStep. A dropped page
+//   would read again from the file.
 // Without bytes of its own (default-constructed) it does neither.
 class MappedInput {
  public:
@@ -166,9 +174,30 @@ inline const char* read_input(const MappedInput* input, const char* p, std::size
   return input ? input->read(p, n, buffer) : p;
 }
 
-// Bytes per piece a binary reader copies at a time with MappedInput::read:
-// small enough to stay in the cache, large enough that the calls cost little.
+// Bytes per piece a reader copies at a time with MappedInput::read: small
+// enough to stay in the cache, large enough that the calls cost little.
 inline constexpr std::size_t kReadPieceBytes = 1u << 20;
+
+// Calls each(piece) for consecutive pieces of text (bytes of the input, or of
+// memory when input is null) that end just after a newline, the last one at
+// text's end: whole lines, about kReadPieceBytes at a time (more for a longer
+// line), copied through input->read when there is an input. A text reader
+// that keeps no state between lines reads the pieces as it would the text.
+template <class Each>
+void for_each_line_piece(const MappedInput* input, std::string_view text, std::vector<char>& buffer,
+                         Each&& each) {
+  for (std::size_t at = 0; at < text.size();) {
+    for (std::size_t want = std::min(kReadPieceBytes, text.size() - at);;
+         want = std::min(2 * want, text.size() - at)) {
+      const std::string_view piece(read_input(input, text.data() + at, want, buffer), want);
+      const std::size_t nl = at + want == text.size() ? want - 1 : piece.rfind('\n');
+      if (nl == std::string_view::npos) continue;  // a line longer than the piece: a larger one
+      each(piece.substr(0, nl + 1));
+      at += nl + 1;
+      break;
+    }
+  }
+}
 
 // The readers: bytes in, polygon mesh out (indices validated), or InputError.
 // input (optional): the mapped file the bytes are, read through it in pieces

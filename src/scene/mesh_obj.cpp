@@ -1,7 +1,9 @@
 // Wavefront OBJ reader: v and f (n-gons kept; v, v/vt, v//vn, v/vt/vn;
 // negative indices count back from the last vertex); other statements are
 // skipped, those that carry geometry with one warning per file. Large files
-// are read as two chunks split at a line boundary, one per thread.
+// are read as two chunks split at a line boundary, one per thread; each chunk
+// is counted, then read, in pieces of whole lines copied from the file
+// (for_each_line_piece), never through the mapping's pages.
 #include <algorithm>
 #include <cstring>
 #include <exception>
@@ -33,10 +35,7 @@ struct LineCounts {
   std::size_t vertices = 0, faces = 0, newlines = 0;
 };
 
-// consumed (optional): the counted pages are given back as the count passes
-// them, so that counting a mapped file does not bring all of it in at once
-// (the read after it maps them again from the page cache).
-LineCounts count_lines(std::string_view text, MappedInput consumed = {}) {
+LineCounts count_lines(std::string_view text) {
   LineCounts c;
   for (const char *p = text.data(), *end = p + text.size(); p < end;) {
     while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
@@ -47,8 +46,19 @@ LineCounts count_lines(std::string_view text, MappedInput consumed = {}) {
     if (!nl) break;
     ++c.newlines;
     p = static_cast<const char*>(nl) + 1;
-    if ((c.newlines & 0xffff) == 0) consumed.release_before(p);
   }
+  return c;
+}
+
+// count_lines of a chunk read in pieces of whole lines (the same counts: a
+// line's count does not depend on what follows its newline).
+LineCounts count_lines(const MappedInput* input, std::string_view text) {
+  LineCounts c;
+  std::vector<char> buffer;
+  for_each_line_piece(input, text, buffer, [&](std::string_view piece) {
+    const LineCounts p = count_lines(piece);
+    c.vertices += p.vertices, c.faces += p.faces, c.newlines += p.newlines;
+  });
   return c;
 }
 
@@ -64,6 +74,7 @@ struct ChunkBase {
 // `indices`, whose first element is the mesh's corner base.corners.
 struct ObjReader {
   TextCursor cur;
+  std::string_view text;  // the chunk
   PolygonMesh& mesh;
   std::vector<std::uint32_t>& indices;
   ChunkBase base;
@@ -73,9 +84,9 @@ struct ObjReader {
   // (a file may define vertices after the faces that use them).
   std::vector<std::pair<std::size_t, int>> forward_refs;  // (index into indices, line)
 
-  ObjReader(std::string_view text, const std::string& name, PolygonMesh& m, std::vector<std::uint32_t>& idx,
+  ObjReader(std::string_view chunk, const std::string& name, PolygonMesh& m, std::vector<std::uint32_t>& idx,
             ChunkBase b)
-      : cur(text, name, b.line), mesh(m), indices(idx), base(b) {}
+      : cur({}, name, b.line), text(chunk), mesh(m), indices(idx), base(b) {}
 
   void vertex() {
     const double x = cur.number("v x"), y = cur.number("v y"), z = cur.number("v z");
@@ -128,15 +139,19 @@ struct ObjReader {
     cur.next_line();  // the rest of the line (w, comments, ignored data)
   }
 
-  void run(MappedInput* consumed) {
-    for (std::size_t n = 0; !cur.at_end(); ++n) {
-      if (consumed && (n & 0xffff) == 0) consumed->release_before(cur.pos());
-      cur.skip_blanks();
-      if (cur.at_end()) break;
-      const char c = *cur.pos();
-      if (c == '\n' || c == '#') cur.next_line();
-      else statement();
-    }
+  // Reads the chunk in pieces of whole lines (through input when given).
+  void run(const MappedInput* input) {
+    std::vector<char> buffer;
+    for_each_line_piece(input, text, buffer, [&](std::string_view piece) {
+      cur.restart(piece, cur.line());
+      while (!cur.at_end()) {
+        cur.skip_blanks();
+        if (cur.at_end()) break;
+        const char c = *cur.pos();
+        if (c == '\n' || c == '#') cur.next_line();
+        else statement();
+      }
+    });
   }
 };
 
@@ -147,17 +162,7 @@ struct Split {
   int parts = 1;
 };
 
-// Above this size the counted pages of a mapped file are given back as they
-// are counted: measured at 10M triangles (a 400 MB file) the load's peak was
-// the whole file resident, 562 MiB against 430; at 4M (160 MB) the peak is
-// the upload whichever way, and mapping the pages twice made the load slower.
-constexpr std::size_t kCountGivesBackBytes = std::size_t(256) << 20;
-
-Split split_lines(std::string_view bytes, const MappedInput* consumed) {
-  const bool give_back = consumed && bytes.size() > kCountGivesBackBytes;
-  const auto part = [&](std::string_view chunk) {
-    return give_back ? consumed->from(chunk.data()) : MappedInput{};
-  };
+Split split_lines(std::string_view bytes, const MappedInput* input) {
   Split s;
   s.chunk[0] = bytes;
   // A line is at least 2 bytes: a file of fewer bytes than twice the threshold has fewer lines.
@@ -166,7 +171,7 @@ Split split_lines(std::string_view bytes, const MappedInput* consumed) {
     if (nl != std::string_view::npos && nl + 1 < bytes.size()) {
       s.chunk[0] = bytes.substr(0, nl + 1);
       s.chunk[1] = bytes.substr(nl + 1);
-      run_two_parts([&](int i) { s.counts[i] = count_lines(s.chunk[i], part(s.chunk[i])); });
+      run_two_parts([&](int i) { s.counts[i] = count_lines(input, s.chunk[i]); });
       if (use_two_threads(s.counts[0].vertices + s.counts[0].faces + s.counts[1].vertices +
                           s.counts[1].faces)) {
         s.parts = 2;
@@ -181,7 +186,7 @@ Split split_lines(std::string_view bytes, const MappedInput* consumed) {
       return s;
     }
   }
-  s.counts[0] = count_lines(bytes, part(bytes));
+  s.counts[0] = count_lines(input, bytes);
   return s;
 }
 
@@ -221,8 +226,8 @@ void join_chunks(ObjReader& first, const ObjReader& rest, PolygonMesh& mesh,
 }  // namespace
 
 PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
-                      MappedInput* consumed) {
-  const Split s = split_lines(bytes, consumed);
+                      MappedInput* input) {
+  const Split s = split_lines(bytes, input);
   PolygonMesh mesh;
   std::vector<std::uint32_t> second;  // the second chunk's corners, appended at the end
   size_for(s, mesh, second);
@@ -233,17 +238,16 @@ PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vect
   ObjReader rest(s.chunk[1], name, mesh, second, second_base);
   std::size_t c0 = 0;  // the first chunk's corners
   if (s.parts == 1) {
-    first.run(consumed);
+    first.run(input);
   } else {
     // The second chunk's error waits: the first chunk's corners may have put
     // it past the corner limit earlier, and it is then read again, placed
     // after the first, to name the line where it passed the limit.
     std::exception_ptr rest_error;
-    MappedInput rest_consumed = consumed ? consumed->from(s.chunk[1].data()) : MappedInput{};
     run_two_parts([&](int i) {
-      if (i == 0) return first.run(consumed);
+      if (i == 0) return first.run(input);
       try {
-        rest.run(&rest_consumed);
+        rest.run(input);
       } catch (...) {
         rest_error = std::current_exception();
       }
@@ -253,7 +257,7 @@ PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vect
       second.clear();
       ObjReader placed(s.chunk[1], name, mesh, second,
                        {rest.base.vertices, rest.base.faces, c0, rest.base.line});
-      placed.run(nullptr);  // throws at the first error, in file order
+      placed.run(input);  // throws at the first error, in file order
     }
     if (rest_error) std::rethrow_exception(rest_error);
     join_chunks(first, rest, mesh, second);

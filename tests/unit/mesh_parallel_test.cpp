@@ -389,3 +389,58 @@ TEST(MeshParallel, FilesReadInPiecesGiveTheMemoryMesh) {
 
 }  // namespace
 }  // namespace pv
+
+namespace pv {
+namespace {
+
+// An OBJ file of several pieces with a line longer than a piece, read from the
+// file serially and on two threads: every vertex and face where the strip
+// puts them, and an error past the long line named at its own line.
+TEST(MeshParallel, ObjFileReadInPiecesOfWholeLines) {
+  const int n = 60000;
+  std::string obj = obj_strip(n);
+  const std::size_t long_at = obj.find('\n', mesh_detail::kReadPieceBytes + 1000) + 1;
+  obj.insert(long_at, "# " + std::string(3 * mesh_detail::kReadPieceBytes / 2, 'x') + "\n");
+  ASSERT_GT(obj.size(), 4 * mesh_detail::kReadPieceBytes);
+  const std::string path = (std::filesystem::temp_directory_path() / "pv_pieces.obj").string();
+  const auto load = [&](const std::string& bytes, std::size_t min_elements) {
+    std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+    mesh_detail::set_parallel_min_elements(min_elements);
+    Loaded r;
+    try {
+      r.mesh = load_mesh_file(path);
+    } catch (const InputError& e) {
+      r.error = e.what();
+    }
+    mesh_detail::set_parallel_min_elements(mesh_detail::kParallelMinElements);
+    return r;
+  };
+  for (const std::size_t min_elements : {kSerial, std::size_t(0)}) {
+    SCOPED_TRACE(min_elements == 0 ? "two threads" : "serial");
+    const Loaded r = load(obj, min_elements);
+    ASSERT_TRUE(r.error.empty()) << r.error;
+    ASSERT_EQ(r.mesh.positions.size(), 2u * (n + 1));
+    ASSERT_EQ(r.mesh.face_count(), std::size_t(n));
+    int wrong = 0;
+    for (int i = 0; i < 2 * (n + 1); ++i)
+      wrong += r.mesh.positions[std::size_t(i)] != glm::dvec3(i / 2, i % 2, 0.5 * (i % 2));
+    for (int i = 1; i <= n; ++i) {  // column i's face: "-4 -3 -1 [-2]" back from its 2 (i + 1) vertices
+      const auto f = r.mesh.face(std::size_t(i - 1));
+      const std::vector<std::uint32_t> want =
+          i % 4 == 2 ? std::vector<std::uint32_t>{2u * i - 2, 2u * i - 1, 2u * i + 1}
+                     : std::vector<std::uint32_t>{2u * i - 2, 2u * i - 1, 2u * i + 1, 2u * i};
+      wrong += std::vector<std::uint32_t>(f.begin(), f.end()) != want;
+    }
+    EXPECT_EQ(wrong, 0);
+    // A bad face in the last piece, after the long line.
+    const std::size_t late = face_line_at(obj, obj.size() - 2000);
+    const Loaded bad = load(with_line_replaced(obj, late, "f 1 2 999999999"), min_elements);
+    EXPECT_NE(bad.error.find(":" + std::to_string(line_of(obj, late)) + ": face vertex index 999999999"),
+              std::string::npos)
+        << bad.error;
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace pv
