@@ -149,17 +149,53 @@ def main():
             out.append(f"| {fmt} | {tris:,} | " + " | ".join(f"{t[k]:.0f}" for k in keys) +
                        f" | {'yes' if culled else 'no'} | {share:.2f} |")
         if a.big:
+            # The largest PLY, run as often as the table's rows, alternating with the table's largest PLY
+            # again, so that the step between them is measured side by side.
             path = mesh_path(a.make_mesh, a.meshes or work, a.big, "ply")
-            w, r, rc, so = timed([a.pv, "render", path, "-o", os.path.join(work, "pv.png"), "--stats"])
-            tris = json.loads(so)["triangles"] if rc == 0 else 0
+            below = mesh_path(a.make_mesh, a.meshes or work, a.sizes[-1], "ply") if "ply" in a.formats else None
+            big, low, rc, tris, low_tris = [], [], 0, 0, 0
+            for _ in range(a.runs):
+                w, r, rc, so = timed([a.pv, "render", path, "-o", os.path.join(work, "pv.png"), "--stats"])
+                if rc != 0:
+                    break
+                tris = json.loads(so)["triangles"]
+                big.append((w, r))
+                if below:
+                    w, r, rc_low, so = timed([a.pv, "render", below, "-o", os.path.join(work, "pv.png"), "--stats"])
+                    if rc_low == 0:
+                        low.append(w)
+                        low_tris = json.loads(so)["triangles"]
             if not a.meshes:
                 os.unlink(path)
-            since = ""
-            if "ply" in last and tris > last["ply"][0]:
-                since = (f", {(w - last['ply'][1]) / ((tris - last['ply'][0]) / 1e6):.3f} s per M triangles "
-                         f"since the {last['ply'][0]:,}-triangle PLY")
-            out.append(f"\nLargest: {tris:,}-triangle binary PLY, phongview alone, one run: exit {rc}, "
-                       f"{fmt_s(w)} s ({w / max(tris / 1e6, 1e-9):.3f} s per M triangles{since}), {r:.0f} MiB peak")
+                if below:
+                    os.unlink(below)
+            if big:
+                w = statistics.median(x[0] for x in big)
+                r = statistics.median(x[1] for x in big)
+                since = ""
+                if low and tris > low_tris:
+                    wl = statistics.median(low)
+                    since = (f"; the {low_tris:,}-triangle PLY alternating with it: {fmt_s(wl)} s, so "
+                             f"{(w - wl) / ((tris - low_tris) / 1e6):.3f} s per M triangles between them")
+                    marginal_big = (w - wl) / ((tris - low_tris) / 1e6)
+                out.append(f"\nLargest: {tris:,}-triangle binary PLY, phongview alone, median of {len(big)} runs: "
+                           f"exit 0, {fmt_s(w)} s ({fmt_s(min(x[0] for x in big))}-{fmt_s(max(x[0] for x in big))}; "
+                           f"{w / max(tris / 1e6, 1e-9):.3f} s per M triangles{since}), {r:.0f} MiB peak")
+            else:
+                out.append(f"\nLargest: the {a.big:,}-triangle binary PLY failed: exit {rc}")
+        # The marginal costs from 1M on, each format's spread (largest over smallest).
+        spread = []
+        for fmt in a.formats:
+            pts = [(t, ps) for f, t, ps, *_ in rows if f == fmt and t >= 900000]
+            steps = [(b[1] - a_[1]) / ((b[0] - a_[0]) / 1e6) for a_, b in zip(pts, pts[1:])]
+            if fmt == "ply" and a.big and big and low and tris > low_tris:
+                steps.append(marginal_big)
+            if len(steps) >= 2 and min(steps) > 0:
+                spread.append(f"{fmt} " + " / ".join(f"{x:.3f}" for x in steps) +
+                              f" (largest over smallest {max(steps) / min(steps):.2f})")
+        if spread:
+            out.append("\nSeconds per million triangles added, step by step from 1M (the last column; for PLY "
+                       "also the step to the largest PLY): " + "; ".join(spread))
         huge = os.path.join(work, "huge.ply")
         with open(huge, "wb") as f:
             f.write(b"ply\nformat binary_little_endian 1.0\nelement vertex 10500000\nproperty float x\n"
