@@ -70,7 +70,7 @@ PolygonMesh load_mesh_file(const std::string& path) {
   if (lower_ext(path) == "ply" && bytes.size() > mesh_detail::kPlyHeaderProbeBytes)
     mesh_detail::check_ply_header(bytes.bytes().substr(0, mesh_detail::kPlyHeaderProbeBytes), path);
   std::vector<std::string> warnings;
-  // The binary readers copy pieces from the file; the text readers give back what they have read.
+  // The OBJ and binary readers copy pieces from the file (MappedInput::read), not through the mapping.
   mesh_detail::MappedInput input(bytes.data(), bytes.size(), file.fd(), &path);
   PolygonMesh m = parse_mesh(bytes.bytes(), path, path, &warnings, &input);
   for (const auto& w : warnings)
@@ -80,18 +80,10 @@ PolygonMesh load_mesh_file(const std::string& path) {
 
 namespace mesh_detail {
 
-MappedInput MappedInput::from(const char* p) const {
-  if (!begin_ || p < begin_ || p > end_) return {};
-  MappedInput rest = *this;
-  rest.begin_ = begin_ + (p - begin_);
-  rest.released_ = 0;
-  return rest;
-}
-
 const char* MappedInput::read(const char* p, std::size_t n, std::vector<char>& buffer) const {
-  if (fd_ < 0 || !begin_ || p < file_ || n > static_cast<std::size_t>(end_ - p)) return p;
+  if (fd_ < 0 || !begin_ || p < begin_ || n > static_cast<std::size_t>(end_ - p)) return p;
   if (buffer.size() < n) buffer.resize(n);
-  const auto offset = static_cast<off_t>(p - file_);
+  const auto offset = static_cast<off_t>(p - begin_);
   for (std::size_t got = 0; got < n;) {
     const ssize_t r = ::pread(fd_, buffer.data() + got, n - got, offset + static_cast<off_t>(got));
     if (r < 0 && errno == EINTR) continue;

@@ -148,11 +148,8 @@ class MappedInput {
   // begin: the mapping of file offset 0; fd: the open file, or -1 for bytes
   // in memory; name: the file named in errors.
   MappedInput(char* begin, std::size_t size, int fd = -1, const std::string* name = nullptr)
-      : file_(begin), begin_(begin), end_(begin + size), fd_(fd), name_(name) {}
+      : begin_(begin), end_(begin + size), fd_(fd), name_(name) {}
   void release_before(const char* p);
-  // The bytes from p on, for a reader that starts there: each gives back
-  // only the pages of its own part.
-  MappedInput from(const char* p) const;
   // The n bytes at p, which must lie within the input: a copy in buffer (grown
   // to n when smaller) when there is a file, else p. A short read (the file
   // cut while it was read) or a read error is an InputError naming the file.
@@ -160,8 +157,7 @@ class MappedInput {
 
  private:
   static constexpr std::size_t kStep = 8u << 20;
-  char* file_ = nullptr;  // file offset 0
-  char* begin_ = nullptr;
+  char* begin_ = nullptr;  // file offset 0
   char* end_ = nullptr;
   std::size_t released_ = 0;  // bytes from begin_ already given back
   int fd_ = -1;
@@ -201,7 +197,8 @@ void for_each_line_piece(const MappedInput* input, std::string_view text, std::v
 
 // The readers: bytes in, polygon mesh out (indices validated), or InputError.
 // input (optional): the mapped file the bytes are, read through it in pieces
-// by the binary readers and told by the text readers how far they have got.
+// (OBJ, binary STL and PLY) or told how far the reader has got (binary PLY's
+// face lists of mixed sizes).
 PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
                       MappedInput* input = nullptr);
 PolygonMesh parse_ply(std::string_view bytes, const std::string& name, MappedInput* input = nullptr);

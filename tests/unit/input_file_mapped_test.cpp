@@ -63,7 +63,7 @@ TEST(MappedFileDeathTest, FileCutShortWhileMappedIsAClearError) {
 namespace pv {
 namespace {
 
-// The binary readers' pieces: copies of the file's bytes read with pread, the
+// The readers' pieces: copies of the file's bytes read with pread, the
 // mapping's pages untouched; a file cut short while it is read is an error
 // that names it, not a signal.
 TEST(MappedInput, ReadsPiecesFromTheFile) {
@@ -80,9 +80,7 @@ TEST(MappedInput, ReadsPiecesFromTheFile) {
     EXPECT_EQ(p, buffer.data());
     EXPECT_EQ(std::string(p, 1 << 20), text.substr(at, 1 << 20)) << at;
   }
-  // A part that starts in the middle reads the same file offsets.
-  const mesh_detail::MappedInput upper = input.from(mapped.data() + (1 << 20));
-  EXPECT_EQ(std::string(upper.read(mapped.data() + 2500000, 1000, buffer), 1000), text.substr(2500000, 1000));
+  EXPECT_EQ(std::string(input.read(mapped.data() + 2500000, 1000, buffer), 1000), text.substr(2500000, 1000));
   // Bytes in memory are their own pieces.
   const mesh_detail::MappedInput memory(text.data(), text.size());
   EXPECT_EQ(memory.read(text.data() + 10, 100, buffer), text.data() + 10);
