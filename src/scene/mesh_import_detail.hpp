@@ -195,6 +195,21 @@ void for_each_line_piece(const MappedInput* input, std::string_view text, std::v
   }
 }
 
+// Calls each(records, k0, k1) for consecutive pieces of the fixed-size
+// records [first, last) that start at base, stride bytes each, about
+// kReadPieceBytes at a time, copied through input->read when there is an
+// input; records points at record k0. each returns false to stop.
+template <class Each>
+void for_each_record_piece(const MappedInput* input, const char* base, std::size_t first, std::size_t last,
+                           std::size_t stride, Each&& each) {
+  const std::size_t piece = std::max<std::size_t>(1, kReadPieceBytes / stride);  // records at a time
+  std::vector<char> buffer;
+  for (std::size_t k0 = first; k0 < last; k0 += piece) {
+    const std::size_t k1 = std::min(last, k0 + piece);
+    if (!each(read_input(input, base + k0 * stride, (k1 - k0) * stride, buffer), k0, k1)) return;
+  }
+}
+
 // The readers: bytes in, polygon mesh out (indices validated), or InputError.
 // input (optional): the mapped file the bytes are, read through it in pieces
 // (OBJ, binary STL and PLY) or told how far the reader has got (binary PLY's

@@ -211,16 +211,15 @@ struct PlyReader {
     mesh.positions.resize(first + std::size_t(e.count));
     glm::dvec3* out = mesh.positions.data() + first;
     const auto read = [&](std::size_t k0, std::size_t k1) {
-      const std::size_t piece = std::max<std::size_t>(1, kReadPieceBytes / stride);  // records at a time
-      std::vector<char> buffer;
-      for (std::size_t p0 = k0; p0 < k1; p0 += piece) {
-        const std::size_t p1 = std::min(k1, p0 + piece);
-        const char* recs = read_input(input, base + p0 * stride, (p1 - p0) * stride, buffer);
-        for (std::size_t k = p0; k < p1; ++k) {
-          const char* rec = recs + (k - p0) * stride;
-          for (int a = 0; a < 3; ++a) out[k][a] = binary_value(rec + off[a], px[a]->size, px[a]->kind, big);
-        }
-      }
+      for_each_record_piece(input, base, k0, k1, stride,
+                            [&](const char* recs, std::size_t p0, std::size_t p1) {
+                              for (std::size_t k = p0; k < p1; ++k) {
+                                const char* rec = recs + (k - p0) * stride;
+                                for (int a = 0; a < 3; ++a)
+                                  out[k][a] = binary_value(rec + off[a], px[a]->size, px[a]->kind, big);
+                              }
+                              return true;
+                            });
     };
     const std::size_t n = std::size_t(e.count), half = n / 2;
     if (use_two_threads(n)) run_two_parts([&](int part) { part ? read(half, n) : read(0, half); });
@@ -258,11 +257,7 @@ struct PlyReader {
     std::size_t refused[2] = {count, count};  // each half's first face refused
     run_two_parts([&](int part) {
       const std::size_t k0 = part ? count / 2 : 0, k1 = part ? count : count / 2;
-      const std::size_t piece = std::max<std::size_t>(1, kReadPieceBytes / rec);  // records at a time
-      std::vector<char> buffer;
-      for (std::size_t p0 = k0; p0 < k1; p0 += piece) {
-        const std::size_t p1 = std::min(k1, p0 + piece);
-        const char* recs = read_input(input, d + p0 * rec, (p1 - p0) * rec, buffer);
+      for_each_record_piece(input, d, k0, k1, rec, [&](const char* recs, std::size_t p0, std::size_t p1) {
         for (std::size_t k = p0; k < p1; ++k) {
           const char* r = recs + (k - p0) * rec;
           std::uint32_t* out = mesh.face_indices.data() + base_i + k * n;
@@ -274,11 +269,12 @@ struct PlyReader {
           }
           if (!ok) {
             refused[part] = k;
-            return;
+            return false;
           }
           mesh.face_offsets[base_f + 1 + k] = static_cast<std::uint32_t>(base_i + (k + 1) * n);
         }
-      }
+        return true;
+      });
     });
     // Half 1 read from the middle assuming fixed records: right only when half 0 had them all.
     const std::size_t done = refused[0] < count / 2 ? refused[0] : refused[1];

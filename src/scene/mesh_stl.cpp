@@ -31,15 +31,13 @@ PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::str
   CornerWelder welder(3 * mid, 3 * (n - mid));
   const char* records = bytes.data() + 84;
   auto weld_part = [&](int part) {
-    constexpr std::size_t kPiece = kReadPieceBytes / 50;  // triangles read at a time
-    std::vector<char> buffer;
-    const std::size_t t1 = part == 0 ? mid : n;
-    for (std::size_t t = part == 0 ? 0 : mid; t < t1; t += kPiece) {
-      const std::size_t count = std::min(kPiece, t1 - t);
-      const char* piece = read_input(input, records + 50 * t, 50 * count, buffer);
-      welder.add_triangles(part, reinterpret_cast<const unsigned char*>(piece) + 12, count, 50,
-                           &m.face_indices[3 * t]);  // + 12: past the stored normal
-    }
+    for_each_record_piece(input, records, part == 0 ? 0 : mid, part == 0 ? mid : n, 50,
+                          [&](const char* piece, std::size_t t0, std::size_t t1) {
+                            welder.add_triangles(part, reinterpret_cast<const unsigned char*>(piece) + 12,
+                                                 t1 - t0, 50,
+                                                 &m.face_indices[3 * t0]);  // + 12: past the normal
+                            return true;
+                          });
   };
   if (two) run_two_parts(weld_part);
   else weld_part(0);

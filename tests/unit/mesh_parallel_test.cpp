@@ -30,11 +30,26 @@ struct Loaded {
 
 // Loads bytes with the two-thread threshold at min_elements (0: every reader
 // that can split does), restoring the default after.
-Loaded load_with(const std::string& bytes, const char* ext, std::size_t min_elements) {
+Loaded load_with(const std::string& bytes, const char* ext, std::size_t min_elements,
+                 const std::string& name = "m") {
   mesh_detail::set_parallel_min_elements(min_elements);
   Loaded r;
   try {
-    r.mesh = load_mesh_memory(bytes, ext, "m", &r.warnings);
+    r.mesh = load_mesh_memory(bytes, ext, name, &r.warnings);
+  } catch (const InputError& e) {
+    r.error = e.what();
+  }
+  mesh_detail::set_parallel_min_elements(mesh_detail::kParallelMinElements);
+  return r;
+}
+
+// The same for a file written at path with bytes, loaded as phongview loads one.
+Loaded load_file_with(const std::string& path, const std::string& bytes, std::size_t min_elements) {
+  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  mesh_detail::set_parallel_min_elements(min_elements);
+  Loaded r;
+  try {
+    r.mesh = load_mesh_file(path);
   } catch (const InputError& e) {
     r.error = e.what();
   }
@@ -356,22 +371,7 @@ TEST(MeshParallel, FilesReadInPiecesGiveTheMemoryMesh) {
     ASSERT_GT(bytes.size(), 2 * mesh_detail::kReadPieceBytes);
     const std::string path =
         (std::filesystem::temp_directory_path() / (std::string("pv_pieces.") + ext)).string();
-    std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-    mesh_detail::set_parallel_min_elements(kSerial);
-    Loaded memory;
-    try {
-      memory.mesh = load_mesh_memory(bytes, ext, path, &memory.warnings);
-    } catch (const InputError& e) {
-      memory.error = e.what();
-    }
-    mesh_detail::set_parallel_min_elements(0);
-    Loaded file;
-    try {
-      file.mesh = load_mesh_file(path);
-    } catch (const InputError& e) {
-      file.error = e.what();
-    }
-    mesh_detail::set_parallel_min_elements(mesh_detail::kParallelMinElements);
+    const Loaded memory = load_with(bytes, ext, kSerial, path), file = load_file_with(path, bytes, 0);
     std::filesystem::remove(path);
     const bool damaged = &bytes == &files[2].first;
     SCOPED_TRACE(path + (damaged ? " (damaged)" : ""));
@@ -403,21 +403,9 @@ TEST(MeshParallel, ObjFileReadInPiecesOfWholeLines) {
   obj.insert(long_at, "# " + std::string(3 * mesh_detail::kReadPieceBytes / 2, 'x') + "\n");
   ASSERT_GT(obj.size(), 4 * mesh_detail::kReadPieceBytes);
   const std::string path = (std::filesystem::temp_directory_path() / "pv_pieces.obj").string();
-  const auto load = [&](const std::string& bytes, std::size_t min_elements) {
-    std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-    mesh_detail::set_parallel_min_elements(min_elements);
-    Loaded r;
-    try {
-      r.mesh = load_mesh_file(path);
-    } catch (const InputError& e) {
-      r.error = e.what();
-    }
-    mesh_detail::set_parallel_min_elements(mesh_detail::kParallelMinElements);
-    return r;
-  };
   for (const std::size_t min_elements : {kSerial, std::size_t(0)}) {
     SCOPED_TRACE(min_elements == 0 ? "two threads" : "serial");
-    const Loaded r = load(obj, min_elements);
+    const Loaded r = load_file_with(path, obj, min_elements);
     ASSERT_TRUE(r.error.empty()) << r.error;
     ASSERT_EQ(r.mesh.positions.size(), 2u * (n + 1));
     ASSERT_EQ(r.mesh.face_count(), std::size_t(n));
@@ -434,7 +422,7 @@ TEST(MeshParallel, ObjFileReadInPiecesOfWholeLines) {
     EXPECT_EQ(wrong, 0);
     // A bad face in the last piece, after the long line.
     const std::size_t late = face_line_at(obj, obj.size() - 2000);
-    const Loaded bad = load(with_line_replaced(obj, late, "f 1 2 999999999"), min_elements);
+    const Loaded bad = load_file_with(path, with_line_replaced(obj, late, "f 1 2 999999999"), min_elements);
     EXPECT_NE(bad.error.find(":" + std::to_string(line_of(obj, late)) + ": face vertex index 999999999"),
               std::string::npos)
         << bad.error;
