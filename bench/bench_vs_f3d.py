@@ -148,6 +148,7 @@ def main():
             share = t["analysis"] / t["load"] if t["load"] > 0 else 0
             out.append(f"| {fmt} | {tris:,} | " + " | ".join(f"{t[k]:.0f}" for k in keys) +
                        f" | {'yes' if culled else 'no'} | {share:.2f} |")
+        marginal_big = None  # the step from the table's largest PLY to the --big one
         if a.big:
             # The largest PLY, run as often as the table's rows, alternating with the table's largest PLY
             # again, so that the step between them is measured side by side.
@@ -188,7 +189,7 @@ def main():
         for fmt in a.formats:
             pts = [(t, ps) for f, t, ps, *_ in rows if f == fmt and t >= 900000]
             steps = [(b[1] - a_[1]) / ((b[0] - a_[0]) / 1e6) for a_, b in zip(pts, pts[1:])]
-            if fmt == "ply" and a.big and big and low and tris > low_tris:
+            if fmt == "ply" and marginal_big is not None:
                 steps.append(marginal_big)
             if len(steps) >= 2 and min(steps) > 0:
                 spread.append(f"{fmt} " + " / ".join(f"{x:.3f}" for x in steps) +

@@ -87,9 +87,10 @@ const char* MappedInput::read(const char* p, std::size_t n, std::vector<char>& b
   for (std::size_t got = 0; got < n;) {
     const ssize_t r = ::pread(fd_, buffer.data() + got, n - got, offset + static_cast<off_t>(got));
     if (r < 0 && errno == EINTR) continue;
-    const std::string file = name_ ? *name_ : std::string();
-    if (r < 0) throw InputError(file, "", std::string("cannot read: ") + std::strerror(errno));
-    if (r == 0) throw InputError(file, "", "the file changed while it was read (it was cut short)");
+    if (r <= 0)
+      throw InputError(name_ ? *name_ : std::string(), "",
+                       r < 0 ? std::string("cannot read: ") + std::strerror(errno)
+                             : std::string("the file changed while it was read (it was cut short)"));
     got += static_cast<std::size_t>(r);
   }
   return buffer.data();

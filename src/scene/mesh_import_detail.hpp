@@ -180,8 +180,8 @@ inline constexpr std::size_t kReadPieceBytes = 1u << 20;
 // line), copied through input->read when there is an input. A text reader
 // that keeps no state between lines reads the pieces as it would the text.
 template <class Each>
-void for_each_line_piece(const MappedInput* input, std::string_view text, std::vector<char>& buffer,
-                         Each&& each) {
+void for_each_line_piece(const MappedInput* input, std::string_view text, Each&& each) {
+  std::vector<char> buffer;
   for (std::size_t at = 0; at < text.size();) {
     for (std::size_t want = std::min(kReadPieceBytes, text.size() - at);;
          want = std::min(2 * want, text.size() - at)) {

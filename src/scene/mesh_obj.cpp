@@ -54,8 +54,7 @@ LineCounts count_lines(std::string_view text) {
 // line's count does not depend on what follows its newline).
 LineCounts count_lines(const MappedInput* input, std::string_view text) {
   LineCounts c;
-  std::vector<char> buffer;
-  for_each_line_piece(input, text, buffer, [&](std::string_view piece) {
+  for_each_line_piece(input, text, [&](std::string_view piece) {
     const LineCounts p = count_lines(piece);
     c.vertices += p.vertices, c.faces += p.faces, c.newlines += p.newlines;
   });
@@ -141,8 +140,7 @@ struct ObjReader {
 
   // Reads the chunk in pieces of whole lines (through input when given).
   void run(const MappedInput* input) {
-    std::vector<char> buffer;
-    for_each_line_piece(input, text, buffer, [&](std::string_view piece) {
+    for_each_line_piece(input, text, [&](std::string_view piece) {
       cur.restart(piece, cur.line());
       while (!cur.at_end()) {
         cur.skip_blanks();

@@ -210,16 +210,15 @@ struct PlyReader {
     const std::size_t first = mesh.positions.size();
     mesh.positions.resize(first + std::size_t(e.count));
     glm::dvec3* out = mesh.positions.data() + first;
+    const auto convert = [&](const char* recs, std::size_t k0, std::size_t k1) {  // records k0 .. k1 - 1
+      for (std::size_t k = k0; k < k1; ++k) {
+        const char* rec = recs + (k - k0) * stride;
+        for (int a = 0; a < 3; ++a) out[k][a] = binary_value(rec + off[a], px[a]->size, px[a]->kind, big);
+      }
+      return true;
+    };
     const auto read = [&](std::size_t k0, std::size_t k1) {
-      for_each_record_piece(input, base, k0, k1, stride,
-                            [&](const char* recs, std::size_t p0, std::size_t p1) {
-                              for (std::size_t k = p0; k < p1; ++k) {
-                                const char* rec = recs + (k - p0) * stride;
-                                for (int a = 0; a < 3; ++a)
-                                  out[k][a] = binary_value(rec + off[a], px[a]->size, px[a]->kind, big);
-                              }
-                              return true;
-                            });
+      for_each_record_piece(input, base, k0, k1, stride, convert);
     };
     const std::size_t n = std::size_t(e.count), half = n / 2;
     if (use_two_threads(n)) run_two_parts([&](int part) { part ? read(half, n) : read(0, half); });

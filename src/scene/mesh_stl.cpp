@@ -31,13 +31,12 @@ PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::str
   CornerWelder welder(3 * mid, 3 * (n - mid));
   const char* records = bytes.data() + 84;
   auto weld_part = [&](int part) {
-    for_each_record_piece(input, records, part == 0 ? 0 : mid, part == 0 ? mid : n, 50,
-                          [&](const char* piece, std::size_t t0, std::size_t t1) {
-                            welder.add_triangles(part, reinterpret_cast<const unsigned char*>(piece) + 12,
-                                                 t1 - t0, 50,
-                                                 &m.face_indices[3 * t0]);  // + 12: past the normal
-                            return true;
-                          });
+    const auto weld = [&](const char* piece, std::size_t t0, std::size_t t1) {   // triangles t0 .. t1 - 1
+      const auto* corners = reinterpret_cast<const unsigned char*>(piece) + 12;  // past the stored normal
+      welder.add_triangles(part, corners, t1 - t0, 50, &m.face_indices[3 * t0]);
+      return true;
+    };
+    for_each_record_piece(input, records, part == 0 ? 0 : mid, part == 0 ? mid : n, 50, weld);
   };
   if (two) run_two_parts(weld_part);
   else weld_part(0);
