@@ -40,15 +40,18 @@ int dispatch(const std::vector<std::string>& argv) {
   return pv::run_viewer(argv);
 }
 
-// Large buffers (a mesh file's bytes, its positions, the vertex buffers and
-// the driver's copies) are touched once, page by page; on virtual machines a
-// 4 KiB page fault is expensive enough to dominate a 1M-triangle render
-// (measured: 2.6x the wall time). glibc backs large allocations with
-// transparent huge pages when glibc.malloc.hugetlb=1 is set, but reads its
-// tunables only at start-up, so phongview re-executes itself once with it set,
-// when an input file is large enough for that to pay (the second start-up
-// costs about as much as 8 MB of page faults). PHONGVIEW_NO_HUGEPAGES=1 opts
-// out; sanitizer builds (their own allocator) skip it.
+// Large buffers (a mesh file's bytes, its positions, the vertex buffers, the
+// driver's copies, and the driver's own framebuffers and code) are touched
+// once, page by page; on virtual machines a 4 KiB page fault is expensive
+// enough to dominate a render (measured: 2.6x the wall time at 1M triangles,
+// and a quarter of a 10k-triangle render, mostly the driver's own buffers).
+// glibc backs large allocations with transparent huge pages when
+// glibc.malloc.hugetlb=1 is set, but reads its tunables only at start-up, so
+// phongview re-executes itself once with it set where that pays: for every
+// command that creates a GL context, and for any input file large enough (the
+// second start-up costs about as much as 8 MB of page faults).
+// PHONGVIEW_NO_HUGEPAGES=1 opts out; sanitizer builds (their own allocator)
+// skip it.
 #if !PV_ADDRESS_SANITIZER
 constexpr std::uintmax_t kHugePageInputBytes = 8u << 20;
 
@@ -60,6 +63,14 @@ bool has_large_input(int argc, char** argv) {
       return true;
   return false;
 }
+
+// Every command but these draws with a GL context (render, probe, sweep, bench, the viewer).
+bool creates_gl_context(int argc, char** argv) {
+  if (argc < 2) return true;  // the viewer
+  for (const char* cpu_only : {"--help", "-h", "help", "--version", "normals"})
+    if (std::strcmp(argv[1], cpu_only) == 0) return false;
+  return true;
+}
 #endif
 
 void reexec_with_huge_pages(int argc, char** argv) {
@@ -67,7 +78,7 @@ void reexec_with_huge_pages(int argc, char** argv) {
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (std::getenv("PHONGVIEW_NO_HUGEPAGES") || (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")))
     return;
-  if (!has_large_input(argc, argv)) return;
+  if (!creates_gl_context(argc, argv) && !has_large_input(argc, argv)) return;
   const std::string value = tunables && *tunables ? std::string(tunables) + ":glibc.malloc.hugetlb=1"
                                                   : std::string("glibc.malloc.hugetlb=1");
   if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;

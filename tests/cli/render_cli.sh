@@ -71,8 +71,12 @@ check "probe pixel outside the image: exit 2" bash -c "[ $rc -eq 2 ] && grep -q 
 "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/no/such/dir/x.png" 2>"$tmp/err"; rc=$?
 check "unwritable output: exit 2 naming it" bash -c "[ $rc -eq 2 ] && grep -q 'no/such/dir' '$tmp/err'"
 
-# A large mesh (over 8 MB: phongview re-executes itself with huge-page malloc) renders the same
-# as with that turned off.
+# phongview re-executes itself with huge-page malloc for every command that draws: a small scene
+# and a large mesh (over 8 MB) render the same as with that turned off.
+"$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/small.png" --size 160x120 2>/dev/null
+PHONGVIEW_NO_HUGEPAGES=1 "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/small_plain.png" --size 160x120 \
+  2>/dev/null
+check "small scene: same image with and without huge pages" cmp -s "$tmp/small.png" "$tmp/small_plain.png"
 python3 "$ROOT/bench/make_sphere_obj.py" 250000 "$tmp/big.obj"
 "$PV" render "$tmp/big.obj" -o "$tmp/big.png" --size 160x120 2>/dev/null; rc=$?
 PHONGVIEW_NO_HUGEPAGES=1 "$PV" render "$tmp/big.obj" -o "$tmp/big_plain.png" --size 160x120 2>/dev/null
