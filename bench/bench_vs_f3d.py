@@ -5,8 +5,10 @@ End to end (whole process, 1280x720 PNG): the benchmark UV sphere written by
 pv_make_mesh as OBJ, binary PLY and binary STL at each size, `phongview render`
 and f3d run alternately RUNS times each under /usr/bin/time -v (wall clock and
 peak RSS); medians, the ratios phongview/f3d, phongview's seconds per million
-triangles and its --stats stages. Then the 20M-triangle PLY (phongview only),
-the refusal of a PLY header claiming 21M faces, and the viewer's frame rate
+triangles and its --stats stages. Then phongview's scaling, alone: every size
+from 1M on and the 20M-triangle PLY, visited once a round for RUNS rounds, so
+that the seconds per million triangles between sizes are measured side by
+side; the refusal of a PLY header claiming 21M faces, and the viewer's frame rate
 under Xvfb. Prints one Markdown table per part; --out also writes them to a file.
 
 Usage: bench/bench_vs_f3d.py [--pv build/phongview] [--runs 3]
@@ -96,6 +98,55 @@ def end_to_end(a, work, display_env, rows, stages):
                   f"{med(f3d, 1):.0f} MiB, ratios {ratio_t:.3f} {ratio_m:.3f}", file=sys.stderr, flush=True)
 
 
+def scaling(a, work):
+    """phongview alone at each size from 1M on (for PLY also the --big one), format by format, in
+    rounds that visit every size once (the order reversed every other round), so that the steps
+    between sizes are measured side by side and the machine's drift is common to them. Returns the
+    report's lines: the largest PLY, and each format's seconds per million triangles, step by step."""
+    lines, spread = [], []
+    for fmt in a.formats:
+        sizes = [n for n in a.sizes if n >= 900000] + ([a.big] if fmt == "ply" and a.big else [])
+        if len(sizes) < 2:
+            continue
+        paths = [mesh_path(a.make_mesh, a.meshes or work, n, fmt) for n in sizes]
+        runs = {path: [] for path in paths}
+        failed = {}
+        for r in range(a.runs):
+            for path in (paths if r % 2 == 0 else paths[::-1]):
+                if path in failed:
+                    continue
+                w, rss, rc, so = timed([a.pv, "render", path, "-o", os.path.join(work, "pv.png"), "--stats"])
+                if rc != 0:
+                    failed[path] = rc
+                    continue
+                runs[path].append((w, rss, json.loads(so)["triangles"]))
+        if not a.meshes:
+            for path in paths:
+                os.unlink(path)
+        pts = []
+        for n, path in zip(sizes, paths):
+            if path in failed:
+                lines.append(f"\n{fmt} {n:,} triangles: phongview failed (exit {failed[path]})")
+                continue
+            ws = [x[0] for x in runs[path]]
+            pts.append((runs[path][0][2], statistics.median(ws), min(ws), max(ws),
+                        statistics.median(x[1] for x in runs[path])))
+        if fmt == "ply" and a.big and pts and sizes[-1] == a.big and paths[-1] not in failed:
+            tris, w, lo, hi, rss = pts[-1]
+            lines.append(f"\nLargest: {tris:,}-triangle binary PLY, phongview alone, median of {a.runs} runs: "
+                         f"exit 0, {fmt_s(w)} s ({fmt_s(lo)}-{fmt_s(hi)}; {w / (tris / 1e6):.3f} s per M "
+                         f"triangles), {rss:.0f} MiB peak")
+        steps = [(b[1] - a_[1]) / ((b[0] - a_[0]) / 1e6) for a_, b in zip(pts, pts[1:])]
+        if steps:
+            ratio = f" (largest over smallest {max(steps) / min(steps):.2f})" if len(steps) > 1 and min(steps) > 0 else ""
+            spread.append(f"{fmt} " + ", ".join(f"{t:,}: {fmt_s(w)} s" for t, w, *_ in pts) + "; steps " +
+                          " / ".join(f"{x:.3f}" for x in steps) + ratio)
+    if spread:
+        lines.append(f"\nSeconds per million triangles added, step by step from 1M: phongview alone, median of "
+                     f"{a.runs} rounds that visit every size of a format once: " + "; ".join(spread))
+    return lines
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     ap = argparse.ArgumentParser()
@@ -148,55 +199,7 @@ def main():
             share = t["analysis"] / t["load"] if t["load"] > 0 else 0
             out.append(f"| {fmt} | {tris:,} | " + " | ".join(f"{t[k]:.0f}" for k in keys) +
                        f" | {'yes' if culled else 'no'} | {share:.2f} |")
-        marginal_big = None  # the step from the table's largest PLY to the --big one
-        if a.big:
-            # The largest PLY, run as often as the table's rows, alternating with the table's largest PLY
-            # again, so that the step between them is measured side by side.
-            path = mesh_path(a.make_mesh, a.meshes or work, a.big, "ply")
-            below = mesh_path(a.make_mesh, a.meshes or work, a.sizes[-1], "ply") if "ply" in a.formats else None
-            big, low, rc, tris, low_tris = [], [], 0, 0, 0
-            for _ in range(a.runs):
-                w, r, rc, so = timed([a.pv, "render", path, "-o", os.path.join(work, "pv.png"), "--stats"])
-                if rc != 0:
-                    break
-                tris = json.loads(so)["triangles"]
-                big.append((w, r))
-                if below:
-                    w, r, rc_low, so = timed([a.pv, "render", below, "-o", os.path.join(work, "pv.png"), "--stats"])
-                    if rc_low == 0:
-                        low.append(w)
-                        low_tris = json.loads(so)["triangles"]
-            if not a.meshes:
-                os.unlink(path)
-                if below:
-                    os.unlink(below)
-            if big:
-                w = statistics.median(x[0] for x in big)
-                r = statistics.median(x[1] for x in big)
-                since = ""
-                if low and tris > low_tris:
-                    wl = statistics.median(low)
-                    since = (f"; the {low_tris:,}-triangle PLY alternating with it: {fmt_s(wl)} s, so "
-                             f"{(w - wl) / ((tris - low_tris) / 1e6):.3f} s per M triangles between them")
-                    marginal_big = (w - wl) / ((tris - low_tris) / 1e6)
-                out.append(f"\nLargest: {tris:,}-triangle binary PLY, phongview alone, median of {len(big)} runs: "
-                           f"exit 0, {fmt_s(w)} s ({fmt_s(min(x[0] for x in big))}-{fmt_s(max(x[0] for x in big))}; "
-                           f"{w / max(tris / 1e6, 1e-9):.3f} s per M triangles{since}), {r:.0f} MiB peak")
-            else:
-                out.append(f"\nLargest: the {a.big:,}-triangle binary PLY failed: exit {rc}")
-        # The marginal costs from 1M on, each format's spread (largest over smallest).
-        spread = []
-        for fmt in a.formats:
-            pts = [(t, ps) for f, t, ps, *_ in rows if f == fmt and t >= 900000]
-            steps = [(b[1] - a_[1]) / ((b[0] - a_[0]) / 1e6) for a_, b in zip(pts, pts[1:])]
-            if fmt == "ply" and marginal_big is not None:
-                steps.append(marginal_big)
-            if len(steps) >= 2 and min(steps) > 0:
-                spread.append(f"{fmt} " + " / ".join(f"{x:.3f}" for x in steps) +
-                              f" (largest over smallest {max(steps) / min(steps):.2f})")
-        if spread:
-            out.append("\nSeconds per million triangles added, step by step from 1M (the last column; for PLY "
-                       "also the step to the largest PLY): " + "; ".join(spread))
+        out.extend(scaling(a, work))
         huge = os.path.join(work, "huge.ply")
         with open(huge, "wb") as f:
             f.write(b"ply\nformat binary_little_endian 1.0\nelement vertex 10500000\nproperty float x\n"
