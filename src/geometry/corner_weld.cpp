@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <numeric>
+#include <span>
 
 #include "geometry/little_endian.hpp"
 #include "geometry/radix_sort.hpp"
@@ -79,18 +81,21 @@ bool CornerWelder::finish(std::vector<glm::dvec3>& positions, std::span<std::uin
   const std::size_t n0 = parts_[0].keys.size(), n = n0 + parts_[1].keys.size();
   for (Part& part : parts_) std::vector<Recent>().swap(part.recent);
   // Each part's kept corners numbered after the parts before it and sorted by
-  // hash on its own thread (stable: ids ascend within a hash).
+  // hash on its own thread (stable: ids ascend within a hash), each with its
+  // own slice of the merge's array as scratch: no other array is made for it.
+  auto merged = std::make_unique_for_overwrite<Entry[]>(n);
+  const std::span<Entry> sorted(merged.get(), n);
   in_two_parts(
       n,
       [&](int p) {
         std::vector<Entry>& entries = parts_[p].entries;
         if (p == 1)
           for (Entry& e : entries) e.id += static_cast<std::uint32_t>(n0);
-        radix_sort_by_key(entries, [](const Entry& e) { return e.hash; });
+        radix_sort_by_key(std::span<Entry>(entries), sorted.subspan(p == 0 ? 0 : n0, entries.size()),
+                          [](const Entry& e) { return e.hash; });
       },
       threads);
   // Merged (std::merge is stable: part 0 first on equal hashes), so one hash's ids ascend in file order.
-  std::vector<Entry> sorted(n);
   std::merge(parts_[0].entries.begin(), parts_[0].entries.end(), parts_[1].entries.begin(),
              parts_[1].entries.end(), sorted.begin(),
              [](const Entry& l, const Entry& r) { return l.hash < r.hash; });
@@ -118,7 +123,7 @@ bool CornerWelder::finish(std::vector<glm::dvec3>& positions, std::span<std::uin
             break;
           }
     } else {
-      auto run = std::span(sorted).subspan(i, j - i);
+      auto run = sorted.subspan(i, j - i);
       std::stable_sort(run.begin(), run.end(), [&](const Entry& l, const Entry& r) {
         const Key &a = key_of(l.id), &b = key_of(r.id);
         return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
@@ -131,7 +136,7 @@ bool CornerWelder::finish(std::vector<glm::dvec3>& positions, std::span<std::uin
     }
     i = j;
   }
-  std::vector<Entry>().swap(sorted);
+  merged.reset();
   if (n - repeats > max_positions) return false;
 
   // Numbered in file order: a corner's first keeping is its first appearance.

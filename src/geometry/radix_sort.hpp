@@ -3,6 +3,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -10,23 +12,34 @@ namespace pv {
 
 // Sorts v by key(element) (a std::uint32_t), stably: four passes of 8 bits
 // (256 write streams: faster here than three passes of 11 bits), each a scatter; the
-// four counts are taken in one first pass.
+// four counts are taken in one first pass. tmp: scratch of v's size, whose contents
+// are left undefined (an even number of passes ends in v).
 template <class T, class Key>
-void radix_sort_by_key(std::vector<T>& v, Key key) {
+void radix_sort_by_key(std::span<T> v, std::span<T> tmp, Key key) {
   constexpr int kBits = 8, kPasses = 4;
+  static_assert(kPasses % 2 == 0, "the sorted elements end in v");
   constexpr std::uint32_t kMask = (1u << kBits) - 1;
   std::vector<std::array<std::size_t, kPasses>> count(std::size_t(1) << kBits);
   for (const T& x : v) {
     const std::uint32_t k = key(x);
     for (int p = 0; p < kPasses; ++p) ++count[(k >> (p * kBits)) & kMask][p];
   }
-  std::vector<T> tmp(v.size());
+  T* from = v.data();
+  T* to = tmp.data();
   for (int p = 0; p < kPasses; ++p) {
     std::size_t sum = 0;
     for (auto& c : count) sum += std::exchange(c[p], sum);
-    for (const T& x : v) tmp[count[(key(x) >> (p * kBits)) & kMask][p]++] = x;
-    v.swap(tmp);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      to[count[(key(from[i]) >> (p * kBits)) & kMask][p]++] = from[i];
+    std::swap(from, to);
   }
+}
+
+// The same with scratch of its own, never initialised (it is written before it is read).
+template <class T, class Key>
+void radix_sort_by_key(std::vector<T>& v, Key key) {
+  const auto tmp = std::make_unique_for_overwrite<T[]>(v.size());
+  radix_sort_by_key(std::span<T>(v), std::span<T>(tmp.get(), v.size()), key);
 }
 
 }  // namespace pv

@@ -134,6 +134,15 @@ TEST(CornerWeld, MatchesTheSerialWeldInOnePartAndTwo) {
   }
 }
 
+TEST(CornerWeld, TwoLargePartsSortSideBySide) {
+  // Large enough that the two parts' sorts run at the same time on their two
+  // threads (each sorts about 200k kept corners, a small cache keeping nearly
+  // every corner), each with its own slice of the merge's array as scratch.
+  std::mt19937 rng(23);
+  const Corners c = random_corners(rng, 140000, 60000);
+  expect_same(corner_weld(c, c.triangles() / 2, 4096, 64, true), serial_weld(c), "two large parts");
+}
+
 TEST(CornerWeld, MinusZeroIsPlusZeroAndNaNsKeepTheirBits) {
   Corners c;
   const std::uint32_t neg0 = 0x80000000u, qnan = 0x7fc00000u, snan = 0x7fa00000u, one = bits_of(1.0f);
