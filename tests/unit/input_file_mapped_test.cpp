@@ -57,12 +57,6 @@ TEST(MappedFileDeathTest, FileCutShortWhileMappedIsAClearError) {
   std::filesystem::remove(path);
 }
 
-}  // namespace
-}  // namespace pv
-
-namespace pv {
-namespace {
-
 // The readers' pieces: copies of the file's bytes read with pread, the
 // mapping's pages untouched; a file cut short while it is read is an error
 // that names it, not a signal.

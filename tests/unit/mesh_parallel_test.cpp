@@ -28,14 +28,14 @@ struct Loaded {
   std::string error;  // the InputError's message, "" when it loaded
 };
 
-// Loads bytes with the two-thread threshold at min_elements (0: every reader
-// that can split does), restoring the default after.
-Loaded load_with(const std::string& bytes, const char* ext, std::size_t min_elements,
-                 const std::string& name = "m") {
+// Runs load() with the two-thread threshold at min_elements (0: every reader
+// that can split does), restoring the default after: its mesh, or its InputError.
+template <class Load>
+Loaded loaded_under(std::size_t min_elements, Load load) {
   mesh_detail::set_parallel_min_elements(min_elements);
   Loaded r;
   try {
-    r.mesh = load_mesh_memory(bytes, ext, name, &r.warnings);
+    r.mesh = load(r.warnings);
   } catch (const InputError& e) {
     r.error = e.what();
   }
@@ -43,18 +43,18 @@ Loaded load_with(const std::string& bytes, const char* ext, std::size_t min_elem
   return r;
 }
 
+// Bytes loaded from memory, named name in errors.
+Loaded load_with(const std::string& bytes, const char* ext, std::size_t min_elements,
+                 const std::string& name = "m") {
+  return loaded_under(min_elements, [&](std::vector<std::string>& warnings) {
+    return load_mesh_memory(bytes, ext, name, &warnings);
+  });
+}
+
 // The same for a file written at path with bytes, loaded as phongview loads one.
 Loaded load_file_with(const std::string& path, const std::string& bytes, std::size_t min_elements) {
   std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-  mesh_detail::set_parallel_min_elements(min_elements);
-  Loaded r;
-  try {
-    r.mesh = load_mesh_file(path);
-  } catch (const InputError& e) {
-    r.error = e.what();
-  }
-  mesh_detail::set_parallel_min_elements(mesh_detail::kParallelMinElements);
-  return r;
+  return loaded_under(min_elements, [&](std::vector<std::string>&) { return load_mesh_file(path); });
 }
 
 constexpr std::size_t kSerial = std::numeric_limits<std::size_t>::max();
@@ -350,12 +350,6 @@ TEST(MeshParallel, BinaryStlHalvesWeldToTheSerialMesh) {
   EXPECT_EQ(std::vector<std::uint32_t>(first.begin(), first.end()), (std::vector<std::uint32_t>{0, 1, 2}));
 }
 
-}  // namespace
-}  // namespace pv
-
-namespace pv {
-namespace {
-
 // Files are read in pieces copied from the file (binary STL and PLY, several
 // pieces of kReadPieceBytes here, on two threads): the mesh, or the first
 // error, of the same bytes read from memory by the serial reader.
@@ -386,12 +380,6 @@ TEST(MeshParallel, FilesReadInPiecesGiveTheMemoryMesh) {
     EXPECT_EQ(file.mesh.face_indices, memory.mesh.face_indices);
   }
 }
-
-}  // namespace
-}  // namespace pv
-
-namespace pv {
-namespace {
 
 // An OBJ file of several pieces with a line longer than a piece, read from the
 // file serially and on two threads: every vertex and face where the strip
