@@ -72,6 +72,7 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
       {"faces", s.faces},
       {"triangles", s.triangles},
       {"programs_compiled", s.programs_compiled},
+      {"second_context_triangles", s.second_half_triangles},
       // compile: glCompileShader + glLinkProgram; jit: llvmpipe's code generation,
       // which it defers to the first draw (a one-triangle warm-up draw, cleared);
       // first_frame: the frame itself up to glFinish. analysis (orientation, for the

@@ -145,6 +145,14 @@ std::vector<float> OffscreenFramebuffer::read_rgb_float() {
   return px;
 }
 
+std::vector<float> OffscreenFramebuffer::read_depth() {
+  std::vector<float> d(std::size_t(width_) * height_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, d.data());
+  flip_rows(d, width_, height_, 1);
+  return d;
+}
+
 std::array<std::uint8_t, 3> read_bound_pixel_rgb8(int x, int y, int height) {
   std::array<std::uint8_t, 3> px{};
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -20,6 +20,7 @@ class OffscreenFramebuffer {
   void bind_for_drawing() const;          // binds and sets the viewport
   std::vector<std::uint8_t> read_rgb8();  // 3 bytes per pixel, rows from the top
   std::vector<float> read_rgb_float();    // 3 floats per pixel, rows from the top
+  std::vector<float> read_depth();        // window depth per pixel, rows from the top (not multisampled)
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }

@@ -19,6 +19,7 @@
 
 #include "geometry/octahedral_normal.hpp"
 #include "geometry/two_halves.hpp"
+#include "render/second_half.hpp"
 
 namespace pv {
 namespace {
@@ -400,7 +401,25 @@ void release_cpu_meshes(Scene& scene) {
   for (auto& o : scene.objects) o.mesh = PolygonMesh{};
 }
 
-void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles) {
+// Triangles [first, end) in chunks, each flushed after it is sent: llvmpipe
+// bins a whole draw before rasterising it, which held up to ~100 MiB for a
+// 4M-triangle draw, against ~30 MiB in chunks (README "Speed"). A flush, not a
+// finish: the next chunk is binned while the last one is rasterised (a
+// quarter off the 4M and 10M frames, for 4-12 MiB more).
+static void draw_chunks(std::size_t first, std::size_t end, bool pulled) {
+  for (; first < end; first += g_draw_chunk) {
+    const std::size_t count = std::min(g_draw_chunk, end - first);
+    if (pulled)  // gl_VertexID counts from first: the corner's number in the mesh
+      glDrawArrays(GL_TRIANGLES, GLint(first * 3), GLsizei(count * 3));
+    else
+      glDrawElements(GL_TRIANGLES, GLsizei(count * 3), GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(first * 3 * sizeof(std::uint32_t)));
+    if (count < end - first) glFlush();
+  }
+}
+
+std::size_t GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles,
+                          SecondHalf* split) {
   const std::size_t n = max_triangles ? std::min(max_triangles, triangles_) : triangles_;
   if (uses_normal_buffer(shading)) {
     GLint program = 0;
@@ -420,26 +439,39 @@ void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_
     } else {  // a depth-only pass with its own vertex shader (the shadow maps): indexed
       glBindVertexArray(indexed_vao_.get());
     }
-    // In chunks, each flushed after it is sent: llvmpipe bins a whole draw
-    // before rasterising it, which held up to ~100 MiB for a 4M-triangle draw,
-    // against ~30 MiB in chunks (README "Speed"). A flush, not a finish: the
-    // next chunk is binned while the last one is rasterised (a quarter off the
-    // 4M and 10M frames, for 4-12 MiB more).
-    for (std::size_t first = 0; first < n; first += g_draw_chunk) {
-      const std::size_t count = std::min(g_draw_chunk, n - first);
-      if (corners >= 0)  // gl_VertexID counts from first: the corner's number in the mesh
-        glDrawArrays(GL_TRIANGLES, GLint(first * 3), GLsizei(count * 3));
-      else
-        glDrawElements(GL_TRIANGLES, GLsizei(count * 3), GL_UNSIGNED_INT,
-                       reinterpret_cast<const void*>(first * 3 * sizeof(std::uint32_t)));
-      if (count < n - first) glFlush();
+    // A large pulled draw: its last triangles, from a chunk boundary, on a second context beside this one.
+    if (split && corners >= 0 && !max_triangles && n >= SecondHalf::min_triangles()) {
+      GLint program_now = 0;
+      glGetIntegerv(GL_CURRENT_PROGRAM, &program_now);
+      // The helper starts later (its framebuffer, its own code generation): it takes fewer, at least a
+      // quarter.
+      const std::size_t mine = std::min(n / 2 + SecondHalf::kStartTriangles, n - n / 4);
+      const std::size_t split_at = (mine + g_draw_chunk - 1) / g_draw_chunk * g_draw_chunk;
+      const PulledDraw rest{gl::Id(program_now),
+                            normal_texture_.get(),
+                            corner_texture_.get(),
+                            vertex_texture_.get(),
+                            kCornerUnit,
+                            kVertexUnit,
+                            split_at,
+                            n - split_at,
+                            g_draw_chunk};
+      if (split_at < n && split->start(rest)) {
+        draw_chunks(0, split_at, true);
+        if (split->finish()) return n - split_at;
+        draw_chunks(split_at, n,
+                    true);  // the helper failed: the rest here, after the first ones, as one draw
+        return 0;
+      }
     }
-    return;
+    draw_chunks(0, n, corners >= 0);
+    return 0;
   }
   if (!flat_vao_) upload_flat(mesh, nullptr);
   if (shading == ShadingFrequency::Face) ensure_centroid_attribute(mesh);
   glBindVertexArray(flat_vao_.get());
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(n * 3));
+  return 0;
 }
 
 }  // namespace pv

@@ -16,6 +16,8 @@
 
 namespace pv {
 
+class SecondHalf;  // render/second_half.hpp
+
 struct UploadTimings {
   double normals_ms = 0;  // face normals, triangulation, expansion (CPU)
   double upload_ms = 0;   // GL buffer creation and transfer
@@ -56,7 +58,10 @@ class GpuMesh {
   // Draws with the representation the shading frequency needs, building the
   // flat one (and per-face centroids) the first time it is asked for.
   // max_triangles: 0 draws all, otherwise at most that many (a warm-up draw).
-  void draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles = 0);
+  // split: a pulled draw of at least SecondHalf::min_triangles() hands its last
+  // triangles (a little under half) to it. Returns how many the helper drew (0: all drawn here).
+  std::size_t draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles = 0,
+                   SecondHalf* split = nullptr);
   // Draws the triangles with their edge neighbours (GL_TRIANGLES_ADJACENCY) for the
   // shadow volumes' silhouette test; false (nothing drawn) for a mesh that is not indexed.
   // A neighbour exists across an edge used by exactly two triangles in opposite directions.

@@ -17,6 +17,7 @@ OffscreenSession::OffscreenSession(OffscreenBackend backend, int width, int heig
 }
 
 OffscreenSession::~OffscreenSession() {
+  second_half_.reset();  // its context before the one it shares
   framebuffer_.reset();  // GL objects go before the context
   renderer_.reset();
   context_.reset();
@@ -33,6 +34,7 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   const auto t1 = clock::now();
   OffscreenImage img;
   img.rgb8 = fb.read_rgb8();
+  if (renderer_->stats().second_half_triangles > 0) second_half_->merge_into(img.rgb8, width_, height_);
   const auto t2 = clock::now();
   img.width = width_;
   img.height = height_;
@@ -46,6 +48,11 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   if (img.stats.upload_in_frame) img.draw_ms -= img.stats.normals_ms + img.stats.upload_ms;
   img.readback_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
   return img;
+}
+
+SecondHalf& OffscreenSession::second_half() {
+  if (!second_half_) second_half_ = std::make_unique<SecondHalf>(*context_);
+  return *second_half_;
 }
 
 gl::OffscreenFramebuffer& OffscreenSession::bind_framebuffer(const Scene& scene, int rows) {
@@ -110,6 +117,7 @@ OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const s
   FrameOptions opt = scene_frame_options(scene);
   if (band_rows <= 0 && static_cast<long long>(w) * h <= kBandedImagePixels) {
     opt.release_geometry = release_geometry;
+    opt.second_half = &session.second_half();
     OffscreenImage img = session.render(scene, opt);
     const auto t0 = clock::now();
     write_png(path, img.width, img.height, 3, img.rgb8.data());

@@ -9,6 +9,7 @@
 #include "context/gl_context.hpp"
 #include "gl/framebuffer.hpp"
 #include "render/renderer.hpp"
+#include "render/second_half.hpp"
 
 namespace pv {
 
@@ -35,6 +36,9 @@ class OffscreenSession {
   // (analysis_wait_ms, program_ms, jit_ms, and a consuming upload's normals_ms
   // and upload_ms: RenderStats::upload_in_frame).
   OffscreenImage render(const Scene& scene, const FrameOptions& opt = {}, bool upload = true);
+  // The helper context that may draw half of a large single frame (FrameOptions::second_half), made on
+  // first use; render() merges its half into the image it reads back.
+  SecondHalf& second_half();
   // The depth buffer of later renders (32-bit float unless asked otherwise; the bench compares).
   void set_depth_format(DepthFormat format) { depth_format_ = format; }
 
@@ -49,6 +53,7 @@ class OffscreenSession {
  private:
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<SecondHalf> second_half_;
   int width_, height_;
   DepthFormat depth_format_ = DepthFormat::Float32;
   std::unique_ptr<gl::OffscreenFramebuffer> framebuffer_;  // kept between renders of the same sample count

@@ -225,8 +225,9 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     glClearDepth(mapping_ == DepthMapping::Reversed ? 0.0 : 1.0);
     glClear(stats_.effects.depth_test ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT);
   }
+  stats_.second_half_triangles = 0;
   if (stats_.effects.coincident_priority) draw_coincident(scene, camera, opt, width, height);
-  else draw_lit(scene, camera, opt);
+  else draw_lit(scene, camera, opt, 0, 0, frame_split(scene, opt));
   if (stats_.effects.shadows) draw_shadow_passes(scene, camera, opt);
   if (stats_.effects.normals_overlay) {
     for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
@@ -317,8 +318,20 @@ void Renderer::draw_coincident(const Scene& scene, const Camera& camera, const F
   glDepthFunc(mapping_ == DepthMapping::Reversed ? GL_GREATER : GL_LESS);
 }
 
+// Only the lit pass of a single mesh, with nothing drawn after it: a pass
+// drawn later would lose ties to the helper's half that a single draw would
+// have given it (render/second_half.hpp).
+SecondHalf* Renderer::frame_split(const Scene& scene, const FrameOptions& opt) const {
+  const EffectSet& e = stats_.effects;
+  if (!opt.second_half || !opt.clear || opt.tile.full_width > 0 || meshes_.size() != 1 ||
+      scene.objects.size() != 1 || !e.depth_test || e.coincident_priority || e.shadows || e.normals_overlay ||
+      scene.render.show_edges)
+    return nullptr;
+  return opt.second_half;
+}
+
 void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt,
-                        std::size_t max_triangles, int priority) {
+                        std::size_t max_triangles, int priority, SecondHalf* split) {
   GLuint current = 0;
   GLint priority_base = 0;
   for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i) {
@@ -336,7 +349,8 @@ void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOpt
     set_vec3(prog, "u_material.specular", m.specular);
     glUniform1f(glGetUniformLocation(prog, "u_material.shininess"), float(m.shininess));
     set_vec3(prog, "u_material.emission", m.emission);
-    meshes_[i].draw(scene.objects[i].mesh, stats_.effects.shading, max_triangles);
+    stats_.second_half_triangles +=
+        meshes_[i].draw(scene.objects[i].mesh, stats_.effects.shading, max_triangles, split);
     if (max_triangles) return;  // the warm-up draws one triangle of the first mesh
   }
 }

@@ -37,6 +37,10 @@ struct FrameOptions {
   // A single frame of the scene being drawn: its CPU meshes are freed once the
   // frame has read what it needs, unless a pass of this frame draws from them.
   Scene* release_geometry = nullptr;
+  // A single offscreen frame: a large mesh's last half may be drawn by this
+  // helper's context beside the main one (render/second_half.hpp), when the
+  // frame draws nothing after it; the caller merges its image after glFinish.
+  SecondHalf* second_half = nullptr;
 };
 
 struct RenderStats {
@@ -53,7 +57,8 @@ struct RenderStats {
       0;                  // the shadow-pass proofs' facts (part of analysis_ms), and the per-frame decision
   double program_ms = 0;  // fetching (compiling and linking on first use) the variants of this frame
   double jit_ms = 0;      // llvmpipe's lazy code generation: a one-triangle draw with a new variant
-  int programs_compiled = 0;  // over the renderer's life
+  int programs_compiled = 0;              // over the renderer's life
+  std::size_t second_half_triangles = 0;  // drawn by FrameOptions::second_half's context, to be merged
 };
 
 class Renderer {
@@ -115,8 +120,12 @@ class Renderer {
   void warm_up(const Scene& scene, const Camera& camera, const FrameOptions& opt);
   // max_triangles: 0 draws everything; otherwise that many triangles of the first mesh.
   // priority: 0 the lit pass, 1 the coincident-faces pass.
+  // split: the helper that may draw the last half of the mesh (the frame's main lit pass only).
   void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt,
-                std::size_t max_triangles = 0, int priority = 0);
+                std::size_t max_triangles = 0, int priority = 0, SecondHalf* split = nullptr);
+  // The helper this frame may hand half its triangles to: opt's, when the lit pass of one mesh is all it
+  // draws.
+  SecondHalf* frame_split(const Scene& scene, const FrameOptions& opt) const;
   // The shadow passes (render/shadow_volumes.cpp): after the base pass, per shadowed
   // light a stencil count of shadow volumes (exact) or its shadow map (fast), then its
   // direct terms where the count is 0, or times the map's vis.
