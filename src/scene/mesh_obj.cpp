@@ -193,9 +193,12 @@ Split split_lines(std::string_view bytes, const MappedInput* input) {
 void size_for(const Split& s, PolygonMesh& mesh, std::vector<std::uint32_t>& second) {
   const std::size_t v = s.counts[0].vertices + s.counts[1].vertices;
   const std::size_t f = s.counts[0].faces + s.counts[1].faces;
-  mesh.positions.resize(std::min(v, kMaxSceneVertices));
-  mesh.face_offsets.assign(std::min(f, kMaxSceneFaces) + 1, 0);
+  resize_prefaulted(mesh.positions, std::min(v, kMaxSceneVertices));
+  mesh.face_offsets.clear();
+  resize_prefaulted(mesh.face_offsets, std::min(f, kMaxSceneFaces) + 1);  // zeros
   mesh.face_indices.reserve(std::min(3 * f, kMaxMeshCorners));
+  auto* corners = reinterpret_cast<unsigned char*>(mesh.face_indices.data());
+  prefault_in_two_parts(corners, corners + mesh.face_indices.capacity() * sizeof(std::uint32_t));
   second.reserve(std::min(3 * s.counts[1].faces, kMaxMeshCorners));
 }
 

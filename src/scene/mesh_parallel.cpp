@@ -1,7 +1,10 @@
-// The two-thread threshold of the mesh readers.
+// The two-thread threshold of the mesh readers, and faulting in their arrays on two threads.
 #include "scene/mesh_parallel.hpp"
 
 #include <atomic>
+
+#include <sys/mman.h>
+#include <unistd.h>
 
 namespace pv::mesh_detail {
 namespace {
@@ -16,6 +19,25 @@ void set_parallel_min_elements(std::size_t n) { g_min_elements.store(n, std::mem
 
 bool use_two_threads(std::size_t elements) {
   return elements > parallel_min_elements() && std::thread::hardware_concurrency() >= 2;
+}
+
+void prefault_in_two_parts(void* begin, void* end) {
+#ifdef MADV_POPULATE_WRITE
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto lo = (reinterpret_cast<std::uintptr_t>(begin) + page - 1) / page * page;
+  const auto hi = reinterpret_cast<std::uintptr_t>(end) / page * page;
+  if (hi <= lo || std::thread::hardware_concurrency() < 2) return;
+  const std::uintptr_t mid = lo + (hi - lo) / 2 / page * page;
+  // Failure (an older kernel: EINVAL) leaves the pages to be faulted in when written.
+  auto populate = [](std::uintptr_t a, std::uintptr_t b) {
+    if (b > a) (void)::madvise(reinterpret_cast<void*>(a), b - a, MADV_POPULATE_WRITE);
+  };
+  std::thread helper([&] { populate(mid, hi); });
+  populate(lo, mid);
+  helper.join();
+#else
+  (void)begin, (void)end;
+#endif
 }
 
 }  // namespace pv::mesh_detail

@@ -3,8 +3,10 @@
 // the error of the earlier half first (the first error in file order).
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <thread>
+#include <vector>
 
 namespace pv::mesh_detail {
 
@@ -42,6 +44,26 @@ void run_two_parts(Part&& part) {
   helper.join();
   for (const auto& e : err)
     if (e) std::rethrow_exception(e);
+}
+
+// Faults in [begin, end) (whole pages) on two threads, without touching its
+// contents as objects (madvise MADV_POPULATE_WRITE; nothing where the kernel
+// lacks it). On a virtual machine a page of fresh memory costs most the first
+// time it is touched: this one measured 0.5 GB/s on one thread against 1.3
+// on two (README "Speed").
+void prefault_in_two_parts(void* begin, void* end);
+
+// v.resize(n), its new storage faulted in on two threads first when it is
+// large (above 8 MiB): the zero-fill of resize() then writes pages already
+// there instead of faulting each one in on this thread.
+template <class T>
+void resize_prefaulted(std::vector<T>& v, std::size_t n) {
+  if (n > v.size() && (n - v.size()) * sizeof(T) >= (std::size_t(8) << 20)) {
+    v.reserve(n);
+    auto* storage = reinterpret_cast<unsigned char*>(v.data());
+    prefault_in_two_parts(storage + v.size() * sizeof(T), storage + n * sizeof(T));
+  }
+  v.resize(n);
 }
 
 }  // namespace pv::mesh_detail

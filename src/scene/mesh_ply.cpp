@@ -208,7 +208,7 @@ struct PlyReader {
     const bool big = body.format == Format::Big;
     const char* base = bytes.data() + body.at;
     const std::size_t first = mesh.positions.size();
-    mesh.positions.resize(first + std::size_t(e.count));
+    resize_prefaulted(mesh.positions, first + std::size_t(e.count));
     glm::dvec3* out = mesh.positions.data() + first;
     const auto convert = [&](const char* recs, std::size_t k0, std::size_t k1) {  // records k0 .. k1 - 1
       for (std::size_t k = k0; k < k1; ++k) {
@@ -251,8 +251,8 @@ struct PlyReader {
     for (std::size_t k : {count / 2, count - 1})
       if (binary_raw(d + k * rec, p.count_size, big) != n) return 0;
     const std::size_t base_i = mesh.face_indices.size(), base_f = mesh.face_offsets.size() - 1;
-    mesh.face_indices.resize(base_i + count * n);
-    mesh.face_offsets.resize(base_f + 1 + count);
+    resize_prefaulted(mesh.face_indices, base_i + count * n);
+    resize_prefaulted(mesh.face_offsets, base_f + 1 + count);
     std::size_t refused[2] = {count, count};  // each half's first face refused
     run_two_parts([&](int part) {
       const std::size_t k0 = part ? count / 2 : 0, k1 = part ? count : count / 2;

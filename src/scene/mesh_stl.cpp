@@ -23,8 +23,8 @@ PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::str
                          const MappedInput* input) {
   check_counts(name, 0, 0, n, 3ull * n);
   PolygonMesh m;
-  m.face_indices.resize(3 * std::size_t(n));
-  m.face_offsets.resize(std::size_t(n) + 1);
+  resize_prefaulted(m.face_indices, 3 * std::size_t(n));
+  resize_prefaulted(m.face_offsets, std::size_t(n) + 1);
   for (std::size_t t = 0; t <= n; ++t) m.face_offsets[t] = static_cast<std::uint32_t>(3 * t);
   const bool two = use_two_threads(n);
   const std::size_t mid = two ? n / 2 : n;
