@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <system_error>
 
 #include "gl/framebuffer.hpp"
 #include "gl/gl.hpp"
@@ -98,7 +99,11 @@ bool SecondHalf::start(const PulledDraw& d) {
   failed_ = false;
   rgb8_.clear();
   depth_.clear();
-  helper_ = std::thread([this, d, s] { draw(d, s); });
+  try {
+    helper_ = std::thread([this, d, s] { draw(d, s); });
+  } catch (const std::system_error&) {
+    return false;  // no thread: the main context draws it all
+  }
   return true;
 }
 
