@@ -95,11 +95,6 @@ bool CornerWelder::finish(std::vector<glm::dvec3>& positions, std::span<std::uin
                           [](const Entry& e) { return e.hash; });
       },
       threads);
-  // Merged (std::merge is stable: part 0 first on equal hashes), so one hash's ids ascend in file order.
-  std::merge(parts_[0].entries.begin(), parts_[0].entries.end(), parts_[1].entries.begin(),
-             parts_[1].entries.end(), sorted.begin(),
-             [](const Entry& l, const Entry& r) { return l.hash < r.hash; });
-  for (Part& part : parts_) std::vector<Entry>().swap(part.entries);
   auto key_of = [&](std::uint32_t g) -> const Key& {
     return g < n0 ? parts_[0].keys[g] : parts_[1].keys[g - n0];
   };
@@ -107,35 +102,65 @@ bool CornerWelder::finish(std::vector<glm::dvec3>& positions, std::span<std::uin
 
   // canon[g]: the first kept corner with g's bits. Runs of one hash are
   // welded by comparing bits; a long run (only a crafted file makes one) is
-  // sorted by bits first, so no run costs more than n log n.
+  // sorted by bits first, so no run costs more than n log n. Returns the
+  // corners found again in the run-aligned range `range` of the merge.
   std::vector<std::uint32_t> canon(n);
   std::iota(canon.begin(), canon.end(), 0u);
-  std::size_t repeats = 0;
-  for (std::size_t i = 0; i < n;) {
-    std::size_t j = i + 1;
-    while (j < n && sorted[j].hash == sorted[i].hash) ++j;
-    if (j - i <= 8) {
-      for (std::size_t k = i + 1; k < j; ++k)
-        for (std::size_t f = i; f < k; ++f)
-          if (canon[sorted[f].id] == sorted[f].id && same(key_of(sorted[f].id), key_of(sorted[k].id))) {
-            canon[sorted[k].id] = sorted[f].id;
+  auto weld_runs = [&](std::span<Entry> range) {
+    std::size_t repeats = 0;
+    for (std::size_t i = 0, m = range.size(); i < m;) {
+      std::size_t j = i + 1;
+      while (j < m && range[j].hash == range[i].hash) ++j;
+      if (j - i <= 8) {
+        for (std::size_t k = i + 1; k < j; ++k)
+          for (std::size_t f = i; f < k; ++f)
+            if (canon[range[f].id] == range[f].id && same(key_of(range[f].id), key_of(range[k].id))) {
+              canon[range[k].id] = range[f].id;
+              ++repeats;
+              break;
+            }
+      } else {
+        auto run = range.subspan(i, j - i);
+        std::stable_sort(run.begin(), run.end(), [&](const Entry& l, const Entry& r) {
+          const Key &a = key_of(l.id), &b = key_of(r.id);
+          return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+        });
+        for (std::size_t k = 1; k < run.size(); ++k)
+          if (same(key_of(run[k].id), key_of(run[k - 1].id))) {
+            canon[run[k].id] = canon[run[k - 1].id];
             ++repeats;
-            break;
           }
-    } else {
-      auto run = sorted.subspan(i, j - i);
-      std::stable_sort(run.begin(), run.end(), [&](const Entry& l, const Entry& r) {
-        const Key &a = key_of(l.id), &b = key_of(r.id);
-        return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
-      });
-      for (std::size_t k = 1; k < run.size(); ++k)
-        if (same(key_of(run[k].id), key_of(run[k - 1].id))) {
-          canon[run[k].id] = canon[run[k - 1].id];
-          ++repeats;
-        }
+      }
+      i = j;
     }
-    i = j;
-  }
+    return repeats;
+  };
+  // Merged (std::merge is stable: part 0 first on equal hashes), so one hash's
+  // ids ascend in file order, and welded: the hashes below 2^31 on one thread,
+  // the others on the other (a run of one hash never crosses that line; the
+  // runs' corners are distinct, so the two write apart in canon).
+  const std::vector<Entry>* const entries[2] = {&parts_[0].entries, &parts_[1].entries};
+  std::size_t below[2];
+  for (int p = 0; p < 2; ++p)
+    below[p] = std::size_t(std::lower_bound(entries[p]->begin(), entries[p]->end(), 0x80000000u,
+                                            [](const Entry& e, std::uint32_t h) { return e.hash < h; }) -
+                           entries[p]->begin());
+  std::size_t repeats_in[2] = {0, 0};
+  in_two_parts(
+      n,
+      [&](int t) {
+        const auto b0 = entries[0]->begin() + (t ? std::ptrdiff_t(below[0]) : 0);
+        const auto e0 = t ? entries[0]->end() : entries[0]->begin() + std::ptrdiff_t(below[0]);
+        const auto b1 = entries[1]->begin() + (t ? std::ptrdiff_t(below[1]) : 0);
+        const auto e1 = t ? entries[1]->end() : entries[1]->begin() + std::ptrdiff_t(below[1]);
+        const std::size_t at = t ? below[0] + below[1] : 0;
+        std::merge(b0, e0, b1, e1, sorted.begin() + std::ptrdiff_t(at),
+                   [](const Entry& l, const Entry& r) { return l.hash < r.hash; });
+        repeats_in[t] = weld_runs(sorted.subspan(at, std::size_t((e0 - b0) + (e1 - b1))));
+      },
+      threads);
+  for (Part& part : parts_) std::vector<Entry>().swap(part.entries);
+  const std::size_t repeats = repeats_in[0] + repeats_in[1];
   merged.reset();
   if (n - repeats > max_positions) return false;
 
