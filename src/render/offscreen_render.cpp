@@ -34,7 +34,8 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   const auto t1 = clock::now();
   OffscreenImage img;
   img.rgb8 = fb.read_rgb8();
-  if (renderer_->stats().second_half_triangles > 0) second_half_->merge_into(img.rgb8, width_, height_);
+  if (second_half_ && renderer_->stats().second_half_triangles > 0)  // the session's own helper drew them
+    second_half_->merge_into(img.rgb8, width_, height_);
   const auto t2 = clock::now();
   img.width = width_;
   img.height = height_;
