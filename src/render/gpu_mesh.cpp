@@ -406,9 +406,9 @@ void release_cpu_meshes(Scene& scene) {
 // 4M-triangle draw, against ~30 MiB in chunks (README "Speed"). A flush, not a
 // finish: the next chunk is binned while the last one is rasterised (a
 // quarter off the 4M and 10M frames, for 4-12 MiB more).
-static void draw_chunks(std::size_t first, std::size_t end, bool pulled) {
-  for (; first < end; first += g_draw_chunk) {
-    const std::size_t count = std::min(g_draw_chunk, end - first);
+void draw_triangle_chunks(std::size_t first, std::size_t end, std::size_t chunk, bool pulled) {
+  for (; first < end; first += chunk) {
+    const std::size_t count = std::min(chunk, end - first);
     if (pulled)  // gl_VertexID counts from first: the corner's number in the mesh
       glDrawArrays(GL_TRIANGLES, GLint(first * 3), GLsizei(count * 3));
     else
@@ -439,15 +439,11 @@ std::size_t GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std
     } else {  // a depth-only pass with its own vertex shader (the shadow maps): indexed
       glBindVertexArray(indexed_vao_.get());
     }
-    // A large pulled draw: its last triangles, from a chunk boundary, on a second context beside this one.
-    if (split && corners >= 0 && !max_triangles && n >= SecondHalf::min_triangles()) {
-      GLint program_now = 0;
-      glGetIntegerv(GL_CURRENT_PROGRAM, &program_now);
-      // The helper starts later (its framebuffer, its own code generation): it takes fewer, at least a
-      // quarter.
-      const std::size_t mine = std::min(n / 2 + SecondHalf::kStartTriangles, n - n / 4);
-      const std::size_t split_at = (mine + g_draw_chunk - 1) / g_draw_chunk * g_draw_chunk;
-      const PulledDraw rest{gl::Id(program_now),
+    // A large pulled draw: its last triangles on a second context beside this one.
+    const std::size_t split_at =
+        split && corners >= 0 && !max_triangles ? SecondHalf::split_point(n, g_draw_chunk) : n;
+    if (split_at < n) {
+      const PulledDraw rest{gl::Id(program),
                             normal_texture_.get(),
                             corner_texture_.get(),
                             vertex_texture_.get(),
@@ -456,15 +452,15 @@ std::size_t GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std
                             split_at,
                             n - split_at,
                             g_draw_chunk};
-      if (split_at < n && split->start(rest)) {
-        draw_chunks(0, split_at, true);
+      if (split->start(rest)) {
+        draw_triangle_chunks(0, split_at, g_draw_chunk, true);
         if (split->finish()) return n - split_at;
-        draw_chunks(split_at, n,
-                    true);  // the helper failed: the rest here, after the first ones, as one draw
+        // The helper failed: the rest here, after the first ones, as one draw.
+        draw_triangle_chunks(split_at, n, g_draw_chunk, true);
         return 0;
       }
     }
-    draw_chunks(0, n, corners >= 0);
+    draw_triangle_chunks(0, n, g_draw_chunk, corners >= 0);
     return 0;
   }
   if (!flat_vao_) upload_flat(mesh, nullptr);

@@ -18,6 +18,11 @@ namespace pv {
 
 class SecondHalf;  // render/second_half.hpp
 
+// Draws triangles [first, end) of the bound pulled (glDrawArrays, gl_VertexID
+// the corner) or indexed draw in calls of `chunk`, each flushed after it is
+// sent but the last (render/gpu_mesh.cpp says why).
+void draw_triangle_chunks(std::size_t first, std::size_t end, std::size_t chunk, bool pulled);
+
 struct UploadTimings {
   double normals_ms = 0;  // face normals, triangulation, expansion (CPU)
   double upload_ms = 0;   // GL buffer creation and transfer

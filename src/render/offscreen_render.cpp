@@ -35,7 +35,7 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   OffscreenImage img;
   img.rgb8 = fb.read_rgb8();
   if (second_half_ && renderer_->stats().second_half_triangles > 0)  // the session's own helper drew them
-    second_half_->merge_into(img.rgb8, width_, height_);
+    second_half_->merge_into(img.rgb8, fb.read_depth());
   const auto t2 = clock::now();
   img.width = width_;
   img.height = height_;

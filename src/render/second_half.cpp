@@ -9,6 +9,7 @@
 #include "gl/framebuffer.hpp"
 #include "gl/gl.hpp"
 #include "gl/handles.hpp"
+#include "render/gpu_mesh.hpp"
 
 namespace pv {
 namespace {
@@ -17,11 +18,19 @@ namespace {
 // 4M and 6M triangles the helper's start and the two contexts' competition for
 // two cores took what it saved; at 10M it saved 4-25%.
 std::size_t g_min_triangles = 8'000'000;
+// What the helper's start costs in triangles drawn: the main context draws this many more than half.
+constexpr std::size_t kStartTriangles = 262'144;
 
 }  // namespace
 
 std::size_t SecondHalf::min_triangles() { return g_min_triangles; }
 void SecondHalf::set_min_triangles(std::size_t n) { g_min_triangles = n; }
+
+std::size_t SecondHalf::split_point(std::size_t n, std::size_t chunk) {
+  if (n < g_min_triangles || chunk == 0) return n;
+  const std::size_t mine = std::min(n / 2 + kStartTriangles, n - n / 4);
+  return std::min(n, (mine + chunk - 1) / chunk * chunk);
+}
 
 // The state of the main context's pass that decides which fragments land
 // where: everything Renderer::set_state and choose_depth set, and the clear.
@@ -133,11 +142,7 @@ void SecondHalf::draw(const PulledDraw& d, const State& s) {
       glActiveTexture(GL_TEXTURE0);
       const gl::VertexArray vao = gl::make_vertex_array();  // vertex arrays are not shared
       glBindVertexArray(vao.get());
-      for (std::size_t first = d.first; first < d.first + d.count; first += d.chunk) {
-        const std::size_t count = std::min(d.chunk, d.first + d.count - first);
-        glDrawArrays(GL_TRIANGLES, GLint(first * 3), GLsizei(count * 3));  // gl_VertexID: the mesh's corner
-        glFlush();
-      }
+      draw_triangle_chunks(d.first, d.first + d.count, d.chunk, true);
       glBindVertexArray(0);
       glUseProgram(0);
       rgb8_ = fb.read_rgb8();
@@ -154,28 +159,18 @@ void SecondHalf::draw(const PulledDraw& d, const State& s) {
 
 bool SecondHalf::finish() {
   if (helper_.joinable()) helper_.join();
-  return !failed_ && has_image();
+  return !failed_ && !depth_.empty();
 }
 
-std::size_t SecondHalf::merge_into(std::vector<std::uint8_t>& rgb8, int width, int height) {
+std::size_t SecondHalf::merge_into(std::vector<std::uint8_t>& rgb8, const std::vector<float>& depth) {
   std::size_t taken = 0;
-  const std::size_t n = std::size_t(width) * height;
-  if (depth_.size() == n && rgb8_.size() == 3 * n && rgb8.size() == 3 * n) {
-    std::vector<float> main_depth(n);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, main_depth.data());
-    for (int y = 0; y < height; ++y) {
-      const std::size_t gl_row = std::size_t(height - 1 - y) * width;  // GL counts rows from the bottom
-      for (int x = 0; x < width; ++x) {
-        const std::size_t i = std::size_t(y) * width + x;
-        const float mine = depth_[i], theirs = main_depth[gl_row + x];
-        if (greater_ ? mine > theirs : mine < theirs) {
-          std::copy_n(&rgb8_[3 * i], 3, &rgb8[3 * i]);
-          ++taken;
-        }
+  const std::size_t n = depth.size();
+  if (depth_.size() == n && rgb8_.size() == 3 * n && rgb8.size() == 3 * n)
+    for (std::size_t i = 0; i < n; ++i)
+      if (greater_ ? depth_[i] > depth[i] : depth_[i] < depth[i]) {
+        std::copy_n(&rgb8_[3 * i], 3, &rgb8[3 * i]);
+        ++taken;
       }
-    }
-  }
   std::vector<std::uint8_t>().swap(rgb8_);
   std::vector<float>().swap(depth_);
   return taken;

@@ -44,11 +44,13 @@ class SecondHalf {
   // helper's own costs, its framebuffer, its code generation and the merge,
   // take what it saves: README "Speed"). Tests lower it.
   static std::size_t min_triangles();
-  // What the helper's start (its framebuffer, its own code generation, about
-  // 30 ms) costs in triangles drawn: the main context draws this many more
-  // than half (the helper at least a quarter).
-  static constexpr std::size_t kStartTriangles = 262'144;
   static void set_min_triangles(std::size_t n);
+  // Where a pulled draw of n triangles in chunks of `chunk` hands over: the
+  // first of the helper's triangles, on a chunk boundary, or n (no split)
+  // below min_triangles(). The helper starts about 30 ms later (its
+  // framebuffer, its own code generation), so it takes fewer than half, at
+  // least a quarter.
+  static std::size_t split_point(std::size_t n, std::size_t chunk);
 
   // In the main context, with the pass's state set and its framebuffer bound:
   // copies that state and starts the helper on d's triangles. False, with
@@ -59,11 +61,10 @@ class SecondHalf {
   // Waits for the helper. False when it failed: the caller then draws its
   // triangles itself, after its own, and there is nothing to merge.
   bool finish();
-  // After finish() and the main context's glFinish, with the main framebuffer
-  // bound for reading (width x height, rgb8 rows from the top): takes the
-  // helper's pixel wherever its depth is strictly nearer. Returns how many.
-  std::size_t merge_into(std::vector<std::uint8_t>& rgb8, int width, int height);
-  bool has_image() const { return !depth_.empty(); }
+  // After finish() and the main context's glFinish: takes the helper's pixel
+  // wherever its depth is strictly nearer than the main image's (rgb8 and
+  // depth, the main framebuffer's, rows from the top). Returns how many.
+  std::size_t merge_into(std::vector<std::uint8_t>& rgb8, const std::vector<float>& depth);
 
  private:
   struct State;                                    // the main context's pass state, as copied at start()

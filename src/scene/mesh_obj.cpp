@@ -196,9 +196,7 @@ void size_for(const Split& s, PolygonMesh& mesh, std::vector<std::uint32_t>& sec
   resize_prefaulted(mesh.positions, std::min(v, kMaxSceneVertices));
   mesh.face_offsets.clear();
   resize_prefaulted(mesh.face_offsets, std::min(f, kMaxSceneFaces) + 1);  // zeros
-  mesh.face_indices.reserve(std::min(3 * f, kMaxMeshCorners));
-  auto* corners = reinterpret_cast<unsigned char*>(mesh.face_indices.data());
-  prefault_in_two_parts(corners, corners + mesh.face_indices.capacity() * sizeof(std::uint32_t));
+  reserve_prefaulted(mesh.face_indices, std::min(3 * f, kMaxMeshCorners));
   second.reserve(std::min(3 * s.counts[1].faces, kMaxMeshCorners));
 }
 

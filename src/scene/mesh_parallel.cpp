@@ -6,6 +6,8 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include "geometry/two_halves.hpp"
+
 namespace pv::mesh_detail {
 namespace {
 
@@ -26,15 +28,13 @@ void prefault_in_two_parts(void* begin, void* end) {
   const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
   const auto lo = (reinterpret_cast<std::uintptr_t>(begin) + page - 1) / page * page;
   const auto hi = reinterpret_cast<std::uintptr_t>(end) / page * page;
-  if (hi <= lo || std::thread::hardware_concurrency() < 2) return;
+  if (hi <= lo) return;
   const std::uintptr_t mid = lo + (hi - lo) / 2 / page * page;
   // Failure (an older kernel: EINVAL) leaves the pages to be faulted in when written.
-  auto populate = [](std::uintptr_t a, std::uintptr_t b) {
+  in_two_parts(hi - lo, [&](int part) {
+    const std::uintptr_t a = part ? mid : lo, b = part ? hi : mid;
     if (b > a) (void)::madvise(reinterpret_cast<void*>(a), b - a, MADV_POPULATE_WRITE);
-  };
-  std::thread helper([&] { populate(mid, hi); });
-  populate(lo, mid);
-  helper.join();
+  });
 #else
   (void)begin, (void)end;
 #endif

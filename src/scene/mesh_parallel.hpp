@@ -53,16 +53,22 @@ void run_two_parts(Part&& part) {
 // on two (README "Speed").
 void prefault_in_two_parts(void* begin, void* end);
 
-// v.resize(n), its new storage faulted in on two threads first when it is
-// large (above 8 MiB): the zero-fill of resize() then writes pages already
-// there instead of faulting each one in on this thread.
+// v.reserve(n), the storage past v's elements faulted in on two threads when
+// it is large (8 MiB or more).
 template <class T>
-void resize_prefaulted(std::vector<T>& v, std::size_t n) {
+void reserve_prefaulted(std::vector<T>& v, std::size_t n) {
+  v.reserve(n);
   if (n > v.size() && (n - v.size()) * sizeof(T) >= (std::size_t(8) << 20)) {
-    v.reserve(n);
     auto* storage = reinterpret_cast<unsigned char*>(v.data());
     prefault_in_two_parts(storage + v.size() * sizeof(T), storage + n * sizeof(T));
   }
+}
+
+// v.resize(n) after reserve_prefaulted: the zero-fill of resize() then writes
+// pages already there instead of faulting each one in on this thread.
+template <class T>
+void resize_prefaulted(std::vector<T>& v, std::size_t n) {
+  if (n > v.size()) reserve_prefaulted(v, n);
   v.resize(n);
 }
 

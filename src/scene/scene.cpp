@@ -58,6 +58,10 @@ Camera effective_camera(const Scene& scene) {
   return scene.has_camera ? scene.camera : frame_bounds(scene_bounds(scene));
 }
 
+Camera effective_camera(const Scene& scene, const Bounds& bounds) {
+  return scene.has_camera ? scene.camera : frame_bounds(bounds);
+}
+
 SceneLighting scene_lighting(const Scene& scene) {
   return {scene.ambient, scene.render.specular_model, scene.render.two_sided};
 }

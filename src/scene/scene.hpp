@@ -76,8 +76,10 @@ Scene default_scene();
 // The bounding box of every object.
 Bounds scene_bounds(const Scene& scene);
 
-// The camera the scene uses: its own, or one framing its bounds.
+// The camera the scene uses: its own, or one framing its bounds (given: the
+// scene's bounds when the caller already has them).
 Camera effective_camera(const Scene& scene);
+Camera effective_camera(const Scene& scene, const Bounds& bounds);
 
 // What the lighting equation reads from the scene besides lights and materials.
 SceneLighting scene_lighting(const Scene& scene);

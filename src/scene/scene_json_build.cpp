@@ -178,9 +178,9 @@ PhongLight default_light(const Scene& scene) {
   PhongLight light;
   const Bounds b = scene_bounds(scene);
   if (b.empty()) return light;
-  const Camera cam = scene.has_camera ? scene.camera : frame_bounds(b);  // effective_camera, b read once
-  const glm::dvec3 back = glm::normalize(cam.eye - cam.target);          // towards the viewer
-  const glm::dvec3 right = glm::normalize(glm::cross(cam.up, back));     // screen right
+  const Camera cam = effective_camera(scene, b);
+  const glm::dvec3 back = glm::normalize(cam.eye - cam.target);       // towards the viewer
+  const glm::dvec3 right = glm::normalize(glm::cross(cam.up, back));  // screen right
   const glm::dvec3 up = glm::cross(back, right);
   const double r = std::max(b.radius(), 1e-3);
   light.position = b.centre() + 2.0 * r * (right + up + 1.5 * back);
