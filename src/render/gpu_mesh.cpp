@@ -146,7 +146,8 @@ GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTiming
   else upload_flat(mesh, &timings);
 }
 
-GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings& timings)
+GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings& timings,
+                 const WindowMapping* drop_back_faces)
     : faces_(consumed.face_count()), origin_(origin) {
   PolygonMesh mesh = std::exchange(consumed, PolygonMesh{});  // freed here, whatever happens
   if (!can_index(mesh)) {
@@ -166,6 +167,19 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
     floats =
         consuming_copy<glm::vec3>(mesh.positions.data(), n, [](const glm::dvec3& p) { return glm::vec3(p); });
     free_vector(mesh.positions);
+  }
+  if (drop_back_faces) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const auto kept = std::max<std::size_t>(  // all culled: the first stays (GL buffers are not empty)
+        1, floats ? keep_possibly_front_facing(floats.get(), n, origin_, mesh.face_indices.data(), triangles_,
+                                               *drop_back_faces)
+                  : keep_possibly_front_facing(mesh.positions.data(), n, origin_, mesh.face_indices.data(),
+                                               triangles_, *drop_back_faces));
+    dropped_ = triangles_ - kept;
+    triangles_ = kept;
+    mesh.face_indices.resize(3 * kept);
+    timings.back_faces_ms += ms_since(t1);
+    timings.upload_ms -= ms_since(t1);  // counted on its own, not as upload
   }
   // The indices first, beside the positions alone; the normals read them back from the GPU.
   upload_indices(mesh.face_indices);

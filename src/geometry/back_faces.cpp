@@ -1,0 +1,133 @@
+// Certainly back-facing triangles (geometry/back_faces.hpp has the bound).
+#include "geometry/back_faces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+
+#include <glm/vec2.hpp>
+
+#include "geometry/two_halves.hpp"
+
+namespace pv {
+namespace {
+
+// Twice gamma_4 for float (4u / (1 - 4u), u = 2^-24): the error of a dot
+// product of four terms in any order, fused or not, twice over. It also
+// stands for one rounded division, reciprocal or multiply-add below.
+constexpr double kG = 8.0 * 0x1p-24;
+// A corner whose float error could pass this many pixels makes its triangles stay.
+constexpr double kMaxCornerError = 1.0 / 128.0;
+
+// Window coordinates relative to the viewport's centre for corners [b, e)
+// (NaN where the bound does not hold); returns the largest error bound among the others.
+//
+// A corner's bound: the rasteriser's clip coordinates are c_k + a_k, |a_k| <= kG s_k
+// (s_k: the sum of the magnitudes of c_k's four terms); x / w then moves by at most
+// (kG s_x + |x / w| kG s_w) / (w - kG s_w), and its division, the scale by W / 2
+// and the offset by W / 2 add kG each (|x / w| < 1 inside the clip volume). With
+// kG s_w <= w / 1024 (or the corner is left out) that is at most
+//   W / 2 (kG (s_x + s_w) / w (1 + 1/1000) (1 + kG) + 3 kG).
+template <class P>
+double window_corners(const P* pos, std::size_t b, std::size_t e, const glm::dvec3& origin,
+                      const WindowMapping& w, glm::vec2* out) {
+  const glm::mat4& m = w.clip_from_position;
+  const double sx = 0.5 * w.width, sy = 0.5 * w.height, scale = std::max(sx, sy);
+  const double per_ratio = scale * kG * 1.001 * (1.0 + kG), fixed = scale * 3.0 * kG;
+  constexpr float nan = std::numeric_limits<float>::quiet_NaN();
+  double worst_ratio = 0.0;  // the largest (s_x or s_y, + s_w) / w of the corners kept
+  for (std::size_t i = b; i < e; ++i) {
+    const glm::vec3 r(glm::dvec3(pos[i]) - origin);  // what the shader reads
+    double c[4], s[4];  // clip coordinates (exact but for double rounding) and their terms' magnitudes
+    for (int k = 0; k < 4; ++k) {
+      const double t0 = double(m[0][k]) * r.x, t1 = double(m[1][k]) * r.y, t2 = double(m[2][k]) * r.z,
+                   t3 = double(m[3][k]);
+      c[k] = t0 + t1 + t2 + t3;
+      s[k] = std::abs(t0) + std::abs(t1) + std::abs(t2) + std::abs(t3);
+    }
+    const double aw = kG * s[3], w_low = c[3] - aw;  // the rasteriser's w is at least w_low
+    const bool inside = aw <= c[3] / 1024.0 && std::abs(c[0]) + kG * s[0] < w_low &&
+                        std::abs(c[1]) + kG * s[1] < w_low &&
+                        (w.zero_to_one_depth ? c[2] - kG * s[2] > 0.0 && c[2] + kG * s[2] < w_low
+                                             : std::abs(c[2]) + kG * s[2] < w_low);
+    out[i] = {nan, nan};
+    if (!inside) continue;  // clipped, near a plane or the eye: stays
+    const double inv = 1.0 / c[3];
+    const double ratio = (std::max(s[0], s[1]) + s[3]) * inv;
+    if (!(per_ratio * ratio + fixed <= kMaxCornerError)) continue;
+    out[i] = {float(sx * c[0] * inv), float(sy * c[1] * inv)};
+    worst_ratio = std::max(worst_ratio, ratio);
+  }
+  return per_ratio * worst_ratio + fixed;
+}
+
+// A from three corners' window coordinates, below minus its bound for corner errors up to d.
+bool certainly_back_facing(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c, double d) {
+  if (std::isnan(a.x) || std::isnan(b.x) || std::isnan(c.x)) return false;
+  const double ux = double(b.x) - a.x, uy = double(b.y) - a.y;
+  const double vx = double(c.x) - a.x, vy = double(c.y) - a.y;
+  const double p = ux * vy, q = uy * vx;
+  const double bound = 2.0 * d * (std::abs(ux) + std::abs(uy) + std::abs(vx) + std::abs(vy)) + 8.0 * d * d +
+                       kG * (std::abs(p) + std::abs(q));  // also a float area's own rounding
+  return p - q < -bound;
+}
+
+// Compacts triangles [b, e) to the front of their range; returns how many stay.
+std::size_t compact(const glm::vec2* win, std::size_t corners, std::uint32_t* idx, std::size_t b,
+                    std::size_t e, double d) {
+  std::size_t out = b;
+  for (std::size_t f = b; f < e; ++f) {
+    const std::uint32_t i0 = idx[3 * f], i1 = idx[3 * f + 1], i2 = idx[3 * f + 2];
+    const bool valid = i0 < corners && i1 < corners && i2 < corners;
+    if (valid && certainly_back_facing(win[i0], win[i1], win[i2], d)) continue;
+    idx[3 * out] = i0, idx[3 * out + 1] = i1, idx[3 * out + 2] = i2;
+    ++out;
+  }
+  return out - b;
+}
+
+template <class P>
+std::size_t keep(const P* pos, std::size_t count, const glm::dvec3& origin, std::uint32_t* idx,
+                 std::size_t triangles, const WindowMapping& w) {
+  if (triangles == 0 || count == 0 || w.width <= 0 || w.height <= 0) return triangles;
+  const auto win = std::make_unique_for_overwrite<glm::vec2[]>(count);
+  const std::size_t vmid = count / 2;
+  double worst[2] = {0.0, 0.0};
+  in_two_parts(count, [&](int k) {
+    worst[k] = k ? window_corners(pos, vmid, count, origin, w, win.get())
+                 : window_corners(pos, 0, vmid, origin, w, win.get());
+  });
+  // The float window coordinates stored above are rounded once more.
+  const double d =
+      snap_error_px(w) + std::max(worst[0], worst[1]) + 0x1p-23 * 0.5 * std::max(w.width, w.height);
+  const std::size_t tmid = triangles / 2;
+  std::size_t kept[2] = {0, 0};
+  in_two_parts(triangles, [&](int k) {
+    kept[k] =
+        k ? compact(win.get(), count, idx, tmid, triangles, d) : compact(win.get(), count, idx, 0, tmid, d);
+  });
+  std::memmove(idx + 3 * kept[0], idx + 3 * tmid, 3 * kept[1] * sizeof(std::uint32_t));
+  return kept[0] + kept[1];
+}
+
+}  // namespace
+
+double snap_error_px(const WindowMapping& w) {
+  return std::ldexp(1.0, -(std::clamp(w.subpixel_bits, 4, 16) - 1));
+}
+
+std::size_t keep_possibly_front_facing(const glm::vec3* positions, std::size_t count,
+                                       const glm::dvec3& origin, std::uint32_t* indices,
+                                       std::size_t triangles, const WindowMapping& w) {
+  return keep(positions, count, origin, indices, triangles, w);
+}
+
+std::size_t keep_possibly_front_facing(const glm::dvec3* positions, std::size_t count,
+                                       const glm::dvec3& origin, std::uint32_t* indices,
+                                       std::size_t triangles, const WindowMapping& w) {
+  return keep(positions, count, origin, indices, triangles, w);
+}
+
+}  // namespace pv
