@@ -73,7 +73,8 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
       {"triangles", s.triangles},
       {"programs_compiled", s.programs_compiled},
       {"second_context_triangles", s.second_half_triangles},
-      {"back_faces_not_sent", s.dropped_back_faces},  // culled whatever the rounding: left out of the upload
+      // Triangles the frame draws nothing of whatever the rounding, left out of the upload.
+      {"not_sent", {{"back_faces", s.not_sent_back_faces}, {"no_pixel_centre", s.not_sent_no_centre}}},
       // compile: glCompileShader + glLinkProgram; jit: llvmpipe's code generation,
       // which it defers to the first draw (a one-triangle warm-up draw, cleared);
       // first_frame: the frame itself up to glFinish. analysis (orientation, for the
@@ -83,7 +84,7 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
         {"context", t.context_ms},
         {"normals", s.normals_ms},
         {"upload", s.upload_ms},
-        {"back_faces", s.back_faces_ms},
+        {"not_sent", s.undrawn_ms},
         {"analysis", s.analysis_ms},
         {"analysis_wait", s.analysis_wait_ms},
         {"shadow_analysis", s.shadow_analysis_ms},

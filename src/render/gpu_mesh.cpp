@@ -147,7 +147,7 @@ GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTiming
 }
 
 GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings& timings,
-                 const WindowMapping* drop_back_faces)
+                 const WindowMapping* frame)
     : faces_(consumed.face_count()), origin_(origin) {
   PolygonMesh mesh = std::exchange(consumed, PolygonMesh{});  // freed here, whatever happens
   if (!can_index(mesh)) {
@@ -168,17 +168,19 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
         consuming_copy<glm::vec3>(mesh.positions.data(), n, [](const glm::dvec3& p) { return glm::vec3(p); });
     free_vector(mesh.positions);
   }
-  if (drop_back_faces) {
+  if (frame) {
     const auto t1 = std::chrono::steady_clock::now();
-    const auto kept = std::max<std::size_t>(  // all culled: the first stays (GL buffers are not empty)
-        1, floats ? keep_possibly_front_facing(floats.get(), n, origin_, mesh.face_indices.data(), triangles_,
-                                               *drop_back_faces)
-                  : keep_possibly_front_facing(mesh.positions.data(), n, origin_, mesh.face_indices.data(),
-                                               triangles_, *drop_back_faces));
-    dropped_ = triangles_ - kept;
-    triangles_ = kept;
-    mesh.face_indices.resize(3 * kept);
-    timings.back_faces_ms += ms_since(t1);
+    std::uint32_t* idx = mesh.face_indices.data();
+    not_sent_ = floats ? keep_possibly_drawn(floats.get(), n, origin_, idx, triangles_, *frame)
+                       : keep_possibly_drawn(mesh.positions.data(), n, origin_, idx, triangles_, *frame);
+    if (not_sent_.kept ==
+        0) {  // GL buffers are not empty: the first stays, in place (it draws nothing either)
+      not_sent_.kept = 1;
+      --(not_sent_.back_faces ? not_sent_.back_faces : not_sent_.no_centre);
+    }
+    triangles_ = not_sent_.kept;
+    mesh.face_indices.resize(3 * triangles_);
+    timings.undrawn_ms += ms_since(t1);
     timings.upload_ms -= ms_since(t1);  // counted on its own, not as upload
   }
   // The indices first, beside the positions alone; the normals read them back from the GPU.

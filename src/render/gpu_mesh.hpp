@@ -9,8 +9,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "geometry/back_faces.hpp"
 #include "geometry/flat_vertex_buffer.hpp"
+#include "geometry/undrawn_triangles.hpp"
 #include "gl/handles.hpp"
 #include "scene/effects.hpp"
 #include "scene/scene.hpp"
@@ -25,9 +25,9 @@ class SecondHalf;  // render/second_half.hpp
 void draw_triangle_chunks(std::size_t first, std::size_t end, std::size_t chunk, bool pulled);
 
 struct UploadTimings {
-  double normals_ms = 0;     // face normals, triangulation, expansion (CPU)
-  double upload_ms = 0;      // GL buffer creation and transfer
-  double back_faces_ms = 0;  // finding the back faces a consuming upload leaves out (CPU)
+  double normals_ms = 0;  // face normals, triangulation, expansion (CPU)
+  double upload_ms = 0;   // GL buffer creation and transfer
+  double undrawn_ms = 0;  // finding the triangles a consuming upload leaves out (CPU)
 };
 
 class GpuMesh {
@@ -37,12 +37,12 @@ class GpuMesh {
   // it goes up, so that the CPU mesh and the driver's copies are never both
   // held whole (README "Speed"). The GPU buffers are bit for bit those of the
   // upload above; only a frame that draws nothing from the CPU mesh may follow.
-  // drop_back_faces (one frame with back faces culled, drawn through this
-  // mapping): the triangles it culls whatever its rounding are not uploaded
-  // (geometry/back_faces.hpp); the others keep their order, so that frame's
-  // image is the same, bit for bit, and no other frame may be drawn from it.
+  // frame (the one frame to be drawn, through this mapping): the triangles it
+  // draws no fragment of whatever its rounding are not uploaded
+  // (geometry/undrawn_triangles.hpp); the others keep their order, so that
+  // frame's image is the same, bit for bit, and no other frame may be drawn from it.
   GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings& timings,
-          const WindowMapping* drop_back_faces = nullptr);
+          const WindowMapping* frame = nullptr);
   // Whether the mesh goes up indexed (triangles only, finite, within the buffer
   // texture's size); needs a current context.
   static bool can_index(const PolygonMesh& mesh);
@@ -80,8 +80,8 @@ class GpuMesh {
   bool draw_with_adjacency();
   // Builds the world-space centroids and double normals the overlay reads.
   void ensure_face_data(const PolygonMesh& mesh);
-  std::size_t triangle_count() const { return triangles_; }    // uploaded
-  std::size_t dropped_back_faces() const { return dropped_; }  // not uploaded (drop_back_faces)
+  std::size_t triangle_count() const { return triangles_; }   // uploaded
+  const UndrawnCount& not_sent() const { return not_sent_; }  // left out for the frame (its kept: uploaded)
   std::size_t face_count() const { return faces_; }
   const std::vector<glm::dvec3>& face_centroids() const { return face_centroids_; }  // after ensure_face_data
   const std::vector<FaceNormal>& face_normals() const { return face_normals_; }      // after ensure_face_data
@@ -106,7 +106,8 @@ class GpuMesh {
   gl::VertexArray pull_vao_;                                      // the lit passes' draw: no attributes
   gl::VertexArray adjacency_vao_;
   gl::Buffer adjacency_;
-  std::size_t triangles_ = 0, faces_ = 0, dropped_ = 0;
+  std::size_t triangles_ = 0, faces_ = 0;
+  UndrawnCount not_sent_;
   bool rgb32_positions_ = false;
   std::vector<std::uint32_t> triangle_face_;  // flat representation only
   std::vector<glm::dvec3> face_centroids_;

@@ -47,7 +47,7 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   img.draw_ms = std::chrono::duration<double, std::milli>(t1 - t0).count() - img.stats.analysis_wait_ms -
                 img.stats.program_ms - img.stats.jit_ms;
   if (img.stats.upload_in_frame)
-    img.draw_ms -= img.stats.normals_ms + img.stats.upload_ms + img.stats.back_faces_ms;
+    img.draw_ms -= img.stats.normals_ms + img.stats.upload_ms + img.stats.undrawn_ms;
   img.readback_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
   return img;
 }

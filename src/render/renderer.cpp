@@ -98,8 +98,8 @@ void Renderer::upload(const Scene& scene, Scene* release_geometry) {
     geometry_job_ = start_geometry_analysis(scene);
   }
   meshes_.clear();
-  dropped_for_a_frame_ = false;
-  stats_.dropped_back_faces = 0;
+  sent_for_one_frame_ = false;
+  stats_.not_sent_back_faces = stats_.not_sent_no_centre = 0;
   meshes_.reserve(scene.objects.size());
   stats_.faces = stats_.triangles = 0;
   stats_.upload_in_frame = false;
@@ -109,7 +109,7 @@ void Renderer::upload(const Scene& scene, Scene* release_geometry) {
   if (consume_at_draw_) {
     // Every object goes up indexed: one triangle per face, known now.
     stats_.faces = stats_.triangles = faces;
-    stats_.normals_ms = stats_.upload_ms = stats_.back_faces_ms = 0;
+    stats_.normals_ms = stats_.upload_ms = stats_.undrawn_ms = 0;
     return;  // the next draw uploads, once it has read what it needs of the meshes
   }
   UploadTimings t;
@@ -121,25 +121,28 @@ void Renderer::upload(const Scene& scene, Scene* release_geometry) {
   finish_upload(t);
 }
 
-void Renderer::upload_consuming(const WindowMapping* drop) {
+void Renderer::upload_consuming(const WindowMapping* frame) {
   Scene& scene = *std::exchange(consume_at_draw_, nullptr);
   UploadTimings t;
   for (SceneObject& o : scene.objects) {
-    meshes_.emplace_back(std::move(o.mesh), origin_, t, drop);
-    stats_.dropped_back_faces += meshes_.back().dropped_back_faces();
+    meshes_.emplace_back(std::move(o.mesh), origin_, t, frame);
+    stats_.not_sent_back_faces += meshes_.back().not_sent().back_faces;
+    stats_.not_sent_no_centre += meshes_.back().not_sent().no_centre;
   }
-  dropped_for_a_frame_ = stats_.dropped_back_faces > 0;
+  sent_for_one_frame_ = stats_.not_sent_back_faces + stats_.not_sent_no_centre > 0;
   finish_upload(t);
   stats_.upload_in_frame = true;
 }
 
-// Only a frame whose every pass culls back faces through the lit pass's
-// matrix and the whole viewport: no shadow pass (its volumes and maps need
-// every triangle), no coincident pass, no overlay, no tile.
-std::optional<WindowMapping> Renderer::back_face_drop(const Scene& scene, const FrameOptions& opt, int width,
-                                                      int height) const {
+// Only a frame whose every pass rasterises the lit pass's triangles through
+// its matrix and the whole viewport: no shadow pass (its volumes and maps need
+// every triangle), no coincident pass (its priorities number them), no
+// overlay, no tile. Back faces go where it culls them; triangles holding no
+// pixel centre where it takes one sample per pixel.
+std::optional<WindowMapping> Renderer::undrawn_mapping(const Scene& scene, const FrameOptions& opt, int width,
+                                                       int height) const {
   const EffectSet& e = stats_.effects;
-  if (!drop_back_faces_ || !e.cull_back_faces || e.shadows || e.coincident_priority || e.normals_overlay ||
+  if (!leave_out_undrawn_ || e.shadows || e.coincident_priority || e.normals_overlay ||
       scene.render.show_edges || opt.tile.full_width > 0)
     return std::nullopt;
   WindowMapping w;
@@ -148,6 +151,11 @@ std::optional<WindowMapping> Renderer::back_face_drop(const Scene& scene, const 
   w.height = height;
   w.zero_to_one_depth = mapping_ == DepthMapping::Reversed;  // glClipControl's GL_ZERO_TO_ONE (choose_depth)
   w.subpixel_bits = subpixel_bits_;
+  w.culls_back_faces = e.cull_back_faces;
+  GLint sample_buffers = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &sample_buffers);
+  w.single_sample = sample_buffers == 0 && scene.render.msaa_samples <= 1;
+  if (!w.culls_back_faces && !w.single_sample) return std::nullopt;
   return w;
 }
 
@@ -155,7 +163,7 @@ void Renderer::finish_upload(const UploadTimings& t) {
   const auto t0 = std::chrono::steady_clock::now();
   glFinish();
   stats_.normals_ms = t.normals_ms;
-  stats_.back_faces_ms = t.back_faces_ms;
+  stats_.undrawn_ms = t.undrawn_ms;
   stats_.upload_ms = t.upload_ms + ms_since(t0);
 }
 
@@ -235,10 +243,10 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
   if (e.shadows) choose_shadow_methods(scene, bound);
   // Everything above that reads the scene's meshes has read them: they can go up and leave the CPU.
   if (consume_at_draw_) {
-    const std::optional<WindowMapping> drop = back_face_drop(scene, opt, width, height);
-    upload_consuming(drop ? &*drop : nullptr);
-  } else if (dropped_for_a_frame_) {
-    throw std::logic_error("Renderer::draw: the meshes were uploaded without the back faces of one frame");
+    const std::optional<WindowMapping> frame = undrawn_mapping(scene, opt, width, height);
+    upload_consuming(frame ? &*frame : nullptr);
+  } else if (sent_for_one_frame_) {
+    throw std::logic_error("Renderer::draw: the meshes went up without what one frame does not draw");
   }
   if (opt.release_geometry && !frame_reads_cpu_meshes(meshes_, scene, stats_.effects))
     release_cpu_meshes(*opt.release_geometry);

@@ -60,10 +60,10 @@ struct RenderStats {
   double jit_ms = 0;      // llvmpipe's lazy code generation: a one-triangle draw with a new variant
   int programs_compiled = 0;              // over the renderer's life
   std::size_t second_half_triangles = 0;  // drawn by FrameOptions::second_half's context, to be merged
-  // Back faces culled whatever the rounding, left out of a consuming upload (GpuMesh,
-  // geometry/back_faces.hpp).
-  std::size_t dropped_back_faces = 0;
-  double back_faces_ms = 0;  // finding them (CPU, in the consuming upload)
+  // Triangles of which the frame draws nothing whatever the rounding, left out of a consuming
+  // upload (GpuMesh, geometry/undrawn_triangles.hpp): back faces, and ones holding no pixel centre.
+  std::size_t not_sent_back_faces = 0, not_sent_no_centre = 0;
+  double undrawn_ms = 0;  // finding them (CPU, in the consuming upload)
 };
 
 class Renderer {
@@ -97,9 +97,9 @@ class Renderer {
   // The next upload() takes this analysis, already started on the scene it is
   // given (start_geometry_analysis), instead of starting its own.
   void adopt_analysis(std::future<std::pair<GeometryFacts, double>> job) { started_job_ = std::move(job); }
-  // Whether a consuming upload leaves out the triangles its frame certainly
-  // culls as back-facing (the default; that frame's image is the same either way).
-  void set_drop_back_faces(bool drop) { drop_back_faces_ = drop; }
+  // Whether a consuming upload leaves out the triangles its frame draws
+  // nothing of (the default; that frame's image is the same either way).
+  void set_leave_out_undrawn(bool leave_out) { leave_out_undrawn_ = leave_out; }
   // Reversed (the default) needs glClipControl; without it draws fall back to Classic.
   void set_depth_mapping(DepthMapping wanted) { wanted_mapping_ = wanted; }
   bool has_clip_control() const { return clip_control_; }
@@ -118,11 +118,11 @@ class Renderer {
 
  private:
   void set_state(const EffectSet& e);
-  // The upload deferred to this draw; drop: its frame's mapping, where it culls back faces (back_face_drop).
-  void upload_consuming(const WindowMapping* drop);
-  // How this frame reaches the window, when it is a frame whose back faces a consuming upload may leave out.
-  std::optional<WindowMapping> back_face_drop(const Scene& scene, const FrameOptions& opt, int width,
-                                              int height) const;
+  // The upload deferred to this draw; frame: its mapping, where it may leave triangles out (undrawn_mapping).
+  void upload_consuming(const WindowMapping* frame);
+  // How this frame reaches the window, when a consuming upload may leave out what it draws nothing of.
+  std::optional<WindowMapping> undrawn_mapping(const Scene& scene, const FrameOptions& opt, int width,
+                                               int height) const;
   void finish_upload(const UploadTimings& t);  // glFinish, the upload's stats
   void choose_depth();
   void draw_coincident(const Scene& scene, const Camera& camera, const FrameOptions& opt, int width,
@@ -172,9 +172,10 @@ class Renderer {
   ShadowMaps shadow_maps_;
   ShadowMapKind map_pass_ = ShadowMapKind::None;  // the map the current light pass samples
   bool clip_control_ = false;
-  int subpixel_bits_ = 4;             // GL_SUBPIXEL_BITS
-  bool drop_back_faces_ = true;       // set_drop_back_faces
-  bool dropped_for_a_frame_ = false;  // the meshes lack back faces of the frame that uploaded them
+  int subpixel_bits_ = 4;          // GL_SUBPIXEL_BITS
+  bool leave_out_undrawn_ = true;  // set_leave_out_undrawn
+  bool sent_for_one_frame_ =
+      false;  // the meshes lack triangles that the frame that uploaded them does not draw
   DepthMapping wanted_mapping_ = DepthMapping::Reversed, mapping_ = DepthMapping::Classic;
 };
 

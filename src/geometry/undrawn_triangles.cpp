@@ -1,5 +1,5 @@
-// Certainly back-facing triangles (geometry/back_faces.hpp has the bound).
-#include "geometry/back_faces.hpp"
+// Triangles a rasteriser draws nothing of (geometry/undrawn_triangles.hpp has the bounds).
+#include "geometry/undrawn_triangles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -63,35 +63,65 @@ double window_corners(const P* pos, std::size_t b, std::size_t e, const glm::dve
   return per_ratio * worst_ratio + fixed;
 }
 
-// A from three corners' window coordinates, below minus its bound for corner errors up to d.
-bool certainly_back_facing(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c, double d) {
-  if (std::isnan(a.x) || std::isnan(b.x) || std::isnan(c.x)) return false;
-  const double ux = double(b.x) - a.x, uy = double(b.y) - a.y;
-  const double vx = double(c.x) - a.x, vy = double(c.y) - a.y;
-  const double p = ux * vy, q = uy * vx;
-  const double bound = 2.0 * d * (std::abs(ux) + std::abs(uy) + std::abs(vx) + std::abs(vy)) + 8.0 * d * d +
-                       kG * (std::abs(p) + std::abs(q));  // also a float area's own rounding
-  return p - q < -bound;
+enum class Verdict { Kept, BackFace, NoCentre };
+
+struct Tests {
+  double d;       // the bound on a corner's error, per coordinate, in pixels
+  double ox, oy;  // pixel centres, relative to the viewport's centre, lie at these plus integers
+  bool back_faces, centres;
+};
+
+// Whether [lo - d, hi + d] holds no point o + k, k an integer.
+bool no_centre_between(double lo, double hi, double o, double d) {
+  return std::floor(hi + d - o) < std::ceil(lo - d - o);
 }
 
-// Compacts triangles [b, e) to the front of their range; returns how many stay.
-std::size_t compact(const glm::vec2* win, std::size_t corners, std::uint32_t* idx, std::size_t b,
-                    std::size_t e, double d) {
+Verdict verdict(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c, const Tests& t) {
+  if (std::isnan(a.x) || std::isnan(b.x) || std::isnan(c.x)) return Verdict::Kept;
+  if (t.back_faces) {
+    const double ux = double(b.x) - a.x, uy = double(b.y) - a.y;
+    const double vx = double(c.x) - a.x, vy = double(c.y) - a.y;
+    const double p = ux * vy, q = uy * vx, d = t.d;
+    const double bound = 2.0 * d * (std::abs(ux) + std::abs(uy) + std::abs(vx) + std::abs(vy)) + 8.0 * d * d +
+                         kG * (std::abs(p) + std::abs(q));  // also a float area's own rounding
+    if (p - q < -bound) return Verdict::BackFace;
+  }
+  if (t.centres && (no_centre_between(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), t.ox, t.d) ||
+                    no_centre_between(std::min({a.y, b.y, c.y}), std::max({a.y, b.y, c.y}), t.oy, t.d)))
+    return Verdict::NoCentre;
+  return Verdict::Kept;
+}
+
+// Compacts triangles [b, e) to the front of their range.
+UndrawnCount compact(const glm::vec2* win, std::size_t corners, std::uint32_t* idx, std::size_t b,
+                     std::size_t e, const Tests& t) {
+  UndrawnCount n;
   std::size_t out = b;
   for (std::size_t f = b; f < e; ++f) {
     const std::uint32_t i0 = idx[3 * f], i1 = idx[3 * f + 1], i2 = idx[3 * f + 2];
-    const bool valid = i0 < corners && i1 < corners && i2 < corners;
-    if (valid && certainly_back_facing(win[i0], win[i1], win[i2], d)) continue;
-    idx[3 * out] = i0, idx[3 * out + 1] = i1, idx[3 * out + 2] = i2;
-    ++out;
+    const Verdict v =
+        i0 < corners && i1 < corners && i2 < corners ? verdict(win[i0], win[i1], win[i2], t) : Verdict::Kept;
+    if (v == Verdict::BackFace) {
+      ++n.back_faces;
+    } else if (v == Verdict::NoCentre) {
+      ++n.no_centre;
+    } else {
+      idx[3 * out] = i0, idx[3 * out + 1] = i1, idx[3 * out + 2] = i2;
+      ++out;
+    }
   }
-  return out - b;
+  n.kept = out - b;
+  return n;
 }
 
 template <class P>
-std::size_t keep(const P* pos, std::size_t count, const glm::dvec3& origin, std::uint32_t* idx,
-                 std::size_t triangles, const WindowMapping& w) {
-  if (triangles == 0 || count == 0 || w.width <= 0 || w.height <= 0) return triangles;
+UndrawnCount keep(const P* pos, std::size_t count, const glm::dvec3& origin, std::uint32_t* idx,
+                  std::size_t triangles, const WindowMapping& w) {
+  UndrawnCount all;
+  all.kept = triangles;
+  if (triangles == 0 || count == 0 || w.width <= 0 || w.height <= 0 ||
+      !(w.culls_back_faces || w.single_sample))
+    return all;
   const auto win = std::make_unique_for_overwrite<glm::vec2[]>(count);
   const std::size_t vmid = count / 2;
   double worst[2] = {0.0, 0.0};
@@ -99,17 +129,20 @@ std::size_t keep(const P* pos, std::size_t count, const glm::dvec3& origin, std:
     worst[k] = k ? window_corners(pos, vmid, count, origin, w, win.get())
                  : window_corners(pos, 0, vmid, origin, w, win.get());
   });
+  Tests t;
   // The float window coordinates stored above are rounded once more.
-  const double d =
-      snap_error_px(w) + std::max(worst[0], worst[1]) + 0x1p-23 * 0.5 * std::max(w.width, w.height);
+  t.d = snap_error_px(w) + std::max(worst[0], worst[1]) + 0x1p-23 * 0.5 * std::max(w.width, w.height);
+  t.ox = 0.5 - 0.5 * w.width, t.oy = 0.5 - 0.5 * w.height;  // window x = X + width / 2
+  t.back_faces = w.culls_back_faces, t.centres = w.single_sample;
   const std::size_t tmid = triangles / 2;
-  std::size_t kept[2] = {0, 0};
+  UndrawnCount part[2];
   in_two_parts(triangles, [&](int k) {
-    kept[k] =
-        k ? compact(win.get(), count, idx, tmid, triangles, d) : compact(win.get(), count, idx, 0, tmid, d);
+    part[k] =
+        k ? compact(win.get(), count, idx, tmid, triangles, t) : compact(win.get(), count, idx, 0, tmid, t);
   });
-  std::memmove(idx + 3 * kept[0], idx + 3 * tmid, 3 * kept[1] * sizeof(std::uint32_t));
-  return kept[0] + kept[1];
+  std::memmove(idx + 3 * part[0].kept, idx + 3 * tmid, 3 * part[1].kept * sizeof(std::uint32_t));
+  return {part[0].kept + part[1].kept, part[0].back_faces + part[1].back_faces,
+          part[0].no_centre + part[1].no_centre};
 }
 
 }  // namespace
@@ -118,15 +151,13 @@ double snap_error_px(const WindowMapping& w) {
   return std::ldexp(1.0, -(std::clamp(w.subpixel_bits, 4, 16) - 1));
 }
 
-std::size_t keep_possibly_front_facing(const glm::vec3* positions, std::size_t count,
-                                       const glm::dvec3& origin, std::uint32_t* indices,
-                                       std::size_t triangles, const WindowMapping& w) {
+UndrawnCount keep_possibly_drawn(const glm::vec3* positions, std::size_t count, const glm::dvec3& origin,
+                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w) {
   return keep(positions, count, origin, indices, triangles, w);
 }
 
-std::size_t keep_possibly_front_facing(const glm::dvec3* positions, std::size_t count,
-                                       const glm::dvec3& origin, std::uint32_t* indices,
-                                       std::size_t triangles, const WindowMapping& w) {
+UndrawnCount keep_possibly_drawn(const glm::dvec3* positions, std::size_t count, const glm::dvec3& origin,
+                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w) {
   return keep(positions, count, origin, indices, triangles, w);
 }
 
