@@ -91,7 +91,9 @@ def end_to_end(a, work, display_env, rows, stages):
             rows.append((fmt, tris, med(pv, 0), med(pv, 1), med(f3d, 0), med(f3d, 1), ratio_t, ratio_m,
                          med(pv, 0) / (tris / 1e6)))
             t = last_stats["timings_ms"]
-            stages.append((fmt, tris, t, last_stats["cull_back_faces"]))
+            not_sent = last_stats.get("not_sent", {})
+            sent = tris - not_sent.get("back_faces", 0) - not_sent.get("no_pixel_centre", 0)
+            stages.append((fmt, tris, t, last_stats["cull_back_faces"], sent))
             if not a.meshes:
                 os.unlink(path)
             print(f"  {fmt} {tris}: pv {med(pv, 0):.3f} s {med(pv, 1):.0f} MiB, f3d {med(f3d, 0):.3f} s "
@@ -190,14 +192,15 @@ def main():
             out.append(f"| {fmt} | {tris:,} | {fmt_s(ps)} | {pm:.0f} | {fmt_s(fs)} | {fm:.0f} | {rt:.3f} | "
                        f"{rm:.3f} | {spm:.3f} | {marginal} |")
         out.append("\nphongview's stages (render --stats of the last run, ms; analysis runs on a helper thread, "
-                   "analysis_wait is what the frame waited for it)\n")
-        keys = ["load", "context", "normals", "upload", "analysis", "analysis_wait", "compile", "jit",
+                   "analysis_wait is what the frame waited for it; sent: the triangles uploaded, not_sent: "
+                   "finding the ones the frame draws nothing of)\n")
+        keys = ["load", "context", "normals", "not_sent", "upload", "analysis", "analysis_wait", "compile", "jit",
                 "first_frame", "encode", "total"]
-        out.append("| format | triangles | " + " | ".join(keys) + " | culled | analysis/load |")
-        out.append("|---|---|" + "---|" * len(keys) + "---|---|")
-        for fmt, tris, t, culled in stages:
+        out.append("| format | triangles | sent | " + " | ".join(keys) + " | culled | analysis/load |")
+        out.append("|---|---|---|" + "---|" * len(keys) + "---|---|")
+        for fmt, tris, t, culled, sent in stages:
             share = t["analysis"] / t["load"] if t["load"] > 0 else 0
-            out.append(f"| {fmt} | {tris:,} | " + " | ".join(f"{t[k]:.0f}" for k in keys) +
+            out.append(f"| {fmt} | {tris:,} | {sent:,} | " + " | ".join(f"{t.get(k, 0):.0f}" for k in keys) +
                        f" | {'yes' if culled else 'no'} | {share:.2f} |")
         out.extend(scaling(a, work))
         huge = os.path.join(work, "huge.ply")
