@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "backends.hpp"
+#include "mesh_builders.hpp"
 #include "geometry/uv_sphere.hpp"
 #include "render/offscreen_render.hpp"
 
@@ -37,20 +38,8 @@ Scene interpenetrating(bool open, bool first_only = false) {
   s.objects.resize(1);
   PolygonMesh& m = s.objects[0].mesh;
   m = uv_sphere(30, 60);
-  if (!first_only) {
-    const PolygonMesh b = uv_sphere(30, 60);
-    const auto base = static_cast<std::uint32_t>(m.positions.size());
-    for (const glm::dvec3& p : b.positions) m.positions.push_back(p * 0.7 + glm::dvec3(0.5, 0.2, 0.6));
-    for (std::size_t f = 0; f < b.face_count(); ++f) {
-      std::vector<std::uint32_t> idx;
-      for (const std::uint32_t i : b.face(f)) idx.push_back(base + i);
-      m.add_face(idx);
-    }
-  }
-  if (open) {
-    m.face_indices.resize(m.face_indices.size() - 3);
-    m.face_offsets.pop_back();
-  }
+  if (!first_only) test::append_scaled(m, uv_sphere(30, 60), 0.7, {0.5, 0.2, 0.6});
+  if (open) test::drop_last_triangle(m);
   s.objects[0].material.diffuse = rgb(0.7, 0.5, 0.3);
   s.objects[0].material.specular = rgb(0.5);
   s.objects[0].material.shininess = 20;

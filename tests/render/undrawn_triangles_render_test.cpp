@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "backends.hpp"
+#include "mesh_builders.hpp"
 #include "geometry/uv_sphere.hpp"
 #include "render/offscreen_render.hpp"
 
@@ -31,18 +32,8 @@ Scene two_spheres(bool open, bool close_up) {
   s.objects.resize(1);
   PolygonMesh& m = s.objects[0].mesh;
   m = uv_sphere(150, 300);  // 90,000 triangles, then 1,600
-  const PolygonMesh b = uv_sphere(20, 40);
-  const auto base = static_cast<std::uint32_t>(m.positions.size());
-  for (const glm::dvec3& p : b.positions) m.positions.push_back(p * 0.6 + glm::dvec3(0.5, 0.3, 0.5));
-  for (std::size_t f = 0; f < b.face_count(); ++f) {
-    std::vector<std::uint32_t> idx;
-    for (const std::uint32_t i : b.face(f)) idx.push_back(base + i);
-    m.add_face(idx);
-  }
-  if (open) {
-    m.face_indices.resize(m.face_indices.size() - 3);
-    m.face_offsets.pop_back();
-  }
+  test::append_scaled(m, uv_sphere(20, 40), 0.6, {0.5, 0.3, 0.5});
+  if (open) test::drop_last_triangle(m);
   s.objects[0].material.diffuse = rgb(0.7, 0.5, 0.3);
   s.objects[0].material.specular = rgb(0.5);
   s.objects[0].material.shininess = 30;
