@@ -25,6 +25,14 @@ static double ms_between(std::chrono::steady_clock::time_point a, std::chrono::s
 // coincident-faces check) takes longer than the back faces it would save (measured on
 // llvmpipe, see README "Speed"); the viewer, drawing many frames, always tries.
 constexpr std::size_t kSingleFrameCullProofFaces = 200000;
+// Above it, the quick closed-surface proof, while it pays: a single frame that
+// is not drawn in bands leaves out every triangle that holds no pixel centre
+// whether or not it culls, so culling saves only the back faces that hold
+// one, about as many as the pixels the back of the surface covers, while the
+// proof reads every face. Measured whole process on 1280x720 frames of the
+// benchmark sphere, the proof paid up to 1M faces and broke even at 2M (2.2
+// faces a pixel); from 3M it cost 1.02-1.35 of the time (README "Speed").
+constexpr double kQuickProofFacesPerPixel = 2.0;
 
 struct CommandTimings {
   double load_ms = 0, context_ms = 0, encode_ms = 0, total_ms = 0;
@@ -115,10 +123,14 @@ int run_render(const Args& args) {
   const auto t1 = clock::now();
   // Started before the context, so that it overlaps context creation, normals and upload.
   // Above the limit only the quick culling proof runs (not with shadows, whose facts it lacks).
-  const bool small = scene_face_count(scene) <= kSingleFrameCullProofFaces;
-  auto analysis = small                   ? start_geometry_analysis(scene)
-                  : !scene.render.shadows ? start_quick_geometry_analysis(scene)
-                                          : std::future<std::pair<GeometryFacts, double>>{};
+  const std::size_t faces = scene_face_count(scene);
+  const bool small = faces <= kSingleFrameCullProofFaces;
+  const long long pixels = static_cast<long long>(width) * height;
+  const bool quick_pays =
+      pixels > kBandedImagePixels || double(faces) <= kQuickProofFacesPerPixel * double(pixels);
+  auto analysis = small                                 ? start_geometry_analysis(scene)
+                  : !scene.render.shadows && quick_pays ? start_quick_geometry_analysis(scene)
+                                                        : std::future<std::pair<GeometryFacts, double>>{};
   OffscreenSession session(backend, width, height);
   session.renderer().set_cull_proof_limit(kSingleFrameCullProofFaces);
   if (scene_face_count(scene) > GpuMesh::kSingleFrameLargeTriangles)  // one frame: fewer, larger chunks

@@ -3,7 +3,9 @@
 # closed-surface check: a closed outward sphere is culled, and its image is
 # the one drawn unculled (the same sphere beside two small triangles that are
 # out of sight and open, which stop culling); the sphere with one face missing
-# or turned inside out is not culled, with the reason.
+# or turned inside out is not culled, with the reason. The frames are 400x300
+# (120,000 pixels): the proof runs up to 2 faces a pixel; on a 96x64 frame
+# (6,144 pixels) it is not attempted.
 source "$(dirname "$0")/common.bash"
 
 # A UV sphere of radius 1, 250 rings of 402 points between the poles: 2 * 402 * 250 = 201000 triangles.
@@ -45,9 +47,9 @@ echo "{\"version\": 1, $camera, $light, \"objects\": [{\"mesh\": \"closed.ply\"}
   {\"name\": \"specks\", \"polygons\": [[[0, 0, 20], [0.01, 0, 20], [0, 0.01, 20]],
                                       [[0, 0, -20], [0.01, 0, -20], [0, 0.01, -20]]]}]}" >"$tmp/specks.json"
 
-"$PV" render "$tmp/alone.json" -o "$tmp/culled.png" --size 96x64 --stats >"$tmp/culled.json" 2>"$tmp/err"
+"$PV" render "$tmp/alone.json" -o "$tmp/culled.png" --size 400x300 --stats >"$tmp/culled.json" 2>"$tmp/err"
 check "the closed sphere renders" [ $? -eq 0 ]
-"$PV" render "$tmp/specks.json" -o "$tmp/unculled.png" --size 96x64 --stats >"$tmp/unculled.json" 2>"$tmp/err"
+"$PV" render "$tmp/specks.json" -o "$tmp/unculled.png" --size 400x300 --stats >"$tmp/unculled.json" 2>"$tmp/err"
 check "the sphere beside the specks renders" [ $? -eq 0 ]
 check "the closed sphere is culled on the quick proof, the one beside open specks is not" python3 -c "
 import json, sys
@@ -64,7 +66,7 @@ assert skipped['coincident-faces'].startswith('not checked'), skipped['coinciden
 check "culling leaves the image as it is drawn unculled" cmp -s "$tmp/culled.png" "$tmp/unculled.png"
 
 for mesh in open inward; do
-  "$PV" render "$tmp/$mesh.ply" -o "$tmp/$mesh.png" --size 96x64 --stats >"$tmp/$mesh.json" 2>"$tmp/err"
+  "$PV" render "$tmp/$mesh.ply" -o "$tmp/$mesh.png" --size 400x300 --stats >"$tmp/$mesh.json" 2>"$tmp/err"
   check "$mesh: renders" [ $? -eq 0 ]
 done
 check "the open and the inward sphere are not culled, each with its reason" python3 -c "
@@ -74,4 +76,16 @@ assert o['cull_back_faces'] is False and i['cull_back_faces'] is False
 assert 'is open, inconsistently oriented or not manifold at vertex' in o['cull_reason'], o['cull_reason']
 assert 'enclosing no positive volume' in i['cull_reason'], i['cull_reason']
 " "$tmp/open.json" "$tmp/inward.json"
+
+# 201,000 faces on 6,144 pixels: more than 2 a pixel.
+"$PV" render "$tmp/alone.json" -o "$tmp/small_culled.png" --size 96x64 --stats >"$tmp/small.json" 2>"$tmp/err"
+check "the small frame renders" [ $? -eq 0 ]
+check "on a small frame the quick proof is not attempted" python3 -c "
+import json, sys
+a = json.load(open(sys.argv[1]))
+assert a['cull_back_faces'] is False, a['cull_reason']
+assert a['cull_reason'].startswith('not attempted'), a['cull_reason']
+assert a['timings_ms']['analysis'] == 0, a['timings_ms']['analysis']
+assert a['not_sent']['back_faces'] == 0 and a['not_sent']['no_pixel_centre'] > 0, a['not_sent']
+" "$tmp/small.json"
 exit $fail
