@@ -16,6 +16,7 @@
 #include "mesh_builders.hpp"
 #include "geometry/uv_sphere.hpp"
 #include "render/offscreen_render.hpp"
+#include "render/second_half.hpp"
 
 namespace pv {
 namespace {
@@ -79,6 +80,27 @@ TEST_P(UndrawnTriangles, SameImageWithoutThem) {
         ASSERT_EQ(fewer.rgb8.size(), all.rgb8.size());
         EXPECT_TRUE(fewer.rgb8 == all.rgb8) << "the images differ";
       }
+}
+
+// With a second context from 1,000 triangles sent (render/second_half.hpp), in chunks of 512, both
+// contexts draw from the buffers that lack the triangles left out: still the image of the whole mesh.
+TEST_P(UndrawnTriangles, SameImageWithASecondContext) {
+  SecondHalf::set_min_triangles(1000);
+  GpuMesh::set_draw_chunk(512);
+  const Scene s = two_spheres(false, true);
+  OffscreenSession session(GetParam(), kW, kH);
+  Scene consumed = s;
+  FrameOptions opt = scene_frame_options(s);
+  opt.release_geometry = &consumed;
+  opt.second_half = &session.second_half();
+  const OffscreenImage split = session.render(consumed, opt);
+  SecondHalf::set_min_triangles(8'000'000);
+  GpuMesh::set_draw_chunk(0);
+  const OffscreenImage all = render_once(GetParam(), s, false);
+  EXPECT_GT(split.stats.not_sent_back_faces, 0u);
+  EXPECT_GT(split.stats.second_half_triangles, 0u);
+  ASSERT_EQ(split.rgb8.size(), all.rgb8.size());
+  EXPECT_TRUE(split.rgb8 == all.rgb8) << "the images differ";
 }
 
 TEST_P(UndrawnTriangles, ShadowedFramesSendEverythingMultisampledOnesEveryFrontFace) {
