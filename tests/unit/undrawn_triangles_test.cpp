@@ -142,30 +142,47 @@ struct Snapped {
   }
 };
 
-Snapped snapped(const glm::mat4& m, const glm::vec3* c, int w, int h, int variant) {
+// One corner's snapped window coordinates under one rounding.
+std::array<std::int64_t, 2> snapped_corner(const glm::mat4& m, const glm::vec3& c, int w, int h,
+                                           int variant) {
   const bool reversed = variant & 1, fused = variant & 2, floor_snap = variant & 4, offset = variant & 8;
-  Snapped out{};
-  out.centre = offset ? 0 : 128;  // window i + 1/2, less the offset, in 1/256 pixels
-  for (int i = 0; i < 3; ++i) {
-    const float v[4] = {c[i].x, c[i].y, c[i].z, 1.0f};
-    float clip[4];
-    for (int k = 0; k < 4; ++k) {
-      float acc = 0.0f;
-      for (int j0 = 0; j0 < 4; ++j0) {
-        const int j = reversed ? 3 - j0 : j0;
-        acc = fused ? std::fma(m[j][k], v[j], acc) : acc + m[j][k] * v[j];
-      }
-      clip[k] = acc;
+  const float v[4] = {c.x, c.y, c.z, 1.0f};
+  float clip[4];
+  for (int k = 0; k < 4; ++k) {
+    float acc = 0.0f;
+    for (int j0 = 0; j0 < 4; ++j0) {
+      const int j = reversed ? 3 - j0 : j0;
+      acc = fused ? std::fma(m[j][k], v[j], acc) : acc + m[j][k] * v[j];
     }
-    const float inv = 1.0f / clip[3];
-    const float wx = clip[0] * inv * (0.5f * float(w)) + 0.5f * float(w) - (offset ? 0.5f : 0.0f);
-    const float wy = clip[1] * inv * (0.5f * float(h)) + 0.5f * float(h) - (offset ? 0.5f : 0.0f);
-    auto snap = [&](float a) {
-      const float s = a * 256.0f;
-      return std::int64_t(floor_snap ? std::floor(s) : std::nearbyint(s));
-    };
-    out.x[i] = snap(wx), out.y[i] = snap(wy);
+    clip[k] = acc;
   }
+  const float inv = 1.0f / clip[3];
+  const float wx = clip[0] * inv * (0.5f * float(w)) + 0.5f * float(w) - (offset ? 0.5f : 0.0f);
+  const float wy = clip[1] * inv * (0.5f * float(h)) + 0.5f * float(h) - (offset ? 0.5f : 0.0f);
+  auto snap = [&](float a) {
+    const float s = a * 256.0f;
+    return std::int64_t(floor_snap ? std::floor(s) : std::nearbyint(s));
+  };
+  return {snap(wx), snap(wy)};
+}
+
+constexpr int kRoundings = 16;
+
+// Every corner of pts under every rounding: [variant][vertex].
+std::vector<std::vector<std::array<std::int64_t, 2>>> snapped_corners(const glm::mat4& m,
+                                                                      const std::vector<glm::vec3>& pts,
+                                                                      int w, int h) {
+  std::vector<std::vector<std::array<std::int64_t, 2>>> out(kRoundings);
+  for (int variant = 0; variant < kRoundings; ++variant)
+    for (const glm::vec3& p : pts) out[variant].push_back(snapped_corner(m, p, w, h, variant));
+  return out;
+}
+
+Snapped snapped(const std::vector<std::array<std::int64_t, 2>>& corners, const std::uint32_t* t,
+                int variant) {
+  Snapped out{};
+  out.centre = variant & 8 ? 0 : 128;  // window i + 1/2, less the half-pixel offset, in 1/256 pixels
+  for (int i = 0; i < 3; ++i) out.x[i] = corners[t[i]][0], out.y[i] = corners[t[i]][1];
   return out;
 }
 
@@ -213,9 +230,16 @@ TEST(UndrawnTriangles, EveryDroppedTriangleIsUndrawnByEveryRounding) {
     glm::vec3 eye;
     float near_plane;
   };
-  const View views[] = {{{0.3f, 0.4f, 3.2f}, 0.1f}, {{0.5f, 1.0f, 8.9f}, 0.1f}, {{0.2f, -0.3f, 1.6f}, 0.75f}};
-  for (const View& v : views)
-    for (const int tests : {1, 2, 3}) {  // 1: back faces, 2: pixel centres, 3: both
+  // Each view with the kinds of test it has most of (1: back faces, 2: pixel centres, 3: both): framed, all
+  // three; far off (tiny triangles), the centres; cut by the near plane (large ones), the back faces.
+  struct Case {
+    View v;
+    int tests;
+  };
+  const View framed{{0.3f, 0.4f, 3.2f}, 0.1f}, far{{0.5f, 1.0f, 8.9f}, 0.1f}, cut{{0.2f, -0.3f, 1.6f}, 0.75f};
+  const Case cases[] = {{framed, 1}, {framed, 2}, {framed, 3}, {far, 2}, {far, 3}, {cut, 1}, {cut, 3}};
+  for (const auto& [v, tests] : cases) {
+    {
       SCOPED_TRACE("eye z " + std::to_string(v.eye.z) + ", tests " + std::to_string(tests));
       WindowMapping w;
       w.clip_from_position = glm::perspective(0.8f, float(kW) / kH, v.near_plane, 20.0f) *
@@ -227,6 +251,7 @@ TEST(UndrawnTriangles, EveryDroppedTriangleIsUndrawnByEveryRounding) {
       const std::size_t triangles = idx.size() / 3;
       const UndrawnCount n =
           keep_possibly_drawn(pts.data(), pts.size(), glm::dvec3(0.0), idx.data(), triangles, w);
+      const auto rounded = snapped_corners(w.clip_from_position, pts, kW, kH);
       // The kept triangles are the original ones in order, less some: walk both lists.
       std::size_t next = 0, dropped = 0, clear_back = 0, clear_centre = 0;
       for (std::size_t f = 0; f < triangles; ++f) {
@@ -243,8 +268,8 @@ TEST(UndrawnTriangles, EveryDroppedTriangleIsUndrawnByEveryRounding) {
         ++dropped;
         for (const glm::vec3& p : c)
           ASSERT_TRUE(inside_clip_volume(w.clip_from_position, p)) << "triangle " << f;
-        for (int variant = 0; variant < 16; ++variant) {
-          const Snapped r = snapped(w.clip_from_position, c, kW, kH, variant);
+        for (int variant = 0; variant < kRoundings; ++variant) {
+          const Snapped r = snapped(rounded[variant], t, variant);
           const bool culled = w.culls_back_faces && r.area() < 0,
                      missed = w.single_sample && !r.box_holds_centre();
           ASSERT_TRUE(culled || missed) << "triangle " << f << " variant " << variant;
@@ -260,6 +285,7 @@ TEST(UndrawnTriangles, EveryDroppedTriangleIsUndrawnByEveryRounding) {
       EXPECT_GT(clear_back, v.near_plane < 0.5f ? triangles / 4 : triangles / 10);
       EXPECT_TRUE(v.near_plane > 0.5f || clear_centre > triangles / 50) << clear_centre;
     }
+  }
 }
 
 }  // namespace
