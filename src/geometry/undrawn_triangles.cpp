@@ -20,16 +20,23 @@ namespace {
 constexpr double kG = 8.0 * 0x1p-24;
 // A corner whose float error could pass this many pixels makes its triangles stay.
 constexpr double kMaxCornerError = 1.0 / 128.0;
+// What a dot product's terms and partial sums can lose to underflow (subnormals, or
+// flushed to zero), twice over: 8 roundings of at most 2^-126 each, on top of kG s.
+constexpr double kUnderflow = 16.0 * 0x1p-126;
+// Above this, a term or partial sum might overflow a float on the rasteriser (where
+// the relative bound no longer holds): such a corner's triangles stay.
+constexpr double kMaxTerms = 0x1p100;
 
 // Window coordinates relative to the viewport's centre for corners [b, e)
 // (NaN where the bound does not hold); returns the largest error bound among the others.
 //
-// A corner's bound: the rasteriser's clip coordinates are c_k + a_k, |a_k| <= kG s_k
-// (s_k: the sum of the magnitudes of c_k's four terms); x / w then moves by at most
-// (kG s_x + |x / w| kG s_w) / (w - kG s_w), and its division, the scale by W / 2
-// and the offset by W / 2 add kG each (|x / w| < 1 inside the clip volume). With
-// kG s_w <= w / 1024 (or the corner is left out) that is at most
-//   W / 2 (kG (s_x + s_w) / w (1 + 1/1000) (1 + kG) + 3 kG).
+// A corner's bound: the rasteriser's clip coordinates are c_k + a_k, |a_k| <= a(s_k)
+// = kG s_k + kUnderflow (s_k: the sum of the magnitudes of c_k's four terms, at most
+// kMaxTerms); x / w then moves by at most (a(s_x) + |x / w| a(s_w)) / (w - a(s_w)),
+// and its division, the scale by W / 2 and the offset by W / 2 add kG each
+// (|x / w| < 1 inside the clip volume). With a(s_w) <= w / 1024 (or the corner is
+// left out) that is at most
+//   W / 2 (kG (s_x + s_w + 2 kUnderflow / kG) / w (1 + 1/1000) (1 + kG) + 3 kG).
 template <class P>
 double window_corners(const P* pos, std::size_t b, std::size_t e, const glm::dvec3& origin,
                       const WindowMapping& w, glm::vec2* out) {
@@ -47,15 +54,17 @@ double window_corners(const P* pos, std::size_t b, std::size_t e, const glm::dve
       c[k] = t0 + t1 + t2 + t3;
       s[k] = std::abs(t0) + std::abs(t1) + std::abs(t2) + std::abs(t3);
     }
-    const double aw = kG * s[3], w_low = c[3] - aw;  // the rasteriser's w is at least w_low
-    const bool inside = aw <= c[3] / 1024.0 && std::abs(c[0]) + kG * s[0] < w_low &&
-                        std::abs(c[1]) + kG * s[1] < w_low &&
-                        (w.zero_to_one_depth ? c[2] - kG * s[2] > 0.0 && c[2] + kG * s[2] < w_low
-                                             : std::abs(c[2]) + kG * s[2] < w_low);
+    double a[4];  // the rasteriser's clip coordinates lie within these of c
+    for (int k = 0; k < 4; ++k) a[k] = kG * s[k] + kUnderflow;
+    const double aw = a[3], w_low = c[3] - aw;  // the rasteriser's w is at least w_low
+    const bool inside =
+        std::max({s[0], s[1], s[2], s[3]}) <= kMaxTerms && aw <= c[3] / 1024.0 &&
+        std::abs(c[0]) + a[0] < w_low && std::abs(c[1]) + a[1] < w_low &&
+        (w.zero_to_one_depth ? c[2] - a[2] > 0.0 && c[2] + a[2] < w_low : std::abs(c[2]) + a[2] < w_low);
     out[i] = {nan, nan};
     if (!inside) continue;  // clipped, near a plane or the eye: stays
     const double inv = 1.0 / c[3];
-    const double ratio = (std::max(s[0], s[1]) + s[3]) * inv;
+    const double ratio = (std::max(s[0], s[1]) + s[3] + 2.0 * kUnderflow / kG) * inv;
     if (!(per_ratio * ratio + fixed <= kMaxCornerError)) continue;
     out[i] = {float(sx * c[0] * inv), float(sy * c[1] * inv)};
     worst_ratio = std::max(worst_ratio, ratio);
@@ -147,8 +156,9 @@ UndrawnCount keep(const P* pos, std::size_t count, const glm::dvec3& origin, std
 
 }  // namespace
 
+// Fewer bits than GL's 4 (a driver out of the specification) are taken as they are, down to none.
 double snap_error_px(const WindowMapping& w) {
-  return std::ldexp(1.0, -(std::clamp(w.subpixel_bits, 4, 16) - 1));
+  return std::ldexp(1.0, -(std::clamp(w.subpixel_bits, 1, 16) - 1));
 }
 
 UndrawnCount keep_possibly_drawn(const glm::vec3* positions, std::size_t count, const glm::dvec3& origin,

@@ -37,7 +37,7 @@ struct WindowMapping {
   glm::mat4 clip_from_position{1.0f};  // float, as the shader has it
   int width = 0, height = 0;           // the viewport, at the window's origin
   bool zero_to_one_depth = false;      // clip depth 0 <= z <= w (glClipControl), else -w <= z <= w
-  int subpixel_bits = 4;               // GL_SUBPIXEL_BITS (GL asks for at least 4)
+  int subpixel_bits = 4;               // GL_SUBPIXEL_BITS (GL asks for at least 4; 1 to 16 are honoured)
   bool culls_back_faces = false;       // the frame culls back faces (GL_BACK, GL_CCW front)
   bool single_sample = false;          // one sample per pixel, at its centre (no multisampling)
 };
@@ -53,8 +53,8 @@ struct UndrawnCount {
 
 // Moves the triangles of `indices` (three corners each, `triangles` of them)
 // that might be drawn to its front, in their order; the rest of the array is
-// left as it is. positions[i] relative to origin, rounded to float, is what
-// the shader reads (as render uploads them). An index past `count` stays, unread.
+// left in no particular order (the caller drops it). positions[i] relative to origin, rounded to float, is
+// what the shader reads (as render uploads them). An index past `count` stays, unread.
 UndrawnCount keep_possibly_drawn(const glm::vec3* positions, std::size_t count, const glm::dvec3& origin,
                                  std::uint32_t* indices, std::size_t triangles, const WindowMapping& w);
 UndrawnCount keep_possibly_drawn(const glm::dvec3* positions, std::size_t count, const glm::dvec3& origin,

@@ -176,7 +176,7 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
     if (not_sent_.kept ==
         0) {  // GL buffers are not empty: the first stays, in place (it draws nothing either)
       not_sent_.kept = 1;
-      --(not_sent_.back_faces ? not_sent_.back_faces : not_sent_.no_centre);
+      --(not_sent_.back_faces ? not_sent_.back_faces : not_sent_.no_centre);  // its kind is not recorded
     }
     triangles_ = not_sent_.kept;
     mesh.face_indices.resize(3 * triangles_);

@@ -84,6 +84,19 @@ TEST(UndrawnTriangles, HandDerivedBackFaces) {
   EXPECT_EQ(kept(small, {back}, coarse), std::vector<Tri>{back});
   // Without culling no back face goes.
   EXPECT_EQ(kept(pts, {back}, identity_mapping(false, false)), std::vector<Tri>{back});
+  // w = x + y, x_clip = (x + y) / 4 + z, y_clip = (x - y) / 4: the corner (3e38, 3e38, 0) lands on
+  // (1/4, 0) in double, but a float w overflows to infinity there (the rasteriser would put it at
+  // the centre). Its terms pass 2^100, so its triangle stays; the same triangle with the corner at
+  // (1, 1, 0), the same point of the window, goes (clockwise: A = -0.125 in clip units).
+  WindowMapping big = w;
+  glm::mat4& m = big.clip_from_position;
+  m = glm::mat4(0.0f);
+  m[0][0] = m[1][0] = 0.25f, m[2][0] = 1.0f;
+  m[0][1] = 0.25f, m[1][1] = -0.25f;
+  m[0][3] = m[1][3] = 1.0f;
+  const std::vector<glm::vec3> huge = {{3e38f, 3e38f, 0}, {1, 0, 0.5f}, {0, 1, 0}, {1, 1, 0}};
+  EXPECT_EQ(kept(huge, {{0, 1, 2}}, big), (std::vector<Tri>{{0, 1, 2}}));
+  EXPECT_EQ(kept(huge, {{3, 1, 2}}, big), std::vector<Tri>{});
 }
 
 // Pixel centres lie at window (i + 1/2, j + 1/2): relative to the centre of a
