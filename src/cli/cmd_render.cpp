@@ -133,7 +133,7 @@ int run_render(const Args& args) {
                                                         : std::future<std::pair<GeometryFacts, double>>{};
   OffscreenSession session(backend, width, height);
   session.renderer().set_cull_proof_limit(kSingleFrameCullProofFaces);
-  if (scene_face_count(scene) > GpuMesh::kSingleFrameLargeTriangles)  // one frame: fewer, larger chunks
+  if (faces > GpuMesh::kSingleFrameLargeTriangles)  // one frame: fewer, larger chunks
     GpuMesh::set_draw_chunk(GpuMesh::kSingleFrameDrawChunkTriangles);
   if (analysis.valid()) session.renderer().adopt_analysis(std::move(analysis));
   const auto t1b = clock::now();
