@@ -1,12 +1,12 @@
 // Building the flat-shaded vertex buffer: parallel fast paths for meshes of
-// triangles and of polygons that each give size - 2 triangles (Newell in
-// double; convex ones fanned, concave ones ear-clipped in place), the general
-// path for the rest.
+// triangles and of polygons that each give size - 2 triangles (cut as
+// geometry/face_cut.hpp cuts them), the general path for the rest.
 #include "geometry/flat_vertex_buffer.hpp"
 
 #include <algorithm>
 #include <array>
 
+#include "geometry/face_cut.hpp"
 #include "geometry/triangulate.hpp"
 #include "geometry/two_halves.hpp"
 
@@ -48,81 +48,36 @@ void build_triangles(const PolygonMesh& mesh, const glm::dvec3& origin, FlatVert
   });
 }
 
-// The writers of one face's triangles from triangle t on, each with the
-// normal and the cut the general path would give it; false when that is not
-// size - 2 triangles (the mesh then takes the general path).
+// Writes one face's triangles from triangle t on, cut as cut_face cuts it;
+// false when cut_face refuses the face (the mesh then takes the general path).
 struct FaceWriter {
   const glm::dvec3& origin;
   FlatVertexBuffer& out;
 
-  void put(std::size_t f, std::size_t t, const FaceNormal& fn, std::span<const glm::dvec3> pts,
-           std::span<const std::uint32_t> cut) {
-    const glm::vec3 n(fn.normal);
-    out.face_normals[f] = fn;
+  bool face(std::size_t f, std::size_t t, std::span<const glm::dvec3> pts) {
+    thread_local std::vector<std::uint32_t> ears;
+    FaceCut cut;
+    if (!cut_face(pts, cut, ears)) return false;
+    out.face_normals[f] = cut.normal;
+    const glm::vec3 n(cut.normal.normal);
+    for (std::size_t k = 0; k + 2 < pts.size(); ++k) out.triangle_face[t + k] = static_cast<std::uint32_t>(f);
     FlatVertex* v = out.vertices.data() + 3 * t;
-    for (std::size_t k = 0; k < cut.size(); ++k) {
-      if (k % 3 == 0) out.triangle_face[t + k / 3] = static_cast<std::uint32_t>(f);
-      v[k] = {glm::vec3(pts[cut[k]] - origin), n};
+    if (!cut.fanned) {
+      for (std::size_t k = 0; k < ears.size(); ++k) v[k] = {glm::vec3(pts[ears[k]] - origin), n};
+      return true;
     }
-  }
-  bool triangle(std::size_t f, std::size_t t, const std::array<glm::dvec3, 3>& p) {
-    const FaceNormal fn = triangle_normal(p[0], p[1], p[2]);
-    if (fn.non_finite) return false;
-    static constexpr std::array<std::uint32_t, 3> kCut = {0, 1, 2};
-    put(f, t, fn, p, kCut);
-    return true;
-  }
-  bool quad(std::size_t f, std::size_t t, const std::array<glm::dvec3, 4>& q) {
-    const FaceNormal fn = quad_normal(q[0], q[1], q[2], q[3]);  // face_normals' choice for a quad
-    if (fn.non_finite) return false;
-    std::array<std::uint32_t, 6> cut = {0, 1, 2, 0, 2, 3};  // a convex quad's fan
-    if (!quad_is_convex(q, fn.normal)) {                    // as triangulate_polygon cuts it, if into two
-      thread_local std::vector<std::uint32_t> ears;
-      ears.clear();
-      if (triangulate_polygon(q, fn.normal, ears) != 2) return false;
-      std::copy(ears.begin(), ears.end(), cut.begin());
+    const glm::vec3 first(pts[0] - origin);  // each corner's float position made once
+    glm::vec3 last(pts[1] - origin);
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i, v += 3) {
+      const glm::vec3 next(pts[i + 1] - origin);
+      v[0] = {first, n};
+      v[1] = {last, n};
+      v[2] = {next, n};
+      last = next;
     }
-    put(f, t, fn, q, cut);
-    return true;
-  }
-  bool fan_if_simple_and_convex(std::size_t f, std::size_t t, const FaceNormal& fn,
-                                std::span<const glm::dvec3> pts);
-  bool polygon(std::size_t f, std::size_t t, std::span<const glm::dvec3> pts) {
-    const FaceNormal fn = polygon_normal(pts);  // face_normals' choice above four corners
-    if (fn.non_finite) return false;
-    if (fan_if_simple_and_convex(f, t, fn, pts)) return true;
-    thread_local std::vector<std::uint32_t> cut;
-    cut.clear();
-    if (triangulate_polygon(pts, fn.normal, cut) != pts.size() - 2) return false;
-    put(f, t, fn, pts, cut);
     return true;
   }
 };
-
-// A polygon of five or more corners, none equal to the next (nor the last to
-// the first), that polygon_is_convex accepts: triangulate_polygon fans it as
-// (0, i, i + 1), written here straight, each corner's float position made once.
-bool FaceWriter::fan_if_simple_and_convex(std::size_t f, std::size_t t, const FaceNormal& fn,
-                                          std::span<const glm::dvec3> pts) {
-  const std::size_t n = pts.size();
-  constexpr std::size_t kMaxDirect = 64;
-  if (n < 5 || n > kMaxDirect || pts[n - 1] == pts[0]) return false;
-  for (std::size_t i = 0; i + 1 < n; ++i)
-    if (pts[i] == pts[i + 1]) return false;
-  if (!polygon_is_convex(pts, fn.normal)) return false;
-  glm::vec3 rel[kMaxDirect];
-  for (std::size_t i = 0; i < n; ++i) rel[i] = glm::vec3(pts[i] - origin);
-  const glm::vec3 nf(fn.normal);
-  out.face_normals[f] = fn;
-  FlatVertex* v = out.vertices.data() + 3 * t;
-  for (std::size_t i = 1; i + 1 < n; ++i, v += 3) {
-    out.triangle_face[t + i - 1] = static_cast<std::uint32_t>(f);
-    v[0] = {rel[0], nf};
-    v[1] = {rel[i], nf};
-    v[2] = {rel[i + 1], nf};
-  }
-  return true;
-}
 
 // Faces [begin, end) of a mesh whose every face has at least 3 corners:
 // face f's triangles start at face_offsets[f] - 2f (each face before it gave
@@ -142,13 +97,15 @@ bool fanned_faces_range(const PolygonMesh& mesh, const glm::dvec3& origin, FlatV
     const std::size_t t = off[f] - 2 * f;
     bool ok = false;
     if (corners == 3) {
-      ok = w.triangle(f, t, {pos[i[0]], pos[i[1]], pos[i[2]]});
+      const std::array<glm::dvec3, 3> p = {pos[i[0]], pos[i[1]], pos[i[2]]};
+      ok = w.face(f, t, p);
     } else if (corners == 4) {
-      ok = w.quad(f, t, {pos[i[0]], pos[i[1]], pos[i[2]], pos[i[3]]});
+      const std::array<glm::dvec3, 4> p = {pos[i[0]], pos[i[1]], pos[i[2]], pos[i[3]]};
+      ok = w.face(f, t, p);
     } else {
       pts.clear();
       for (std::uint32_t k = 0; k < corners; ++k) pts.push_back(pos[i[k]]);
-      ok = w.polygon(f, t, pts);
+      ok = w.face(f, t, pts);
     }
     if (!ok) return false;
   }

@@ -102,8 +102,8 @@ Verdict verdict(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c, cons
 }
 
 // Compacts triangles [b, e) to the front of their range.
-UndrawnCount compact(const glm::vec2* win, std::size_t corners, std::uint32_t* idx, std::size_t b,
-                     std::size_t e, const Tests& t) {
+UndrawnCount compact(const glm::vec2* win, std::size_t corners, std::uint32_t* idx, glm::vec2* carried,
+                     std::size_t b, std::size_t e, const Tests& t) {
   UndrawnCount n;
   std::size_t out = b;
   for (std::size_t f = b; f < e; ++f) {
@@ -116,6 +116,7 @@ UndrawnCount compact(const glm::vec2* win, std::size_t corners, std::uint32_t* i
       ++n.no_centre;
     } else {
       idx[3 * out] = i0, idx[3 * out + 1] = i1, idx[3 * out + 2] = i2;
+      if (carried) carried[out] = carried[f];
       ++out;
     }
   }
@@ -125,7 +126,7 @@ UndrawnCount compact(const glm::vec2* win, std::size_t corners, std::uint32_t* i
 
 template <class P>
 UndrawnCount keep(const P* pos, std::size_t count, const glm::dvec3& origin, std::uint32_t* idx,
-                  std::size_t triangles, const WindowMapping& w) {
+                  std::size_t triangles, const WindowMapping& w, glm::vec2* carried) {
   UndrawnCount all;
   all.kept = triangles;
   if (triangles == 0 || count == 0 || w.width <= 0 || w.height <= 0 ||
@@ -146,10 +147,11 @@ UndrawnCount keep(const P* pos, std::size_t count, const glm::dvec3& origin, std
   const std::size_t tmid = triangles / 2;
   UndrawnCount part[2];
   in_two_parts(triangles, [&](int k) {
-    part[k] =
-        k ? compact(win.get(), count, idx, tmid, triangles, t) : compact(win.get(), count, idx, 0, tmid, t);
+    part[k] = k ? compact(win.get(), count, idx, carried, tmid, triangles, t)
+                : compact(win.get(), count, idx, carried, 0, tmid, t);
   });
   std::memmove(idx + 3 * part[0].kept, idx + 3 * tmid, 3 * part[1].kept * sizeof(std::uint32_t));
+  if (carried) std::memmove(carried + part[0].kept, carried + tmid, part[1].kept * sizeof(glm::vec2));
   return {part[0].kept + part[1].kept, part[0].back_faces + part[1].back_faces,
           part[0].no_centre + part[1].no_centre};
 }
@@ -162,13 +164,15 @@ double snap_error_px(const WindowMapping& w) {
 }
 
 UndrawnCount keep_possibly_drawn(const glm::vec3* positions, std::size_t count, const glm::dvec3& origin,
-                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w) {
-  return keep(positions, count, origin, indices, triangles, w);
+                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w,
+                                 glm::vec2* carried) {
+  return keep(positions, count, origin, indices, triangles, w, carried);
 }
 
 UndrawnCount keep_possibly_drawn(const glm::dvec3* positions, std::size_t count, const glm::dvec3& origin,
-                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w) {
-  return keep(positions, count, origin, indices, triangles, w);
+                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w,
+                                 glm::vec2* carried) {
+  return keep(positions, count, origin, indices, triangles, w, carried);
 }
 
 }  // namespace pv

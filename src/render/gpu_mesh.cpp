@@ -17,6 +17,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "geometry/face_cut.hpp"
 #include "geometry/octahedral_normal.hpp"
 #include "geometry/two_halves.hpp"
 #include "render/second_half.hpp"
@@ -150,16 +151,25 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
                  const WindowMapping* frame)
     : faces_(consumed.face_count()), origin_(origin) {
   PolygonMesh mesh = std::exchange(consumed, PolygonMesh{});  // freed here, whatever happens
+  // A polygon mesh is cut into triangles first (geometry/face_cut.hpp), each
+  // with its polygon's normal: then it goes up as a triangle mesh does.
+  std::vector<glm::vec2> polygon_normals;
   if (!can_index(mesh)) {
-    upload_flat(mesh, &timings);
-    return;
+    const auto t_cut = std::chrono::steady_clock::now();
+    std::vector<std::uint32_t> triangles;
+    if (!can_index_consuming(mesh) || !cut_faces(mesh, triangles, polygon_normals)) {
+      upload_flat(mesh, &timings);
+      return;
+    }
+    mesh.face_indices = std::move(triangles);
+    timings.normals_ms += ms_since(t_cut);
   }
+  const auto t0 = std::chrono::steady_clock::now();
   // Mesa's llvmpipe zero-fills a GL buffer when it is made: each buffer is
   // resident whole from then on, however it is filled. The order below holds
   // the fewest CPU arrays at each buffer's making (README "Speed").
-  const auto t0 = std::chrono::steady_clock::now();
-  free_vector(mesh.face_offsets);  // all triangles: offsets 3f, known without them
-  begin_indexed();
+  free_vector(mesh.face_offsets);  // all triangles now: offsets 3f, known without them
+  begin_indexed(mesh.face_indices.size() / 3);
   const std::size_t n = mesh.positions.size();
   // Exactly floats: float copies (half the size) stand for the doubles in every computation.
   std::unique_ptr<glm::vec3[]> floats;
@@ -171,8 +181,10 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
   if (frame) {
     const auto t1 = std::chrono::steady_clock::now();
     std::uint32_t* idx = mesh.face_indices.data();
-    not_sent_ = floats ? keep_possibly_drawn(floats.get(), n, origin_, idx, triangles_, *frame)
-                       : keep_possibly_drawn(mesh.positions.data(), n, origin_, idx, triangles_, *frame);
+    glm::vec2* carried = polygon_normals.empty() ? nullptr : polygon_normals.data();
+    not_sent_ =
+        floats ? keep_possibly_drawn(floats.get(), n, origin_, idx, triangles_, *frame, carried)
+               : keep_possibly_drawn(mesh.positions.data(), n, origin_, idx, triangles_, *frame, carried);
     if (not_sent_.kept ==
         0) {  // GL buffers are not empty: the first stays, in place (it draws nothing either)
       not_sent_.kept = 1;
@@ -183,13 +195,24 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
     timings.undrawn_ms += ms_since(t1);
     timings.upload_ms -= ms_since(t1);  // counted on its own, not as upload
   }
-  // The indices first, beside the positions alone; the normals read them back from the GPU.
-  upload_indices(mesh.face_indices);
-  free_vector(mesh.face_indices);
-  read_index_buffer(indices_.get(), 3 * triangles_, [&](const std::uint32_t* idx) {
-    if (floats) upload_normals(floats.get(), idx, timings);
-    else upload_normals(mesh.positions.data(), idx, timings);
-  });
+  if (!polygon_normals.empty()) {  // known: no index buffer to read back
+    upload_normals(timings, [&](glm::vec2* out) {
+      std::copy(polygon_normals.begin(), polygon_normals.begin() + std::ptrdiff_t(triangles_), out);
+    });
+    free_vector(polygon_normals);
+    upload_indices(mesh.face_indices);
+    free_vector(mesh.face_indices);
+  } else {
+    // The indices first, beside the positions alone; the normals read them back from the GPU.
+    upload_indices(mesh.face_indices);
+    free_vector(mesh.face_indices);
+    read_index_buffer(indices_.get(), 3 * triangles_, [&](const std::uint32_t* idx) {
+      upload_normals(timings, [&](glm::vec2* out) {
+        if (floats) triangle_normals(floats.get(), idx, triangles_, out);
+        else triangle_normals(mesh.positions.data(), idx, triangles_, out);
+      });
+    });
+  }
   // The relative float positions replace their source before the position buffer is made.
   auto rel = [&](const auto& p) { return relative(p, origin_); };
   const std::unique_ptr<glm::vec3[]> positions =
@@ -207,32 +230,49 @@ void GpuMesh::set_draw_chunk(std::size_t triangles) {
   g_draw_chunk = triangles ? triangles : kDrawChunkTriangles;
 }
 
-bool GpuMesh::can_index(const PolygonMesh& mesh) {
+namespace {
+
+// Whether the buffer textures hold a normal per triangle, a texel per corner
+// and three per vertex (the pulled draw), and every position is finite
+// (otherwise the flat path, which collapses such faces).
+bool fits_indexed(const PolygonMesh& mesh, std::size_t triangles) {
   GLint max_texels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
-  // Buffer textures: a normal per triangle, a texel per corner, three per vertex (the pulled draw).
   const auto texels = std::size_t(max_texels);
-  if (!all_triangles(mesh) || mesh.face_count() == 0 || 3 * mesh.face_count() > texels ||
-      3 * mesh.positions.size() > texels)
-    return false;
+  if (triangles == 0 || 3 * triangles > texels || 3 * mesh.positions.size() > texels) return false;
   return std::all_of(mesh.positions.begin(), mesh.positions.end(), [](const glm::dvec3& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-  });  // otherwise the flat path, which collapses such faces
+  });
+}
+
+}  // namespace
+
+bool GpuMesh::can_index(const PolygonMesh& mesh) {
+  return all_triangles(mesh) && fits_indexed(mesh, mesh.face_count());
+}
+
+bool GpuMesh::can_index_consuming(const PolygonMesh& mesh) {
+  if (all_triangles(mesh)) return can_index(mesh);
+  const std::size_t faces = mesh.face_count();
+  for (std::size_t f = 0; f < faces; ++f)
+    if (mesh.face_offsets[f + 1] - mesh.face_offsets[f] < 3) return false;
+  return fits_indexed(mesh, mesh.face_indices.size() - 2 * faces);
 }
 
 void GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   const auto t0 = std::chrono::steady_clock::now();
-  begin_indexed();
+  begin_indexed(faces_);
   const glm::dvec3* pos = mesh.positions.data();
   upload_positions(mesh.positions.size(),
                    [&](glm::vec3* out) { relative_positions(pos, mesh.positions.size(), origin_, out); });
-  upload_normals(pos, mesh.face_indices.data(), t);
+  upload_normals(t,
+                 [&](glm::vec2* out) { triangle_normals(pos, mesh.face_indices.data(), triangles_, out); });
   upload_indices(mesh.face_indices);
   end_indexed(t, t0);
 }
 
-void GpuMesh::begin_indexed() {
-  triangles_ = faces_;
+void GpuMesh::begin_indexed(std::size_t triangles) {
+  triangles_ = triangles;
   indexed_vao_ = gl::make_vertex_array();
   positions_ = gl::make_buffer();
   indices_ = gl::make_buffer();
@@ -273,12 +313,11 @@ void GpuMesh::upload_positions(std::size_t n, Fill fill) {
   glBindVertexArray(0);
 }
 
-template <typename P>
-void GpuMesh::upload_normals(const P* pos, const std::uint32_t* indices, UploadTimings& t) {
+template <typename Fill>
+void GpuMesh::upload_normals(UploadTimings& t, Fill fill) {
   const auto t1 = std::chrono::steady_clock::now();
   glBindBuffer(GL_TEXTURE_BUFFER, normal_buffer_.get());
-  fill_buffer<glm::vec2>(GL_TEXTURE_BUFFER, triangles_,
-                         [&](glm::vec2* out) { triangle_normals(pos, indices, triangles_, out); });
+  fill_buffer<glm::vec2>(GL_TEXTURE_BUFFER, triangles_, fill);
   glBindTexture(GL_TEXTURE_BUFFER, normal_texture_.get());
   glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, normal_buffer_.get());
   glBindTexture(GL_TEXTURE_BUFFER, 0);
@@ -410,7 +449,7 @@ bool upload_may_consume(const Scene& scene) {
   return scene.render.shading == ShadingFrequency::Fragment && !scene.render.show_normals &&
          !scene.render.show_edges &&
          std::all_of(scene.objects.begin(), scene.objects.end(),
-                     [](const SceneObject& o) { return GpuMesh::can_index(o.mesh); });
+                     [](const SceneObject& o) { return GpuMesh::can_index_consuming(o.mesh); });
 }
 
 void release_cpu_meshes(Scene& scene) {

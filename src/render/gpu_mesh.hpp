@@ -1,8 +1,9 @@
 // One object's geometry on the GPU. Triangle meshes with finite coordinates
 // go up indexed: shared float positions plus one normal per triangle in a
 // buffer texture (two floats, octahedral) that the fragment shader reads by
-// triangle number; nothing of the mesh stays on the CPU side. Other
-// meshes, and per-vertex or per-face shading, use the flat vertex buffer.
+// triangle number; nothing of the mesh stays on the CPU side. So do polygon
+// meshes in the consuming upload, cut into triangles. Other meshes, and
+// per-vertex or per-face shading, use the flat vertex buffer.
 #pragma once
 #include <chrono>
 #include <vector>
@@ -46,6 +47,11 @@ class GpuMesh {
   // Whether the mesh goes up indexed (triangles only, finite, within the buffer
   // texture's size); needs a current context.
   static bool can_index(const PolygonMesh& mesh);
+  // Whether the consuming upload may send it indexed: a triangle mesh as
+  // above, or a polygon mesh of faces of three or more corners, cut into
+  // triangles that carry their polygon's normal (geometry/face_cut.hpp;
+  // a face that cut_face refuses sends the whole mesh flat after all).
+  static bool can_index_consuming(const PolygonMesh& mesh);
   // True when the indexed representation exists: the per-fragment program
   // then reads normals from the buffer texture (PV_NORMAL_BUFFER).
   bool indexed() const { return indexed_vao_.get() != 0; }
@@ -90,11 +96,11 @@ class GpuMesh {
   void upload_indexed(const PolygonMesh& mesh, UploadTimings& t);
   // The indexed upload's steps. fill(out) writes the relative float positions;
   // P: glm::dvec3, or glm::vec3 copies equal to the doubles.
-  void begin_indexed();
+  void begin_indexed(std::size_t triangles);
   template <typename Fill>
   void upload_positions(std::size_t n, Fill fill);
-  template <typename P>
-  void upload_normals(const P* pos, const std::uint32_t* indices, UploadTimings& t);
+  template <typename Fill>  // fill(out) writes one encoded normal per triangle
+  void upload_normals(UploadTimings& t, Fill fill);
   void upload_indices(const std::vector<std::uint32_t>& indices);
   void end_indexed(UploadTimings& t, std::chrono::steady_clock::time_point t0);
   void upload_flat(const PolygonMesh& mesh, UploadTimings* t);

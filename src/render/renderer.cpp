@@ -107,8 +107,10 @@ void Renderer::upload(const Scene& scene, Scene* release_geometry) {
   // before it consumes the meshes that the analysis reads.
   consume_at_draw_ = release_geometry && upload_may_consume(scene) ? release_geometry : nullptr;
   if (consume_at_draw_) {
-    // Every object goes up indexed: one triangle per face, known now.
-    stats_.faces = stats_.triangles = faces;
+    // Every object goes up indexed, a face of k corners as k - 2 triangles: known now.
+    stats_.faces = faces;
+    for (const SceneObject& o : scene.objects)
+      stats_.triangles += o.mesh.face_indices.size() - 2 * o.mesh.face_count();
     stats_.normals_ms = stats_.upload_ms = stats_.undrawn_ms = 0;
     return;  // the next draw uploads, once it has read what it needs of the meshes
   }
@@ -124,10 +126,13 @@ void Renderer::upload(const Scene& scene, Scene* release_geometry) {
 void Renderer::upload_consuming(const WindowMapping* frame) {
   Scene& scene = *std::exchange(consume_at_draw_, nullptr);
   UploadTimings t;
+  stats_.triangles = 0;  // as counted in upload(), unless a polygon mesh went flat after all
   for (SceneObject& o : scene.objects) {
     meshes_.emplace_back(std::move(o.mesh), origin_, t, frame);
-    stats_.not_sent_back_faces += meshes_.back().not_sent().back_faces;
-    stats_.not_sent_no_centre += meshes_.back().not_sent().no_centre;
+    const GpuMesh& m = meshes_.back();
+    stats_.triangles += m.triangle_count() + m.not_sent().back_faces + m.not_sent().no_centre;
+    stats_.not_sent_back_faces += m.not_sent().back_faces;
+    stats_.not_sent_no_centre += m.not_sent().no_centre;
   }
   sent_for_one_frame_ = stats_.not_sent_back_faces + stats_.not_sent_no_centre > 0;
   finish_upload(t);

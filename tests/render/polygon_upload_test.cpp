@@ -1,0 +1,107 @@
+// Polygon meshes in `render`'s single frame go up indexed, cut into
+// triangles that carry their polygon's normal (geometry/face_cut.hpp), as
+// triangle meshes do. Against the ordinary upload, which draws them from the
+// flat vertex buffer: the same triangles, so the same pixels covered, and the
+// same colours but where the two encodings of one normal round a channel
+// differently (at most one level). With the triangles the frame draws
+// nothing of left out (geometry/undrawn_triangles.hpp), each keeping its
+// polygon's normal: the image of the upload that sends them all, byte for
+// byte. The scene: a bumpy quad sphere (most quads not planar, triangles at
+// the poles) and a prism with concave hexagonal caps.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <cstdlib>
+
+#include "backends.hpp"
+#include "mesh_builders.hpp"
+#include "render/offscreen_render.hpp"
+
+namespace pv {
+namespace {
+
+class PolygonUpload : public ::testing::TestWithParam<OffscreenBackend> {};
+
+constexpr int kW = 200, kH = 150;
+
+Scene polygons() {
+  Scene s = default_scene();
+  s.has_camera = false;  // framed automatically
+  s.objects.resize(2);
+  s.objects[0].mesh = test::quad_sphere(40, 80, 0.03);
+  s.objects[1].mesh = test::l_prism(0.6);
+  for (auto& p : s.objects[1].mesh.positions) p = glm::dvec3(1.3 + 0.4 * p.x - 0.2 * p.z, 0.4 * p.y, 0.3 * p.z + 0.2 * p.x);
+  for (auto& o : s.objects) {
+    o.material.diffuse = rgb(0.7, 0.5, 0.3);
+    o.material.specular = rgb(0.5);
+    o.material.shininess = 30;
+  }
+  return s;
+}
+
+// polygon triangles: a face of k corners gives k - 2.
+std::size_t triangles_of(const Scene& s) {
+  std::size_t n = 0;
+  for (const auto& o : s.objects) n += o.mesh.face_indices.size() - 2 * o.mesh.face_count();
+  return n;
+}
+
+OffscreenImage render_once(OffscreenBackend backend, const Scene& kept, bool consume, bool leave_out = true) {
+  OffscreenSession session(backend, kW, kH);
+  session.renderer().set_leave_out_undrawn(leave_out);
+  Scene consumed = kept;
+  FrameOptions opt = scene_frame_options(kept);
+  opt.release_geometry = consume ? &consumed : nullptr;
+  return session.render(consume ? consumed : kept, opt);
+}
+
+TEST_P(PolygonUpload, IndexedAsTheFlatBufferDrawsThem) {
+  const Scene s = polygons();
+  const OffscreenImage flat = render_once(GetParam(), s, false);
+  const OffscreenImage indexed = render_once(GetParam(), s, true, false);
+  EXPECT_FALSE(flat.stats.upload_in_frame);
+  EXPECT_TRUE(indexed.stats.upload_in_frame);
+  EXPECT_EQ(flat.stats.variant.find("PV_NORMAL_BUFFER=1"), std::string::npos) << flat.stats.variant;
+  EXPECT_NE(indexed.stats.variant.find("PV_NORMAL_BUFFER=1"), std::string::npos) << indexed.stats.variant;
+  EXPECT_EQ(indexed.stats.triangles, triangles_of(s));
+  EXPECT_EQ(flat.stats.triangles, triangles_of(s));
+  EXPECT_EQ(indexed.stats.effects.cull_back_faces, flat.stats.effects.cull_back_faces);
+  ASSERT_EQ(indexed.rgb8.size(), flat.rgb8.size());
+  const std::array<unsigned char, 3> bg = {indexed.rgb8[0], indexed.rgb8[1], indexed.rgb8[2]};
+  std::size_t covered = 0, differ = 0;
+  int worst = 0;
+  for (std::size_t i = 0; i < flat.rgb8.size(); i += 3) {
+    const bool a = !std::equal(bg.begin(), bg.end(), &flat.rgb8[i]),
+               b = !std::equal(bg.begin(), bg.end(), &indexed.rgb8[i]);
+    ASSERT_EQ(a, b) << "pixel " << i / 3 << " covered by one upload only";
+    covered += a;
+    bool d = false;
+    for (int k = 0; k < 3; ++k) {
+      const int diff = std::abs(int(flat.rgb8[i + k]) - int(indexed.rgb8[i + k]));
+      worst = std::max(worst, diff);
+      d = d || diff;
+    }
+    differ += d;
+  }
+  EXPECT_GT(covered, std::size_t(kW * kH / 10));
+  EXPECT_LE(worst, 1);
+  EXPECT_LT(differ, covered / 20) << differ << " of " << covered;
+}
+
+TEST_P(PolygonUpload, LeftOutTrianglesKeepTheirPolygonsNormals) {
+  const Scene s = polygons();
+  const OffscreenImage all = render_once(GetParam(), s, true, false);
+  const OffscreenImage fewer = render_once(GetParam(), s, true, true);
+  EXPECT_TRUE(fewer.stats.effects.cull_back_faces) << "both meshes are closed and outward";
+  EXPECT_GT(fewer.stats.not_sent_back_faces, triangles_of(s) / 3);
+  EXPECT_GT(fewer.stats.not_sent_no_centre, 0u);
+  EXPECT_EQ(fewer.stats.triangles, triangles_of(s));
+  EXPECT_TRUE(fewer.rgb8 == all.rgb8) << "the images differ";
+}
+
+PV_INSTANTIATE_ON_BOTH_BACKENDS(PolygonUpload);
+
+}  // namespace
+}  // namespace pv

@@ -1,0 +1,143 @@
+// Cutting a polygon mesh into indexed triangles (geometry/face_cut.hpp):
+// hand-derived cases (a square fanned, a dart ear-clipped along its inner
+// diagonal, a house fanned from its first corner, a twisted quad's normal the
+// diagonals' cross product), the faces refused, and a large mixed mesh cut on
+// two threads against triangulate_polygon and polygon_normal face by face.
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "geometry/face_cut.hpp"
+#include "geometry/octahedral_normal.hpp"
+#include "geometry/triangulate.hpp"
+#include "geometry/two_halves.hpp"
+
+namespace pv {
+namespace {
+
+using P = std::vector<glm::dvec3>;
+
+// Twice the signed area of triangle t in the z = 0 plane, from the mesh's positions.
+double twice_area(const PolygonMesh& m, const std::vector<std::uint32_t>& tri, std::size_t t) {
+  const glm::dvec3 &a = m.positions[tri[3 * t]], &b = m.positions[tri[3 * t + 1]],
+                   &c = m.positions[tri[3 * t + 2]];
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+bool contains_xy(const PolygonMesh& m, const std::vector<std::uint32_t>& tri, std::size_t t, glm::dvec2 q) {
+  auto side = [&](int i, int j) {
+    const glm::dvec3 &a = m.positions[tri[3 * t + i]], &b = m.positions[tri[3 * t + j]];
+    return (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x);
+  };
+  return side(0, 1) > 0 && side(1, 2) > 0 && side(2, 0) > 0;
+}
+
+TEST(FaceCut, HandCases) {
+  PolygonMesh m;
+  m.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});             // face 0: a triangle, vertices 0-2
+  m.add_polygon(P{{2, 0, 0}, {3, 0, 0}, {3, 1, 0}, {2, 1, 0}});  // face 1: the unit square, 3-6
+  // Face 2, vertices 7-10: a dart, concave at (4.5, 0.5). Its only inner
+  // diagonal is corner 0 to corner 2; the point (4.8, 0.8) lies in its notch.
+  m.add_polygon(P{{4, 0, 0}, {6, 0, 0}, {4.5, 0.5, 0}, {4, 2, 0}});
+  // Face 3, vertices 11-15: a house, the unit square with a roof to (7.5, 1.5), fanned from corner 0.
+  m.add_polygon(P{{7, 0, 0}, {8, 0, 0}, {8, 1, 0}, {7.5, 1.5, 0}, {7, 1, 0}});
+  // Face 4, vertices 16-19: a twisted quad; its normal is (c - a) x (d - b) normalised.
+  const P twisted = {{0, 3, 0}, {1, 3, 0.5}, {1, 4, 0}, {0, 4, 0.5}};
+  m.add_polygon(twisted);
+  std::vector<std::uint32_t> tri;
+  std::vector<glm::vec2> normals;
+  ASSERT_TRUE(cut_faces(m, tri, normals));
+  ASSERT_EQ(tri.size(), 3u * (1 + 2 + 2 + 3 + 2));
+  ASSERT_EQ(normals.size(), 10u);
+  const std::vector<std::uint32_t> fanned = {0, 1, 2, 3, 4, 5, 3, 5, 6};
+  EXPECT_EQ(std::vector<std::uint32_t>(tri.begin(), tri.begin() + 9), fanned);
+  // The dart: two triangles of area 1/2 each, both on the diagonal 7-9, neither in the notch.
+  for (std::size_t t : {3u, 4u}) {
+    EXPECT_DOUBLE_EQ(twice_area(m, tri, t), 1.0) << "triangle " << t;
+    EXPECT_FALSE(contains_xy(m, tri, t, {4.8, 0.8})) << "triangle " << t;
+    int on_diagonal = 0;
+    for (int k = 0; k < 3; ++k) on_diagonal += tri[3 * t + k] == 7 || tri[3 * t + k] == 9;
+    EXPECT_EQ(on_diagonal, 2) << "triangle " << t;
+  }
+  const std::vector<std::uint32_t> house = {11, 12, 13, 11, 13, 14, 11, 14, 15};
+  EXPECT_EQ(std::vector<std::uint32_t>(tri.begin() + 15, tri.begin() + 24), house);
+  // Planar faces in z = 0, counter-clockwise: +z, exactly, through the encoding.
+  for (std::size_t t = 0; t < 8; ++t) EXPECT_EQ(decode_octahedral(normals[t]), glm::dvec3(0, 0, 1)) << t;
+  const glm::dvec3 n = glm::normalize(glm::cross(twisted[2] - twisted[0], twisted[3] - twisted[1]));
+  for (std::size_t t : {8u, 9u}) {
+    EXPECT_LT(glm::length(decode_octahedral(normals[t]) - n), 1e-6) << t;
+    EXPECT_EQ(normals[t], encode_octahedral(n)) << "both triangles carry the quad's normal";
+  }
+}
+
+TEST(FaceCut, FacesTheFlatBufferDrawsOtherwiseAreRefused) {
+  const P square = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  std::vector<std::uint32_t> tri;
+  std::vector<glm::vec2> normals;
+  // A corner listed twice: the ear clipper gives one triangle fewer than size - 2.
+  PolygonMesh repeated;
+  repeated.add_polygon(square);
+  repeated.add_polygon(P{{2, 0, 0}, {3, 0, 0}, {3, 0, 0}, {3, 1, 0}, {2, 1, 0}});
+  EXPECT_FALSE(cut_faces(repeated, tri, normals));
+  // A face of two corners.
+  PolygonMesh two;
+  two.add_polygon(square);
+  two.add_polygon(P{{2, 0, 0}, {3, 0, 0}});
+  EXPECT_FALSE(cut_faces(two, tri, normals));
+  // A corner at infinity: no finite normal.
+  PolygonMesh far;
+  far.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, INFINITY, 0}});
+  EXPECT_FALSE(cut_faces(far, tri, normals));
+  // A degenerate square (all corners on a line) is cut, with the zero normal's marker.
+  PolygonMesh flat;
+  flat.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}});
+  ASSERT_TRUE(cut_faces(flat, tri, normals));
+  ASSERT_EQ(normals.size(), 2u);
+  EXPECT_EQ(decode_octahedral(normals[0]), glm::dvec3(0.0));
+}
+
+TEST(FaceCut, LargeMixedMeshIsEachFacesTriangulation) {
+  // Triangles, quads (planar, twisted and concave) and 5- to 9-gons (convex
+  // and concave), more faces than kTwoHalvesMinItems so that two threads cut
+  // them; each face's triangles must be triangulate_polygon's with
+  // polygon_normal's normal, at its place in the sequence.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PolygonMesh m;
+  const std::size_t faces = kTwoHalvesMinItems + 1234;
+  for (std::size_t f = 0; f < faces; ++f) {
+    const int n = 3 + int(f % 7);
+    P pts;
+    for (int k = 0; k < n; ++k) {
+      const double a = 2 * M_PI * (k + 0.4 * u(rng)) / n;
+      const double r = f % 3 == 1 ? 0.3 + 0.7 * u(rng) : 1.0;
+      pts.push_back(glm::dvec3(double(f % 500), double(f / 500), 0.0) +
+                    r * glm::dvec3(std::cos(a), std::sin(a), 0.1 * u(rng)));  // most not planar
+    }
+    m.add_polygon(pts);
+  }
+  std::vector<std::uint32_t> tri;
+  std::vector<glm::vec2> normals;
+  ASSERT_TRUE(cut_faces(m, tri, normals));
+  std::vector<std::uint32_t> expect;
+  std::vector<glm::vec2> expect_normals;
+  P pts;
+  std::vector<std::uint32_t> cut;
+  for (std::size_t f = 0; f < m.face_count(); ++f) {
+    m.face_points(f, pts);
+    const FaceNormal fn = polygon_normal(pts);
+    cut.clear();
+    ASSERT_EQ(triangulate_polygon(pts, fn.normal, cut), pts.size() - 2) << "face " << f;
+    for (const std::uint32_t k : cut) expect.push_back(m.face(f)[k]);
+    expect_normals.insert(expect_normals.end(), pts.size() - 2, encode_octahedral(fn.normal));
+  }
+  ASSERT_EQ(tri.size(), expect.size());
+  EXPECT_TRUE(tri == expect);
+  EXPECT_TRUE(normals == expect_normals);
+}
+
+}  // namespace
+}  // namespace pv
