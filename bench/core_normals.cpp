@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include "geometry/face_normals.hpp"
+#include "geometry/face_cut.hpp"
 #include "geometry/flat_vertex_buffer.hpp"
 #include "scene/mesh_import.hpp"
 
@@ -89,6 +90,20 @@ void BM_FlatBufferCold(benchmark::State& st) {
       double(triangles_1m().face_count()) * double(st.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The indexed upload's cut (render's single frame): triangles with their
+// face's normal, on two threads. On a triangle mesh it does the triangle
+// path's own work (a normal per triangle, the indices copied), so the rates
+// compare polygons with triangles directly.
+void BM_CutFaces(benchmark::State& st, const PolygonMesh& m) {
+  CutTriangles cut;
+  for (auto _ : st) {
+    if (!cut_faces(m, cut)) st.SkipWithError("a face refused");
+    benchmark::DoNotOptimize(cut.corners.get());
+  }
+  st.counters["triangles/s"] =
+      benchmark::Counter(double(cut.count) * double(st.iterations()), benchmark::Counter::kIsRate);
+}
+
 // A 1M-triangle OBJ written like common exporters: "v %.6f" lines, "f a b c".
 const std::string& obj_1m() {
   static const std::string text = [] {
@@ -147,6 +162,12 @@ BENCHMARK_CAPTURE(BM_FlatBuffer, quad1m_smooth, smooth_quads_1m())
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_FlatBuffer, oct250k, octagons_250k())->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FlatBufferCold)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_CutFaces, tri1m, triangles_1m())->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_CutFaces, quad1m, quads_1m())->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_CutFaces, quad1m_smooth, smooth_quads_1m())
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_CutFaces, oct250k, octagons_250k())->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ObjImport)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

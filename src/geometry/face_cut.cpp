@@ -3,6 +3,7 @@
 #include "geometry/face_cut.hpp"
 
 #include <array>
+#include <cstring>
 
 #include "geometry/octahedral_normal.hpp"
 #include "geometry/triangulate.hpp"
@@ -41,50 +42,89 @@ bool cut_face(std::span<const glm::dvec3> pts, FaceCut& out, std::vector<std::ui
   return triangulate_polygon(pts, out.normal.normal, ears) == n - 2;
 }
 
-bool cut_faces(const PolygonMesh& mesh, std::vector<std::uint32_t>& triangles,
-               std::vector<glm::vec2>& normals) {
+bool cut_faces(const PolygonMesh& mesh, CutTriangles& out, const UndrawnTest* test, UndrawnCount* dropped) {
   const std::size_t nf = mesh.face_count();
   const std::uint32_t* off = mesh.face_offsets.data();
   for (std::size_t f = 0; f < nf; ++f)
     if (off[f + 1] - off[f] < 3) return false;
-  const std::size_t count = mesh.face_indices.size() - 2 * nf;  // size - 2 each
-  triangles.resize(3 * count);
-  normals.resize(count);
+  const std::size_t count = mesh.face_indices.size() - 2 * nf;               // size - 2 each
+  out.corners = std::make_unique_for_overwrite<std::uint32_t[]>(3 * count);  // untouched until written
+  out.normals = std::make_unique_for_overwrite<glm::vec2[]>(count);
+  if (test && !test->active()) test = nullptr;
   const std::uint32_t* idx = mesh.face_indices.data();
   const glm::dvec3* pos = mesh.positions.data();
-  return in_two_halves(nf, [&](std::size_t begin, std::size_t end) {
+  // Faces [begin, end) write their triangles from the first of face begin on; part k's counts.
+  const std::size_t mid = nf / 2;
+  UndrawnCount part[2];
+  auto range = [&](std::size_t begin, std::size_t end, UndrawnCount& counts) {
+    UndrawnCount n;  // here, not in counts: the two parts' counts share a cache line
     std::vector<glm::dvec3> pts;
     std::vector<std::uint32_t> ears;
     FaceCut cut;
+    std::size_t t = off[begin] - 2 * begin;  // the faces before gave size - 2 each
     for (std::size_t f = begin; f < end; ++f) {
       const std::uint32_t* corner = idx + off[f];
-      const std::uint32_t n = off[f + 1] - off[f];
+      const std::uint32_t size = off[f + 1] - off[f];
+      if (test && size <= 4) {  // the whole face first
+        const UndrawnTest::Verdict v =
+            size == 3 ? test->triangle(corner[0], corner[1], corner[2]) : test->quad(corner);
+        if (v != UndrawnTest::Verdict::Kept) {
+          (v == UndrawnTest::Verdict::BackFace ? n.back_faces : n.no_centre) += size - 2;
+          continue;
+        }
+      }
       bool ok = false;
-      if (n == 3) {
+      if (size == 3) {
         const std::array<glm::dvec3, 3> p = {pos[corner[0]], pos[corner[1]], pos[corner[2]]};
         ok = cut_face(p, cut, ears);
-      } else if (n == 4) {
+      } else if (size == 4) {
         const std::array<glm::dvec3, 4> p = {pos[corner[0]], pos[corner[1]], pos[corner[2]], pos[corner[3]]};
         ok = cut_face(p, cut, ears);
       } else {
         pts.clear();
-        for (std::uint32_t k = 0; k < n; ++k) pts.push_back(pos[corner[k]]);
+        for (std::uint32_t k = 0; k < size; ++k) pts.push_back(pos[corner[k]]);
         ok = cut_face(pts, cut, ears);
       }
       if (!ok) return false;
-      const std::size_t t = off[f] - 2 * f;  // the faces before gave size - 2 each
-      std::uint32_t* out = triangles.data() + 3 * t;
-      if (cut.fanned) {
-        for (std::uint32_t i = 1; i + 1 < n; ++i, out += 3)
-          out[0] = corner[0], out[1] = corner[i], out[2] = corner[i + 1];
-      } else {
-        for (std::size_t k = 0; k < ears.size(); ++k) out[k] = corner[ears[k]];
-      }
       const glm::vec2 e = encode_octahedral(cut.normal.normal);
-      for (std::size_t k = t; k < t + n - 2; ++k) normals[k] = e;
+      auto put = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        if (test && size > 3) {  // a triangle alone goes as its face went
+          const UndrawnTest::Verdict v = test->triangle(a, b, c);
+          if (v != UndrawnTest::Verdict::Kept) {
+            ++(v == UndrawnTest::Verdict::BackFace ? n.back_faces : n.no_centre);
+            return;
+          }
+        }
+        std::uint32_t* tri = out.corners.get() + 3 * t;
+        tri[0] = a, tri[1] = b, tri[2] = c;
+        out.normals[t++] = e;
+        ++n.kept;
+      };
+      if (cut.fanned) {
+        for (std::uint32_t i = 1; i + 1 < size; ++i) put(corner[0], corner[i], corner[i + 1]);
+      } else {
+        for (std::size_t k = 0; k < ears.size(); k += 3)
+          put(corner[ears[k]], corner[ears[k + 1]], corner[ears[k + 2]]);
+      }
     }
+    counts = n;
     return true;
-  });
+  };
+  bool ok[2] = {false, false};
+  in_two_parts(nf, [&](int k) { ok[k] = k ? range(mid, nf, part[1]) : range(0, mid, part[0]); });
+  if (!ok[0] || !ok[1]) return false;
+  // Part 1 wrote from its first face's first triangle on: its kept ones follow part 0's.
+  const std::size_t t_mid = off[mid] - 2 * mid;
+  if (part[1].kept && t_mid != part[0].kept) {
+    std::memmove(out.corners.get() + 3 * part[0].kept, out.corners.get() + 3 * t_mid,
+                 3 * part[1].kept * sizeof(std::uint32_t));
+    std::memmove(out.normals.get() + part[0].kept, out.normals.get() + t_mid,
+                 part[1].kept * sizeof(glm::vec2));
+  }
+  out.count = part[0].kept + part[1].kept;
+  if (dropped)
+    *dropped = {out.count, part[0].back_faces + part[1].back_faces, part[0].no_centre + part[1].no_centre};
+  return true;
 }
 
 }  // namespace pv

@@ -5,6 +5,7 @@
 // in the plane seen along the normal (geometry/triangulate.hpp).
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include "geometry/face_normals.hpp"
 #include "geometry/polygon_mesh.hpp"
+#include "geometry/undrawn_triangles.hpp"
 
 namespace pv {
 
@@ -26,13 +28,27 @@ struct FaceCut {
 // a corner): the flat vertex buffer's general path then draws it.
 bool cut_face(std::span<const glm::dvec3> pts, FaceCut& out, std::vector<std::uint32_t>& ears);
 
+// A mesh's triangles: three indices into its positions each, and each
+// one's face normal octahedrally encoded (encode_octahedral).
+struct CutTriangles {
+  std::unique_ptr<std::uint32_t[]> corners;  // 3 * count
+  std::unique_ptr<glm::vec2[]> normals;      // count
+  std::size_t count = 0;
+};
+
 // The triangles of a mesh whose every face has three or more corners and
-// cut_face accepts, as indices into its positions: face after face, each in
-// its cut's order (what the flat vertex buffer draws, corner for corner),
-// with each triangle's face normal octahedrally encoded (encode_octahedral).
-// Two threads from kTwoHalvesMinItems faces. False, the outputs then
-// unspecified, when a face has fewer than three corners or is refused.
-bool cut_faces(const PolygonMesh& mesh, std::vector<std::uint32_t>& triangles,
-               std::vector<glm::vec2>& normals);
+// cut_face accepts: face after face, each in its cut's order (what the flat
+// vertex buffer draws, corner for corner). Two threads from
+// kTwoHalvesMinItems faces, each writing (and so faulting in) its own part
+// of the arrays. False, the output then unspecified, when a face has fewer
+// than three corners or is refused.
+//
+// With a test (one frame's, geometry/undrawn_triangles.hpp), only the
+// triangles it keeps are written, in their order, and *dropped counts the
+// others: a triangle is tested before its normal is made, a quad as a whole
+// first (UndrawnTest::quad), so a face that goes costs no normal, cut or
+// write. A face that goes so is not refused either (it draws nothing).
+bool cut_faces(const PolygonMesh& mesh, CutTriangles& out, const UndrawnTest* test = nullptr,
+               UndrawnCount* dropped = nullptr);
 
 }  // namespace pv

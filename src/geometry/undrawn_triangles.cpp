@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -72,44 +73,56 @@ double window_corners(const P* pos, std::size_t b, std::size_t e, const glm::dve
   return per_ratio * worst_ratio + fixed;
 }
 
-enum class Verdict { Kept, BackFace, NoCentre };
+using Verdict = UndrawnTest::Verdict;
+using Tests = UndrawnTest::Tests;
 
-struct Tests {
-  double d;       // the bound on a corner's error, per coordinate, in pixels
-  double ox, oy;  // pixel centres, relative to the viewport's centre, lie at these plus integers
-  bool back_faces, centres;
-};
+// floor(x) for |x| < 2^62, without a call to libm (the baseline x86-64 has no
+// rounding instruction): window coordinates lie within the viewport.
+double floor_near(double x) {
+  const double t = double(std::int64_t(x));  // towards zero
+  return t > x ? t - 1.0 : t;
+}
 
 // Whether [lo - d, hi + d] holds no point o + k, k an integer.
 bool no_centre_between(double lo, double hi, double o, double d) {
-  return std::floor(hi + d - o) < std::ceil(lo - d - o);
+  return floor_near(hi + d - o) < -floor_near(-(lo - d - o));  // floor(b) < ceil(a)
+}
+
+// Whether the rasteriser culls (a, b, c) whatever its rounding (none NaN).
+bool surely_back(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c, double d) {
+  const double ux = double(b.x) - a.x, uy = double(b.y) - a.y;
+  const double vx = double(c.x) - a.x, vy = double(c.y) - a.y;
+  const double p = ux * vy, q = uy * vx;
+  const double bound = 2.0 * d * (std::abs(ux) + std::abs(uy) + std::abs(vx) + std::abs(vy)) + 8.0 * d * d +
+                       kG * (std::abs(p) + std::abs(q));  // also a float area's own rounding
+  return p - q < -bound;
+}
+
+// Whether the box of these corners (none NaN), widened by d, holds no pixel centre.
+template <std::size_t N>
+bool surely_no_centre(const glm::vec2 (&corners)[N], const Tests& t) {
+  float lx = corners[0].x, hx = lx, ly = corners[0].y, hy = ly;
+  for (const glm::vec2& p : corners)
+    lx = std::min(lx, p.x), hx = std::max(hx, p.x), ly = std::min(ly, p.y), hy = std::max(hy, p.y);
+  return no_centre_between(lx, hx, t.ox, t.d) || no_centre_between(ly, hy, t.oy, t.d);
 }
 
 Verdict verdict(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c, const Tests& t) {
   if (std::isnan(a.x) || std::isnan(b.x) || std::isnan(c.x)) return Verdict::Kept;
-  if (t.back_faces) {
-    const double ux = double(b.x) - a.x, uy = double(b.y) - a.y;
-    const double vx = double(c.x) - a.x, vy = double(c.y) - a.y;
-    const double p = ux * vy, q = uy * vx, d = t.d;
-    const double bound = 2.0 * d * (std::abs(ux) + std::abs(uy) + std::abs(vx) + std::abs(vy)) + 8.0 * d * d +
-                         kG * (std::abs(p) + std::abs(q));  // also a float area's own rounding
-    if (p - q < -bound) return Verdict::BackFace;
-  }
-  if (t.centres && (no_centre_between(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), t.ox, t.d) ||
-                    no_centre_between(std::min({a.y, b.y, c.y}), std::max({a.y, b.y, c.y}), t.oy, t.d)))
-    return Verdict::NoCentre;
+  if (t.back_faces && surely_back(a, b, c, t.d)) return Verdict::BackFace;
+  const glm::vec2 corners[3] = {a, b, c};
+  if (t.centres && surely_no_centre(corners, t)) return Verdict::NoCentre;
   return Verdict::Kept;
 }
 
 // Compacts triangles [b, e) to the front of their range.
-UndrawnCount compact(const glm::vec2* win, std::size_t corners, std::uint32_t* idx, glm::vec2* carried,
-                     std::size_t b, std::size_t e, const Tests& t) {
+UndrawnCount compact(const UndrawnTest& test, std::uint32_t* idx, glm::vec2* carried, std::size_t b,
+                     std::size_t e) {
   UndrawnCount n;
   std::size_t out = b;
   for (std::size_t f = b; f < e; ++f) {
     const std::uint32_t i0 = idx[3 * f], i1 = idx[3 * f + 1], i2 = idx[3 * f + 2];
-    const Verdict v =
-        i0 < corners && i1 < corners && i2 < corners ? verdict(win[i0], win[i1], win[i2], t) : Verdict::Kept;
+    const Verdict v = test.triangle(i0, i1, i2);
     if (v == Verdict::BackFace) {
       ++n.back_faces;
     } else if (v == Verdict::NoCentre) {
@@ -129,26 +142,13 @@ UndrawnCount keep(const P* pos, std::size_t count, const glm::dvec3& origin, std
                   std::size_t triangles, const WindowMapping& w, glm::vec2* carried) {
   UndrawnCount all;
   all.kept = triangles;
-  if (triangles == 0 || count == 0 || w.width <= 0 || w.height <= 0 ||
-      !(w.culls_back_faces || w.single_sample))
-    return all;
-  const auto win = std::make_unique_for_overwrite<glm::vec2[]>(count);
-  const std::size_t vmid = count / 2;
-  double worst[2] = {0.0, 0.0};
-  in_two_parts(count, [&](int k) {
-    worst[k] = k ? window_corners(pos, vmid, count, origin, w, win.get())
-                 : window_corners(pos, 0, vmid, origin, w, win.get());
-  });
-  Tests t;
-  // The float window coordinates stored above are rounded once more.
-  t.d = snap_error_px(w) + std::max(worst[0], worst[1]) + 0x1p-23 * 0.5 * std::max(w.width, w.height);
-  t.ox = 0.5 - 0.5 * w.width, t.oy = 0.5 - 0.5 * w.height;  // window x = X + width / 2
-  t.back_faces = w.culls_back_faces, t.centres = w.single_sample;
+  if (triangles == 0) return all;
+  const UndrawnTest test(pos, count, origin, w);
+  if (!test.active()) return all;
   const std::size_t tmid = triangles / 2;
   UndrawnCount part[2];
   in_two_parts(triangles, [&](int k) {
-    part[k] = k ? compact(win.get(), count, idx, carried, tmid, triangles, t)
-                : compact(win.get(), count, idx, carried, 0, tmid, t);
+    part[k] = k ? compact(test, idx, carried, tmid, triangles) : compact(test, idx, carried, 0, tmid);
   });
   std::memmove(idx + 3 * part[0].kept, idx + 3 * tmid, 3 * part[1].kept * sizeof(std::uint32_t));
   if (carried) std::memmove(carried + part[0].kept, carried + tmid, part[1].kept * sizeof(glm::vec2));
@@ -157,6 +157,56 @@ UndrawnCount keep(const P* pos, std::size_t count, const glm::dvec3& origin, std
 }
 
 }  // namespace
+
+template <class P>
+void UndrawnTest::init(const P* pos, std::size_t count, const glm::dvec3& origin, const WindowMapping& w) {
+  count_ = count;
+  if (count == 0 || w.width <= 0 || w.height <= 0 || !(w.culls_back_faces || w.single_sample)) return;
+  win_ = std::make_unique_for_overwrite<glm::vec2[]>(count);
+  const std::size_t vmid = count / 2;
+  double worst[2] = {0.0, 0.0};
+  in_two_parts(count, [&](int k) {
+    worst[k] = k ? window_corners(pos, vmid, count, origin, w, win_.get())
+                 : window_corners(pos, 0, vmid, origin, w, win_.get());
+  });
+  // The float window coordinates stored above are rounded once more.
+  t_.d = snap_error_px(w) + std::max(worst[0], worst[1]) + 0x1p-23 * 0.5 * std::max(w.width, w.height);
+  t_.ox = 0.5 - 0.5 * w.width, t_.oy = 0.5 - 0.5 * w.height;  // window x = X + width / 2
+  t_.back_faces = w.culls_back_faces, t_.centres = w.single_sample;
+}
+
+UndrawnTest::UndrawnTest(const glm::vec3* positions, std::size_t count, const glm::dvec3& origin,
+                         const WindowMapping& w) {
+  init(positions, count, origin, w);
+}
+
+UndrawnTest::UndrawnTest(const glm::dvec3* positions, std::size_t count, const glm::dvec3& origin,
+                         const WindowMapping& w) {
+  init(positions, count, origin, w);
+}
+
+UndrawnTest::Verdict UndrawnTest::triangle(std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) const {
+  if (!win_ || i0 >= count_ || i1 >= count_ || i2 >= count_) return Verdict::Kept;
+  return verdict(win_[i0], win_[i1], win_[i2], t_);
+}
+
+UndrawnTest::Verdict UndrawnTest::quad(const std::uint32_t* c) const {
+  if (!win_ || c[0] >= count_ || c[1] >= count_ || c[2] >= count_ || c[3] >= count_) return Verdict::Kept;
+  const glm::vec2 p[4] = {win_[c[0]], win_[c[1]], win_[c[2]], win_[c[3]]};
+  if (std::isnan(p[0].x) || std::isnan(p[1].x) || std::isnan(p[2].x) || std::isnan(p[3].x))
+    return Verdict::Kept;
+  // The triangle at corner k is (k - 1, k, k + 1); a cut into (0, 1, 2), (0, 2, 3)
+  // takes those at corners 1 and 3, the other cut those at 0 and 2, each from
+  // any of its corners (the bound of the area is not the same from each).
+  auto back = [&](int k) {
+    const glm::vec2 &u = p[(k + 3) % 4], &v = p[k], &w = p[(k + 1) % 4];
+    return surely_back(u, v, w, t_.d) && surely_back(v, w, u, t_.d) && surely_back(w, u, v, t_.d);
+  };
+  if (t_.back_faces && back(0) && back(1) && back(2) && back(3)) return Verdict::BackFace;
+  // Each of them lies in the quad's box.
+  if (t_.centres && surely_no_centre(p, t_)) return Verdict::NoCentre;
+  return Verdict::Kept;
+}
 
 // Fewer bits than GL's 4 (a driver out of the specification) are taken as they are, down to none.
 double snap_error_px(const WindowMapping& w) {

@@ -26,6 +26,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -50,6 +51,42 @@ struct UndrawnCount {
   std::size_t kept = 0;        // the triangles left at the front of the array
   std::size_t back_faces = 0;  // dropped as back faces
   std::size_t no_centre = 0;   // dropped as holding no pixel centre (and not back faces)
+};
+
+// The corners of one mesh in one frame, in window coordinates, and the tests
+// above on them: what keep_possibly_drawn runs, for a caller that makes its
+// triangles as it tests them (the polygon cut, geometry/face_cut.hpp).
+class UndrawnTest {
+ public:
+  enum class Verdict { Kept, BackFace, NoCentre };
+  struct Tests {
+    double d = 0;           // the bound on a corner's error, per coordinate, in pixels
+    double ox = 0, oy = 0;  // pixel centres, relative to the viewport's centre, lie at these plus integers
+    bool back_faces = false, centres = false;
+  };
+  // positions[i] relative to origin, rounded to float, is what the shader reads.
+  UndrawnTest(const glm::vec3* positions, std::size_t count, const glm::dvec3& origin,
+              const WindowMapping& w);
+  UndrawnTest(const glm::dvec3* positions, std::size_t count, const glm::dvec3& origin,
+              const WindowMapping& w);
+  // False when no test applies (no culling, multisampled, no viewport): every triangle is kept.
+  bool active() const { return win_ != nullptr; }
+  // The triangle's verdict (a back face first); an index past the positions: kept.
+  Verdict triangle(std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) const;
+  // Not Kept only when every triangle of either cut of the quad c[0..3] goes
+  // (each is three of its corners in their order, the triangle at the middle
+  // one): BackFace when all four of those are back faces from whichever corner
+  // they are listed, else NoCentre when
+  // the box of the four corners holds no pixel centre. Kept otherwise, its
+  // triangles then tested one by one.
+  Verdict quad(const std::uint32_t* c) const;
+
+ private:
+  template <class P>
+  void init(const P* positions, std::size_t count, const glm::dvec3& origin, const WindowMapping& w);
+  std::unique_ptr<glm::vec2[]> win_;  // NaN: a corner that keeps its triangles
+  std::size_t count_ = 0;
+  Tests t_;
 };
 
 // Moves the triangles of `indices` (three corners each, `triangles` of them)

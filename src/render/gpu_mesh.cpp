@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 
@@ -153,15 +154,30 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
   PolygonMesh mesh = std::exchange(consumed, PolygonMesh{});  // freed here, whatever happens
   // A polygon mesh is cut into triangles first (geometry/face_cut.hpp), each
   // with its polygon's normal: then it goes up as a triangle mesh does.
-  std::vector<glm::vec2> polygon_normals;
+  CutTriangles cut;
   if (!can_index(mesh)) {
-    const auto t_cut = std::chrono::steady_clock::now();
-    std::vector<std::uint32_t> triangles;
-    if (!can_index_consuming(mesh) || !cut_faces(mesh, triangles, polygon_normals)) {
+    if (!can_index_consuming(mesh)) {
       upload_flat(mesh, &timings);
       return;
     }
-    mesh.face_indices = std::move(triangles);
+    // The frame's tests run as the faces are cut: what goes is never made.
+    const auto t_test = std::chrono::steady_clock::now();
+    std::optional<UndrawnTest> test;
+    if (frame) test.emplace(mesh.positions.data(), mesh.positions.size(), origin_, *frame);
+    timings.undrawn_ms += ms_since(t_test);
+    const auto t_cut = std::chrono::steady_clock::now();
+    if (!cut_faces(mesh, cut, test ? &*test : nullptr, &not_sent_)) {
+      not_sent_ = {};
+      upload_flat(mesh, &timings);
+      return;
+    }
+    free_vector(mesh.face_indices);
+    if (cut.count == 0) {  // GL buffers are not empty: a zero triangle (it draws nothing either)
+      std::fill(cut.corners.get(), cut.corners.get() + 3, 0u);
+      cut.normals[0] = encode_octahedral(glm::dvec3(0.0));
+      cut.count = not_sent_.kept = 1;
+      --(not_sent_.back_faces ? not_sent_.back_faces : not_sent_.no_centre);  // its kind is not recorded
+    }
     timings.normals_ms += ms_since(t_cut);
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -169,7 +185,8 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
   // resident whole from then on, however it is filled. The order below holds
   // the fewest CPU arrays at each buffer's making (README "Speed").
   free_vector(mesh.face_offsets);  // all triangles now: offsets 3f, known without them
-  begin_indexed(mesh.face_indices.size() / 3);
+  std::uint32_t* idx = cut.corners ? cut.corners.get() : mesh.face_indices.data();
+  begin_indexed(cut.corners ? cut.count : mesh.face_indices.size() / 3);
   const std::size_t n = mesh.positions.size();
   // Exactly floats: float copies (half the size) stand for the doubles in every computation.
   std::unique_ptr<glm::vec3[]> floats;
@@ -178,38 +195,33 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
         consuming_copy<glm::vec3>(mesh.positions.data(), n, [](const glm::dvec3& p) { return glm::vec3(p); });
     free_vector(mesh.positions);
   }
-  if (frame) {
+  if (frame && !cut.corners) {  // a polygon mesh's went as it was cut
     const auto t1 = std::chrono::steady_clock::now();
-    std::uint32_t* idx = mesh.face_indices.data();
-    glm::vec2* carried = polygon_normals.empty() ? nullptr : polygon_normals.data();
-    not_sent_ =
-        floats ? keep_possibly_drawn(floats.get(), n, origin_, idx, triangles_, *frame, carried)
-               : keep_possibly_drawn(mesh.positions.data(), n, origin_, idx, triangles_, *frame, carried);
+    not_sent_ = floats ? keep_possibly_drawn(floats.get(), n, origin_, idx, triangles_, *frame)
+                       : keep_possibly_drawn(mesh.positions.data(), n, origin_, idx, triangles_, *frame);
     if (not_sent_.kept ==
         0) {  // GL buffers are not empty: the first stays, in place (it draws nothing either)
       not_sent_.kept = 1;
       --(not_sent_.back_faces ? not_sent_.back_faces : not_sent_.no_centre);  // its kind is not recorded
     }
     triangles_ = not_sent_.kept;
-    mesh.face_indices.resize(3 * triangles_);
     timings.undrawn_ms += ms_since(t1);
     timings.upload_ms -= ms_since(t1);  // counted on its own, not as upload
   }
-  if (!polygon_normals.empty()) {  // known: no index buffer to read back
-    upload_normals(timings, [&](glm::vec2* out) {
-      std::copy(polygon_normals.begin(), polygon_normals.begin() + std::ptrdiff_t(triangles_), out);
-    });
-    free_vector(polygon_normals);
-    upload_indices(mesh.face_indices);
-    free_vector(mesh.face_indices);
+  if (cut.normals) {  // known: no index buffer to read back
+    upload_normals(
+        timings, [&](glm::vec2* out) { std::copy(cut.normals.get(), cut.normals.get() + triangles_, out); });
+    cut.normals.reset();
+    upload_indices(idx, 3 * triangles_);
+    cut.corners.reset();
   } else {
     // The indices first, beside the positions alone; the normals read them back from the GPU.
-    upload_indices(mesh.face_indices);
+    upload_indices(idx, 3 * triangles_);
     free_vector(mesh.face_indices);
-    read_index_buffer(indices_.get(), 3 * triangles_, [&](const std::uint32_t* idx) {
+    read_index_buffer(indices_.get(), 3 * triangles_, [&](const std::uint32_t* gpu_idx) {
       upload_normals(timings, [&](glm::vec2* out) {
-        if (floats) triangle_normals(floats.get(), idx, triangles_, out);
-        else triangle_normals(mesh.positions.data(), idx, triangles_, out);
+        if (floats) triangle_normals(floats.get(), gpu_idx, triangles_, out);
+        else triangle_normals(mesh.positions.data(), gpu_idx, triangles_, out);
       });
     });
   }
@@ -267,7 +279,7 @@ void GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
                    [&](glm::vec3* out) { relative_positions(pos, mesh.positions.size(), origin_, out); });
   upload_normals(t,
                  [&](glm::vec2* out) { triangle_normals(pos, mesh.face_indices.data(), triangles_, out); });
-  upload_indices(mesh.face_indices);
+  upload_indices(mesh.face_indices.data(), mesh.face_indices.size());
   end_indexed(t, t0);
 }
 
@@ -326,11 +338,11 @@ void GpuMesh::upload_normals(UploadTimings& t, Fill fill) {
   t.upload_ms -= ms_since(t1);  // counted as normals, not upload
 }
 
-void GpuMesh::upload_indices(const std::vector<std::uint32_t>& indices) {
+void GpuMesh::upload_indices(const std::uint32_t* indices, std::size_t n) {
   glBindVertexArray(indexed_vao_.get());
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
-  fill_buffer<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, indices.size(),
-                             [&](std::uint32_t* out) { std::copy(indices.begin(), indices.end(), out); });
+  fill_buffer<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, n,
+                             [&](std::uint32_t* out) { std::copy(indices, indices + n, out); });
   glBindVertexArray(0);
 }
 

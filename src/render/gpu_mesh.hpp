@@ -101,7 +101,7 @@ class GpuMesh {
   void upload_positions(std::size_t n, Fill fill);
   template <typename Fill>  // fill(out) writes one encoded normal per triangle
   void upload_normals(UploadTimings& t, Fill fill);
-  void upload_indices(const std::vector<std::uint32_t>& indices);
+  void upload_indices(const std::uint32_t* indices, std::size_t n);
   void end_indexed(UploadTimings& t, std::chrono::steady_clock::time_point t0);
   void upload_flat(const PolygonMesh& mesh, UploadTimings* t);
   void ensure_centroid_attribute(const PolygonMesh& mesh);

@@ -32,7 +32,8 @@ Scene polygons() {
   s.objects.resize(2);
   s.objects[0].mesh = test::quad_sphere(40, 80, 0.03);
   s.objects[1].mesh = test::l_prism(0.6);
-  for (auto& p : s.objects[1].mesh.positions) p = glm::dvec3(1.3 + 0.4 * p.x - 0.2 * p.z, 0.4 * p.y, 0.3 * p.z + 0.2 * p.x);
+  for (auto& p : s.objects[1].mesh.positions)
+    p = glm::dvec3(1.3 + 0.4 * p.x - 0.2 * p.z, 0.4 * p.y, 0.3 * p.z + 0.2 * p.x);
   for (auto& o : s.objects) {
     o.material.diffuse = rgb(0.7, 0.5, 0.3);
     o.material.specular = rgb(0.5);

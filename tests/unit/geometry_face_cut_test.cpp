@@ -3,10 +3,14 @@
 // diagonal, a house fanned from its first corner, a twisted quad's normal the
 // diagonals' cross product), the faces refused, and a large mixed mesh cut on
 // two threads against triangulate_polygon and polygon_normal face by face.
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <random>
 #include <vector>
 
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
@@ -14,11 +18,22 @@
 #include "geometry/octahedral_normal.hpp"
 #include "geometry/triangulate.hpp"
 #include "geometry/two_halves.hpp"
+#include "geometry/undrawn_triangles.hpp"
+#include "../render/mesh_builders.hpp"
 
 namespace pv {
 namespace {
 
 using P = std::vector<glm::dvec3>;
+
+// cut_faces into vectors.
+bool cut(const PolygonMesh& m, std::vector<std::uint32_t>& tri, std::vector<glm::vec2>& normals) {
+  CutTriangles c;
+  if (!cut_faces(m, c)) return false;
+  tri.assign(c.corners.get(), c.corners.get() + 3 * c.count);
+  normals.assign(c.normals.get(), c.normals.get() + c.count);
+  return true;
+}
 
 // Twice the signed area of triangle t in the z = 0 plane, from the mesh's positions.
 double twice_area(const PolygonMesh& m, const std::vector<std::uint32_t>& tri, std::size_t t) {
@@ -49,7 +64,7 @@ TEST(FaceCut, HandCases) {
   m.add_polygon(twisted);
   std::vector<std::uint32_t> tri;
   std::vector<glm::vec2> normals;
-  ASSERT_TRUE(cut_faces(m, tri, normals));
+  ASSERT_TRUE(cut(m, tri, normals));
   ASSERT_EQ(tri.size(), 3u * (1 + 2 + 2 + 3 + 2));
   ASSERT_EQ(normals.size(), 10u);
   const std::vector<std::uint32_t> fanned = {0, 1, 2, 3, 4, 5, 3, 5, 6};
@@ -81,20 +96,20 @@ TEST(FaceCut, FacesTheFlatBufferDrawsOtherwiseAreRefused) {
   PolygonMesh repeated;
   repeated.add_polygon(square);
   repeated.add_polygon(P{{2, 0, 0}, {3, 0, 0}, {3, 0, 0}, {3, 1, 0}, {2, 1, 0}});
-  EXPECT_FALSE(cut_faces(repeated, tri, normals));
+  EXPECT_FALSE(cut(repeated, tri, normals));
   // A face of two corners.
   PolygonMesh two;
   two.add_polygon(square);
   two.add_polygon(P{{2, 0, 0}, {3, 0, 0}});
-  EXPECT_FALSE(cut_faces(two, tri, normals));
+  EXPECT_FALSE(cut(two, tri, normals));
   // A corner at infinity: no finite normal.
   PolygonMesh far;
   far.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, INFINITY, 0}});
-  EXPECT_FALSE(cut_faces(far, tri, normals));
+  EXPECT_FALSE(cut(far, tri, normals));
   // A degenerate square (all corners on a line) is cut, with the zero normal's marker.
   PolygonMesh flat;
   flat.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}});
-  ASSERT_TRUE(cut_faces(flat, tri, normals));
+  ASSERT_TRUE(cut(flat, tri, normals));
   ASSERT_EQ(normals.size(), 2u);
   EXPECT_EQ(decode_octahedral(normals[0]), glm::dvec3(0.0));
 }
@@ -121,7 +136,7 @@ TEST(FaceCut, LargeMixedMeshIsEachFacesTriangulation) {
   }
   std::vector<std::uint32_t> tri;
   std::vector<glm::vec2> normals;
-  ASSERT_TRUE(cut_faces(m, tri, normals));
+  ASSERT_TRUE(cut(m, tri, normals));
   std::vector<std::uint32_t> expect;
   std::vector<glm::vec2> expect_normals;
   P pts;
@@ -137,6 +152,41 @@ TEST(FaceCut, LargeMixedMeshIsEachFacesTriangulation) {
   ASSERT_EQ(tri.size(), expect.size());
   EXPECT_TRUE(tri == expect);
   EXPECT_TRUE(normals == expect_normals);
+}
+
+TEST(FaceCut, TestedAsCutLeavesOutWhatTheTrianglesTestWould) {
+  // A bumpy sphere of quads (most not planar; triangles at the poles) and
+  // scattered concave prisms, more faces than kTwoHalvesMinItems, seen in
+  // one frame. Cut with the frame's test, the triangles kept (and their
+  // normals) must be those of the plain cut after keep_possibly_drawn: a quad
+  // goes whole only where each triangle of either cut would go alone.
+  PolygonMesh m = test::quad_sphere(300, 700, 0.02);
+  for (int k = 0; k < 40; ++k)
+    test::append_scaled(m, test::l_prism(0.5), 0.05 + 0.01 * (k % 5),
+                        {1.2 * std::cos(0.3 * k), 1.2 * std::sin(0.3 * k), 0.05 * k - 1.0});
+  ASSERT_GT(m.face_count(), kTwoHalvesMinItems);
+  for (const int tests : {1, 2, 3}) {
+    SCOPED_TRACE("tests " + std::to_string(tests));
+    WindowMapping w;
+    w.clip_from_position = glm::perspective(0.8f, 1280.0f / 720.0f, 0.1f, 20.0f) *
+                           glm::lookAt(glm::vec3(0.3f, 0.4f, 3.2f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
+    w.width = 1280, w.height = 720, w.subpixel_bits = 8;
+    w.culls_back_faces = tests & 1;
+    w.single_sample = tests & 2;
+    CutTriangles all, some;
+    ASSERT_TRUE(cut_faces(m, all));
+    const UndrawnTest test(m.positions.data(), m.positions.size(), glm::dvec3(0.0), w);
+    UndrawnCount dropped;
+    ASSERT_TRUE(cut_faces(m, some, &test, &dropped));
+    const UndrawnCount expect = keep_possibly_drawn(m.positions.data(), m.positions.size(), glm::dvec3(0.0),
+                                                    all.corners.get(), all.count, w, all.normals.get());
+    EXPECT_GT(expect.back_faces + expect.no_centre, all.count / 20);  // a twentieth at the least (no centre)
+    ASSERT_EQ(some.count, expect.kept);
+    EXPECT_EQ(dropped.kept, expect.kept);
+    EXPECT_EQ(dropped.back_faces + dropped.no_centre, expect.back_faces + expect.no_centre);
+    EXPECT_TRUE(std::equal(some.corners.get(), some.corners.get() + 3 * some.count, all.corners.get()));
+    EXPECT_TRUE(std::equal(some.normals.get(), some.normals.get() + some.count, all.normals.get()));
+  }
 }
 
 }  // namespace
