@@ -93,7 +93,8 @@ void BM_FlatBufferCold(benchmark::State& st) {
 // The indexed upload's cut (render's single frame): triangles with their
 // face's normal, on two threads. On a triangle mesh it does the triangle
 // path's own work (a normal per triangle, the indices copied), so the rates
-// compare polygons with triangles directly.
+// compare polygons with triangles directly (quads_1m's folded quads are
+// refused: they take the flat buffer's general path).
 void BM_CutFaces(benchmark::State& st, const PolygonMesh& m) {
   CutTriangles cut;
   for (auto _ : st) {
@@ -163,7 +164,6 @@ BENCHMARK_CAPTURE(BM_FlatBuffer, quad1m_smooth, smooth_quads_1m())
 BENCHMARK_CAPTURE(BM_FlatBuffer, oct250k, octagons_250k())->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FlatBufferCold)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_CutFaces, tri1m, triangles_1m())->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_CutFaces, quad1m, quads_1m())->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_CutFaces, quad1m_smooth, smooth_quads_1m())
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
