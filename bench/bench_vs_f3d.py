@@ -8,8 +8,8 @@ peak RSS); medians, the ratios phongview/f3d, phongview's seconds per million
 triangles and its --stats stages. Then phongview's scaling, alone: every size
 from 1M on and the 20M-triangle PLY, visited once a round for RUNS rounds, so
 that the seconds per million triangles between sizes are measured side by
-side; the refusal of a PLY header claiming 21M faces, and the viewer's frame rate
-under Xvfb. Prints one Markdown table per part; --out also writes them to a file.
+side; the same spheres in quads against triangles; the refusal of a PLY header
+claiming 21M faces, and the viewer's frame rate under Xvfb. Prints one Markdown table per part; --out also writes them to a file.
 
 Usage: bench/bench_vs_f3d.py [--pv build/phongview] [--runs 3]
        [--sizes 10000,100000,1000000,4000000,10000000] [--formats obj,ply,stl]
@@ -149,6 +149,41 @@ def scaling(a, work):
     return lines
 
 
+def polygons(a, work):
+    """The sphere of each size from 1M on as binary PLY, in triangles and in quads (pv_make_mesh's
+    quads: the triangle pairs of its bands, the poles' fans left triangles), phongview alone,
+    alternating RUNS times. Returns the report's lines: medians and the run-by-run ratios."""
+    rows = []
+    for n in [x for x in a.sizes if x >= 900000]:
+        tri = mesh_path(a.make_mesh, a.meshes or work, n, "ply")
+        quad = os.path.join(a.meshes or work, f"quads_{n}.ply")
+        if not os.path.exists(quad):
+            subprocess.run([a.make_mesh, str(n), "ply", quad + ".part", "quads"], check=True)
+            os.replace(quad + ".part", quad)
+        runs = {tri: [], quad: []}
+        faces = {}
+        for r in range(a.runs):
+            for path in ((tri, quad) if r % 2 == 0 else (quad, tri)):
+                w, rss, rc, so = timed([a.pv, "render", path, "-o", os.path.join(work, "pv.png"), "--stats"])
+                if rc != 0:
+                    sys.exit(f"phongview failed on {path} (exit {rc})")
+                runs[path].append((w, rss))
+                faces[path] = json.loads(so)["faces"]
+        if not a.meshes:
+            os.unlink(tri)
+            os.unlink(quad)
+        med = lambda path, i: statistics.median(x[i] for x in runs[path])
+        ratio = lambda i: statistics.median(q[i] / t[i] for q, t in zip(runs[quad], runs[tri]))
+        rows.append(f"| {n:,} | {faces[tri]:,} | {fmt_s(med(tri, 0))} | {med(tri, 1):.0f} | {faces[quad]:,} | "
+                    f"{fmt_s(med(quad, 0))} | {med(quad, 1):.0f} | {ratio(0):.3f} | {ratio(1):.3f} |")
+    if not rows:
+        return []
+    return [f"\nQuads against triangles: the same sphere as binary PLY, phongview alone, median of {a.runs} "
+            "alternating runs; ratios are medians of the run-by-run ratios quads/triangles\n",
+            "| triangles | triangle faces | s | MiB | quad faces | s | MiB | time ratio | memory ratio |",
+            "|---|---|---|---|---|---|---|---|---|"] + rows
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     ap = argparse.ArgumentParser()
@@ -203,6 +238,7 @@ def main():
             out.append(f"| {fmt} | {tris:,} | {sent:,} | " + " | ".join(f"{t.get(k, 0):.0f}" for k in keys) +
                        f" | {'yes' if culled else 'no'} | {share:.2f} |")
         out.extend(scaling(a, work))
+        out.extend(polygons(a, work))
         huge = os.path.join(work, "huge.ply")
         with open(huge, "wb") as f:
             f.write(b"ply\nformat binary_little_endian 1.0\nelement vertex 10500000\nproperty float x\n"

@@ -99,6 +99,20 @@ class VertexForest {
   std::vector<std::uint32_t> parent_;
 };
 
+// A mesh's faces for the passes below: all triangles (corners 3f on), or
+// triangles and quads (corners from the face offsets).
+struct TriangleFaces {
+  const std::uint32_t* idx;
+  std::size_t first(std::size_t f) const { return 3 * f; }
+  std::uint32_t size(std::size_t) const { return 3; }
+};
+struct TriangleAndQuadFaces {
+  const std::uint32_t* idx;
+  const std::uint32_t* off;
+  std::size_t first(std::size_t f) const { return off[f]; }
+  std::uint32_t size(std::size_t f) const { return off[f + 1] - off[f]; }
+};
+
 // What the first pass learns about one vertex range: its corners, and the
 // first and last face that touch it.
 struct Ranges {
@@ -108,13 +122,16 @@ struct Ranges {
 };
 
 // The first pass over faces [fb, fe): the ranges' corners and face spans, or
-// the first face that is not a triangle of three distinct, valid vertices.
-std::uint32_t scan_faces(const std::uint32_t* idx, std::size_t nv, int shift, std::uint32_t fb,
-                         std::uint32_t fe, Ranges& out) {
+// the first face that is not a triangle or quad of distinct, valid vertices.
+template <class Faces>
+std::uint32_t scan_faces(const Faces& faces, std::size_t nv, int shift, std::uint32_t fb, std::uint32_t fe,
+                         Ranges& out) {
   for (std::uint32_t f = fb; f < fe; ++f) {
-    const std::uint32_t* t = idx + 3 * std::size_t(f);
+    const std::uint32_t* t = faces.idx + faces.first(f);
+    const std::uint32_t n = faces.size(f);
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || t[0] >= nv || t[1] >= nv || t[2] >= nv) return f;
-    for (int k = 0; k < 3; ++k) {
+    if (n == 4 && (t[3] >= nv || t[3] == t[0] || t[3] == t[1] || t[3] == t[2])) return f;
+    for (std::uint32_t k = 0; k < n; ++k) {
       const std::size_t r = t[k] >> shift;
       ++out.corners[r];
       out.first[r] = std::min(out.first[r], f);
@@ -128,8 +145,9 @@ std::uint32_t scan_faces(const std::uint32_t* idx, std::size_t nv, int shift, st
 // their edges to lower vertices joined in the forest: within the part (below
 // vertex `cross_below` the edge goes to `cross` instead, for another thread's
 // part). Returns the first vertex whose fan is not one cycle, or kNone.
+template <class Faces>
 struct FanPass {
-  const std::uint32_t* idx;
+  const Faces& faces;
   std::size_t nv;
   int shift;
   const Ranges& ranges;
@@ -143,17 +161,19 @@ struct FanPass {
       if (!ranges.corners[r]) continue;
       const std::size_t v0 = r << shift, n = std::min(nv - v0, std::size_t(1) << shift);
       const std::size_t fb = ranges.first[r], fe = std::size_t(ranges.last[r]) + 1;
+      const std::uint32_t* idx = faces.idx;
       start.assign(n + 1, 0);
-      for (std::size_t i = 3 * fb; i < 3 * fe; ++i)
+      for (std::size_t i = faces.first(fb); i < faces.first(fe); ++i)
         if ((idx[i] >> shift) == r) ++start[idx[i] - v0 + 1];
       for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
       fan.resize(ranges.corners[r]);
       cursor.assign(start.begin(), start.end() - 1);
-      for (std::size_t f = fb; f < fe; ++f)
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t v = idx[3 * f + k];
-          if ((v >> shift) == r) fan[cursor[v - v0]++] = {idx[3 * f + (k + 1) % 3], idx[3 * f + (k + 2) % 3]};
-        }
+      for (std::size_t f = fb; f < fe; ++f) {
+        const std::uint32_t* t = idx + faces.first(f);
+        const std::uint32_t m = faces.size(f);
+        for (std::uint32_t k = 0; k < m; ++k)
+          if ((t[k] >> shift) == r) fan[cursor[t[k] - v0]++] = {t[(k + 1) % m], t[(k + m - 1) % m]};
+      }
       for (std::size_t v = 0; v < n; ++v) {
         const std::size_t d = start[v + 1] - start[v];
         if (d == 0) continue;  // an unused vertex
@@ -180,26 +200,36 @@ struct FanPass {
 };
 
 // Six times a component's signed volume, about its root vertex, and the sum
-// of its terms' magnitudes (what bounds the sum's rounding).
+// of its terms' magnitudes (what bounds the sum's rounding). A quad adds the
+// volume of its fan (0, 1, 2), (0, 2, 3); its other cut would add
+// det(b - a, c - a, d - a) more or less (the tetrahedron between the two),
+// whose magnitude goes to `cuts`: the volume's sign is proven only beyond it.
 struct Volume {
-  double v6 = 0.0, magnitude = 0.0;
+  double v6 = 0.0, magnitude = 0.0, cuts = 0.0;
 };
 using Volumes = std::unordered_map<std::uint32_t, Volume>;
 
-void add_volumes(const PolygonMesh& mesh, const VertexForest& forest, std::size_t fb, std::size_t fe,
-                 Volumes& out) {
-  const std::uint32_t* idx = mesh.face_indices.data();
-  const glm::dvec3* p = mesh.positions.data();
+template <class Faces>
+void add_volumes(const Faces& faces, const glm::dvec3* p, const VertexForest& forest, std::size_t fb,
+                 std::size_t fe, Volumes& out) {
   std::uint32_t last_root = kNone;
   Volume* current = nullptr;
   glm::dvec3 o(0.0);
   for (std::size_t f = fb; f < fe; ++f) {
-    const std::uint32_t* t = idx + 3 * f;
+    const std::uint32_t* t = faces.idx + faces.first(f);
     const std::uint32_t root = forest.parent(t[0]);
     if (root != last_root) current = &out[root], last_root = root, o = p[root];  // nodes stay put
-    const double term = glm::dot(p[t[0]] - o, glm::cross(p[t[1]] - o, p[t[2]] - o));
+    const glm::dvec3 a = p[t[0]] - o, b = p[t[1]] - o, c = p[t[2]] - o;
+    const double term = glm::dot(a, glm::cross(b, c));
     current->v6 += term;
     current->magnitude += std::abs(term);
+    if (faces.size(f) == 4) {
+      const glm::dvec3 d = p[t[3]] - o;
+      const double second = glm::dot(a, glm::cross(c, d));
+      current->v6 += second;
+      current->magnitude += std::abs(second);
+      current->cuts += std::abs(glm::dot(b - a, glm::cross(c - a, d - a)));
+    }
   }
 }
 
@@ -209,13 +239,9 @@ ClosedSurfaceProof not_proven(std::string why) {
   return p;
 }
 
-}  // namespace
-
-ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_threads, int shift) {
+template <class Faces>
+ClosedSurfaceProof prove(const PolygonMesh& mesh, const Faces& faces, bool two_threads, int shift) {
   const std::size_t nv = mesh.positions.size(), nf = mesh.face_count();
-  if (nf == 0) return not_proven("has no faces");
-  if (!all_triangles(mesh)) return not_proven("has faces that are not triangles");
-  const std::uint32_t* idx = mesh.face_indices.data();
   const std::size_t nr = (nv >> shift) + 1;
 
   // Pass 1, faces in two halves: each range's corners and face span.
@@ -225,13 +251,13 @@ ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_thread
   in_two_parts(
       nf,
       [&](int part) {
-        bad[part] = part ? scan_faces(idx, nv, shift, mid_face, static_cast<std::uint32_t>(nf), upper)
-                         : scan_faces(idx, nv, shift, 0, mid_face, ranges);
+        bad[part] = part ? scan_faces(faces, nv, shift, mid_face, static_cast<std::uint32_t>(nf), upper)
+                         : scan_faces(faces, nv, shift, 0, mid_face, ranges);
       },
       two_threads);
   const std::uint32_t bad_face = std::min(bad[0], bad[1]);
   if (bad_face != kNone)
-    return not_proven("has a triangle that repeats a vertex or names a missing one (face " +
+    return not_proven("has a face that repeats a vertex or names a missing one (face " +
                       std::to_string(bad_face) + ")");
   std::size_t reread = 0;
   for (std::size_t r = 0; r < nr; ++r) {
@@ -250,7 +276,7 @@ ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_thread
   VertexForest forest(nv);
   const std::size_t mid_range = nr / 2;
   const auto mid_vertex = static_cast<std::uint32_t>(std::min(nv, mid_range << shift));
-  const FanPass pass{idx, nv, shift, ranges, forest};
+  const FanPass<Faces> pass{faces, nv, shift, ranges, forest};
   std::vector<std::pair<std::uint32_t, std::uint32_t>> cross, none;
   in_two_parts(
       3 * nf,
@@ -269,16 +295,21 @@ ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_thread
   // Pass 3, faces in two halves: each component's volume.
   Volumes volumes[2];
   in_two_parts(
-      nf, [&](int part) { add_volumes(mesh, forest, part ? nf / 2 : 0, part ? nf : nf / 2, volumes[part]); },
+      nf,
+      [&](int part) {
+        add_volumes(faces, mesh.positions.data(), forest, part ? nf / 2 : 0, part ? nf : nf / 2,
+                    volumes[part]);
+      },
       two_threads);
   for (const auto& [root, v] : volumes[1]) {
     Volume& w = volumes[0][root];
     w.v6 += v.v6;
     w.magnitude += v.magnitude;
+    w.cuts += v.cuts;
   }
   std::uint32_t inward = kNone;
   for (const auto& [root, v] : volumes[0])
-    if (!(v.v6 > kFlatVolume * v.magnitude)) inward = std::min(inward, root);
+    if (!(v.v6 > kFlatVolume * v.magnitude + v.cuts)) inward = std::min(inward, root);
   if (inward != kNone)
     return not_proven("has a component (the one of vertex " + std::to_string(inward) +
                       ") enclosing no positive volume: oriented inward, flat or not finite");
@@ -286,6 +317,19 @@ ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_thread
   proof.proven = true;
   proof.components = volumes[0].size();
   return proof;
+}
+
+}  // namespace
+
+ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_threads, int shift) {
+  if (mesh.face_count() == 0) return not_proven("has no faces");
+  if (all_triangles(mesh)) return prove(mesh, TriangleFaces{mesh.face_indices.data()}, two_threads, shift);
+  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+    const std::uint32_t n = mesh.face_offsets[f + 1] - mesh.face_offsets[f];
+    if (n != 3 && n != 4) return not_proven("has faces of more than four corners (or fewer than three)");
+  }
+  return prove(mesh, TriangleAndQuadFaces{mesh.face_indices.data(), mesh.face_offsets.data()}, two_threads,
+               shift);
 }
 
 }  // namespace pv

@@ -1,4 +1,4 @@
-// A quick, memory-light proof that a triangle mesh is a closed, consistently
+// A quick, memory-light proof that a mesh of triangles and quads is a closed, consistently
 // oriented, outward surface: what back-face culling needs, for meshes too
 // large for the full orientation analysis to pay for itself in one frame.
 #pragma once
@@ -19,18 +19,20 @@ struct ClosedSurfaceProof {
 // range's corners at a time. Tests pass a small shift to cross many ranges.
 inline constexpr int kClosedSurfaceRangeShift = 16;
 
-// Proven when every face is a triangle of three distinct vertex indices, the
-// triangles about every vertex form one cycle in which each neighbour is
+// Proven when every face is a triangle or quad of distinct vertex indices, the
+// faces about every vertex form one cycle in which each neighbour is
 // reached once in each direction (so every edge has exactly two faces, which
 // traverse it oppositely, and every vertex is a manifold one), and every
 // connected component encloses a positive signed volume (six times it: the
 // sum of det(a - o, b - o, c - o) over its triangles, o its lowest vertex,
-// summed over each half of the faces and then added; positive means above
-// 1e-9 of the sum of the terms' magnitudes, far above its rounding). Sound, not complete: it works on the
-// mesh's indices, so a surface closed only once equal positions are welded is not proven, nor one whose faces
-// are so scattered through the file that the pass would read them more than kMaxFaceRereads times over.
-// Memory: 4 bytes a vertex and one vertex range's corners (8 bytes each) per thread; time: linear.
-// two_threads: each pass in two parts on two threads (the result is the same).
+// summed over each half of the faces and then added; a quad counts as its fan
+// (a, b, c), (a, c, d); positive means above 1e-9 of the sum of the terms'
+// magnitudes, far above its rounding, plus each quad's |det(b - a, c - a, d - a)|,
+// by which its other cut's volume differs, so that the sign holds for either cut). Sound, not complete: it
+// works on the mesh's indices, so a surface closed only once equal positions are welded is not proven, nor
+// one whose faces are so scattered through the file that the pass would read them more than kMaxFaceRereads
+// times over. Memory: 4 bytes a vertex and one vertex range's corners (8 bytes each) per thread; time:
+// linear. two_threads: each pass in two parts on two threads (the result is the same).
 ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_threads = true,
                                         int range_shift = kClosedSurfaceRangeShift);
 

@@ -14,6 +14,7 @@
 #include "geometry/closed_surface.hpp"
 #include "geometry/orientation.hpp"
 #include "geometry/uv_sphere.hpp"
+#include "../render/mesh_builders.hpp"
 
 namespace pv {
 namespace {
@@ -25,6 +26,16 @@ PolygonMesh tetrahedron(const glm::dvec3& c = glm::dvec3(0.0)) {
                  c + glm::dvec3(-1, -1, 1)};
   const std::uint32_t f[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
   for (const auto& t : f) m.add_face(t);
+  return m;
+}
+
+// The unit cube of six quads, counter-clockwise seen from outside.
+PolygonMesh cube() {
+  PolygonMesh m;
+  for (int k = 0; k < 8; ++k) m.positions.push_back({double(k & 1), double((k >> 1) & 1), double(k >> 2)});
+  const std::uint32_t f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                 {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : f) m.add_face(q);
   return m;
 }
 
@@ -141,16 +152,60 @@ TEST(ClosedSurface, VerticesAndEdgesSharedBySeparateSolidsAreNotProven) {
   EXPECT_FALSE(prove_closed_outward(hinge).proven);
 }
 
-TEST(ClosedSurface, FacesThatAreNotTrianglesOrRepeatAVertexAreNotProven) {
-  PolygonMesh quads;
-  quads.positions = tetrahedron().positions;
-  quads.add_face(std::vector<std::uint32_t>{0, 1, 2, 3});
-  EXPECT_EQ(prove_closed_outward(quads).why_not, "has faces that are not triangles");
+TEST(ClosedSurface, FacesBeyondQuadsOrThatRepeatAVertexAreNotProven) {
+  PolygonMesh pentagon = cube();
+  pentagon.add_face(std::vector<std::uint32_t>{0, 1, 2, 3, 4});
+  EXPECT_EQ(prove_closed_outward(pentagon).why_not,
+            "has faces of more than four corners (or fewer than three)");
   PolygonMesh repeat = tetrahedron();
   repeat.face_indices[5] = repeat.face_indices[4];
   EXPECT_EQ(prove_closed_outward(repeat).why_not,
-            "has a triangle that repeats a vertex or names a missing one (face 1)");
+            "has a face that repeats a vertex or names a missing one (face 1)");
+  PolygonMesh quad_repeat = cube();  // face 2's last corner is its second: not consecutive, still refused
+  quad_repeat.face_indices[quad_repeat.face_offsets[2] + 3] =
+      quad_repeat.face_indices[quad_repeat.face_offsets[2] + 1];
+  EXPECT_EQ(prove_closed_outward(quad_repeat).why_not,
+            "has a face that repeats a vertex or names a missing one (face 2)");
   EXPECT_FALSE(prove_closed_outward(PolygonMesh{}).proven);
+}
+
+TEST(ClosedSurface, QuadMeshesAreProvenOrNotAsTriangleMeshesAre) {
+  const ClosedSurfaceProof c = prove_closed_outward(cube());
+  EXPECT_TRUE(c.proven) << c.why_not;
+  EXPECT_EQ(c.components, 1u);
+  // A cube and a tetrahedron in one mesh: quads and triangles.
+  const ClosedSurfaceProof both = prove_closed_outward(join(cube(), tetrahedron({5, 0, 0})));
+  EXPECT_TRUE(both.proven) << both.why_not;
+  EXPECT_EQ(both.components, 2u);
+  PolygonMesh inward = cube();
+  flip_all(inward);
+  EXPECT_NE(prove_closed_outward(inward).why_not.find("no positive volume"), std::string::npos);
+  PolygonMesh flipped = cube();
+  flip_face(flipped, 3);
+  EXPECT_NE(prove_closed_outward(flipped).why_not.find("open, inconsistently oriented or not manifold"),
+            std::string::npos);
+  PolygonMesh open = cube();
+  open.face_indices.resize(open.face_indices.size() - 4);
+  open.face_offsets.pop_back();
+  EXPECT_FALSE(prove_closed_outward(open).proven);
+}
+
+TEST(ClosedSurface, AQuadsOtherCutCannotTurnTheVolumesSign) {
+  // A pillow: the quad a b c d and the same quad reversed, d c b a, closed
+  // along their four edges, c raised by h out of the others' plane. About
+  // a, the first's fan (a, b, c), (a, c, d) adds 0; the second's, (d, c, b),
+  // (d, b, a), adds det(d, c, b) = h: "positive". But each quad's other cut
+  // changes the sum by det(b - a, c - a, d - a) = -h (by hand), so another
+  // cut of the same faces encloses -h or 0: not proven.
+  for (const double h : {0.25, 1e-3}) {
+    PolygonMesh pillow;
+    pillow.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, h}, {0, 1, 0}};
+    pillow.add_face(std::vector<std::uint32_t>{0, 1, 2, 3});
+    pillow.add_face(std::vector<std::uint32_t>{3, 2, 1, 0});
+    const ClosedSurfaceProof p = prove_closed_outward(pillow);
+    EXPECT_FALSE(p.proven) << h;
+    EXPECT_NE(p.why_not.find("no positive volume"), std::string::npos) << p.why_not;
+  }
 }
 
 // A sphere of 204,800 triangles, large enough for the two-thread passes.
@@ -162,11 +217,15 @@ const PolygonMesh& big_sphere() {
 TEST(ClosedSurface, OneThreadAndTwoAndAnyRangeSizeAgree) {
   const PolygonMesh& s = big_sphere();
   ASSERT_GE(s.face_count(), 200000u);
+  const PolygonMesh quads = test::quad_sphere(400, 520, 0.02);  // 207,480 faces
+  ASSERT_GE(quads.face_count(), 200000u);
   for (const int shift :
        {9, 12, 16})  // ranges of at least a ring of 320 vertices: each face read a few times
     for (const bool threads : {false, true}) {
       const ClosedSurfaceProof p = prove_closed_outward(s, threads, shift);
       EXPECT_TRUE(p.proven) << shift << " " << threads << ": " << p.why_not;
+      const ClosedSurfaceProof q = prove_closed_outward(quads, threads, shift);
+      EXPECT_TRUE(q.proven) << "quads " << shift << " " << threads << ": " << q.why_not;
     }
   // Damage in both halves of the faces: the lowest bad vertex is named either way.
   PolygonMesh damaged = s;
@@ -200,15 +259,20 @@ TEST(ClosedSurface, NeverProvesWhatTheFullAnalysisRejects) {
   std::mt19937 rng(11);
   int proven = 0, rejected = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    PolygonMesh m = uv_sphere(3 + trial % 5, 4 + trial % 7);
+    // Triangle spheres, and every third trial a sphere of quads (bumpy: not planar) with triangles at its
+    // poles.
+    PolygonMesh m = trial % 3 == 2 ? test::quad_sphere(3 + trial % 5, 4 + trial % 7, 0.1 * (trial % 2))
+                                   : uv_sphere(3 + trial % 5, 4 + trial % 7);
     if (trial % 4 == 1) m = join(m, tetrahedron({4, 0, 0}));
     const int kind = trial % 6;
     std::uniform_int_distribution<std::size_t> face(0, m.face_count() - 1);
     if (kind == 1) flip_face(m, face(rng));
     if (kind == 2) {  // drop a face
       const std::size_t f = face(rng);
-      m.face_indices.erase(m.face_indices.begin() + 3 * f, m.face_indices.begin() + 3 * f + 3);
-      m.face_offsets.pop_back();
+      const std::uint32_t b = m.face_offsets[f], e = m.face_offsets[f + 1];
+      m.face_indices.erase(m.face_indices.begin() + b, m.face_indices.begin() + e);
+      m.face_offsets.erase(m.face_offsets.begin() + std::ptrdiff_t(f) + 1);
+      for (std::size_t g = f + 1; g < m.face_offsets.size(); ++g) m.face_offsets[g] -= e - b;
     }
     if (kind == 3) flip_all(m);
     if (kind == 4) {  // a face repeated
@@ -217,7 +281,7 @@ TEST(ClosedSurface, NeverProvesWhatTheFullAnalysisRejects) {
     }
     if (kind == 5) {  // one vertex index replaced by another: a pinch or a fold
       std::uniform_int_distribution<std::uint32_t> vertex(0, std::uint32_t(m.positions.size() - 1));
-      m.face_indices[3 * face(rng) + 1] = vertex(rng);
+      m.face_indices[m.face_offsets[face(rng)] + 1] = vertex(rng);
     }
     const ClosedSurfaceProof p = prove_closed_outward(m, trial % 2 == 0, 2 + trial % 4);
     const OrientationReport full = analyze_orientation(m);
