@@ -16,6 +16,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "geometry/face_cut.hpp"
 #include "geometry/two_halves.hpp"
 
 namespace pv {
@@ -328,6 +329,10 @@ ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_thread
     const std::uint32_t n = mesh.face_offsets[f + 1] - mesh.face_offsets[f];
     if (n != 3 && n != 4) return not_proven("has faces of more than four corners (or fewer than three)");
   }
+  // A quad folded over seen along its normal is drawn as one triangle: a hole in the surface drawn.
+  if (const std::size_t f = first_face_drawn_short(mesh, two_threads); f < mesh.face_count())
+    return not_proven("has a quad drawn as fewer than two triangles (face " + std::to_string(f) +
+                      ": it folds over seen along its normal, or repeats a corner)");
   return prove(mesh, TriangleAndQuadFaces{mesh.face_indices.data(), mesh.face_offsets.data()}, two_threads,
                shift);
 }

@@ -28,11 +28,12 @@ inline constexpr int kClosedSurfaceRangeShift = 16;
 // summed over each half of the faces and then added; a quad counts as its fan
 // (a, b, c), (a, c, d); positive means above 1e-9 of the sum of the terms'
 // magnitudes, far above its rounding, plus each quad's |det(b - a, c - a, d - a)|,
-// by which its other cut's volume differs, so that the sign holds for either cut). Sound, not complete: it
-// works on the mesh's indices, so a surface closed only once equal positions are welded is not proven, nor
-// one whose faces are so scattered through the file that the pass would read them more than kMaxFaceRereads
-// times over. Memory: 4 bytes a vertex and one vertex range's corners (8 bytes each) per thread; time:
-// linear. two_threads: each pass in two parts on two threads (the result is the same).
+// by which its other cut's volume differs, so that the sign holds for either cut;
+// and every quad is drawn as two triangles: first_face_drawn_short, geometry/face_cut.hpp). Sound, not
+// complete: it works on the mesh's indices, so a surface closed only once equal positions are welded is not
+// proven, nor one whose faces are so scattered through the file that the pass would read them more than
+// kMaxFaceRereads times over. Memory: 4 bytes a vertex and one vertex range's corners (8 bytes each) per
+// thread; time: linear. two_threads: each pass in two parts on two threads (the result is the same).
 ClosedSurfaceProof prove_closed_outward(const PolygonMesh& mesh, bool two_threads = true,
                                         int range_shift = kClosedSurfaceRangeShift);
 

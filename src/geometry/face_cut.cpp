@@ -56,7 +56,7 @@ bool cut_faces(const PolygonMesh& mesh, CutTriangles& out, const UndrawnTest* te
   // Faces [begin, end) write their triangles from the first of face begin on; part k's counts.
   const std::size_t mid = nf / 2;
   UndrawnCount part[2];
-  auto range = [&](std::size_t begin, std::size_t end, UndrawnCount& counts) {
+  auto range = [&](std::size_t begin, std::size_t end, UndrawnCount& counts) -> void {
     UndrawnCount n;  // here, not in counts: the two parts' counts share a cache line
     std::vector<glm::dvec3> pts;
     std::vector<std::uint32_t> ears;
@@ -85,7 +85,9 @@ bool cut_faces(const PolygonMesh& mesh, CutTriangles& out, const UndrawnTest* te
         for (std::uint32_t k = 0; k < size; ++k) pts.push_back(pos[corner[k]]);
         ok = cut_face(pts, cut, ears);
       }
-      if (!ok) return false;
+      // Refused: what the flat buffer's general path draws of it, nothing for a
+      // normal that is not finite, else the ear clipper's fewer triangles (in ears).
+      if (!ok && cut.normal.non_finite) continue;
       const glm::vec2 e = encode_octahedral(cut.normal.normal);
       auto put = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         if (test && size > 3) {  // a triangle alone goes as its face went
@@ -108,11 +110,8 @@ bool cut_faces(const PolygonMesh& mesh, CutTriangles& out, const UndrawnTest* te
       }
     }
     counts = n;
-    return true;
   };
-  bool ok[2] = {false, false};
-  in_two_parts(nf, [&](int k) { ok[k] = k ? range(mid, nf, part[1]) : range(0, mid, part[0]); });
-  if (!ok[0] || !ok[1]) return false;
+  in_two_parts(nf, [&](int k) { k ? range(mid, nf, part[1]) : range(0, mid, part[0]); });
   // Part 1 wrote from its first face's first triangle on: its kept ones follow part 0's.
   const std::size_t t_mid = off[mid] - 2 * mid;
   if (part[1].kept && t_mid != part[0].kept) {
@@ -125,6 +124,35 @@ bool cut_faces(const PolygonMesh& mesh, CutTriangles& out, const UndrawnTest* te
   if (dropped)
     *dropped = {out.count, part[0].back_faces + part[1].back_faces, part[0].no_centre + part[1].no_centre};
   return true;
+}
+
+std::size_t first_face_drawn_short(const PolygonMesh& mesh, bool two_threads) {
+  const std::size_t nf = mesh.face_count(), mid = nf / 2;
+  std::size_t found[2] = {nf, nf};
+  auto range = [&](std::size_t begin, std::size_t end) {
+    std::vector<glm::dvec3> pts;
+    std::vector<std::uint32_t> ears;
+    FaceCut cut;
+    const std::uint32_t* off = mesh.face_offsets.data();
+    const std::uint32_t* idx = mesh.face_indices.data();
+    const glm::dvec3* pos = mesh.positions.data();
+    for (std::size_t f = begin; f < end; ++f) {
+      const std::uint32_t n = off[f + 1] - off[f];
+      if (n < 4) continue;  // a triangle is drawn whole
+      const std::uint32_t* c = idx + off[f];
+      if (n == 4) {  // most quads: convex, fanned, nothing more to do
+        const std::array<glm::dvec3, 4> q = {pos[c[0]], pos[c[1]], pos[c[2]], pos[c[3]]};
+        const FaceNormal fn = quad_normal(q[0], q[1], q[2], q[3]);
+        if (!fn.non_finite && quad_is_convex(q, fn.normal)) continue;
+      }
+      mesh.face_points(f, pts);
+      if (!cut_face(pts, cut, ears)) return f;
+    }
+    return nf;
+  };
+  in_two_parts(
+      nf, [&](int k) { found[k] = k ? range(mid, nf) : range(0, mid); }, two_threads);
+  return std::min(found[0], found[1]);
 }
 
 }  // namespace pv

@@ -36,19 +36,27 @@ struct CutTriangles {
   std::size_t count = 0;
 };
 
-// The triangles of a mesh whose every face has three or more corners and
-// cut_face accepts: face after face, each in its cut's order (what the flat
-// vertex buffer draws, corner for corner). Two threads from
-// kTwoHalvesMinItems faces, each writing (and so faulting in) its own part
-// of the arrays. False, the output then unspecified, when a face has fewer
-// than three corners or is refused.
+// The triangles of a mesh whose every face has three or more corners, as
+// the flat vertex buffer draws them, corner for corner: face after face, each
+// in its cut's order; a face that cut_face refuses as the buffer's general
+// path draws it (nothing for a normal that is not finite, else the ear
+// clipper's fewer triangles). Two threads from kTwoHalvesMinItems faces, each
+// writing (and so faulting in) its own part of the arrays. False, the output
+// then unspecified, only when a face has fewer than three corners.
 //
 // With a test (one frame's, geometry/undrawn_triangles.hpp), only the
 // triangles it keeps are written, in their order, and *dropped counts the
 // others: a triangle is tested before its normal is made, a quad as a whole
 // first (UndrawnTest::quad), so a face that goes costs no normal, cut or
-// write. A face that goes so is not refused either (it draws nothing).
+// write. The triangles kept are those the plain cut would keep.
 bool cut_faces(const PolygonMesh& mesh, CutTriangles& out, const UndrawnTest* test = nullptr,
                UndrawnCount* dropped = nullptr);
+
+// The first face of four or more corners that cut_face refuses (the flat
+// buffer draws it as fewer than size - 2 triangles, or not at all), else
+// face_count(): a mesh closed as its faces list it may be drawn with a hole
+// there (a quad folded over seen along its normal loses one of its halves).
+// Two threads from kTwoHalvesMinItems faces when two_threads.
+std::size_t first_face_drawn_short(const PolygonMesh& mesh, bool two_threads = true);
 
 }  // namespace pv

@@ -50,7 +50,8 @@ double snap_error_px(const WindowMapping& w);
 struct UndrawnCount {
   std::size_t kept = 0;        // the triangles left at the front of the array
   std::size_t back_faces = 0;  // dropped as back faces
-  std::size_t no_centre = 0;   // dropped as holding no pixel centre (and not back faces)
+  std::size_t no_centre = 0;   // dropped as holding no pixel centre (and not back faces; a quad
+                               // left out whole counts both its triangles here, UndrawnTest::quad)
 };
 
 // The corners of one mesh in one frame, in window coordinates, and the tests

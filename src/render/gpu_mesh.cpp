@@ -166,8 +166,10 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
     if (frame) test.emplace(mesh.positions.data(), mesh.positions.size(), origin_, *frame);
     timings.undrawn_ms += ms_since(t_test);
     const auto t_cut = std::chrono::steady_clock::now();
-    if (!cut_faces(mesh, cut, test ? &*test : nullptr, &not_sent_)) {
+    if (!cut_faces(mesh, cut, test ? &*test : nullptr, &not_sent_)) {  // a face of fewer than 3 corners
       not_sent_ = {};
+      cut = {};
+      test.reset();
       upload_flat(mesh, &timings);
       return;
     }

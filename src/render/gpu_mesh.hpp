@@ -36,8 +36,11 @@ class GpuMesh {
   GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings);
   // The consuming upload: takes the mesh (leaving it empty) and frees it while
   // it goes up, so that the CPU mesh and the driver's copies are never both
-  // held whole (README "Speed"). The GPU buffers are bit for bit those of the
-  // upload above; only a frame that draws nothing from the CPU mesh may follow.
+  // held whole (README "Speed"). For a triangle mesh the GPU buffers are bit
+  // for bit those of the upload above; a polygon mesh, which that one sends
+  // flat, goes up indexed here, cut as the flat buffer cuts it (the same
+  // triangles; a colour may differ by one level, the normal stored otherwise).
+  // Only a frame that draws nothing from the CPU mesh may follow.
   // frame (the one frame to be drawn, through this mapping): the triangles it
   // draws no fragment of whatever its rounding are not uploaded
   // (geometry/undrawn_triangles.hpp); the others keep their order, so that

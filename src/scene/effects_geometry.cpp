@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "geometry/closed_surface.hpp"
+#include "geometry/face_cut.hpp"
 #include "geometry/face_normals.hpp"
 #include "geometry/orientation.hpp"
 #include "scene/effects.hpp"
@@ -40,6 +41,16 @@ GeometryFacts analyze_geometry(const Scene& scene) {
     m.non_orientable_components = r.non_orientable_components;
     m.components = r.components;
     m.single_convex_polygon = is_single_convex_polygon(o.mesh);
+    // Closed as listed, but a face drawn short (a polygon folded over seen along
+    // its normal loses a triangle) leaves a hole in the surface drawn.
+    if (const std::size_t f = first_face_drawn_short(o.mesh);
+        m.closed_consistent_outward && f < o.mesh.face_count()) {
+      m.closed_consistent_outward = false;
+      m.unproven =
+          "has face " + std::to_string(f) +
+          ", drawn as fewer triangles than its corners less two (it folds over seen along its normal, "
+          "or repeats a corner): the surface drawn may have a hole";
+    }
     m.bounds = mesh_bounds(o.mesh);
     g.meshes.push_back(m);
   }

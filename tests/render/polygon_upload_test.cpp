@@ -13,10 +13,12 @@
 #include <algorithm>
 #include <array>
 #include <string>
+#include <vector>
 #include <cstdlib>
 
 #include "backends.hpp"
 #include "mesh_builders.hpp"
+#include "geometry/flat_vertex_buffer.hpp"
 #include "render/offscreen_render.hpp"
 
 namespace pv {
@@ -100,6 +102,53 @@ TEST_P(PolygonUpload, LeftOutTrianglesKeepTheirPolygonsNormals) {
   EXPECT_GT(fewer.stats.not_sent_no_centre, 0u);
   EXPECT_EQ(fewer.stats.triangles, triangles_of(s));
   EXPECT_TRUE(fewer.rgb8 == all.rgb8) << "the images differ";
+}
+
+// Faces the flat buffer's fast path refuses, which send it down its general
+// path: a pentagon with a corner listed twice, a quad with a collapsed edge, a
+// quad folded over seen along its normal, at a few sizes (some below a pixel,
+// some that go for want of a pixel centre), among plain squares. Indexed, they
+// are drawn as the general path draws them, with or without the frame's test.
+TEST_P(PolygonUpload, RefusedFacesAsTheGeneralPathDrawsThem) {
+  Scene s = polygons();
+  s.objects.resize(1);
+  SceneObject sheet = s.objects[0];
+  sheet.mesh = PolygonMesh{};
+  for (int k = 0; k < 60; ++k)
+    for (int i = 0; i < 4; ++i) {  // one face of each kind in a cell of its own: none overlaps another
+      const double e = 0.004 * (1 + k % 20);
+      const glm::dvec3 o(-1.0 + 0.1 * (k % 20), -1.3 + 0.1 * (4 * (k / 20) + i), 1.2);
+      const glm::dvec3 x(e, 0, 0), y(0, e, 0), z(0, 0, e);
+      using P = std::vector<glm::dvec3>;
+      const P faces[4] = {{o, o + x, o + x, o + x + y, o + y},                // a corner twice
+                          {o, o + x, o + x + y, o + x + y},                   // an edge collapsed
+                          {o, o + x + y + 0.1 * z, o + x, o + y + 0.05 * z},  // folded over
+                          {o, o + x, o + x + y, o + y}};
+      sheet.mesh.add_polygon(faces[i]);
+    }
+  s.objects.push_back(sheet);
+  FlatVertexBuffer general;
+  build_flat_vertex_buffer(s.objects[1].mesh, glm::dvec3(0.0), general);
+  const std::size_t sheet_triangles = general.triangle_count();
+  ASSERT_LT(sheet_triangles, 60u * (3 + 2 + 2 + 2)) << "the general path gives some faces fewer";
+  const OffscreenImage flat = render_once(GetParam(), s, false);
+  const OffscreenImage all = render_once(GetParam(), s, true, false);
+  const OffscreenImage fewer = render_once(GetParam(), s, true, true);
+  EXPECT_NE(all.stats.variant.find("PV_NORMAL_BUFFER=1"), std::string::npos) << "indexed, not sent flat";
+  const std::size_t drawn =
+      s.objects[0].mesh.face_indices.size() - 2 * s.objects[0].mesh.face_count() + sheet_triangles;
+  EXPECT_EQ(flat.stats.triangles, drawn);
+  EXPECT_EQ(all.stats.triangles, drawn);
+  // A face left out whole, before its cut, counts its corners less two.
+  EXPECT_GE(fewer.stats.triangles, drawn);
+  EXPECT_LE(fewer.stats.triangles, triangles_of(s));
+  EXPECT_GT(fewer.stats.not_sent_no_centre, 0u);
+  EXPECT_TRUE(fewer.rgb8 == all.rgb8) << "the images differ";
+  ASSERT_EQ(flat.rgb8.size(), all.rgb8.size());
+  int worst = 0;
+  for (std::size_t i = 0; i < flat.rgb8.size(); ++i)
+    worst = std::max(worst, std::abs(int(flat.rgb8[i]) - int(all.rgb8[i])));
+  EXPECT_LE(worst, 1);
 }
 
 PV_INSTANTIATE_ON_BOTH_BACKENDS(PolygonUpload);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/flat_vertex_buffer.hpp"
+#include "geometry/orientation.hpp"
 #include "scene/effects.hpp"
 #include "scene/inside_mesh.hpp"
 
@@ -137,6 +139,35 @@ EffectSet with_geometry(const Scene& s) {
 TEST(EffectsCulling, ClosedOutwardMeshSeenFromOutsideCulls) {
   const EffectSet e = with_geometry(scene_with(cube(), rgb(0.5), rgb(1)));
   EXPECT_TRUE(e.cull_back_faces) << e.cull_reason;
+}
+
+// A cube of six quads listed closed and outward, its corners moved so that face
+// 2's quad folds over seen along its normal: drawn as one triangle of its two,
+// the surface drawn has a hole there.
+PolygonMesh cube_with_a_folded_quad() {
+  PolygonMesh m;
+  m.positions = {{0.049, 0.536, 0.140},  {1.236, 0.166, -0.137}, {0.188, 1.586, 0.128},
+                 {0.719, 1.185, -0.154}, {0.508, -0.567, 1.887}, {0.459, -0.198, 1.824},
+                 {-0.070, 1.163, 1.896}, {0.742, 1.066, 1.972}};
+  const std::uint32_t f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                 {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : f) m.add_face(q);
+  return m;
+}
+
+TEST(EffectsCulling, AClosedMeshDrawnWithAHoleDoesNotCull) {
+  const PolygonMesh m = cube_with_a_folded_quad();
+  ASSERT_TRUE(analyze_orientation(m).closed_consistent_outward) << "closed and outward as listed";
+  FlatVertexBuffer b;
+  build_flat_vertex_buffer(m, glm::dvec3(0.0), b);
+  ASSERT_EQ(b.triangle_count(), 11u) << "one quad drawn as one triangle";
+  Scene s = scene_with(m, rgb(0.5), rgb(1));
+  s.camera.eye = {0.5, 0.5, 8};
+  s.camera.target = {0.5, 0.5, 0.9};
+  const EffectSet e = with_geometry(s);
+  EXPECT_FALSE(e.cull_back_faces);
+  EXPECT_NE(e.cull_reason.find("drawn as fewer triangles than its corners less two"), std::string::npos)
+      << e.cull_reason;
 }
 
 TEST(EffectsCulling, EyeInsideTheBoxButOutsideTheMeshCulls) {

@@ -190,6 +190,21 @@ TEST(ClosedSurface, QuadMeshesAreProvenOrNotAsTriangleMeshesAre) {
   EXPECT_FALSE(prove_closed_outward(open).proven);
 }
 
+TEST(ClosedSurface, AQuadDrawnAsOneTriangleIsNotProven) {
+  // The cube's faces, its corners moved so that face 2 folds over seen along its
+  // normal: the ear clipper keeps one of its halves, a hole in the surface drawn.
+  PolygonMesh m = cube();
+  m.positions = {{0.049, 0.536, 0.140},  {1.236, 0.166, -0.137}, {0.188, 1.586, 0.128},
+                 {0.719, 1.185, -0.154}, {0.508, -0.567, 1.887}, {0.459, -0.198, 1.824},
+                 {-0.070, 1.163, 1.896}, {0.742, 1.066, 1.972}};
+  const ClosedSurfaceProof p = prove_closed_outward(m);
+  EXPECT_FALSE(p.proven);
+  EXPECT_EQ(p.why_not,
+            "has a quad drawn as fewer than two triangles (face 2: it folds over seen along its normal, or "
+            "repeats a "
+            "corner)");
+}
+
 TEST(ClosedSurface, AQuadsOtherCutCannotTurnTheVolumesSign) {
   // A pillow: the quad a b c d and the same quad reversed, d c b a, closed
   // along their four edges, c raised by h out of the others' plane. About
@@ -217,7 +232,7 @@ const PolygonMesh& big_sphere() {
 TEST(ClosedSurface, OneThreadAndTwoAndAnyRangeSizeAgree) {
   const PolygonMesh& s = big_sphere();
   ASSERT_GE(s.face_count(), 200000u);
-  const PolygonMesh quads = test::quad_sphere(400, 520, 0.02);  // 207,480 faces
+  const PolygonMesh quads = test::quad_sphere(400, 520, 0.02);  // 208,000 faces
   ASSERT_GE(quads.face_count(), 200000u);
   for (const int shift :
        {9, 12, 16})  // ranges of at least a ring of 320 vertices: each face read a few times

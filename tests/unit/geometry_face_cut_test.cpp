@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "geometry/face_cut.hpp"
+#include "geometry/flat_vertex_buffer.hpp"
 #include "geometry/octahedral_normal.hpp"
 #include "geometry/triangulate.hpp"
 #include "geometry/two_halves.hpp"
@@ -88,30 +89,69 @@ TEST(FaceCut, HandCases) {
   }
 }
 
-TEST(FaceCut, FacesTheFlatBufferDrawsOtherwiseAreRefused) {
+// The triangles of `cut` as float positions relative to origin, corner for corner.
+std::vector<glm::vec3> corners_of(const PolygonMesh& m, const std::vector<std::uint32_t>& tri,
+                                  const glm::dvec3& origin) {
+  std::vector<glm::vec3> out;
+  for (const std::uint32_t i : tri) out.push_back(glm::vec3(m.positions[i] - origin));
+  return out;
+}
+
+std::vector<glm::vec3> corners_of(const FlatVertexBuffer& b) {
+  std::vector<glm::vec3> out;
+  for (const FlatVertex& v : b.vertices) out.push_back(v.position);
+  return out;
+}
+
+TEST(FaceCut, FacesTheFastPathRefusesAreCutAsTheGeneralPathDrawsThem) {
+  // A square, then faces that cut_face refuses, which send the flat buffer
+  // down its general path: a pentagon with a corner listed twice (the ear
+  // clipper gives 2 triangles, not 3), a quad with a collapsed edge (one
+  // triangle), and a quad folded over seen along its normal (corners 1 and 2
+  // swapped: its two halves cross). cut_faces gives the buffer's triangles,
+  // corner for corner, with each face's normal.
   const P square = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  PolygonMesh m;
+  m.add_polygon(square);
+  m.add_polygon(P{{2, 0, 0}, {3, 0, 0}, {3, 0, 0}, {3, 1, 0}, {2, 1, 0}});
+  m.add_polygon(P{{4, 0, 0}, {5, 0, 0}, {5, 1, 0}, {5, 1, 0}});
+  m.add_polygon(P{{6, 0, 0}, {7, 1, 0.2}, {7, 0, 0}, {6, 1, 0.1}});
+  FaceCut probe;
+  std::vector<std::uint32_t> ears;
+  for (std::size_t f = 1; f < m.face_count(); ++f) {
+    P pts;
+    m.face_points(f, pts);
+    EXPECT_FALSE(cut_face(pts, probe, ears)) << "face " << f << " is refused";
+  }
+  EXPECT_EQ(first_face_drawn_short(m), 1u);
   std::vector<std::uint32_t> tri;
   std::vector<glm::vec2> normals;
-  // A corner listed twice: the ear clipper gives one triangle fewer than size - 2.
-  PolygonMesh repeated;
-  repeated.add_polygon(square);
-  repeated.add_polygon(P{{2, 0, 0}, {3, 0, 0}, {3, 0, 0}, {3, 1, 0}, {2, 1, 0}});
-  EXPECT_FALSE(cut(repeated, tri, normals));
-  // A face of two corners.
+  ASSERT_TRUE(cut(m, tri, normals));
+  const glm::dvec3 origin(3, 0.5, 0);
+  FlatVertexBuffer b;
+  build_flat_vertex_buffer(m, origin, b);
+  ASSERT_LT(b.triangle_count(), 2u + 3 + 2 + 2) << "the general path: some faces give fewer";
+  EXPECT_EQ(corners_of(m, tri, origin), corners_of(b));
+  ASSERT_EQ(normals.size(), b.triangle_count());
+  for (std::size_t t = 0; t < b.triangle_count(); ++t)
+    EXPECT_EQ(normals[t], encode_octahedral(b.face_normals[b.triangle_face[t]].normal)) << t;
+  // A face of two corners is not a face to cut; a corner at infinity gives no triangle (nor does the buffer).
   PolygonMesh two;
   two.add_polygon(square);
   two.add_polygon(P{{2, 0, 0}, {3, 0, 0}});
   EXPECT_FALSE(cut(two, tri, normals));
-  // A corner at infinity: no finite normal.
   PolygonMesh far;
+  far.add_polygon(square);
   far.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, INFINITY, 0}});
-  EXPECT_FALSE(cut(far, tri, normals));
+  ASSERT_TRUE(cut(far, tri, normals));
+  EXPECT_EQ(tri.size(), 6u);
   // A degenerate square (all corners on a line) is cut, with the zero normal's marker.
   PolygonMesh flat;
   flat.add_polygon(P{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}});
   ASSERT_TRUE(cut(flat, tri, normals));
   ASSERT_EQ(normals.size(), 2u);
   EXPECT_EQ(decode_octahedral(normals[0]), glm::dvec3(0.0));
+  EXPECT_EQ(first_face_drawn_short(flat), 1u) << "drawn whole";
 }
 
 TEST(FaceCut, LargeMixedMeshIsEachFacesTriangulation) {
@@ -164,6 +204,13 @@ TEST(FaceCut, TestedAsCutLeavesOutWhatTheTrianglesTestWould) {
   for (int k = 0; k < 40; ++k)
     test::append_scaled(m, test::l_prism(0.5), 0.05 + 0.01 * (k % 5),
                         {1.2 * std::cos(0.3 * k), 1.2 * std::sin(0.3 * k), 0.05 * k - 1.0});
+  // Darts (concave quads, ear-clipped) from a tenth of a pixel to tens of pixels, facing the eye and away.
+  PolygonMesh darts;
+  darts.add_polygon(P{{0, 0, 0}, {2, 0, 0}, {0.5, 0.5, 0}, {0, 2, 0}});
+  darts.add_polygon(P{{0, 2, 0.1}, {0.5, 0.5, 0.1}, {2, 0, 0.1}, {0, 0, 0.1}});
+  for (int k = 0; k < 2000; ++k)
+    test::append_scaled(m, darts, 1e-4 * (1 + k % 300),
+                        {0.9 * std::cos(0.7 * k), 0.9 * std::sin(1.1 * k), 1.1});
   ASSERT_GT(m.face_count(), kTwoHalvesMinItems);
   for (const int tests : {1, 2, 3}) {
     SCOPED_TRACE("tests " + std::to_string(tests));
@@ -186,6 +233,19 @@ TEST(FaceCut, TestedAsCutLeavesOutWhatTheTrianglesTestWould) {
     EXPECT_EQ(dropped.back_faces + dropped.no_centre, expect.back_faces + expect.no_centre);
     EXPECT_TRUE(std::equal(some.corners.get(), some.corners.get() + 3 * some.count, all.corners.get()));
     EXPECT_TRUE(std::equal(some.normals.get(), some.normals.get() + some.count, all.normals.get()));
+    // Quads went whole, before their cut, and some were ear-clipped darts that stayed.
+    std::size_t whole = 0, concave_kept = 0;
+    P pts;
+    for (std::size_t f = 0; f < m.face_count(); ++f) {
+      if (m.face(f).size() != 4) continue;
+      const bool gone = test.quad(m.face(f).data()) != UndrawnTest::Verdict::Kept;
+      whole += gone;
+      m.face_points(f, pts);
+      concave_kept +=
+          !gone && !quad_is_convex(std::span<const glm::dvec3, 4>(pts.data(), 4), polygon_normal(pts).normal);
+    }
+    EXPECT_GT(whole, 1000u) << "quads that went whole";
+    EXPECT_GT(concave_kept, 100u) << "ear-clipped quads cut under the test";
   }
 }
 
