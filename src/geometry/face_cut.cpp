@@ -2,7 +2,6 @@
 // vertex buffer and the indexed upload of polygon meshes (cut_faces).
 #include "geometry/face_cut.hpp"
 
-#include <array>
 #include <cstring>
 
 #include "geometry/octahedral_normal.hpp"
@@ -58,7 +57,7 @@ bool cut_faces(const PolygonMesh& mesh, CutTriangles& out, const UndrawnTest* te
   UndrawnCount part[2];
   auto range = [&](std::size_t begin, std::size_t end, UndrawnCount& counts) -> void {
     UndrawnCount n;  // here, not in counts: the two parts' counts share a cache line
-    std::vector<glm::dvec3> pts;
+    FacePoints pts;
     std::vector<std::uint32_t> ears;
     FaceCut cut;
     std::size_t t = off[begin] - 2 * begin;  // the faces before gave size - 2 each
@@ -73,18 +72,7 @@ bool cut_faces(const PolygonMesh& mesh, CutTriangles& out, const UndrawnTest* te
           continue;
         }
       }
-      bool ok = false;
-      if (size == 3) {
-        const std::array<glm::dvec3, 3> p = {pos[corner[0]], pos[corner[1]], pos[corner[2]]};
-        ok = cut_face(p, cut, ears);
-      } else if (size == 4) {
-        const std::array<glm::dvec3, 4> p = {pos[corner[0]], pos[corner[1]], pos[corner[2]], pos[corner[3]]};
-        ok = cut_face(p, cut, ears);
-      } else {
-        pts.clear();
-        for (std::uint32_t k = 0; k < size; ++k) pts.push_back(pos[corner[k]]);
-        ok = cut_face(pts, cut, ears);
-      }
+      const bool ok = cut_face(pts.gather(pos, corner, size), cut, ears);
       // Refused: what the flat buffer's general path draws of it, nothing for a
       // normal that is not finite, else the ear clipper's fewer triangles (in ears).
       if (!ok && cut.normal.non_finite) continue;
@@ -130,23 +118,15 @@ std::size_t first_face_drawn_short(const PolygonMesh& mesh, bool two_threads) {
   const std::size_t nf = mesh.face_count(), mid = nf / 2;
   std::size_t found[2] = {nf, nf};
   auto range = [&](std::size_t begin, std::size_t end) {
-    std::vector<glm::dvec3> pts;
+    FacePoints pts;
     std::vector<std::uint32_t> ears;
     FaceCut cut;
     const std::uint32_t* off = mesh.face_offsets.data();
-    const std::uint32_t* idx = mesh.face_indices.data();
-    const glm::dvec3* pos = mesh.positions.data();
     for (std::size_t f = begin; f < end; ++f) {
       const std::uint32_t n = off[f + 1] - off[f];
       if (n < 4) continue;  // a triangle is drawn whole
-      const std::uint32_t* c = idx + off[f];
-      if (n == 4) {  // most quads: convex, fanned, nothing more to do
-        const std::array<glm::dvec3, 4> q = {pos[c[0]], pos[c[1]], pos[c[2]], pos[c[3]]};
-        const FaceNormal fn = quad_normal(q[0], q[1], q[2], q[3]);
-        if (!fn.non_finite && quad_is_convex(q, fn.normal)) continue;
-      }
-      mesh.face_points(f, pts);
-      if (!cut_face(pts, cut, ears)) return f;
+      if (!cut_face(pts.gather(mesh.positions.data(), mesh.face_indices.data() + off[f], n), cut, ears))
+        return f;
     }
     return nf;
   };

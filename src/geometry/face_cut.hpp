@@ -4,6 +4,7 @@
 // by its size), convex faces fanned as (0, i, i + 1), the others ear-clipped
 // in the plane seen along the normal (geometry/triangulate.hpp).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -20,6 +21,25 @@ namespace pv {
 struct FaceCut {
   FaceNormal normal;
   bool fanned = false;  // (0, i, i + 1) for i = 1 .. size - 2; else the ears hold the triangles
+};
+
+// A face's corner positions gathered for cut_face: on the stack up to four
+// corners (most faces), in a vector it keeps for the larger ones.
+class FacePoints {
+ public:
+  std::span<const glm::dvec3> gather(const glm::dvec3* pos, const std::uint32_t* corners, std::uint32_t n) {
+    if (n <= small_.size()) {
+      for (std::uint32_t k = 0; k < n; ++k) small_[k] = pos[corners[k]];
+      return {small_.data(), n};
+    }
+    large_.clear();
+    for (std::uint32_t k = 0; k < n; ++k) large_.push_back(pos[corners[k]]);
+    return large_;
+  }
+
+ private:
+  std::array<glm::dvec3, 4> small_;
+  std::vector<glm::dvec3> large_;
 };
 
 // The cut of the face with corners pts (three or more). False when its normal

@@ -4,7 +4,6 @@
 #include "geometry/flat_vertex_buffer.hpp"
 
 #include <algorithm>
-#include <array>
 
 #include "geometry/face_cut.hpp"
 #include "geometry/triangulate.hpp"
@@ -90,25 +89,9 @@ bool fanned_faces_range(const PolygonMesh& mesh, const glm::dvec3& origin, FlatV
   const std::uint32_t* off = mesh.face_offsets.data();
   const glm::dvec3* pos = mesh.positions.data();
   FaceWriter w{origin, out};
-  thread_local std::vector<glm::dvec3> pts;
-  for (std::size_t f = begin; f < end; ++f) {
-    const std::uint32_t* i = idx + off[f];
-    const std::uint32_t corners = off[f + 1] - off[f];
-    const std::size_t t = off[f] - 2 * f;
-    bool ok = false;
-    if (corners == 3) {
-      const std::array<glm::dvec3, 3> p = {pos[i[0]], pos[i[1]], pos[i[2]]};
-      ok = w.face(f, t, p);
-    } else if (corners == 4) {
-      const std::array<glm::dvec3, 4> p = {pos[i[0]], pos[i[1]], pos[i[2]], pos[i[3]]};
-      ok = w.face(f, t, p);
-    } else {
-      pts.clear();
-      for (std::uint32_t k = 0; k < corners; ++k) pts.push_back(pos[i[k]]);
-      ok = w.face(f, t, pts);
-    }
-    if (!ok) return false;
-  }
+  FacePoints pts;
+  for (std::size_t f = begin; f < end; ++f)
+    if (!w.face(f, off[f] - 2 * f, pts.gather(pos, idx + off[f], off[f + 1] - off[f]))) return false;
   return true;
 }
 

@@ -116,8 +116,7 @@ Verdict verdict(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c, cons
 }
 
 // Compacts triangles [b, e) to the front of their range.
-UndrawnCount compact(const UndrawnTest& test, std::uint32_t* idx, glm::vec2* carried, std::size_t b,
-                     std::size_t e) {
+UndrawnCount compact(const UndrawnTest& test, std::uint32_t* idx, std::size_t b, std::size_t e) {
   UndrawnCount n;
   std::size_t out = b;
   for (std::size_t f = b; f < e; ++f) {
@@ -129,7 +128,6 @@ UndrawnCount compact(const UndrawnTest& test, std::uint32_t* idx, glm::vec2* car
       ++n.no_centre;
     } else {
       idx[3 * out] = i0, idx[3 * out + 1] = i1, idx[3 * out + 2] = i2;
-      if (carried) carried[out] = carried[f];
       ++out;
     }
   }
@@ -139,7 +137,7 @@ UndrawnCount compact(const UndrawnTest& test, std::uint32_t* idx, glm::vec2* car
 
 template <class P>
 UndrawnCount keep(const P* pos, std::size_t count, const glm::dvec3& origin, std::uint32_t* idx,
-                  std::size_t triangles, const WindowMapping& w, glm::vec2* carried) {
+                  std::size_t triangles, const WindowMapping& w) {
   UndrawnCount all;
   all.kept = triangles;
   if (triangles == 0) return all;
@@ -148,10 +146,9 @@ UndrawnCount keep(const P* pos, std::size_t count, const glm::dvec3& origin, std
   const std::size_t tmid = triangles / 2;
   UndrawnCount part[2];
   in_two_parts(triangles, [&](int k) {
-    part[k] = k ? compact(test, idx, carried, tmid, triangles) : compact(test, idx, carried, 0, tmid);
+    part[k] = k ? compact(test, idx, tmid, triangles) : compact(test, idx, 0, tmid);
   });
   std::memmove(idx + 3 * part[0].kept, idx + 3 * tmid, 3 * part[1].kept * sizeof(std::uint32_t));
-  if (carried) std::memmove(carried + part[0].kept, carried + tmid, part[1].kept * sizeof(glm::vec2));
   return {part[0].kept + part[1].kept, part[0].back_faces + part[1].back_faces,
           part[0].no_centre + part[1].no_centre};
 }
@@ -214,15 +211,13 @@ double snap_error_px(const WindowMapping& w) {
 }
 
 UndrawnCount keep_possibly_drawn(const glm::vec3* positions, std::size_t count, const glm::dvec3& origin,
-                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w,
-                                 glm::vec2* carried) {
-  return keep(positions, count, origin, indices, triangles, w, carried);
+                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w) {
+  return keep(positions, count, origin, indices, triangles, w);
 }
 
 UndrawnCount keep_possibly_drawn(const glm::dvec3* positions, std::size_t count, const glm::dvec3& origin,
-                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w,
-                                 glm::vec2* carried) {
-  return keep(positions, count, origin, indices, triangles, w, carried);
+                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w) {
+  return keep(positions, count, origin, indices, triangles, w);
 }
 
 }  // namespace pv

@@ -94,12 +94,9 @@ class UndrawnTest {
 // that might be drawn to its front, in their order; the rest of the array is
 // left in no particular order (the caller drops it). positions[i] relative to origin, rounded to float, is
 // what the shader reads (as render uploads them). An index past `count` stays, unread.
-// carried: null, or one value per triangle (a polygon's normal) moved with its triangle.
 UndrawnCount keep_possibly_drawn(const glm::vec3* positions, std::size_t count, const glm::dvec3& origin,
-                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w,
-                                 glm::vec2* carried = nullptr);
+                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w);
 UndrawnCount keep_possibly_drawn(const glm::dvec3* positions, std::size_t count, const glm::dvec3& origin,
-                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w,
-                                 glm::vec2* carried = nullptr);
+                                 std::uint32_t* indices, std::size_t triangles, const WindowMapping& w);
 
 }  // namespace pv

@@ -174,12 +174,6 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
       return;
     }
     free_vector(mesh.face_indices);
-    if (cut.count == 0) {  // GL buffers are not empty: a zero triangle (it draws nothing either)
-      std::fill(cut.corners.get(), cut.corners.get() + 3, 0u);
-      cut.normals[0] = encode_octahedral(glm::dvec3(0.0));
-      cut.count = not_sent_.kept = 1;
-      --(not_sent_.back_faces ? not_sent_.back_faces : not_sent_.no_centre);  // its kind is not recorded
-    }
     timings.normals_ms += ms_since(t_cut);
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -201,14 +195,17 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
     const auto t1 = std::chrono::steady_clock::now();
     not_sent_ = floats ? keep_possibly_drawn(floats.get(), n, origin_, idx, triangles_, *frame)
                        : keep_possibly_drawn(mesh.positions.data(), n, origin_, idx, triangles_, *frame);
-    if (not_sent_.kept ==
-        0) {  // GL buffers are not empty: the first stays, in place (it draws nothing either)
-      not_sent_.kept = 1;
-      --(not_sent_.back_faces ? not_sent_.back_faces : not_sent_.no_centre);  // its kind is not recorded
-    }
     triangles_ = not_sent_.kept;
     timings.undrawn_ms += ms_since(t1);
     timings.upload_ms -= ms_since(t1);  // counted on its own, not as upload
+  }
+  if (triangles_ ==
+      0) {  // all left out, but GL buffers are not empty: a zero triangle, which draws nothing either
+    std::fill(idx, idx + 3, 0u);
+    if (cut.normals) cut.normals[0] = encode_octahedral(glm::dvec3(0.0));
+    triangles_ = not_sent_.kept = 1;
+    if (not_sent_.back_faces) --not_sent_.back_faces;  // its kind is not recorded
+    else if (not_sent_.no_centre) --not_sent_.no_centre;
   }
   if (cut.normals) {  // known: no index buffer to read back
     upload_normals(

@@ -43,8 +43,8 @@ GeometryFacts analyze_geometry(const Scene& scene) {
     m.single_convex_polygon = is_single_convex_polygon(o.mesh);
     // Closed as listed, but a face drawn short (a polygon folded over seen along
     // its normal loses a triangle) leaves a hole in the surface drawn.
-    if (const std::size_t f = first_face_drawn_short(o.mesh);
-        m.closed_consistent_outward && f < o.mesh.face_count()) {
+    const std::size_t f = m.closed_consistent_outward ? first_face_drawn_short(o.mesh) : o.mesh.face_count();
+    if (f < o.mesh.face_count()) {
       m.closed_consistent_outward = false;
       m.unproven =
           "has face " + std::to_string(f) +

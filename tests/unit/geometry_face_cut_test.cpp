@@ -225,14 +225,21 @@ TEST(FaceCut, TestedAsCutLeavesOutWhatTheTrianglesTestWould) {
     const UndrawnTest test(m.positions.data(), m.positions.size(), glm::dvec3(0.0), w);
     UndrawnCount dropped;
     ASSERT_TRUE(cut_faces(m, some, &test, &dropped));
+    std::vector<std::uint32_t> kept(all.corners.get(), all.corners.get() + 3 * all.count);
     const UndrawnCount expect = keep_possibly_drawn(m.positions.data(), m.positions.size(), glm::dvec3(0.0),
-                                                    all.corners.get(), all.count, w, all.normals.get());
+                                                    kept.data(), all.count, w);
+    // The kept triangles are a subsequence of the plain cut's, each with its normal there.
+    std::vector<glm::vec2> kept_normals;
+    for (std::size_t t = 0; t < all.count && kept_normals.size() < expect.kept; ++t)
+      if (std::equal(&all.corners[3 * t], &all.corners[3 * t] + 3, &kept[3 * kept_normals.size()]))
+        kept_normals.push_back(all.normals[t]);
+    ASSERT_EQ(kept_normals.size(), expect.kept);
     EXPECT_GT(expect.back_faces + expect.no_centre, all.count / 20);  // a twentieth at the least (no centre)
     ASSERT_EQ(some.count, expect.kept);
     EXPECT_EQ(dropped.kept, expect.kept);
     EXPECT_EQ(dropped.back_faces + dropped.no_centre, expect.back_faces + expect.no_centre);
-    EXPECT_TRUE(std::equal(some.corners.get(), some.corners.get() + 3 * some.count, all.corners.get()));
-    EXPECT_TRUE(std::equal(some.normals.get(), some.normals.get() + some.count, all.normals.get()));
+    EXPECT_TRUE(std::equal(some.corners.get(), some.corners.get() + 3 * some.count, kept.data()));
+    EXPECT_TRUE(std::equal(some.normals.get(), some.normals.get() + some.count, kept_normals.data()));
     // Quads went whole, before their cut, and some were ear-clipped darts that stayed.
     std::size_t whole = 0, concave_kept = 0;
     P pts;

@@ -262,10 +262,8 @@ TEST(UndrawnTriangles, EveryDroppedTriangleIsUndrawnByEveryRounding) {
       w.single_sample = tests & 2;
       std::vector<std::uint32_t> idx = sphere.face_indices;
       const std::size_t triangles = idx.size() / 3;
-      std::vector<glm::vec2> carried(triangles);  // triangle f carries (f, 0): it must move with it
-      for (std::size_t f = 0; f < triangles; ++f) carried[f] = {float(f), 0.0f};
-      const UndrawnCount n = keep_possibly_drawn(pts.data(), pts.size(), glm::dvec3(0.0), idx.data(),
-                                                 triangles, w, carried.data());
+      const UndrawnCount n =
+          keep_possibly_drawn(pts.data(), pts.size(), glm::dvec3(0.0), idx.data(), triangles, w);
       const auto rounded = snapped_corners(w.clip_from_position, pts, kW, kH);
       // The kept triangles are the original ones in order, less some: walk both lists.
       std::size_t next = 0, dropped = 0, clear_back = 0, clear_centre = 0;
@@ -275,7 +273,6 @@ TEST(UndrawnTriangles, EveryDroppedTriangleIsUndrawnByEveryRounding) {
         const Clearly clear = clearly_undrawn(w.clip_from_position, c, kW, kH);
         clear_back += clear.back, clear_centre += clear.no_centre;
         if (next < n.kept && std::equal(t, t + 3, &idx[3 * next])) {
-          ASSERT_EQ(carried[next], glm::vec2(float(f), 0.0f)) << "triangle " << f << "'s value";
           ++next;
           ASSERT_FALSE(w.culls_back_faces && clear.back) << "back face " << f << " kept";
           ASSERT_FALSE(w.single_sample && clear.no_centre) << "triangle " << f << " holds no centre, kept";
