@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds everything with AddressSanitizer + UBSan in build-asan/ (clang, see
-# scripts/configure-sanitized.sh: the sanitized tree builds in about 4.5
-# minutes on 2 cores, with GCC in about 8) and runs the unit, render, gui and
+# scripts/configure-sanitized.sh: the sanitized tree builds in about 3.5
+# minutes on 2 cores) and runs the unit, render, gui and
 # cli tests there with leak detection on. Reports from inside Mesa/llvmpipe
 # are suppressed by scripts/lsan-mesa.supp (driver libraries only; our code
 # is never suppressed).

@@ -4,10 +4,13 @@ include(GoogleTest)
 
 set(PV_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# The tests are most of the build. Two things halve it: their own code (not the
-# code under test, which keeps its flags) is optimised at -O1, and the headers
-# nearly every test includes are compiled once per test binary. Measured on
-# three of the largest tests: 7.2-9.6 s each before, 3.9-5.1 s after.
+# The tests were most of the build. Three things cut it to a fifth: their own
+# code (not the code under test, which keeps its flags) is optimised at -O1,
+# the headers nearly every test includes are compiled once per test binary,
+# and eight test files go to one compiler run (a unity build; each file keeps
+# its helpers in a namespace named after it). Measured: -O1 and the header
+# took three of the largest tests from 7.2-9.6 s each to 3.9-5.1 s; batches
+# of eight took the tests' compile from 363 to 156 CPU seconds.
 set(PV_TEST_OPT $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
 set(PV_TEST_PCH <gtest/gtest.h> <nlohmann/json.hpp> <glm/glm.hpp> <glm/gtc/matrix_transform.hpp>
   <algorithm> <array> <cmath> <cstdint> <cstdio> <cstdlib> <cstring> <filesystem> <fstream>
@@ -19,6 +22,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(PV_TEST_PCH_FLAGS -Wno-array-bounds -Wno-stringop-overflow)
 endif()
 set(PV_ASSETS ${PROJECT_SOURCE_DIR}/assets)
+set(PV_TEST_UNITY_BATCH 8)  # test files to a compiler run
 
 # Unit tests link only the GL-free core: the layering is checked by the linker.
 file(GLOB PV_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
@@ -26,6 +30,7 @@ add_executable(pv_unit_tests ${PV_UNIT_TESTS})
 target_link_libraries(pv_unit_tests PRIVATE phongview_core GTest::gtest_main pv_warnings)
 target_compile_definitions(pv_unit_tests PRIVATE PV_TEST_DATA="${PV_TEST_DATA}" PV_ASSETS="${PV_ASSETS}")
 target_precompile_headers(pv_unit_tests PRIVATE ${PV_TEST_PCH})
+set_target_properties(pv_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${PV_TEST_UNITY_BATCH})
 target_compile_options(pv_unit_tests PRIVATE ${PV_TEST_OPT} ${PV_TEST_PCH_FLAGS})
 gtest_discover_tests(pv_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
@@ -41,6 +46,7 @@ function(pv_gl_test_binary target dir label)
   target_compile_definitions(${target} PRIVATE PV_TEST_DATA="${PV_TEST_DATA}" PV_ASSETS="${PV_ASSETS}"
     PV_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/${label}_out")
   target_precompile_headers(${target} PRIVATE ${PV_TEST_PCH})
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${PV_TEST_UNITY_BATCH})
   target_compile_options(${target} PRIVATE ${PV_TEST_OPT} ${PV_TEST_PCH_FLAGS})
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endfunction()

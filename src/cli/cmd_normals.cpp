@@ -2,12 +2,12 @@
 // non-planar and concave faces, orientation (docs/contract.md, Command line);
 // --explain [--face K] walks the lecture's construction per face. A scene's
 // objects are reported concatenated, faces numbered in object order.
-#include <charconv>
 #include <cstdio>
 #include <string>
 
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
+#include "cli/json_out.hpp"
 #include "cli/usage.hpp"
 #include "cli/normals_explain.hpp"
 #include "geometry/face_normals.hpp"
@@ -33,12 +33,6 @@ void append(PolygonMesh& all, const PolygonMesh& m) {
   }
 }
 
-void put_number(std::string& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
-  out.append(buf, r.ptr);
-}
-
 void put_list(std::string& out, const char* key, const std::vector<std::uint32_t>& v) {
   out += ",\"";
   out += key;
@@ -50,16 +44,6 @@ void put_list(std::string& out, const char* key, const std::vector<std::uint32_t
   out += ']';
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) continue;
-    out += c;
-  }
-  return out + "\"";
-}
-
 void print_json(const std::vector<FaceNormal>& n, const FaceClassification& c, const OrientationReport& o,
                 const std::vector<Part>& parts) {
   std::string out = "{\"faces\":" + std::to_string(n.size()) + ",\"normals\":[";
@@ -68,7 +52,7 @@ void print_json(const std::vector<FaceNormal>& n, const FaceClassification& c, c
     out += f ? ",[" : "[";
     for (int k = 0; k < 3; ++k) {
       if (k) out += ',';
-      put_number(out, n[f].normal[k] + 0.0);  // -0 prints as 0
+      put_json_number(out, n[f].normal[k]);
     }
     out += ']';
   }

@@ -2,30 +2,20 @@
 #include "cli/normals_explain.hpp"
 
 #include <charconv>
-#include <cmath>
 #include <cstdio>
 
+#include "cli/json_out.hpp"
 #include "geometry/normal_explain.hpp"
 #include "scene/input_error.hpp"
 
 namespace pv {
 namespace {
 
-void put_number(std::string& out, double v) {
-  if (!std::isfinite(v)) {  // JSON has no NaN or Inf
-    out += "null";
-    return;
-  }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v + 0.0);  // shortest round-trip; -0 prints as 0
-  out.append(buf, r.ptr);
-}
-
 void put_vec(std::string& out, const glm::dvec3& v) {
   out += '[';
   for (int k = 0; k < 3; ++k) {
     if (k) out += ',';
-    put_number(out, v[k]);
+    put_json_number(out, v[k]);
   }
   out += ']';
 }
@@ -34,16 +24,6 @@ void put_key(std::string& out, const char* key) {
   out += ",\"";
   out += key;
   out += "\":";
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (static_cast<unsigned char>(c) < 0x20) continue;
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
 }
 
 const std::string& object_of(const std::vector<ExplainObject>& objects, std::size_t f) {
@@ -78,14 +58,14 @@ void face_json(std::string& out, const PolygonMesh& mesh, std::size_t f, const s
   out += '[';
   for (int k = 0; k < 3; ++k) {
     out += k ? ",[" : "[";
-    put_number(out, e.p[k]);
+    put_json_number(out, e.p[k]);
     out += ',';
-    put_number(out, e.q[k]);
+    put_json_number(out, e.q[k]);
     out += ']';
   }
   out += ']';
   put_key(out, "length");
-  put_number(out, e.length);
+  put_json_number(out, e.length);
   put_key(out, "unit");
   if (e.triangle_defined) put_vec(out, e.unit);
   else out += "null";
@@ -94,14 +74,14 @@ void face_json(std::string& out, const PolygonMesh& mesh, std::size_t f, const s
   else out += "null";
   const bool both = e.triangle_defined && e.newell_defined;
   put_key(out, "angle_rad");
-  if (both) put_number(out, e.angle_rad);
+  if (both) put_json_number(out, e.angle_rad);
   else out += "null";
   put_key(out, "agrees_with_winding");
   out += !both ? "null" : e.agrees_with_winding ? "true" : "false";
   put_key(out, "agreeing_order");
   out += !both ? "null" : e.agrees_with_winding ? "\"ba_x_bc\"" : "\"bc_x_ba\"";
   put_key(out, "non_planarity");
-  put_number(out, e.non_planarity);
+  put_json_number(out, e.non_planarity);
   put_key(out, "verdict");
   out += json_string(explain_verdict_name(e.verdict));
   put_key(out, "reason");

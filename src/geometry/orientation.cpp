@@ -170,12 +170,12 @@ struct Labels {
 
 Labels label_faces(const Adjacency& adj, std::size_t nf) {
   Labels l;
-  constexpr std::uint32_t kNone = ~0u;
-  l.component.assign(nf, kNone);
+  constexpr std::uint32_t kNoComponent = ~0u;
+  l.component.assign(nf, kNoComponent);
   l.flip.assign(nf, 0);
   std::deque<std::uint32_t> queue;
   for (std::uint32_t s = 0; s < nf; ++s) {
-    if (l.component[s] != kNone) continue;
+    if (l.component[s] != kNoComponent) continue;
     const auto c = static_cast<std::uint32_t>(l.orientable.size());
     l.orientable.push_back(1);
     l.component[s] = c;
@@ -186,7 +186,7 @@ Labels label_faces(const Adjacency& adj, std::size_t nf) {
       for (std::uint32_t i = adj.offsets[f]; i < adj.offsets[f + 1]; ++i) {
         const Link& e = adj.links[i];
         const std::uint8_t want = e.parity == 2 ? 0 : static_cast<std::uint8_t>(l.flip[f] ^ e.parity);
-        if (l.component[e.to] == kNone) {
+        if (l.component[e.to] == kNoComponent) {
           l.component[e.to] = c;
           l.flip[e.to] = e.parity == 2 ? l.flip[f] : want;
           queue.push_back(e.to);
@@ -256,12 +256,12 @@ double face_volume6(const PolygonMesh& mesh, std::uint32_t f, const glm::dvec3& 
 // orientability from the forest; contradictions: faces whose edge contradicted.
 void label_from_forest(ParityForest& forest, const std::vector<std::uint32_t>& contradictions,
                        OrientationReport& r) {
-  constexpr std::uint32_t kNone = ~0u;
+  constexpr std::uint32_t kNoComponent = ~0u;
   const std::size_t nf = r.face_component.size();
-  std::vector<std::uint32_t> root_component(nf, kNone);
+  std::vector<std::uint32_t> root_component(nf, kNoComponent);
   for (std::uint32_t f = 0; f < nf; ++f) {
     std::uint32_t& c = root_component[forest.find(f).first];
-    if (c == kNone) c = static_cast<std::uint32_t>(r.components++);
+    if (c == kNoComponent) c = static_cast<std::uint32_t>(r.components++);
     r.face_component[f] = c;
   }
   std::vector<char> bad(r.components, 0);

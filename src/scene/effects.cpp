@@ -3,8 +3,6 @@
 
 namespace pv {
 
-static bool nonzero(const rgb& c) { return c.r > 0.0 || c.g > 0.0 || c.b > 0.0; }
-
 // A term is needed when some object's material colour and some light's colour
 // for that term are both non-zero in a common channel.
 template <typename MaterialColour, typename LightColour>

@@ -13,6 +13,9 @@
 
 namespace pv {
 
+// True when some channel of a colour is above 0 (colours are never negative).
+inline bool nonzero(const rgb& c) { return c.r > 0.0 || c.g > 0.0 || c.b > 0.0; }
+
 struct SkippedEffect {
   std::string effect;  // "specular", "normals-overlay", ...
   std::string reason;  // why it cannot change the image

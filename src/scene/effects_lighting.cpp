@@ -7,8 +7,6 @@
 namespace pv {
 namespace {
 
-bool nonzero(const rgb& c) { return c.r > 0.0 || c.g > 0.0 || c.b > 0.0; }
-
 void record(EffectSet& e, bool& flag, const char* name, bool used, bool full_shader,
             const std::string& why_not) {
   flag = full_shader || used;

@@ -11,6 +11,7 @@
 #include "render/normal_construction.hpp"
 
 namespace pv::test {
+namespace face_inspector_test {
 namespace {
 
 class FaceInspectorTest : public GuiTest {
@@ -99,4 +100,5 @@ TEST_F(FaceInspectorTest, ConstructionDrawnOnlyWhenAsked) {
 }
 
 }  // namespace
+}  // namespace face_inspector_test
 }  // namespace pv::test

@@ -8,6 +8,7 @@
 #include "ui/file_browser.hpp"
 
 namespace pv::test {
+namespace file_browser_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -56,4 +57,5 @@ TEST(FileBrowser, RootHasNoParent) {
 }
 
 }  // namespace
+}  // namespace file_browser_test
 }  // namespace pv::test

@@ -11,6 +11,7 @@
 #include "gui_fixture.hpp"
 
 namespace pv::test {
+namespace framing_test {
 namespace {
 
 // Window pixel of a world point, by glm's own look-at and perspective
@@ -121,4 +122,5 @@ TEST_F(FramingTest, AMeshWithoutACameraOpensFramedBesideThePanel) {
 }
 
 }  // namespace
+}  // namespace framing_test
 }  // namespace pv::test

@@ -11,6 +11,7 @@
 #include "ui/help_overlay.hpp"
 
 namespace pv::test {
+namespace help_keys_test {
 namespace {
 
 bool window_shown(const char* name) {
@@ -109,4 +110,5 @@ TEST_F(HelpKeysTest, CtrlOFocusesTheOpenFieldAndThenCtrlSDoesNothing) {
 }
 
 }  // namespace
+}  // namespace help_keys_test
 }  // namespace pv::test

@@ -10,6 +10,7 @@
 #include "ui/widgets.hpp"
 
 namespace pv::test {
+namespace legend_test {
 namespace {
 
 bool legend_shown() {
@@ -72,4 +73,5 @@ TEST_F(LegendTest, SaturationViewShowsItsSwatch) {
 }
 
 }  // namespace
+}  // namespace legend_test
 }  // namespace pv::test

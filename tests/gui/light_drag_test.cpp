@@ -9,6 +9,7 @@
 #include "gui_fixture.hpp"
 
 namespace pv::test {
+namespace light_drag_test {
 namespace {
 
 glm::dvec2 project(const Camera& c, const glm::dvec3& p) {
@@ -79,4 +80,5 @@ TEST_F(GuiTest, ADragAwayFromTheMarkerStillOrbits) {
 }
 
 }  // namespace
+}  // namespace light_drag_test
 }  // namespace pv::test

@@ -6,6 +6,7 @@
 #include "ui/widgets.hpp"
 
 namespace pv::test {
+namespace light_type_test {
 namespace {
 
 std::array<int, 3> contract_pixel(const Scene& s, int x, int y) {
@@ -36,4 +37,5 @@ TEST_F(GuiTest, ClickingSpotMakesTheLightASpot) {
 }
 
 }  // namespace
+}  // namespace light_type_test
 }  // namespace pv::test

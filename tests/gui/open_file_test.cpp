@@ -7,6 +7,7 @@
 #include "gui_fixture.hpp"
 
 namespace pv::test {
+namespace open_file_test {
 namespace {
 
 std::string write_temp(const std::string& name, const std::string& text) {
@@ -70,4 +71,5 @@ TEST_F(GuiTest, OpeningTwiceWithoutAFrameBetween) {
 }
 
 }  // namespace
+}  // namespace open_file_test
 }  // namespace pv::test

@@ -8,6 +8,7 @@
 #include "ui/widgets.hpp"
 
 namespace pv::test {
+namespace panels_test {
 namespace {
 
 // The contract's 8-bit value at pixel (x, y) of the quad scene: O by
@@ -74,4 +75,5 @@ TEST_F(GuiTest, ClickingTheSpecularSwitchDropsIsFromThePixel) {
 }
 
 }  // namespace
+}  // namespace panels_test
 }  // namespace pv::test

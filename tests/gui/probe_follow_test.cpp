@@ -9,6 +9,7 @@
 #include "gui_fixture.hpp"
 
 namespace pv::test {
+namespace probe_follow_test {
 namespace {
 
 // Window pixel of a world point by glm's look-at and perspective, y from the top.
@@ -95,4 +96,5 @@ TEST_F(ProbeFollowTest, AFaceInFrontSaysHidden) {
 }
 
 }  // namespace
+}  // namespace probe_follow_test
 }  // namespace pv::test

@@ -7,6 +7,7 @@
 #include "gui_fixture.hpp"
 
 namespace pv::test {
+namespace probe_test {
 namespace {
 
 void expect_vec(const glm::dvec3& got, const glm::dvec3& want, double tol, const char* what) {
@@ -94,4 +95,5 @@ TEST_F(GuiTest, ClickShowsTheWholeProbeWithoutAnotherEvent) {
 }
 
 }  // namespace
+}  // namespace probe_test
 }  // namespace pv::test

@@ -3,6 +3,7 @@
 #include "gui_fixture.hpp"
 
 namespace pv::test {
+namespace reference_compare_test {
 namespace {
 
 int reported_max_levels(const std::string& report) {
@@ -29,4 +30,5 @@ TEST_F(GuiTest, StatsPanelComparesTheViewWithTheReference) {
 }
 
 }  // namespace
+}  // namespace reference_compare_test
 }  // namespace pv::test

@@ -7,6 +7,7 @@
 #include "gui_fixture.hpp"
 
 namespace pv::test {
+namespace save_error_test {
 namespace {
 
 TEST_F(GuiTest, SaveIntoAMissingFolderGivesTheReason) {
@@ -43,4 +44,5 @@ TEST_F(GuiTest, SaveThatWorksSaysSo) {
 }
 
 }  // namespace
+}  // namespace save_error_test
 }  // namespace pv::test

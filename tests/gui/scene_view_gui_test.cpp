@@ -8,6 +8,7 @@
 #include "gui_fixture.hpp"
 
 namespace pv::test {
+namespace scene_view_gui_test {
 namespace {
 
 std::string write_temp(const std::string& name, const std::string& text) {
@@ -61,4 +62,5 @@ TEST_F(GuiTest, BackgroundFromTheSceneIsDrawn) {
 }
 
 }  // namespace
+}  // namespace scene_view_gui_test
 }  // namespace pv::test

@@ -10,6 +10,7 @@
 #include "ui/widgets.hpp"
 
 namespace pv::test {
+namespace shadow_method_gui_test {
 namespace {
 
 // Floor pixels whose shadow ray is blocked (shadowed) or not (lit), with every
@@ -77,4 +78,5 @@ TEST_F(GuiTest, ChoosingMapDrawsTheShadowWithAMap) {
 }
 
 }  // namespace
+}  // namespace shadow_method_gui_test
 }  // namespace pv::test

@@ -5,6 +5,7 @@
 #include "ui/widgets.hpp"
 
 namespace pv::test {
+namespace shadows_gui_test {
 namespace {
 
 TEST_F(GuiTest, ClickingShadowsTurnsThemOn) {
@@ -44,4 +45,5 @@ TEST_F(GuiTest, ProbeShowsTheShadowRaysBlocker) {
 }
 
 }  // namespace
+}  // namespace shadows_gui_test
 }  // namespace pv::test

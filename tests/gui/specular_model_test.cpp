@@ -5,6 +5,7 @@
 #include "ui/widgets.hpp"
 
 namespace pv::test {
+namespace specular_model_test {
 namespace {
 
 // The contract's 8-bit value at pixel (x, y) of the quad scene (O on z = 0, N = +Z).
@@ -30,4 +31,5 @@ TEST_F(GuiTest, ClickingBlinnSwitchesTheSpecularModel) {
 }
 
 }  // namespace
+}  // namespace specular_model_test
 }  // namespace pv::test

@@ -8,6 +8,7 @@
 #include "gui_fixture.hpp"
 
 namespace pv::test {
+namespace sweep_export_test {
 namespace {
 
 TEST_F(GuiTest, KeySOverTheExponentExportsItsSweep) {
@@ -54,4 +55,5 @@ TEST_F(GuiTest, KeySOverTheExponentExportsItsSweep) {
 }
 
 }  // namespace
+}  // namespace sweep_export_test
 }  // namespace pv::test

@@ -9,6 +9,7 @@
 #include "gui_fixture.hpp"
 
 namespace pv::test {
+namespace visibility_gui_test {
 namespace {
 
 // Red square, then green fan over the same tilted plane z = 0.3 x + 0.2 y (other vertices).
@@ -61,4 +62,5 @@ TEST_F(GuiTest, CoincidentFacesShowTheFirstObjectAndTheProbeAgrees) {
 }
 
 }  // namespace
+}  // namespace visibility_gui_test
 }  // namespace pv::test

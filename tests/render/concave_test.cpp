@@ -7,6 +7,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace concave_test {
 namespace {
 
 constexpr int kW = 120, kH = 120;
@@ -79,4 +80,5 @@ TEST_P(ConcaveRender, NotchStaysEmptyAndArmsAreFilled) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(ConcaveRender);
 
 }  // namespace
+}  // namespace concave_test
 }  // namespace pv

@@ -11,6 +11,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace consuming_upload_test {
 namespace {
 
 class ConsumingUpload : public ::testing::TestWithParam<OffscreenBackend> {};
@@ -105,4 +106,5 @@ TEST_P(ConsumingUpload, SamePixelsAndStatsAsTheOrdinaryUpload) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(ConsumingUpload);
 
 }  // namespace
+}  // namespace consuming_upload_test
 }  // namespace pv

@@ -12,6 +12,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace effects_render_test {
 namespace {
 
 constexpr int kW = 160, kH = 120;
@@ -215,4 +216,5 @@ TEST_P(EffectsRender, CompileFailureReportsTheLogAndTheDefines) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(EffectsRender);
 
 }  // namespace
+}  // namespace effects_render_test
 }  // namespace pv

@@ -17,6 +17,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace light_casters_render_test {
 namespace {
 
 constexpr int kW = 161, kH = 121;  // odd: the centre pixel's ray is the view axis
@@ -229,4 +230,5 @@ TEST_P(LightCasters, PerVertexSpecialisedEqualsFullShader) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(LightCasters);
 
 }  // namespace
+}  // namespace light_casters_render_test
 }  // namespace pv

@@ -12,6 +12,7 @@
 #include "render/renderer.hpp"
 
 namespace pv {
+namespace normal_construction_test {
 namespace {
 
 constexpr int kW = 192, kH = 144;
@@ -118,4 +119,5 @@ TEST_P(NormalConstructionRender, DrawnOnlyWhenAskedWhereThePointsProject) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(NormalConstructionRender);
 
 }  // namespace
+}  // namespace normal_construction_test
 }  // namespace pv

@@ -10,6 +10,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace normals_overlay_test {
 namespace {
 
 constexpr int kW = 160, kH = 120;
@@ -74,4 +75,5 @@ TEST_P(NormalsOverlayRender, DrawnOnlyWhenShownWithFacingColours) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(NormalsOverlayRender);
 
 }  // namespace
+}  // namespace normals_overlay_test
 }  // namespace pv

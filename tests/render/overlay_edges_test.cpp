@@ -14,6 +14,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace overlay_edges_test {
 namespace {
 
 constexpr int kW = 160, kH = 120;
@@ -130,4 +131,5 @@ TEST_P(OverlayEdgesRender, OutlineDrawnDiagonalOnlyWhenAsked) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(OverlayEdgesRender);
 
 }  // namespace
+}  // namespace overlay_edges_test
 }  // namespace pv

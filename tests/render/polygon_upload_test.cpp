@@ -22,6 +22,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace polygon_upload_test {
 namespace {
 
 class PolygonUpload : public ::testing::TestWithParam<OffscreenBackend> {};
@@ -154,4 +155,5 @@ TEST_P(PolygonUpload, RefusedFacesAsTheGeneralPathDrawsThem) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(PolygonUpload);
 
 }  // namespace
+}  // namespace polygon_upload_test
 }  // namespace pv

@@ -9,6 +9,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace probe_test {
 namespace {
 
 constexpr int kW = 128, kH = 96;
@@ -80,4 +81,5 @@ TEST_P(ProbeRendered, RenderedPixelAgreesWithExpected) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(ProbeRendered);
 
 }  // namespace
+}  // namespace probe_test
 }  // namespace pv

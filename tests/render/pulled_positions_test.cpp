@@ -9,6 +9,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace pulled_positions_test {
 namespace {
 
 class PulledPositions : public ::testing::TestWithParam<OffscreenBackend> {};
@@ -60,4 +61,5 @@ TEST_P(PulledPositions, OneTexelAndThreeTexelsDrawTheSamePixels) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(PulledPositions);
 
 }  // namespace
+}  // namespace pulled_positions_test
 }  // namespace pv

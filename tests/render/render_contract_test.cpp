@@ -12,6 +12,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace render_contract_test {
 namespace {
 
 constexpr int kW = 160, kH = 120;
@@ -180,4 +181,5 @@ TEST_P(RenderContract, DefaultSceneFacesEachShowTheirOwnColour) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(RenderContract);
 
 }  // namespace
+}  // namespace render_contract_test
 }  // namespace pv

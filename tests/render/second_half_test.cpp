@@ -12,6 +12,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace second_half_test {
 namespace {
 
 class SecondHalfRender : public ::testing::TestWithParam<OffscreenBackend> {};
@@ -91,4 +92,5 @@ TEST_P(SecondHalfRender, FramesThatDrawAfterTheLitPassAreNotSplit) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(SecondHalfRender);
 
 }  // namespace
+}  // namespace second_half_test
 }  // namespace pv

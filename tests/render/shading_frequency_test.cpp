@@ -15,6 +15,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace shading_frequency_test {
 namespace {
 
 constexpr int kW = 128, kH = 96;
@@ -119,4 +120,5 @@ TEST_P(ShadingFrequencyRender, PerFragmentDiffersFromTheGouraudExpectation) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(ShadingFrequencyRender);
 
 }  // namespace
+}  // namespace shading_frequency_test
 }  // namespace pv

@@ -25,6 +25,7 @@
 #include "shadow_scenes.hpp"
 
 namespace pv {
+namespace shadows_map_test {
 namespace {
 
 using test::box;
@@ -239,4 +240,5 @@ TEST_P(MapShadows, ContactShadowPeterPansAtMostATexel) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(MapShadows);
 
 }  // namespace
+}  // namespace shadows_map_test
 }  // namespace pv

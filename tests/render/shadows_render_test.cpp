@@ -20,6 +20,7 @@
 #include "shadow_scenes.hpp"
 
 namespace pv {
+namespace shadows_render_test {
 namespace {
 
 using test::away_from_shadow_edges;
@@ -146,4 +147,5 @@ TEST_P(ExactShadows, ShadowViewClassifiesEveryPixelAsTheShadowRaysDo) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(ExactShadows);
 
 }  // namespace
+}  // namespace shadows_render_test
 }  // namespace pv

@@ -14,6 +14,7 @@
 #include "scene/scene_json.hpp"
 
 namespace pv {
+namespace tiled_render_test {
 namespace {
 
 class TiledRender : public ::testing::TestWithParam<OffscreenBackend> {};
@@ -109,4 +110,5 @@ TEST_P(TiledRender, BoundsOfTheRangesMatchTheCpu) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(TiledRender);
 
 }  // namespace
+}  // namespace tiled_render_test
 }  // namespace pv

@@ -19,6 +19,7 @@
 #include "render/second_half.hpp"
 
 namespace pv {
+namespace undrawn_triangles_render_test {
 namespace {
 
 class UndrawnTriangles : public ::testing::TestWithParam<OffscreenBackend> {};
@@ -129,4 +130,5 @@ TEST_P(UndrawnTriangles, AMeshUploadedForOneFrameIsNotDrawnAgain) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(UndrawnTriangles);
 
 }  // namespace
+}  // namespace undrawn_triangles_render_test
 }  // namespace pv

@@ -18,6 +18,7 @@
 #include "render/offscreen_render.hpp"
 
 namespace pv {
+namespace visibility_test {
 namespace {
 
 constexpr int kW = 96, kH = 96;
@@ -265,4 +266,5 @@ TEST_P(Visibility, BackgroundIsRound255TimesTheColour) {
 PV_INSTANTIATE_ON_BOTH_BACKENDS(Visibility);
 
 }  // namespace
+}  // namespace visibility_test
 }  // namespace pv

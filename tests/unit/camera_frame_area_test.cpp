@@ -11,6 +11,7 @@
 #include "scene/orbit_camera.hpp"
 
 namespace pv {
+namespace camera_frame_area_test {
 namespace {
 
 constexpr int kW = 1280, kH = 720;
@@ -125,4 +126,5 @@ TEST(FrameArea, SetMakesTheTargetThePivotAgain) {
 }
 
 }  // namespace
+}  // namespace camera_frame_area_test
 }  // namespace pv

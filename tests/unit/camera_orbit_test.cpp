@@ -10,6 +10,7 @@
 #include "scene/orbit_camera.hpp"
 
 namespace pv {
+namespace camera_orbit_test {
 namespace {
 
 Camera start_camera() {
@@ -103,4 +104,5 @@ TEST(OrbitCamera, FrameCentresTheBoundsAndShowsEveryCorner) {
 }
 
 }  // namespace
+}  // namespace camera_orbit_test
 }  // namespace pv

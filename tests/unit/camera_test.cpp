@@ -6,6 +6,7 @@
 #include "scene/camera.hpp"
 
 namespace pv {
+namespace camera_test {
 namespace {
 
 TEST(Camera, CentrePixelOfOddImageLooksAtTarget) {
@@ -79,4 +80,5 @@ TEST(Camera, FrameBoundsSeesTheBox) {
 }
 
 }  // namespace
+}  // namespace camera_test
 }  // namespace pv

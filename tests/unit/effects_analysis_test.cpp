@@ -12,6 +12,7 @@
 #include "scene/inside_mesh.hpp"
 
 namespace pv {
+namespace effects_analysis_test {
 namespace {
 
 // A cube [-1, 1]^3 whose quads wind counter-clockwise seen from outside.
@@ -254,4 +255,5 @@ TEST(EffectsDepth, OnePlanarConvexPolygonNeedsNoDepthTest) {
 }
 
 }  // namespace
+}  // namespace effects_analysis_test
 }  // namespace pv

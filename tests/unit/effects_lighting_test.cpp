@@ -6,6 +6,7 @@
 #include "scene/effects.hpp"
 
 namespace pv {
+namespace effects_lighting_test {
 namespace {
 
 Scene one_quad() {
@@ -91,4 +92,5 @@ TEST(EffectsLighting, FullShaderCompilesEverythingIn) {
 }
 
 }  // namespace
+}  // namespace effects_lighting_test
 }  // namespace pv

@@ -11,6 +11,7 @@
 #include "geometry/polygon_mesh.hpp"
 
 namespace pv {
+namespace geometry_bounds_test {
 namespace {
 
 // The box folded point by point, as the definition reads.
@@ -69,4 +70,5 @@ TEST(MeshBounds, AHalfWithNoFinitePointLeavesTheOther) {
 }
 
 }  // namespace
+}  // namespace geometry_bounds_test
 }  // namespace pv

@@ -17,6 +17,7 @@
 #include "../render/mesh_builders.hpp"
 
 namespace pv {
+namespace geometry_closed_surface_test {
 namespace {
 
 // A regular tetrahedron's corners about centre c, faces counter-clockwise seen from outside.
@@ -315,4 +316,5 @@ TEST(ClosedSurface, NeverProvesWhatTheFullAnalysisRejects) {
 }
 
 }  // namespace
+}  // namespace geometry_closed_surface_test
 }  // namespace pv

@@ -16,6 +16,7 @@
 #include "geometry/corner_weld.hpp"
 
 namespace pv {
+namespace geometry_corner_weld_test {
 namespace {
 
 using Bits = std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>;
@@ -233,4 +234,5 @@ TEST(CornerWeld, AppendsAfterPositionsAlreadyThere) {
 }
 
 }  // namespace
+}  // namespace geometry_corner_weld_test
 }  // namespace pv

@@ -23,6 +23,7 @@
 #include "../render/mesh_builders.hpp"
 
 namespace pv {
+namespace geometry_face_cut_test {
 namespace {
 
 using P = std::vector<glm::dvec3>;
@@ -257,4 +258,5 @@ TEST(FaceCut, TestedAsCutLeavesOutWhatTheTrianglesTestWould) {
 }
 
 }  // namespace
+}  // namespace geometry_face_cut_test
 }  // namespace pv

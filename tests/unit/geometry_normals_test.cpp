@@ -14,6 +14,7 @@
 #include "geometry/triangulate.hpp"
 
 namespace pv {
+namespace geometry_normals_test {
 namespace {
 
 using P = std::vector<glm::dvec3>;
@@ -377,4 +378,5 @@ TEST(GeometryNormals, PolygonFastPathIsTheTriangulation) {
   }
 }
 }  // namespace
+}  // namespace geometry_normals_test
 }  // namespace pv

@@ -11,6 +11,7 @@
 #include "geometry/orientation.hpp"
 
 namespace pv {
+namespace geometry_orientation_test {
 namespace {
 
 // The unit cube with outward (counter-clockwise seen from outside) quads.
@@ -234,4 +235,5 @@ TEST(GeometryOrientation, EachComponentMustBeOutward) {
 }
 
 }  // namespace
+}  // namespace geometry_orientation_test
 }  // namespace pv

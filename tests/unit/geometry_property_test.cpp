@@ -15,6 +15,7 @@
 #include "geometry/triangulate.hpp"
 
 namespace pv {
+namespace geometry_property_test {
 namespace {
 
 using P = std::vector<glm::dvec3>;
@@ -192,4 +193,5 @@ TEST(GeometryProperty, UvSphereIsClosedAndOutward) {
 }
 
 }  // namespace
+}  // namespace geometry_property_test
 }  // namespace pv

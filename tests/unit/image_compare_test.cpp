@@ -7,6 +7,7 @@
 #include "reference/reference_renderer.hpp"
 
 namespace pv {
+namespace image_compare_test {
 namespace {
 
 TEST(ImageCompare, InteriorMaskDropsPixelsNextToAnotherId) {
@@ -105,4 +106,5 @@ TEST(ImageCompare, ToReferenceUsesTheReferenceMask) {
 }
 
 }  // namespace
+}  // namespace image_compare_test
 }  // namespace pv

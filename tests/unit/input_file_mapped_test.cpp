@@ -16,6 +16,7 @@
 #include "scene/mesh_import_detail.hpp"
 
 namespace pv {
+namespace input_file_mapped_test {
 namespace {
 
 std::string write_temp(const std::string& name, const std::string& bytes) {
@@ -92,4 +93,5 @@ TEST(MappedInput, ReadsPiecesFromTheFile) {
 }
 
 }  // namespace
+}  // namespace input_file_mapped_test
 }  // namespace pv

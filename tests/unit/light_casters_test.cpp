@@ -9,6 +9,7 @@
 #include "lighting_builders.hpp"
 
 namespace pv {
+namespace light_casters_test {
 namespace {
 
 using test::kOrigin;
@@ -165,4 +166,5 @@ TEST(LightCasters, SceneAmbientFollowsTheAmbientSwitch) {
 }
 
 }  // namespace
+}  // namespace light_casters_test
 }  // namespace pv

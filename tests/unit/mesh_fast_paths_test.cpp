@@ -18,6 +18,7 @@
 #include "scene/mesh_import.hpp"
 
 namespace pv {
+namespace mesh_fast_paths_test {
 namespace {
 
 std::vector<std::uint32_t> indices(const PolygonMesh& m) { return m.face_indices; }
@@ -136,9 +137,11 @@ TEST(MeshFastPaths, BinaryPlyErrorsAreTheGeneralReaders) {
 }
 
 }  // namespace
+}  // namespace mesh_fast_paths_test
 }  // namespace pv
 
 namespace pv {
+namespace mesh_fast_paths_test {
 namespace {
 
 // Files large enough that the readers hand back what they have read (8 MiB steps):
@@ -203,4 +206,5 @@ TEST(MeshFastPaths, LargeFilesReadPastReleasedInput) {
 }
 
 }  // namespace
+}  // namespace mesh_fast_paths_test
 }  // namespace pv

@@ -13,6 +13,7 @@
 #include "scene/mesh_import.hpp"
 
 namespace pv {
+namespace mesh_import_test {
 namespace {
 
 const std::string kData = std::string(PV_TEST_DATA) + "/meshes/";
@@ -171,4 +172,5 @@ TEST(MeshImport, MalformedAndHostileFilesAreRefused) {
 }
 
 }  // namespace
+}  // namespace mesh_import_test
 }  // namespace pv

@@ -20,6 +20,7 @@
 #include "scene/mesh_parallel.hpp"
 
 namespace pv {
+namespace mesh_parallel_test {
 namespace {
 
 struct Loaded {
@@ -254,9 +255,11 @@ TEST(MeshParallel, BinaryPlyErrorInEitherHalfIsTheSerialReaders) {
 }
 
 }  // namespace
+}  // namespace mesh_parallel_test
 }  // namespace pv
 
 namespace pv {
+namespace mesh_parallel_test {
 namespace {
 
 // Damaged files (bytes overwritten, cut short) read alike on both paths:
@@ -278,9 +281,11 @@ TEST(MeshParallel, DamagedFilesReadAlikeOnBothPaths) {
 }
 
 }  // namespace
+}  // namespace mesh_parallel_test
 }  // namespace pv
 
 namespace pv {
+namespace mesh_parallel_test {
 namespace {
 
 TEST(MeshParallel, TwoPartsReportTheFirstPartsError) {
@@ -302,9 +307,11 @@ TEST(MeshParallel, TwoPartsReportTheFirstPartsError) {
 }
 
 }  // namespace
+}  // namespace mesh_parallel_test
 }  // namespace pv
 
 namespace pv {
+namespace mesh_parallel_test {
 namespace {
 
 // A binary STL of a w x w grid of quads as triangle pairs, every corner stored
@@ -434,4 +441,5 @@ TEST(MeshParallel, ResizePrefaultedIsResize) {
 }
 
 }  // namespace
+}  // namespace mesh_parallel_test
 }  // namespace pv

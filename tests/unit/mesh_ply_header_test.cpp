@@ -9,6 +9,7 @@
 #include "scene/mesh_import.hpp"
 
 namespace pv {
+namespace mesh_ply_header_test {
 namespace {
 
 const std::string kData = std::string(PV_TEST_DATA) + "/meshes/";
@@ -59,4 +60,5 @@ TEST(MeshPlyHeader, OtherUnknownLinesAreStillRefusedWithTheLine) {
 }
 
 }  // namespace
+}  // namespace mesh_ply_header_test
 }  // namespace pv

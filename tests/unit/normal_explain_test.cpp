@@ -10,6 +10,7 @@
 #include "scene/scene_json.hpp"
 
 namespace pv {
+namespace normal_explain_test {
 namespace {
 
 using P = std::vector<glm::dvec3>;
@@ -134,4 +135,5 @@ TEST(NormalExplain, ClosingPointIgnoredAndClockwiseTriangle) {
 }
 
 }  // namespace
+}  // namespace normal_explain_test
 }  // namespace pv

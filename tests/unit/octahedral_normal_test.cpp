@@ -9,6 +9,7 @@
 #include "geometry/octahedral_normal.hpp"
 
 namespace pv {
+namespace octahedral_normal_test {
 namespace {
 
 double angle(const glm::dvec3& a, const glm::dvec3& b) {
@@ -65,4 +66,5 @@ TEST(OctahedralNormal, ZeroNormalHasItsOwnMarker) {
 }
 
 }  // namespace
+}  // namespace octahedral_normal_test
 }  // namespace pv

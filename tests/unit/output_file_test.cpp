@@ -12,6 +12,7 @@
 #include "scene/output_file.hpp"
 
 namespace pv {
+namespace output_file_test {
 namespace {
 namespace fs = std::filesystem;
 
@@ -66,4 +67,5 @@ TEST(OutputFile, FailuresNameThePathAndTheReason) {
 }
 
 }  // namespace
+}  // namespace output_file_test
 }  // namespace pv

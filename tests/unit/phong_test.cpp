@@ -8,6 +8,7 @@
 #include "lighting_builders.hpp"
 
 namespace pv {
+namespace phong_test {
 namespace {
 
 using test::grey_material;
@@ -146,4 +147,5 @@ TEST(Phong, ClampingToEightBits) {
 }
 
 }  // namespace
+}  // namespace phong_test
 }  // namespace pv

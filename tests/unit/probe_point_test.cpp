@@ -10,6 +10,7 @@
 #include "reference/probe_point.hpp"
 
 namespace pv {
+namespace probe_point_test {
 namespace {
 
 constexpr int kW = 200, kH = 100;
@@ -112,4 +113,5 @@ TEST(ProbePoint, VisibilityNames) {
 }
 
 }  // namespace
+}  // namespace probe_point_test
 }  // namespace pv

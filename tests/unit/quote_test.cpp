@@ -6,6 +6,7 @@
 #include "scene/quote.hpp"
 
 namespace pv {
+namespace quote_test {
 namespace {
 
 TEST(QuoteInput, EscapesControlCharacters) {
@@ -39,4 +40,5 @@ TEST(QuoteInput, InputErrorsAreOneLine) {
 }
 
 }  // namespace
+}  // namespace quote_test
 }  // namespace pv

@@ -9,6 +9,7 @@
 #include "reference/reference_renderer.hpp"
 
 namespace pv {
+namespace reference_bvh_test {
 namespace {
 
 TEST(ReferenceBvh, NearestHitMatchesBruteForce) {
@@ -81,4 +82,5 @@ TEST(ReferenceBvh, RaycasterReportsFaceAndNormal) {
 }
 
 }  // namespace
+}  // namespace reference_bvh_test
 }  // namespace pv

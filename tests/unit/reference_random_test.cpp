@@ -11,6 +11,7 @@
 #include "reference/reference_renderer.hpp"
 
 namespace pv {
+namespace reference_random_test {
 namespace {
 
 struct PlanarCase {
@@ -118,4 +119,5 @@ TEST(ReferenceRandom, AgreesWithDirectPhongOnRandomPlanarScenes) {
 }
 
 }  // namespace
+}  // namespace reference_random_test
 }  // namespace pv

@@ -7,6 +7,7 @@
 #include "reference/reference_renderer.hpp"
 
 namespace pv {
+namespace reference_renderer_test {
 namespace {
 
 // A square [-h, h]^2 in the plane z = z0, counter-clockwise seen from +z (N = +z).
@@ -155,4 +156,5 @@ TEST(ReferenceRenderer, FarPlaneIsViewDepthNotDistance) {
 }
 
 }  // namespace
+}  // namespace reference_renderer_test
 }  // namespace pv

@@ -11,6 +11,7 @@
 #include "scene/render_limits.hpp"
 
 namespace pv {
+namespace render_limits_test {
 namespace {
 
 // A triangle spanning the coordinate range, 8 lights, every colour at its bound.
@@ -104,4 +105,5 @@ TEST(RenderLimits, OneStepPastABoundIsRefusedNamingTheKey) {
 }
 
 }  // namespace
+}  // namespace render_limits_test
 }  // namespace pv

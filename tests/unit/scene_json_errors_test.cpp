@@ -8,6 +8,7 @@
 #include "scene/scene_limits.hpp"
 
 namespace pv {
+namespace scene_json_errors_test {
 namespace {
 
 struct BadCase {
@@ -153,4 +154,5 @@ TEST(SceneJsonErrors, FileLevelErrors) {
 }
 
 }  // namespace
+}  // namespace scene_json_errors_test
 }  // namespace pv

@@ -11,6 +11,7 @@
 #include "scene/scene_json.hpp"
 
 namespace pv {
+namespace scene_json_fuzz_replay_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -74,4 +75,5 @@ TEST(FuzzReplay, MeshReaders) {
 }
 
 }  // namespace
+}  // namespace scene_json_fuzz_replay_test
 }  // namespace pv

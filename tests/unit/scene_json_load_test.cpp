@@ -14,6 +14,7 @@
 #include "scene/scene_limits.hpp"
 
 namespace pv {
+namespace scene_json_load_test {
 namespace {
 
 Scene load(const std::string& text) { return load_scene_json(text, "t.json", "."); }
@@ -235,4 +236,5 @@ TEST(SceneJson, MaxLightsAccepted) {
 }
 
 }  // namespace
+}  // namespace scene_json_load_test
 }  // namespace pv

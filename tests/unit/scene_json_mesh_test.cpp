@@ -8,6 +8,7 @@
 #include "scene/scene_json.hpp"
 
 namespace pv {
+namespace scene_json_mesh_test {
 namespace {
 
 const std::string kScenes = std::string(PV_TEST_DATA) + "/scenes";
@@ -85,4 +86,5 @@ TEST(SceneMesh, MissingMeshNamesTheKey) {
 }
 
 }  // namespace
+}  // namespace scene_json_mesh_test
 }  // namespace pv

@@ -8,6 +8,7 @@
 #include "scene/scene_json.hpp"
 
 namespace pv {
+namespace scene_json_overlays_test {
 namespace {
 
 const std::string kObjects = R"("objects": [{"polygons": [[[0,0,0],[1,0,0],[1,1,0],[0,1,0]]]}])";
@@ -77,4 +78,5 @@ TEST(SceneJsonOverlays, SetAndSaveRoundTrip) {
 }
 
 }  // namespace
+}  // namespace scene_json_overlays_test
 }  // namespace pv

@@ -4,6 +4,7 @@
 #include "scene/scene_json.hpp"
 
 namespace pv {
+namespace scene_json_roundtrip_test {
 namespace {
 
 void expect_same(const Scene& a, const Scene& b) {
@@ -71,4 +72,5 @@ TEST(SceneRoundTrip, NoCameraStaysAutoFramedAndNoLightsStaysDark) {
 }
 
 }  // namespace
+}  // namespace scene_json_roundtrip_test
 }  // namespace pv

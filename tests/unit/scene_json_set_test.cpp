@@ -5,6 +5,7 @@
 #include "scene/scene_json.hpp"
 
 namespace pv {
+namespace scene_json_set_test {
 namespace {
 
 const char* kScene = R"({
@@ -129,4 +130,5 @@ TEST(SceneSet, ListMissingFromTheFileSaysToSetItWhole) {
 }
 
 }  // namespace
+}  // namespace scene_json_set_test
 }  // namespace pv

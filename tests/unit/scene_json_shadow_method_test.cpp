@@ -9,6 +9,7 @@
 #include "scene/shadow_analysis.hpp"
 
 namespace pv {
+namespace scene_json_shadow_method_test {
 namespace {
 
 const std::string kBody = R"("objects": [{"polygons": [[[0,0,0],[1,0,0],[0,1,0]]]}])";
@@ -99,4 +100,5 @@ TEST(ShadowMethodChoice, AutoPicksByTriangleCountAndStencil) {
 }
 
 }  // namespace
+}  // namespace scene_json_shadow_method_test
 }  // namespace pv

@@ -9,6 +9,7 @@
 #include "scene/scene_transform.hpp"
 
 namespace pv {
+namespace scene_json_transform_test {
 namespace {
 
 Scene load(const std::string& text) { return load_scene_json(text, "t.json", "."); }
@@ -96,4 +97,5 @@ TEST(SceneTransform, IdentityIsNoOp) {
 }
 
 }  // namespace
+}  // namespace scene_json_transform_test
 }  // namespace pv

@@ -8,6 +8,7 @@
 #include "scene/scene_json.hpp"
 
 namespace pv {
+namespace scene_json_v2_test {
 namespace {
 
 const std::string kTri = R"({"polygons": [[[0,0,0],[1,0,0],[0,1,0]]]})";
@@ -143,4 +144,5 @@ TEST(SceneJsonV2, SaveAndLoadKeepEveryNewKey) {
 }
 
 }  // namespace
+}  // namespace scene_json_v2_test
 }  // namespace pv

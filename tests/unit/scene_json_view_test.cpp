@@ -8,6 +8,7 @@
 #include "render_section.hpp"
 
 namespace pv {
+namespace scene_json_view_test {
 namespace {
 
 const std::string kBody = R"("objects": [{"polygons": [[[0,0,0],[1,0,0],[0,1,0]]]}], "lights": [{}, {}])";
@@ -83,4 +84,5 @@ TEST(SceneJsonView, SavingKeepsTheViewAndTerms) {
 }
 
 }  // namespace
+}  // namespace scene_json_view_test
 }  // namespace pv

@@ -7,6 +7,7 @@
 #include "scene/effects.hpp"
 
 namespace pv {
+namespace shadow_analysis_test {
 namespace {
 
 using test::grey_material;
@@ -147,4 +148,5 @@ TEST(ShadowAnalysis, OffMeansNoPassesAndFullShaderRunsThemAll) {
 }
 
 }  // namespace
+}  // namespace shadow_analysis_test
 }  // namespace pv

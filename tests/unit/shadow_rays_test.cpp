@@ -8,6 +8,7 @@
 #include "reference/shadow_rays.hpp"
 
 namespace pv {
+namespace shadow_rays_test {
 namespace {
 
 using test::grey_material;
@@ -156,4 +157,5 @@ TEST(ShadowRays, ProbeNamesTheBlocker) {
 }
 
 }  // namespace
+}  // namespace shadow_rays_test
 }  // namespace pv

@@ -15,6 +15,7 @@
 #include "geometry/sorted_weld.hpp"
 
 namespace pv {
+namespace sorted_weld_test {
 namespace {
 
 TEST(SortedWeld, DistinctPositionsAreTheIdentity) {
@@ -68,4 +69,5 @@ TEST(RadixSort, SortsByKeyStablyLikeStdStableSort) {
 }
 
 }  // namespace
+}  // namespace sorted_weld_test
 }  // namespace pv

@@ -8,6 +8,7 @@
 #include "scene/sweep_axis.hpp"
 
 namespace pv {
+namespace sweep_axis_test {
 namespace {
 
 TEST(SweepAxis, EvenlySpacedAndLogValues) {
@@ -66,4 +67,5 @@ TEST(SweepAxis, ParameterOverridesKeepTheMeshes) {
 }
 
 }  // namespace
+}  // namespace sweep_axis_test
 }  // namespace pv

@@ -22,6 +22,7 @@
 #include "geometry/uv_sphere.hpp"
 
 namespace pv {
+namespace undrawn_triangles_test {
 namespace {
 
 using Tri = std::array<std::uint32_t, 3>;
@@ -302,4 +303,5 @@ TEST(UndrawnTriangles, EveryDroppedTriangleIsUndrawnByEveryRounding) {
 }
 
 }  // namespace
+}  // namespace undrawn_triangles_test
 }  // namespace pv

@@ -13,6 +13,7 @@
 #include "scene/depth_precision.hpp"
 
 namespace pv {
+namespace visibility_unit_test {
 namespace {
 
 Camera camera(double n, double f) {
@@ -248,4 +249,5 @@ TEST(CoincidentFaces, ReferenceGivesEveryTieToTheFirstObject) {
 }
 
 }  // namespace
+}  // namespace visibility_unit_test
 }  // namespace pv
