@@ -1,14 +1,14 @@
-// Corner welding: a recent-corner cache in front, a radix sort of what it misses.
+// Corner welding: a recent-corner cache in front, buckets of what it misses.
 #include "geometry/corner_weld.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <memory>
-#include <numeric>
 #include <span>
 
 #include "geometry/little_endian.hpp"
-#include "geometry/radix_sort.hpp"
+#include "geometry/prefault.hpp"
 #include "geometry/two_halves.hpp"
 
 namespace pv {
@@ -25,6 +25,15 @@ float to_float(std::uint32_t bits) {
 }
 
 constexpr std::size_t kMaxRecent = 1u << 16;  // 1 MiB of cache a part
+
+// finish() welds the kept corners in 1024 buckets by the hash's top 10 bits
+// (a few thousand corners each at 4M triangles: the table of one stays in the
+// core's own cache).
+constexpr int kBucketBits = 10;
+constexpr std::size_t kBuckets = std::size_t(1) << kBucketBits;
+constexpr int kBucketShift = 32 - kBucketBits;
+// canon[g] of a corner found again: the first corner with its bits, so marked.
+constexpr std::uint32_t kRepeat = 0x80000000u;
 
 }  // namespace
 
@@ -79,97 +88,128 @@ void CornerWelder::add_triangles(int p, const unsigned char* records, std::size_
 bool CornerWelder::finish(std::vector<glm::dvec3>& positions, std::span<std::uint32_t> ids0,
                           std::span<std::uint32_t> ids1, bool threads, std::size_t max_positions) {
   const std::size_t n0 = parts_[0].keys.size(), n = n0 + parts_[1].keys.size();
+  if (n >= kRepeat) return false;  // more corners than 32-bit indices number (no reader gets here)
+  sorted_buckets_ = 0;
   for (Part& part : parts_) std::vector<Recent>().swap(part.recent);
-  // Each part's kept corners numbered after the parts before it and sorted by
-  // hash on its own thread (stable: ids ascend within a hash), each with its
-  // own slice of the merge's array as scratch: no other array is made for it.
-  auto merged = std::make_unique_for_overwrite<Entry[]>(n);
-  const std::span<Entry> sorted(merged.get(), n);
-  in_two_parts(
-      n,
-      [&](int p) {
-        std::vector<Entry>& entries = parts_[p].entries;
-        if (p == 1)
-          for (Entry& e : entries) e.id += static_cast<std::uint32_t>(n0);
-        radix_sort_by_key(std::span<Entry>(entries), sorted.subspan(p == 0 ? 0 : n0, entries.size()),
-                          [](const Entry& e) { return e.hash; });
-      },
-      threads);
   auto key_of = [&](std::uint32_t g) -> const Key& {
     return g < n0 ? parts_[0].keys[g] : parts_[1].keys[g - n0];
   };
   auto same = [](const Key& a, const Key& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
 
-  // canon[g]: the first kept corner with g's bits. Runs of one hash are
-  // welded by comparing bits; a long run (only a crafted file makes one) is
-  // sorted by bits first, so no run costs more than n log n. Returns the
-  // corners found again in the run-aligned range `range` of the merge.
-  std::vector<std::uint32_t> canon(n);
-  std::iota(canon.begin(), canon.end(), 0u);
-  auto weld_runs = [&](std::span<Entry> range) {
+  // The kept corners go to buckets by the hash's top bits: each part's thread
+  // counts its own, then scatters them (numbered after the parts before it)
+  // into the bucket's slice, part 0's before part 1's, so a bucket's ids
+  // ascend in file order. canon[g] is g or, for a corner found again, the
+  // first kept corner with its bits, marked kRepeat; each thread starts its
+  // part's run of canon as its own ids.
+  std::vector<std::size_t> cursor[2] = {std::vector<std::size_t>(kBuckets),
+                                        std::vector<std::size_t>(kBuckets)};
+  in_two_parts(
+      n,
+      [&](int p) {
+        for (const Entry& e : parts_[p].entries) ++cursor[p][e.hash >> kBucketShift];
+      },
+      threads);
+  std::vector<std::size_t> start(kBuckets + 1);
+  for (std::size_t b = 0, at = 0; b < kBuckets; ++b) {
+    start[b] = at;
+    at += cursor[0][b] + cursor[1][b];
+    cursor[1][b] = start[b] + cursor[0][b];
+    cursor[0][b] = start[b];
+    start[b + 1] = at;
+  }
+  auto bucketed = std::make_unique_for_overwrite<Entry[]>(n);
+  const auto canon = std::make_unique_for_overwrite<std::uint32_t[]>(n);
+  in_two_parts(
+      n,
+      [&](int p) {
+        const auto first = static_cast<std::uint32_t>(p == 0 ? 0 : n0);
+        std::vector<std::size_t>& at = cursor[p];
+        for (const Entry& e : parts_[p].entries) {
+          bucketed[at[e.hash >> kBucketShift]++] = {e.hash, e.id + first};
+          canon[e.id + first] = e.id + first;
+        }
+        std::vector<Entry>().swap(parts_[p].entries);
+      },
+      threads);
+
+  // A bucket a crafted file fills with patterns of one hash (or of hashes that
+  // crowd one stretch of the table) is welded by sorting its bits instead, so
+  // no bucket costs more than m log m.
+  std::atomic<std::size_t> sorted_buckets{0};
+  auto weld_sorted = [&](std::span<Entry> bucket) {
+    ++sorted_buckets;
+    for (const Entry& e : bucket) canon[e.id] = e.id;
+    std::stable_sort(bucket.begin(), bucket.end(), [&](const Entry& l, const Entry& r) {
+      const Key &a = key_of(l.id), &b = key_of(r.id);
+      return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+    });
     std::size_t repeats = 0;
-    for (std::size_t i = 0, m = range.size(); i < m;) {
-      std::size_t j = i + 1;
-      while (j < m && range[j].hash == range[i].hash) ++j;
-      if (j - i <= 8) {
-        for (std::size_t k = i + 1; k < j; ++k)
-          for (std::size_t f = i; f < k; ++f)
-            if (canon[range[f].id] == range[f].id && same(key_of(range[f].id), key_of(range[k].id))) {
-              canon[range[k].id] = range[f].id;
-              ++repeats;
-              break;
-            }
-      } else {
-        auto run = range.subspan(i, j - i);
-        std::stable_sort(run.begin(), run.end(), [&](const Entry& l, const Entry& r) {
-          const Key &a = key_of(l.id), &b = key_of(r.id);
-          return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
-        });
-        for (std::size_t k = 1; k < run.size(); ++k)
-          if (same(key_of(run[k].id), key_of(run[k - 1].id))) {
-            canon[run[k].id] = canon[run[k - 1].id];
-            ++repeats;
-          }
+    for (std::size_t k = 1, first = 0; k < bucket.size(); ++k) {
+      if (!same(key_of(bucket[k].id), key_of(bucket[first].id))) {
+        first = k;
+        continue;
       }
-      i = j;
+      canon[bucket[k].id] = bucket[first].id | kRepeat;  // stable: the first has the lowest id
+      ++repeats;
     }
     return repeats;
   };
-  // Merged (std::merge is stable: part 0 first on equal hashes), so one hash's
-  // ids ascend in file order, and welded: the hashes below 2^31 on one thread,
-  // the others on the other (a run of one hash never crosses that line; the
-  // runs' corners are distinct, so the two write apart in canon).
-  const std::vector<Entry>* const entries[2] = {&parts_[0].entries, &parts_[1].entries};
-  std::size_t below[2];
-  for (int p = 0; p < 2; ++p)
-    below[p] = std::size_t(std::lower_bound(entries[p]->begin(), entries[p]->end(), 0x80000000u,
-                                            [](const Entry& e, std::uint32_t h) { return e.hash < h; }) -
-                           entries[p]->begin());
+  // Each bucket is welded through an open-addressed table of its own, at most
+  // half full, indexed by the hash's low bits: a corner whose hash and bits
+  // are in the table is found again, any other goes in. In ascending id order
+  // the table holds each pattern's first corner.
+  struct Slot {
+    std::uint32_t hash, id_plus_one;  // id_plus_one 0: empty
+  };
+  auto weld_bucket = [&](std::span<Entry> bucket, std::vector<Slot>& table) -> std::size_t {
+    std::size_t size = 16;
+    while (size < 2 * bucket.size()) size *= 2;
+    if (table.size() < size) table.resize(size);
+    std::fill_n(table.begin(), size, Slot{0, 0});
+    const auto mask = static_cast<std::uint32_t>(size - 1);
+    std::size_t repeats = 0, probes = 0;
+    const std::size_t budget = 8 * bucket.size() + 64;
+    for (const Entry& e : bucket)
+      for (std::uint32_t i = e.hash & mask;; i = (i + 1) & mask) {
+        Slot& slot = table[i];
+        if (slot.id_plus_one == 0) {
+          slot = {e.hash, e.id + 1};
+          break;
+        }
+        if (slot.hash == e.hash && same(key_of(slot.id_plus_one - 1), key_of(e.id))) {
+          canon[e.id] = (slot.id_plus_one - 1) | kRepeat;
+          ++repeats;
+          break;
+        }
+        if (++probes > budget) return weld_sorted(bucket);
+      }
+    return repeats;
+  };
+  // The lower half of the buckets on one thread, the upper on the other: a
+  // corner is in one bucket, so the two write apart in canon.
   std::size_t repeats_in[2] = {0, 0};
   in_two_parts(
       n,
       [&](int t) {
-        const auto b0 = entries[0]->begin() + (t ? std::ptrdiff_t(below[0]) : 0);
-        const auto e0 = t ? entries[0]->end() : entries[0]->begin() + std::ptrdiff_t(below[0]);
-        const auto b1 = entries[1]->begin() + (t ? std::ptrdiff_t(below[1]) : 0);
-        const auto e1 = t ? entries[1]->end() : entries[1]->begin() + std::ptrdiff_t(below[1]);
-        const std::size_t at = t ? below[0] + below[1] : 0;
-        std::merge(b0, e0, b1, e1, sorted.begin() + std::ptrdiff_t(at),
-                   [](const Entry& l, const Entry& r) { return l.hash < r.hash; });
-        repeats_in[t] = weld_runs(sorted.subspan(at, std::size_t((e0 - b0) + (e1 - b1))));
+        std::vector<Slot> table;
+        for (std::size_t b = t ? kBuckets / 2 : 0, end = t ? kBuckets : kBuckets / 2; b < end; ++b)
+          repeats_in[t] +=
+              weld_bucket(std::span<Entry>(bucketed.get() + start[b], start[b + 1] - start[b]), table);
       },
       threads);
-  for (Part& part : parts_) std::vector<Entry>().swap(part.entries);
+  sorted_buckets_ = sorted_buckets;
   const std::size_t repeats = repeats_in[0] + repeats_in[1];
-  merged.reset();
+  bucketed.reset();
   if (n - repeats > max_positions) return false;
 
-  // Numbered in file order: a corner's first keeping is its first appearance.
-  positions.reserve(positions.size() + (n - repeats));
+  // Numbered in file order: a corner's first keeping is its first appearance,
+  // and the corner a repeat names comes before it, so is numbered already.
+  reserve_prefaulted(positions, positions.size() + (n - repeats));
   auto next = static_cast<std::uint32_t>(positions.size());
   for (std::uint32_t g = 0; g < n; ++g) {
-    if (canon[g] != g) {
-      canon[g] = canon[canon[g]];  // an earlier corner's, already numbered
+    if (canon[g] & kRepeat) {
+      canon[g] = canon[canon[g] & ~kRepeat];
       continue;
     }
     const Key& k = key_of(g);

@@ -1,7 +1,7 @@
 // Welding float corners by exact bit pattern with mostly sequential memory
 // traffic (the binary STL reader's): a small cache of recent corners catches
 // the repeats a mesh file makes within a few thousand triangles; only the
-// corners it misses are kept, and those are welded by radix sort.
+// corners it misses are kept, and those are welded in buckets by hash.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -35,6 +35,10 @@ class CornerWelder {
   // cache had lost it.
   std::size_t kept() const { return parts_[0].keys.size() + parts_[1].keys.size(); }
 
+  // Buckets the last finish() welded by sorting their bits, not through their
+  // table: only where patterns crowd one stretch of it (a crafted file).
+  std::size_t sorted_buckets() const { return sorted_buckets_; }
+
   // Appends the distinct positions, in order of first appearance, to
   // positions and rewrites each part's ids (the spans add_triangles wrote, in
   // order) into indices of positions; rewrites on two threads when `threads`.
@@ -44,8 +48,9 @@ class CornerWelder {
               std::span<std::uint32_t> ids1, bool threads, std::size_t max_positions = SIZE_MAX);
 
   // The hash of a pattern (bits with -0 made +0): its top bits pick the cache
-  // entry, its low 32 bits are the sort key. Public for the tests that need
-  // two patterns of one key.
+  // entry, its low 32 bits are the weld's key (finish: their top 10 bits the
+  // bucket, their low bits the place in the bucket's table). Public for the
+  // tests that need two patterns of one key.
   static std::uint64_t hash_bits(std::uint32_t x, std::uint32_t y, std::uint32_t z);
 
  private:
@@ -61,11 +66,12 @@ class CornerWelder {
   };
   struct Part {
     std::vector<Key> keys;       // kept corners, in file order
-    std::vector<Entry> entries;  // their hashes, sorted in finish
+    std::vector<Entry> entries;  // their hashes, bucketed in finish
     std::vector<Recent> recent;  // direct-mapped, indexed by the hash's top bits
     int recent_shift = 64;
   };
   Part parts_[2];
+  std::size_t sorted_buckets_ = 0;
 };
 
 }  // namespace pv

@@ -1,12 +1,7 @@
-// The two-thread threshold of the mesh readers, and faulting in their arrays on two threads.
+// The two-thread threshold of the mesh readers.
 #include "scene/mesh_parallel.hpp"
 
 #include <atomic>
-
-#include <sys/mman.h>
-#include <unistd.h>
-
-#include "geometry/two_halves.hpp"
 
 namespace pv::mesh_detail {
 namespace {
@@ -21,23 +16,6 @@ void set_parallel_min_elements(std::size_t n) { g_min_elements.store(n, std::mem
 
 bool use_two_threads(std::size_t elements) {
   return elements > parallel_min_elements() && std::thread::hardware_concurrency() >= 2;
-}
-
-void prefault_in_two_parts(void* begin, void* end) {
-#ifdef MADV_POPULATE_WRITE
-  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-  const auto lo = (reinterpret_cast<std::uintptr_t>(begin) + page - 1) / page * page;
-  const auto hi = reinterpret_cast<std::uintptr_t>(end) / page * page;
-  if (hi <= lo) return;
-  const std::uintptr_t mid = lo + (hi - lo) / 2 / page * page;
-  // Failure (an older kernel: EINVAL) leaves the pages to be faulted in when written.
-  in_two_parts(hi - lo, [&](int part) {
-    const std::uintptr_t a = part ? mid : lo, b = part ? hi : mid;
-    if (b > a) (void)::madvise(reinterpret_cast<void*>(a), b - a, MADV_POPULATE_WRITE);
-  });
-#else
-  (void)begin, (void)end;
-#endif
 }
 
 }  // namespace pv::mesh_detail

@@ -1,12 +1,15 @@
 // Reading large mesh files on two threads: the size above which a reader
 // splits its work in two, and the runner that joins the halves and reports
-// the error of the earlier half first (the first error in file order).
+// the error of the earlier half first (the first error in file order); the
+// readers fault their arrays in with geometry/prefault.hpp.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <thread>
 #include <vector>
+
+#include "geometry/prefault.hpp"  // reserve_prefaulted, resize_prefaulted for the readers
 
 namespace pv::mesh_detail {
 
@@ -44,32 +47,6 @@ void run_two_parts(Part&& part) {
   helper.join();
   for (const auto& e : err)
     if (e) std::rethrow_exception(e);
-}
-
-// Faults in [begin, end) (whole pages) on two threads, without touching its
-// contents as objects (madvise MADV_POPULATE_WRITE; nothing where the kernel
-// lacks it). On a virtual machine a page of fresh memory costs most the first
-// time it is touched: this one measured 0.5 GB/s on one thread against 1.3
-// on two (README "Speed").
-void prefault_in_two_parts(void* begin, void* end);
-
-// v.reserve(n), the storage past v's elements faulted in on two threads when
-// it is large (8 MiB or more).
-template <class T>
-void reserve_prefaulted(std::vector<T>& v, std::size_t n) {
-  v.reserve(n);
-  if (n > v.size() && (n - v.size()) * sizeof(T) >= (std::size_t(8) << 20)) {
-    auto* storage = reinterpret_cast<unsigned char*>(v.data());
-    prefault_in_two_parts(storage + v.size() * sizeof(T), storage + n * sizeof(T));
-  }
-}
-
-// v.resize(n) after reserve_prefaulted: the zero-fill of resize() then writes
-// pages already there instead of faulting each one in on this thread.
-template <class T>
-void resize_prefaulted(std::vector<T>& v, std::size_t n) {
-  if (n > v.size()) reserve_prefaulted(v, n);
-  v.resize(n);
 }
 
 }  // namespace pv::mesh_detail

@@ -135,10 +135,10 @@ TEST(CornerWeld, MatchesTheSerialWeldInOnePartAndTwo) {
   }
 }
 
-TEST(CornerWeld, TwoLargePartsSortSideBySide) {
-  // Large enough that the two parts' sorts run at the same time on their two
-  // threads (each sorts about 200k kept corners, a small cache keeping nearly
-  // every corner), each with its own slice of the merge's array as scratch.
+TEST(CornerWeld, TwoLargePartsWeldSideBySide) {
+  // Large enough that the two parts are bucketed and the buckets welded on
+  // two threads (about 200k kept corners a part, a small cache keeping nearly
+  // every corner).
   std::mt19937 rng(23);
   const Corners c = random_corners(rng, 140000, 60000);
   expect_same(corner_weld(c, c.triangles() / 2, 4096, 64, true), serial_weld(c), "two large parts");
@@ -197,6 +197,55 @@ TEST(CornerWeld, TwoPatternsOfOneSortKeyStayApartAndEachWelds) {
     c.bits.insert(c.bits.end(), {std::get<0>(p), std::get<1>(p), std::get<2>(p)});
   }
   expect_same(corner_weld(c, 0, 50, 64, false), serial_weld(c), "one sort key, two patterns");
+}
+
+TEST(CornerWeld, PatternsCrowdingOneStretchOfABucketsTableAreSortedInstead) {
+  // 64 patterns whose hashes share the top 10 bits (one bucket) and the low 9
+  // (one start in any table of up to 512 slots), found by search: each probes
+  // past every one before it, more than the bucket's probe budget, so the
+  // bucket is welded by sorting. Through a 64-entry cache the patterns evict
+  // each other and are kept many times; each must still weld to one position.
+  std::mt19937 rng(13);
+  const auto hash32 = [](const Bits& p) {
+    return static_cast<std::uint32_t>(
+        CornerWelder::hash_bits(std::get<0>(p), std::get<1>(p), std::get<2>(p)));
+  };
+  std::vector<Bits> crowd;
+  std::uint32_t want = 0;
+  while (crowd.size() < 64) {
+    const Bits p{rng(), rng(), rng()};
+    const std::uint32_t h = hash32(p);
+    if (crowd.empty()) want = h;
+    if ((h >> 22) == (want >> 22) && (h & 511u) == (want & 511u) &&
+        std::find(crowd.begin(), crowd.end(), p) == crowd.end())
+      crowd.push_back(p);
+  }
+  Corners c;
+  std::uniform_int_distribution<std::size_t> pick(0, crowd.size() - 1);
+  for (int i = 0; i < 3 * 100; ++i) {
+    const Bits& p = crowd[pick(rng)];
+    c.bits.insert(c.bits.end(), {std::get<0>(p), std::get<1>(p), std::get<2>(p)});
+  }
+  const Welded want_weld = serial_weld(c);
+  const std::vector<unsigned char> bytes = records(c, 36);
+  Welded got;
+  got.ids.assign(3 * c.triangles(), 0);
+  CornerWelder welder(64, 0);
+  welder.add_triangles(0, bytes.data(), c.triangles(), 36, got.ids.data());
+  EXPECT_GT(welder.kept(), 2 * want_weld.positions.size());  // patterns kept again and again
+  const std::span<std::uint32_t> ids(got.ids);
+  ASSERT_TRUE(welder.finish(got.positions, ids, {}, false));
+  EXPECT_EQ(welder.sorted_buckets(), 1u);
+  expect_same(got, want_weld, "one crowded bucket");
+  // Random patterns never crowd a table so.
+  const Corners r = random_corners(rng, 3000, 2000);
+  CornerWelder plain(64, 64);
+  const std::vector<unsigned char> rbytes = records(r, 36);
+  std::vector<std::uint32_t> rids(3 * r.triangles());
+  plain.add_triangles(0, rbytes.data(), r.triangles(), 36, rids.data());
+  std::vector<glm::dvec3> rpositions;
+  ASSERT_TRUE(plain.finish(rpositions, rids, {}, false));
+  EXPECT_EQ(plain.sorted_buckets(), 0u);
 }
 
 TEST(CornerWeld, RefusesMorePositionsThanTheLimitBeforeWritingAny) {

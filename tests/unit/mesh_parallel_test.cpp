@@ -430,12 +430,12 @@ TEST(MeshParallel, ObjFileReadInPiecesOfWholeLines) {
 TEST(MeshParallel, ResizePrefaultedIsResize) {
   for (const std::size_t n : {std::size_t(1000), std::size_t(5'000'000)}) {
     std::vector<std::uint32_t> v = {7, 8, 9};
-    mesh_detail::resize_prefaulted(v, n);
+    resize_prefaulted(v, n);
     ASSERT_EQ(v.size(), n);
     EXPECT_EQ(v[0], 7u);
     EXPECT_EQ(v[2], 9u);
     EXPECT_EQ(std::count(v.begin() + 3, v.end(), 0u), std::ptrdiff_t(n - 3));
-    mesh_detail::resize_prefaulted(v, 2);  // shrinking, as resize
+    resize_prefaulted(v, 2);  // shrinking, as resize
     EXPECT_EQ(v, (std::vector<std::uint32_t>{7, 8}));
   }
 }
