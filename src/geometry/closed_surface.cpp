@@ -172,8 +172,9 @@ struct FanPass {
       for (std::size_t f = fb; f < fe; ++f) {
         const std::uint32_t* t = idx + faces.first(f);
         const std::uint32_t m = faces.size(f);
-        for (std::uint32_t k = 0; k < m; ++k)
-          if ((t[k] >> shift) == r) fan[cursor[t[k] - v0]++] = {t[(k + 1) % m], t[(k + m - 1) % m]};
+        for (std::uint32_t k = 0; k < m; ++k)  // next and previous corner without a division by m
+          if ((t[k] >> shift) == r)
+            fan[cursor[t[k] - v0]++] = {t[k + 1 == m ? 0 : k + 1], t[k == 0 ? m - 1 : k - 1]};
       }
       for (std::size_t v = 0; v < n; ++v) {
         const std::size_t d = start[v + 1] - start[v];
