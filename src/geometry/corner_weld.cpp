@@ -110,13 +110,11 @@ bool CornerWelder::finish(std::vector<glm::dvec3>& positions, std::span<std::uin
         for (const Entry& e : parts_[p].entries) ++cursor[p][e.hash >> kBucketShift];
       },
       threads);
-  std::vector<std::size_t> start(kBuckets + 1);
-  for (std::size_t b = 0, at = 0; b < kBuckets; ++b) {
-    start[b] = at;
-    at += cursor[0][b] + cursor[1][b];
+  std::vector<std::size_t> start(kBuckets + 1, 0);  // bucket b: [start[b], start[b + 1])
+  for (std::size_t b = 0; b < kBuckets; ++b) {
+    start[b + 1] = start[b] + cursor[0][b] + cursor[1][b];
     cursor[1][b] = start[b] + cursor[0][b];
     cursor[0][b] = start[b];
-    start[b + 1] = at;
   }
   auto bucketed = std::make_unique_for_overwrite<Entry[]>(n);
   const auto canon = std::make_unique_for_overwrite<std::uint32_t[]>(n);

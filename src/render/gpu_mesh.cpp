@@ -199,8 +199,8 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
     timings.undrawn_ms += ms_since(t1);
     timings.upload_ms -= ms_since(t1);  // counted on its own, not as upload
   }
-  if (triangles_ ==
-      0) {  // all left out, but GL buffers are not empty: a zero triangle, which draws nothing either
+  // All left out, but GL buffers are not empty: a zero triangle, which draws nothing either.
+  if (triangles_ == 0) {
     std::fill(idx, idx + 3, 0u);
     if (cut.normals) cut.normals[0] = encode_octahedral(glm::dvec3(0.0));
     triangles_ = not_sent_.kept = 1;

@@ -10,6 +10,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "geometry/prefault.hpp"
 #include "scene/mesh_import_detail.hpp"
 #include "scene/mesh_parallel.hpp"
 #include "scene/quote.hpp"

@@ -1,15 +1,10 @@
 // Reading large mesh files on two threads: the size above which a reader
 // splits its work in two, and the runner that joins the halves and reports
-// the error of the earlier half first (the first error in file order); the
-// readers fault their arrays in with geometry/prefault.hpp.
+// the error of the earlier half first (the first error in file order).
 #pragma once
 #include <cstddef>
-#include <cstdint>
 #include <exception>
 #include <thread>
-#include <vector>
-
-#include "geometry/prefault.hpp"  // reserve_prefaulted, resize_prefaulted for the readers
 
 namespace pv::mesh_detail {
 

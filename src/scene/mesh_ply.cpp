@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "geometry/prefault.hpp"
 #include "scene/mesh_import_detail.hpp"
 #include "scene/mesh_parallel.hpp"
 

@@ -7,6 +7,7 @@
 
 #include "geometry/corner_weld.hpp"
 #include "geometry/little_endian.hpp"
+#include "geometry/prefault.hpp"
 
 #include "scene/mesh_import_detail.hpp"
 #include "scene/mesh_parallel.hpp"

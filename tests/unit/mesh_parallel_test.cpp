@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "geometry/prefault.hpp"
 #include "scene/input_error.hpp"
 #include "scene/mesh_import.hpp"
 #include "scene/mesh_import_detail.hpp"
