@@ -35,7 +35,8 @@ std::size_t g_draw_chunk = GpuMesh::kDrawChunkTriangles;  // GpuMesh::set_draw_c
 // Texture units of the pulled draw's index and position views (0: the normals,
 // 1 and 2: the shadow maps, 3: the coincident pass's depth).
 constexpr GLint kCornerUnit = 4, kVertexUnit = 5;
-bool g_rgb32_allowed = true;  // GpuMesh::allow_rgb32_positions
+bool g_rgb32_allowed = true;   // GpuMesh::allow_rgb32_positions
+bool g_index_polygons = true;  // GpuMesh::index_polygons_when_kept
 
 // A float position relative to the origin, from a double (or a float equal to it).
 template <typename P>
@@ -144,8 +145,22 @@ void free_vector(std::vector<T>& v) {
 
 GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings)
     : faces_(mesh.face_count()), origin_(origin) {
-  if (can_index(mesh)) upload_indexed(mesh, timings);
-  else upload_flat(mesh, &timings);
+  if (can_index(mesh)) {
+    upload_indexed(mesh, timings);
+    return;
+  }
+  // A polygon mesh goes up indexed as the consuming upload sends it, cut into
+  // triangles that carry their polygon's normal; the mesh stays as it is.
+  if (g_index_polygons && can_index_consuming(mesh)) {
+    const auto t_cut = std::chrono::steady_clock::now();
+    CutTriangles cut;
+    if (cut_faces(mesh, cut) && cut.count > 0) {
+      timings.normals_ms += ms_since(t_cut);
+      upload_cut(mesh, cut, timings);
+      return;
+    }
+  }
+  upload_flat(mesh, &timings);
 }
 
 GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings& timings,
@@ -237,6 +252,8 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
 
 void GpuMesh::allow_rgb32_positions(bool allowed) { g_rgb32_allowed = allowed; }
 
+void GpuMesh::index_polygons_when_kept(bool indexed) { g_index_polygons = indexed; }
+
 void GpuMesh::set_draw_chunk(std::size_t triangles) {
   g_draw_chunk = triangles ? triangles : kDrawChunkTriangles;
 }
@@ -279,6 +296,18 @@ void GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
   upload_normals(t,
                  [&](glm::vec2* out) { triangle_normals(pos, mesh.face_indices.data(), triangles_, out); });
   upload_indices(mesh.face_indices.data(), mesh.face_indices.size());
+  end_indexed(t, t0);
+}
+
+void GpuMesh::upload_cut(const PolygonMesh& mesh, const CutTriangles& cut, UploadTimings& t) {
+  const auto t0 = std::chrono::steady_clock::now();
+  begin_indexed(cut.count);
+  const glm::dvec3* pos = mesh.positions.data();
+  upload_positions(mesh.positions.size(),
+                   [&](glm::vec3* out) { relative_positions(pos, mesh.positions.size(), origin_, out); });
+  upload_normals(t,
+                 [&](glm::vec2* out) { std::copy(cut.normals.get(), cut.normals.get() + cut.count, out); });
+  upload_indices(cut.corners.get(), 3 * cut.count);
   end_indexed(t, t0);
 }
 

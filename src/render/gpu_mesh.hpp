@@ -2,8 +2,9 @@
 // go up indexed: shared float positions plus one normal per triangle in a
 // buffer texture (two floats, octahedral) that the fragment shader reads by
 // triangle number; nothing of the mesh stays on the CPU side. So do polygon
-// meshes in the consuming upload, cut into triangles. Other meshes, and
-// per-vertex or per-face shading, use the flat vertex buffer.
+// meshes of faces of three or more corners, cut into triangles (each with its
+// polygon's normal). Other meshes, and per-vertex or per-face shading, use
+// the flat vertex buffer.
 #pragma once
 #include <chrono>
 #include <vector>
@@ -18,7 +19,8 @@
 
 namespace pv {
 
-class SecondHalf;  // render/second_half.hpp
+class SecondHalf;     // render/second_half.hpp
+struct CutTriangles;  // geometry/face_cut.hpp
 
 // Draws triangles [first, end) of the bound pulled (glDrawArrays, gl_VertexID
 // the corner) or indexed draw in calls of `chunk`, each flushed after it is
@@ -36,10 +38,10 @@ class GpuMesh {
   GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings);
   // The consuming upload: takes the mesh (leaving it empty) and frees it while
   // it goes up, so that the CPU mesh and the driver's copies are never both
-  // held whole (README "Speed"). For a triangle mesh the GPU buffers are bit
-  // for bit those of the upload above; a polygon mesh, which that one sends
-  // flat, goes up indexed here, cut as the flat buffer cuts it (the same
-  // triangles; a colour may differ by one level, the normal stored otherwise).
+  // held whole (README "Speed"). The GPU buffers are bit for bit those of the
+  // upload above: a polygon mesh is cut as the flat buffer cuts it (the same
+  // triangles; against the flat buffer a colour may differ by one level, the
+  // normal stored otherwise).
   // Only a frame that draws nothing from the CPU mesh may follow.
   // frame (the one frame to be drawn, through this mapping): the triangles it
   // draws no fragment of whatever its rounding are not uploaded
@@ -50,10 +52,10 @@ class GpuMesh {
   // Whether the mesh goes up indexed (triangles only, finite, within the buffer
   // texture's size); needs a current context.
   static bool can_index(const PolygonMesh& mesh);
-  // Whether the consuming upload may send it indexed: a triangle mesh as
-  // above, or a polygon mesh of faces of three or more corners, cut into
-  // triangles that carry their polygon's normal (geometry/face_cut.hpp;
-  // a face that cut_face refuses sends the whole mesh flat after all).
+  // Whether a polygon mesh may go up indexed (either upload): a triangle mesh
+  // as above, or one of faces of three or more corners, cut into triangles
+  // that carry their polygon's normal (geometry/face_cut.hpp; a face that
+  // cut_face refuses is cut as the flat buffer's general path draws it).
   static bool can_index_consuming(const PolygonMesh& mesh);
   // True when the indexed representation exists: the per-fragment program
   // then reads normals from the buffer texture (PV_NORMAL_BUFFER).
@@ -65,6 +67,9 @@ class GpuMesh {
   // For tests and benchmarks: false makes later uploads use the three-texel
   // positions of a context without RGB32F buffer textures.
   static void allow_rgb32_positions(bool allowed);
+  // For tests and benchmarks: false sends polygon meshes flat in the upload
+  // that keeps the mesh (the consuming upload cuts them whatever).
+  static void index_polygons_when_kept(bool indexed);
   // Triangles per draw call of the indexed draws, each call flushed (see
   // draw()); 0 restores the default. The default suits frames drawn again
   // and again (the viewer); a process's one frame of a large mesh goes
@@ -97,6 +102,7 @@ class GpuMesh {
 
  private:
   void upload_indexed(const PolygonMesh& mesh, UploadTimings& t);
+  void upload_cut(const PolygonMesh& mesh, const CutTriangles& cut, UploadTimings& t);  // a polygon mesh's
   // The indexed upload's steps. fill(out) writes the relative float positions;
   // P: glm::dvec3, or glm::vec3 copies equal to the doubles.
   void begin_indexed(std::size_t triangles);

@@ -1,13 +1,13 @@
-// Polygon meshes in `render`'s single frame go up indexed, cut into
-// triangles that carry their polygon's normal (geometry/face_cut.hpp), as
-// triangle meshes do. Against the ordinary upload, which draws them from the
-// flat vertex buffer: the same triangles, so the same pixels covered, and the
-// same colours but where the two encodings of one normal round a channel
-// differently (at most one level). With the triangles the frame draws
-// nothing of left out (geometry/undrawn_triangles.hpp), each keeping its
-// polygon's normal: the image of the upload that sends them all, byte for
-// byte. The scene: a bumpy quad sphere (most quads not planar, triangles at
-// the poles) and a prism with concave hexagonal caps.
+// Polygon meshes go up indexed, cut into triangles that carry their
+// polygon's normal (geometry/face_cut.hpp), as triangle meshes do: in
+// `render`'s single frame (the consuming upload) and in the upload that keeps
+// the mesh (the viewer's), the same image byte for byte. Against the flat
+// vertex buffer (the upload that keeps the mesh, told to send them flat): the
+// same triangles, so the same pixels covered, and the same colours but where
+// the two encodings of one normal round a channel differently (at most one level). With the triangles the
+// frame draws nothing of left out (geometry/undrawn_triangles.hpp), each keeping its polygon's normal: the
+// image of the upload that sends them all, byte for byte. The scene: a bumpy quad sphere (most quads not
+// planar, triangles at the poles) and a prism with concave hexagonal caps.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,7 +52,13 @@ std::size_t triangles_of(const Scene& s) {
   return n;
 }
 
-OffscreenImage render_once(OffscreenBackend backend, const Scene& kept, bool consume, bool leave_out = true) {
+// consume false, flat true: the upload that keeps the mesh sends polygons flat.
+OffscreenImage render_once(OffscreenBackend backend, const Scene& kept, bool consume, bool leave_out = true,
+                           bool flat = false) {
+  struct Restore {
+    ~Restore() { GpuMesh::index_polygons_when_kept(true); }
+  } restore;
+  GpuMesh::index_polygons_when_kept(!flat);
   OffscreenSession session(backend, kW, kH);
   session.renderer().set_leave_out_undrawn(leave_out);
   Scene consumed = kept;
@@ -63,14 +69,19 @@ OffscreenImage render_once(OffscreenBackend backend, const Scene& kept, bool con
 
 TEST_P(PolygonUpload, IndexedAsTheFlatBufferDrawsThem) {
   const Scene s = polygons();
-  const OffscreenImage flat = render_once(GetParam(), s, false);
+  const OffscreenImage flat = render_once(GetParam(), s, false, true, true);
   const OffscreenImage indexed = render_once(GetParam(), s, true, false);
+  const OffscreenImage kept = render_once(GetParam(), s, false);
   EXPECT_FALSE(flat.stats.upload_in_frame);
   EXPECT_TRUE(indexed.stats.upload_in_frame);
+  EXPECT_FALSE(kept.stats.upload_in_frame);
   EXPECT_EQ(flat.stats.variant.find("PV_NORMAL_BUFFER=1"), std::string::npos) << flat.stats.variant;
   EXPECT_NE(indexed.stats.variant.find("PV_NORMAL_BUFFER=1"), std::string::npos) << indexed.stats.variant;
+  EXPECT_NE(kept.stats.variant.find("PV_NORMAL_BUFFER=1"), std::string::npos) << kept.stats.variant;
   EXPECT_EQ(indexed.stats.triangles, triangles_of(s));
   EXPECT_EQ(flat.stats.triangles, triangles_of(s));
+  EXPECT_EQ(kept.stats.triangles, triangles_of(s));
+  EXPECT_TRUE(kept.rgb8 == indexed.rgb8) << "the two indexed uploads drew different images";
   EXPECT_EQ(indexed.stats.effects.cull_back_faces, flat.stats.effects.cull_back_faces);
   ASSERT_EQ(indexed.rgb8.size(), flat.rgb8.size());
   const std::array<unsigned char, 3> bg = {indexed.rgb8[0], indexed.rgb8[1], indexed.rgb8[2]};
@@ -132,14 +143,19 @@ TEST_P(PolygonUpload, RefusedFacesAsTheGeneralPathDrawsThem) {
   build_flat_vertex_buffer(s.objects[1].mesh, glm::dvec3(0.0), general);
   const std::size_t sheet_triangles = general.triangle_count();
   ASSERT_LT(sheet_triangles, 60u * (3 + 2 + 2 + 2)) << "the general path gives some faces fewer";
-  const OffscreenImage flat = render_once(GetParam(), s, false);
+  const OffscreenImage flat = render_once(GetParam(), s, false, true, true);
   const OffscreenImage all = render_once(GetParam(), s, true, false);
   const OffscreenImage fewer = render_once(GetParam(), s, true, true);
+  const OffscreenImage kept = render_once(GetParam(), s, false);
+  EXPECT_EQ(flat.stats.variant.find("PV_NORMAL_BUFFER=1"), std::string::npos) << "sent flat";
   EXPECT_NE(all.stats.variant.find("PV_NORMAL_BUFFER=1"), std::string::npos) << "indexed, not sent flat";
+  EXPECT_NE(kept.stats.variant.find("PV_NORMAL_BUFFER=1"), std::string::npos) << "indexed, not sent flat";
+  EXPECT_TRUE(kept.rgb8 == all.rgb8) << "the two indexed uploads drew different images";
   const std::size_t drawn =
       s.objects[0].mesh.face_indices.size() - 2 * s.objects[0].mesh.face_count() + sheet_triangles;
   EXPECT_EQ(flat.stats.triangles, drawn);
   EXPECT_EQ(all.stats.triangles, drawn);
+  EXPECT_EQ(kept.stats.triangles, drawn);
   // A face left out whole, before its cut, counts its corners less two.
   EXPECT_GE(fewer.stats.triangles, drawn);
   EXPECT_LE(fewer.stats.triangles, triangles_of(s));
