@@ -36,7 +36,8 @@ void BM_KeptUpload(benchmark::State& state) {
   pv.draw(tiny, {});  // its context current, GL loaded
   const PolygonMesh octs = octagons(250000), quads = grid(1000, true, false);
   const PolygonMesh meshes[4] = {octs, fanned(octs), quads, fanned(quads)};
-  const char* names[5] = {"octagons", "octagons_as_triangles", "quads", "quads_as_triangles", "octagons_flat"};
+  const char* names[5] = {"octagons", "octagons_as_triangles", "quads", "quads_as_triangles",
+                          "octagons_flat"};
   constexpr int kUploads = 5;
   std::vector<double> t[kUploads], cpu[kUploads];
   bool as_expected = true;
@@ -50,7 +51,8 @@ void BM_KeptUpload(benchmark::State& state) {
       const auto t0 = std::chrono::steady_clock::now();
       GpuMesh g(m, glm::dvec3(0.0), u);
       glFinish();
-      t[i].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      t[i].push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       cpu[i].push_back(u.normals_ms);
       as_expected = as_expected && g.indexed() == (i != 4) &&
                     g.triangle_count() == m.face_indices.size() - 2 * m.face_count();

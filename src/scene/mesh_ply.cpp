@@ -298,9 +298,12 @@ struct PlyReader {
     const char* d = bytes.data();
     const std::size_t end = bytes.size();
     const std::uint64_t faces = e.count - from;
-    mesh.face_indices.reserve(
-        mesh.face_indices.size() +
-        std::size_t(std::min<std::uint64_t>({3 * faces, kMaxMeshCorners, (end - body.at) / isize})));
+    // No more indices than the bytes left hold once each face's count is read
+    // (the header check keeps faces * csize within them): one allocation for a
+    // file of quads or mixed faces too, none of it touched until written.
+    const std::uint64_t left = end - body.at, counts = std::min<std::uint64_t>(left, faces * csize);
+    mesh.face_indices.reserve(mesh.face_indices.size() +
+                              std::size_t(std::min<std::uint64_t>(kMaxMeshCorners, (left - counts) / isize)));
     // A face takes at least its count and 3 indices: no more offsets than the bytes left can hold.
     mesh.face_offsets.reserve(mesh.face_offsets.size() + std::size_t(std::min<std::uint64_t>(
                                                              faces, (end - body.at) / (csize + 3 * isize))));
