@@ -52,8 +52,8 @@ class GpuMesh {
   // Whether the mesh goes up indexed (triangles only, finite, within the buffer
   // texture's size); needs a current context.
   static bool can_index(const PolygonMesh& mesh);
-  // Whether a polygon mesh may go up indexed (either upload): a triangle mesh
-  // as above, or one of faces of three or more corners, cut into triangles
+  // Whether a mesh may go up indexed in either upload: a triangle mesh as
+  // above, or a polygon mesh of faces of three or more corners, cut into triangles
   // that carry their polygon's normal (geometry/face_cut.hpp; a face that
   // cut_face refuses is cut as the flat buffer's general path draws it).
   static bool can_index_consuming(const PolygonMesh& mesh);
