@@ -239,12 +239,21 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
       });
     });
   }
-  // The relative float positions replace their source before the position buffer is made.
+  // The relative float positions replace their source before the position
+  // buffer is made: the float copies in place (no second array, and no hole of
+  // given-back pages left in the heap for the frame's allocations to fault
+  // back in: README "Speed"), the doubles through a consuming copy.
   auto rel = [&](const auto& p) { return relative(p, origin_); };
-  const std::unique_ptr<glm::vec3[]> positions =
-      floats ? consuming_copy<glm::vec3>(floats.get(), n, rel)
-             : consuming_copy<glm::vec3>(mesh.positions.data(), n, rel);
-  floats.reset();
+  std::unique_ptr<glm::vec3[]> positions;
+  if (floats) {
+    in_two_halves(n, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) floats[i] = rel(floats[i]);
+      return true;
+    });
+    positions = std::move(floats);
+  } else {
+    positions = consuming_copy<glm::vec3>(mesh.positions.data(), n, rel);
+  }
   free_vector(mesh.positions);
   upload_positions(n, [&](glm::vec3* out) { std::copy(positions.get(), positions.get() + n, out); });
   end_indexed(timings, t0);
