@@ -44,8 +44,9 @@ class FacePoints {
 
 // The cut of the face with corners pts (three or more). False when its normal
 // is not finite or the cut would not give size - 2 triangles (a polygon with
-// a repeated corner or one closed on its first, an ear-clipped one that loses
-// a corner): the flat vertex buffer's general path then draws it.
+// a repeated corner or one closed on its first, a triangle among them, an
+// ear-clipped one that loses a corner): the flat vertex buffer's general path
+// then draws it (ears then holds what it draws, nothing for a closed triangle).
 bool cut_face(std::span<const glm::dvec3> pts, FaceCut& out, std::vector<std::uint32_t>& ears);
 
 // A mesh's triangles: three indices into its positions each, and each

@@ -389,7 +389,10 @@ void GpuMesh::upload_flat(const PolygonMesh& mesh, UploadTimings* t) {
   build_flat_vertex_buffer(mesh, origin_, flat);
   if (t) t->normals_ms += ms_since(t0);
   t0 = std::chrono::steady_clock::now();
-  triangles_ = flat.triangle_count();
+  // Built later beside the indexed buffers (per-vertex or per-face shading),
+  // it has its own count; the cut makes it the same one (geometry/face_cut.hpp).
+  flat_triangles_ = flat.triangle_count();
+  if (!indexed()) triangles_ = flat_triangles_;
   triangle_face_ = std::move(flat.triangle_face);
   flat_vao_ = gl::make_vertex_array();
   flat_vbo_ = gl::make_buffer();
@@ -425,7 +428,7 @@ void GpuMesh::ensure_centroid_attribute(const PolygonMesh& mesh) {
   if (centroid_vbo_) return;
   ensure_face_data(mesh);
   std::vector<glm::vec3> per_vertex;
-  per_vertex.reserve(triangles_ * 3);
+  per_vertex.reserve(flat_triangles_ * 3);
   for (auto f : triangle_face_) {
     const glm::vec3 c(face_centroids_[f] - origin_);
     per_vertex.insert(per_vertex.end(), {c, c, c});
@@ -524,8 +527,9 @@ void draw_triangle_chunks(std::size_t first, std::size_t end, std::size_t chunk,
 
 std::size_t GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles,
                           SecondHalf* split) {
-  const std::size_t n = max_triangles ? std::min(max_triangles, triangles_) : triangles_;
+  auto limit = [&](std::size_t count) { return max_triangles ? std::min(max_triangles, count) : count; };
   if (uses_normal_buffer(shading)) {
+    const std::size_t n = limit(triangles_);
     GLint program = 0;
     glGetIntegerv(GL_CURRENT_PROGRAM, &program);
     const GLint corners = glGetUniformLocation(GLuint(program), "u_corner_vertex");
@@ -570,7 +574,7 @@ std::size_t GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std
   if (!flat_vao_) upload_flat(mesh, nullptr);
   if (shading == ShadingFrequency::Face) ensure_centroid_attribute(mesh);
   glBindVertexArray(flat_vao_.get());
-  glDrawArrays(GL_TRIANGLES, 0, GLsizei(n * 3));
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(limit(flat_triangles_) * 3));
   return 0;
 }
 

@@ -39,7 +39,8 @@ class GpuMesh {
   // The consuming upload: takes the mesh (leaving it empty) and frees it while
   // it goes up, so that the CPU mesh and the driver's copies are never both
   // held whole (README "Speed"). The GPU buffers are bit for bit those of the
-  // upload above: a polygon mesh is cut as the flat buffer cuts it (the same
+  // upload above (but for a polygon mesh whose cut gives no triangle: there
+  // flat, here one zero triangle): a polygon mesh is cut as the flat buffer cuts it (the same
   // triangles; against the flat buffer a colour may differ by one level, the
   // normal stored otherwise).
   // Only a frame that draws nothing from the CPU mesh may follow.
@@ -49,8 +50,8 @@ class GpuMesh {
   // frame's image is the same, bit for bit, and no other frame may be drawn from it.
   GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings& timings,
           const WindowMapping* frame = nullptr);
-  // Whether the mesh goes up indexed (triangles only, finite, within the buffer
-  // texture's size); needs a current context.
+  // Whether the mesh goes up indexed as it is (triangles only, finite, within
+  // the buffer texture's size); needs a current context.
   static bool can_index(const PolygonMesh& mesh);
   // Whether a mesh may go up indexed in either upload: a triangle mesh as
   // above, or a polygon mesh of faces of three or more corners, cut into triangles
@@ -121,7 +122,9 @@ class GpuMesh {
   gl::VertexArray pull_vao_;                                      // the lit passes' draw: no attributes
   gl::VertexArray adjacency_vao_;
   gl::Buffer adjacency_;
-  std::size_t triangles_ = 0, faces_ = 0;
+  std::size_t triangles_ = 0,
+              faces_ = 0;           // triangles_: the indexed buffers' when they exist, else the flat one's
+  std::size_t flat_triangles_ = 0;  // the flat buffer's, once built
   UndrawnCount not_sent_;
   bool rgb32_positions_ = false;
   std::vector<std::uint32_t> triangle_face_;  // flat representation only

@@ -102,8 +102,8 @@ void Renderer::count_shadow_volumes(const Scene& scene, const Camera& camera, co
   glStencilFunc(GL_ALWAYS, 0, 0xff);
   glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
   glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
-  // Indexed triangle meshes go with their edge neighbours (sides only over silhouette
-  // and open edges); the others one closed volume per triangle.
+  // Indexed meshes (triangles, or polygons cut into them) go with their edge neighbours (sides only over
+  // silhouette and open edges); the others one closed volume per triangle.
   use(true);
   for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
     meshes_[i].draw_with_adjacency();

@@ -298,12 +298,14 @@ struct PlyReader {
     const char* d = bytes.data();
     const std::size_t end = bytes.size();
     const std::uint64_t faces = e.count - from;
-    // No more indices than the bytes left hold once each face's count is read
-    // (the header check keeps faces * csize within them): one allocation for a
-    // file of quads or mixed faces too, none of it touched until written.
+    // No more indices than the faces left may have, nor than the bytes left
+    // hold once each face's count is read (the header check keeps faces * csize
+    // within them): one allocation for a file of quads or mixed faces too, none
+    // of it touched until written, and none at all when no face is left.
     const std::uint64_t left = end - body.at, counts = std::min<std::uint64_t>(left, faces * csize);
     mesh.face_indices.reserve(mesh.face_indices.size() +
-                              std::size_t(std::min<std::uint64_t>(kMaxMeshCorners, (left - counts) / isize)));
+                              std::size_t(std::min<std::uint64_t>(
+                                  {kMaxMeshCorners, (left - counts) / isize, faces * kMaxFaceVertices})));
     // A face takes at least its count and 3 indices: no more offsets than the bytes left can hold.
     mesh.face_offsets.reserve(mesh.face_offsets.size() + std::size_t(std::min<std::uint64_t>(
                                                              faces, (end - body.at) / (csize + 3 * isize))));

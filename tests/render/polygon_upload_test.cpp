@@ -168,6 +168,35 @@ TEST_P(PolygonUpload, RefusedFacesAsTheGeneralPathDrawsThem) {
   EXPECT_LE(worst, 1);
 }
 
+// The viewer keeps its upload across frames: a polygon mesh that goes up
+// indexed and is then drawn per vertex (the flat buffer built beside it), then
+// per fragment again, draws what it drew first. The mesh's faces send the flat
+// buffer down its general path: a folded quad, and a triangle closed on its
+// first corner, which both cuts draw as nothing.
+TEST_P(PolygonUpload, AShadingChangeAndBackDrawsTheSameImage) {
+  Scene s = polygons();
+  s.objects.resize(1);
+  using P = std::vector<glm::dvec3>;
+  PolygonMesh& m = s.objects[0].mesh;
+  m.add_polygon(P{{0, 0, 1.3}, {0.2, 0.2, 1.32}, {0.2, 0, 1.3}, {0, 0.2, 1.31}});
+  m.add_polygon(P{{0, 0, 1.3}, {0.1, 0, 1.3}, {0, 0, 1.3}});
+  FlatVertexBuffer general;
+  build_flat_vertex_buffer(m, glm::dvec3(0.0), general);
+  OffscreenSession session(GetParam(), kW, kH);
+  const FrameOptions opt = scene_frame_options(s);
+  const OffscreenImage first = session.render(s, opt);
+  EXPECT_NE(first.stats.variant.find("PV_NORMAL_BUFFER=1"), std::string::npos) << "indexed";
+  EXPECT_EQ(first.stats.triangles, general.triangle_count()) << "the flat buffer's count";
+  s.render.shading = ShadingFrequency::Vertex;
+  const OffscreenImage per_vertex = session.render(s, opt, false);
+  EXPECT_EQ(per_vertex.stats.variant.find("PV_NORMAL_BUFFER=1"), std::string::npos) << "flat";
+  EXPECT_FALSE(per_vertex.rgb8 == first.rgb8) << "per vertex shades otherwise";
+  s.render.shading = ShadingFrequency::Fragment;
+  const OffscreenImage again = session.render(s, opt, false);
+  EXPECT_EQ(again.stats.triangles, first.stats.triangles);
+  EXPECT_TRUE(again.rgb8 == first.rgb8) << "the images differ";
+}
+
 PV_INSTANTIATE_ON_BOTH_BACKENDS(PolygonUpload);
 
 }  // namespace

@@ -108,15 +108,17 @@ TEST(FaceCut, FacesTheFastPathRefusesAreCutAsTheGeneralPathDrawsThem) {
   // A square, then faces that cut_face refuses, which send the flat buffer
   // down its general path: a pentagon with a corner listed twice (the ear
   // clipper gives 2 triangles, not 3), a quad with a collapsed edge (one
-  // triangle), and a quad folded over seen along its normal (corners 1 and 2
-  // swapped: its two halves cross). cut_faces gives the buffer's triangles,
-  // corner for corner, with each face's normal.
+  // triangle), a quad folded over seen along its normal (corners 1 and 2
+  // swapped: its two halves cross), and a triangle closed on its first corner
+  // (none). cut_faces gives the buffer's triangles, corner for corner, with
+  // each face's normal.
   const P square = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   PolygonMesh m;
   m.add_polygon(square);
   m.add_polygon(P{{2, 0, 0}, {3, 0, 0}, {3, 0, 0}, {3, 1, 0}, {2, 1, 0}});
   m.add_polygon(P{{4, 0, 0}, {5, 0, 0}, {5, 1, 0}, {5, 1, 0}});
   m.add_polygon(P{{6, 0, 0}, {7, 1, 0.2}, {7, 0, 0}, {6, 1, 0.1}});
+  m.add_polygon(P{{8, 0, 0}, {9, 0, 0}, {8, 0, 0}});
   FaceCut probe;
   std::vector<std::uint32_t> ears;
   for (std::size_t f = 1; f < m.face_count(); ++f) {
@@ -131,7 +133,7 @@ TEST(FaceCut, FacesTheFastPathRefusesAreCutAsTheGeneralPathDrawsThem) {
   const glm::dvec3 origin(3, 0.5, 0);
   FlatVertexBuffer b;
   build_flat_vertex_buffer(m, origin, b);
-  ASSERT_LT(b.triangle_count(), 2u + 3 + 2 + 2) << "the general path: some faces give fewer";
+  ASSERT_LT(b.triangle_count(), 2u + 3 + 2 + 2 + 1) << "the general path: some faces give fewer";
   EXPECT_EQ(corners_of(m, tri, origin), corners_of(b));
   ASSERT_EQ(normals.size(), b.triangle_count());
   for (std::size_t t = 0; t < b.triangle_count(); ++t)
