@@ -53,8 +53,11 @@ void BM_LegacyVsPhongview(benchmark::State& state) {
   if (state.range(1) != 0) open_up(scene);
   LegacyRenderer legacy(kW, kH);
   PvFrame pv(OffscreenBackend::OSMesa, scene);
-  pv.draw(scene, full());  // compile and generate code outside the timing
-  pv.draw(scene, {});
+  // Compile and generate code outside the timing, and let the renderer's
+  // probe rounds of its draw chunk pass (render/draw_chunk_tuner.hpp: one for
+  // culled frames, one for the others), as they do in the viewer's first frames.
+  for (int k = 0; k < 2 * (DrawChunkTuner::kProbeFrames + 1); ++k)
+    pv.draw(scene, k % 2 ? FrameOptions{} : full());
   legacy.draw(scene);
   std::vector<double> l, p, f;
   const bool culls = pv.stats().effects.cull_back_faces;  // of the specialised draw
@@ -83,6 +86,7 @@ void BM_LegacyVsPhongview(benchmark::State& state) {
   state.counters["pv_unculled_ms"] = median(f);
   state.counters["legacy_over_pv"] = median(l) / median(p);
   state.counters["legacy_over_pv_unculled"] = median(l) / median(f);
+  state.counters["pv_chunk"] = double(pv.stats().draw_chunk);  // the draw chunk the round chose
   state.SetLabel(culls ? "pv culls back faces (proven)" : "pv does not cull");
 }
 BENCHMARK(BM_LegacyVsPhongview)

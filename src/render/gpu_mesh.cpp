@@ -32,6 +32,7 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 // Triangles per indexed draw call (see GpuMesh::draw); benchmarks may change it.
 std::size_t g_draw_chunk = GpuMesh::kDrawChunkTriangles;  // GpuMesh::set_draw_chunk
+bool g_draw_chunk_set = false;  // set_draw_chunk with a size: use_tuned_draw_chunk then leaves it
 // Texture units of the pulled draw's index and position views (0: the normals,
 // 1 and 2: the shadow maps, 3: the coincident pass's depth).
 constexpr GLint kCornerUnit = 4, kVertexUnit = 5;
@@ -264,8 +265,15 @@ void GpuMesh::allow_rgb32_positions(bool allowed) { g_rgb32_allowed = allowed; }
 void GpuMesh::index_polygons_when_kept(bool indexed) { g_index_polygons = indexed; }
 
 void GpuMesh::set_draw_chunk(std::size_t triangles) {
+  g_draw_chunk_set = triangles != 0;
   g_draw_chunk = triangles ? triangles : kDrawChunkTriangles;
 }
+
+void GpuMesh::use_tuned_draw_chunk(std::size_t triangles) {
+  if (!g_draw_chunk_set) g_draw_chunk = triangles;
+}
+
+std::size_t GpuMesh::draw_chunk() { return g_draw_chunk; }
 
 namespace {
 

@@ -80,6 +80,10 @@ class GpuMesh {
   static constexpr std::size_t kSingleFrameDrawChunkTriangles = 65536;
   static constexpr std::size_t kSingleFrameLargeTriangles = 2'000'000;
   static void set_draw_chunk(std::size_t triangles);
+  // The renderer's choice for repeated frames (render/draw_chunk_tuner.hpp),
+  // ignored while set_draw_chunk holds a size of its own.
+  static void use_tuned_draw_chunk(std::size_t triangles);
+  static std::size_t draw_chunk();
   // Whether draw() with this shading still reads the CPU mesh (the flat representation is built from it).
   bool draws_from_cpu_mesh(ShadingFrequency s) const { return !uses_normal_buffer(s); }
   // Draws with the representation the shading frequency needs, building the

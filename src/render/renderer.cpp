@@ -82,6 +82,7 @@ void Renderer::assume_no_clip_control() {
 }
 
 void Renderer::upload(const Scene& scene, Scene* release_geometry) {
+  for (DrawChunkTuner& t : chunk_tuners_) t = DrawChunkTuner{};  // a new scene: its frames measured afresh
   bounds_ = scene_bounds(scene);
   origin_ = bounds_.centre();  // double; every float position is relative to it
   scene_radius_ = bounds_.empty() ? 1.0 : std::max(bounds_.radius(), 1e-30);
@@ -271,8 +272,19 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     glClear(stats_.effects.depth_test ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT);
   }
   stats_.second_half_triangles = 0;
+  // Repeated frames measure their draw chunk now and then (render/draw_chunk_tuner.hpp).
+  DrawChunkTuner& tuner = chunk_tuners_[stats_.effects.cull_back_faces ? 1 : 0];
+  const DrawChunkTuner::Plan chunk = tuner.next(stats_.triangles);
+  GpuMesh::use_tuned_draw_chunk(chunk.chunk);
+  stats_.draw_chunk = GpuMesh::draw_chunk();
+  if (chunk.measure) glFinish();
+  const auto t_lit = std::chrono::steady_clock::now();
   if (stats_.effects.coincident_priority) draw_coincident(scene, camera, opt, width, height);
   else draw_lit(scene, camera, opt, 0, 0, frame_split(scene, opt));
+  if (chunk.measure) {
+    glFinish();
+    tuner.record(ms_since(t_lit));
+  }
   if (stats_.effects.shadows) draw_shadow_passes(scene, camera, opt);
   if (stats_.effects.normals_overlay) {
     for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)

@@ -16,6 +16,7 @@
 #include "context/gl_context.hpp"
 #include "gl/program_cache.hpp"
 #include "render/coincident_pass.hpp"
+#include "render/draw_chunk_tuner.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/edges_overlay.hpp"
 #include "render/normals_overlay.hpp"
@@ -60,6 +61,7 @@ struct RenderStats {
   double jit_ms = 0;      // llvmpipe's lazy code generation: a one-triangle draw with a new variant
   int programs_compiled = 0;              // over the renderer's life
   std::size_t second_half_triangles = 0;  // drawn by FrameOptions::second_half's context, to be merged
+  std::size_t draw_chunk = 0;             // triangles per draw call of this frame's lit pass
   // Triangles of which the frame draws nothing whatever the rounding, left out of a consuming
   // upload (GpuMesh, geometry/undrawn_triangles.hpp): back faces, and ones holding no pixel centre.
   std::size_t not_sent_back_faces = 0, not_sent_no_centre = 0;
@@ -164,6 +166,10 @@ class Renderer {
   double scene_radius_ = 1.0;
   glm::mat4 view_projection_{1.0f};
   RenderStats stats_;
+  // Triangles per draw call of repeated frames, from their times: one for
+  // frames that cull back faces and one for those that do not (llvmpipe's
+  // costs differ: a culled triangle is dropped before it is binned).
+  DrawChunkTuner chunk_tuners_[2];
   NormalsOverlay normals_overlay_;
   EdgesOverlay edges_overlay_;
   CoincidentPass coincident_pass_;

@@ -1,0 +1,91 @@
+// The draw chunk's probe round, fed made-up frame times: the first frame is
+// left alone, the round draws each candidate for a group of frames, the first
+// of each not counted, and keeps the faster for good; small frames are never
+// tuned, and two kinds of frame drawn alternately fall alike into both sums.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "render/draw_chunk_tuner.hpp"
+
+namespace pv {
+namespace draw_chunk_tuner_test {
+namespace {
+
+using T = DrawChunkTuner;
+constexpr std::size_t kBig = 1'000'000;
+
+// Runs n frames of kBig triangles; time(chunk, frame) is a measured frame's ms.
+// Returns each frame's chunk; *measured, when given, the frames measured.
+template <class Time>
+std::vector<std::size_t> frames(T& t, int n, Time time, std::vector<int>* measured = nullptr) {
+  std::vector<std::size_t> chunks;
+  for (int f = 0; f < n; ++f) {
+    const T::Plan p = t.next(kBig);
+    chunks.push_back(p.chunk);
+    if (!p.measure) continue;
+    t.record(time(p.chunk, f));
+    if (measured) measured->push_back(f);
+  }
+  return chunks;
+}
+
+TEST(DrawChunkTuner, KeepsTheFasterCandidateAfterItsRound) {
+  T slow_flushes;  // large calls faster: the machine whose hand-offs cost
+  std::vector<int> measured;
+  const auto a = frames(
+      slow_flushes, 1 + T::kProbeFrames + 300,
+      [](std::size_t c, int) { return c == T::kLarge ? 89.0 : 120.0; }, &measured);
+  EXPECT_EQ(a[0], T::kSmall) << "the first frame is left alone";
+  const std::vector<std::size_t> round = {T::kSmall, T::kSmall, T::kSmall, T::kLarge, T::kLarge, T::kLarge};
+  EXPECT_EQ(std::vector<std::size_t>(a.begin() + 1, a.begin() + 1 + T::kProbeFrames), round);
+  EXPECT_EQ(measured, (std::vector<int>{2, 3, 5, 6})) << "each group's first frame is not counted";
+  for (std::size_t f = 1 + T::kProbeFrames; f < a.size(); ++f) ASSERT_EQ(a[f], T::kLarge) << f;
+  EXPECT_EQ(slow_flushes.chosen(), T::kLarge);
+
+  T fast_flushes;  // small calls faster: the default stays
+  const auto b = frames(fast_flushes, 1 + T::kProbeFrames + 5,
+                        [](std::size_t c, int) { return c == T::kLarge ? 225.0 : 88.0; });
+  for (std::size_t f = 1 + T::kProbeFrames; f < b.size(); ++f) EXPECT_EQ(b[f], T::kSmall) << f;
+}
+
+TEST(DrawChunkTuner, TheFirstFrameOfAGroupDoesNotCount) {
+  // The first large frame pays for llvmpipe's binning memory (280 ms), the next ones do not (86).
+  T t;
+  const auto c = frames(t, 1 + T::kProbeFrames + 1, [](std::size_t chunk, int f) {
+    if (chunk == T::kSmall) return 120.0;
+    return f == 1 + T::kGroup ? 280.0 : 86.0;
+  });
+  EXPECT_EQ(c.back(), T::kLarge);
+}
+
+TEST(DrawChunkTuner, SmallFramesAndUnrecordedFramesChangeNothing) {
+  T t;
+  for (int f = 0; f < 50; ++f) {
+    const T::Plan p = t.next(T::kMinTriangles - 1);
+    EXPECT_EQ(p.chunk, T::kSmall);
+    EXPECT_FALSE(p.measure);
+  }
+  // Plans asked for but never recorded (frames that failed) leave the sums alone.
+  T u;
+  for (int f = 0; f <= T::kProbeFrames; ++f) (void)u.next(kBig);
+  EXPECT_EQ(u.next(kBig).chunk, T::kSmall) << "no time recorded: the default stays";
+}
+
+TEST(DrawChunkTuner, TwoKindsOfFrameDrawnAlternatelyFallAlike) {
+  // Even frames are cheap (culled), odd ones dear; the chunk makes no difference
+  // except 1 ms on the cheap kind: each sum holds one frame of each kind, so
+  // that 1 ms decides.
+  for (const double large_extra : {1.0, -1.0}) {
+    T t;
+    const auto c = frames(t, 1 + T::kProbeFrames + 2, [&](std::size_t chunk, int f) {
+      const bool cheap = f % 2 == 0;
+      return (cheap ? 60.0 : 120.0) + (chunk == T::kLarge && cheap ? large_extra : 0.0);
+    });
+    EXPECT_EQ(c.back(), large_extra > 0 ? T::kSmall : T::kLarge) << large_extra;
+  }
+}
+
+}  // namespace
+}  // namespace draw_chunk_tuner_test
+}  // namespace pv
