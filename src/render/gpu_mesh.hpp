@@ -72,8 +72,9 @@ class GpuMesh {
   // that keeps the mesh (the consuming upload cuts them whatever).
   static void index_polygons_when_kept(bool indexed);
   // Triangles per draw call of the indexed draws, each call flushed (see
-  // draw()); 0 restores the default. The default suits frames drawn again
-  // and again (the viewer); a process's one frame of a large mesh goes
+  // draw()); 0 restores the default. Frames drawn again and again (the
+  // viewer) choose theirs from measured frames (render/draw_chunk_tuner.hpp)
+  // unless a size is set here; a process's one frame of a large mesh goes
   // faster in larger chunks (render sets kSingleFrameDrawChunkTriangles above
   // kSingleFrameLargeTriangles; README "Speed").
   static constexpr std::size_t kDrawChunkTriangles = 16384;
