@@ -53,18 +53,17 @@ void BM_LegacyVsPhongview(benchmark::State& state) {
   if (state.range(1) != 0) open_up(scene);
   LegacyRenderer legacy(kW, kH);
   PvFrame pv(OffscreenBackend::OSMesa, scene);
-  // Compile and generate code outside the timing, and let the renderer's
-  // probe rounds of its draw chunk pass (render/draw_chunk_tuner.hpp: one for
-  // culled frames, one for the others), as they do in the viewer's first frames.
-  for (int k = 0; k < 2 * (DrawChunkTuner::kProbeFrames + 1); ++k)
-    pv.draw(scene, k % 2 ? FrameOptions{} : full());
+  // Compile and generate code outside the timing, and let the renderer's draw-chunk
+  // rounds pass (one for culled frames, one for the others).
+  PvFrame::settle([&](int) { pv.draw(scene, full()), pv.draw(scene, {}); });
   legacy.draw(scene);
   std::vector<double> l, p, f;
+  std::size_t p_chunk = 0, f_chunk = 0;
   const bool culls = pv.stats().effects.cull_back_faces;  // of the specialised draw
   in_rotating_order(state, 3, [&](int i) {
     if (i == 0) l.push_back(legacy.draw(scene));
-    else if (i == 1) p.push_back(pv.draw(scene, {}));
-    else f.push_back(pv.draw(scene, full()));
+    else if (i == 1) p.push_back(pv.draw(scene, {})), p_chunk = pv.stats().draw_chunk;
+    else f.push_back(pv.draw(scene, full())), f_chunk = pv.stats().draw_chunk;
   });
   {  // a baseline that drew nothing (GL calls served by the wrong library) would be absurdly fast
     const auto& px = legacy.rgba();
@@ -86,7 +85,8 @@ void BM_LegacyVsPhongview(benchmark::State& state) {
   state.counters["pv_unculled_ms"] = median(f);
   state.counters["legacy_over_pv"] = median(l) / median(p);
   state.counters["legacy_over_pv_unculled"] = median(l) / median(f);
-  state.counters["pv_chunk"] = double(pv.stats().draw_chunk);  // the draw chunk the round chose
+  state.counters["pv_chunk"] = double(p_chunk);  // the draw chunks the rounds chose
+  state.counters["pv_unculled_chunk"] = double(f_chunk);
   state.SetLabel(culls ? "pv culls back faces (proven)" : "pv does not cull");
 }
 BENCHMARK(BM_LegacyVsPhongview)
@@ -105,8 +105,7 @@ void BM_PulledPositions(benchmark::State& state) {
   PvFrame three(OffscreenBackend::OSMesa, scene);
   GpuMesh::allow_rgb32_positions(true);
   PvFrame one(OffscreenBackend::OSMesa, scene);
-  three.draw(scene, full());
-  one.draw(scene, full());
+  PvFrame::settle([&](int) { three.draw(scene, full()), one.draw(scene, full()); });
   if (three.stats().variant.find("PV_PULL_RGB32=0") == std::string::npos ||
       one.stats().variant.find("PV_PULL_RGB32=1") == std::string::npos) {
     state.SkipWithError("the two frames did not use the two layouts");
@@ -149,8 +148,7 @@ void BM_Specialisation(benchmark::State& state) {
   const bool open_mesh = state.range(1) != 0;
   if (open_mesh) open_up(scene);
   PvFrame pv(OffscreenBackend::OSMesa, scene);
-  pv.draw(scene, {});
-  pv.draw(scene, full());
+  PvFrame::settle([&](int) { pv.draw(scene, {}), pv.draw(scene, full()); });
   std::vector<double> s, f;
   for (auto _ : state) {
     s.push_back(pv.draw(scene, {}));

@@ -18,7 +18,8 @@ DrawChunkTuner::Plan DrawChunkTuner::next(std::size_t triangles) {
 void DrawChunkTuner::record(double ms) {
   if (pending_ < 0) return;
   sum_[pending_ / kGroup] += ms;
-  if (pending_ == kProbeFrames - 1) chosen_ = sum_[1] < sum_[0] ? kLarge : kSmall;  // the round's last frame
+  if (pending_ == kProbeFrames - 1)  // the round's last frame
+    chosen_ = sum_[1] < (1.0 - kMargin) * sum_[0] ? kLarge : kSmall;
   pending_ = -1;
 }
 

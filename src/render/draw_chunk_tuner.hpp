@@ -18,17 +18,20 @@ class DrawChunkTuner {
   // One round, once per upload: each candidate for kGroup frames in turn, the
   // first of each group not counted (llvmpipe's first frame in a new chunk
   // size can pay for its binning memory: 280 ms against 86 at 1M); the
-  // faster sum is kept from then on. With kGroup 3, two kinds of frame drawn
-  // alternately fall one of each into both sums.
+  // large chunk is kept from then on only when its sum is kMargin below the
+  // small one's. With kGroup 3, two kinds of frame drawn alternately fall one
+  // of each into both sums.
   static constexpr int kGroup = 3;
   static constexpr int kProbeFrames = 2 * kGroup;
+  static constexpr double kMargin = 0.05;
 
   struct Plan {
     std::size_t chunk = kSmall;
     bool measure = false;  // time this frame's lit pass (glFinish before and after) and record() it
   };
   // The plan for the next frame of this many triangles. The first frame that
-  // could be tuned is neither measured nor changed (`render` draws only that one).
+  // could be tuned is neither measured nor changed (`render` draws only that
+  // one; the renderer does not ask for the bands of a large image).
   Plan next(std::size_t triangles);
   // The measured frame's milliseconds, after a next() that asked for them.
   void record(double ms);

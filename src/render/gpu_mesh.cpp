@@ -30,7 +30,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Triangles per indexed draw call (see GpuMesh::draw); benchmarks may change it.
+// Triangles per indexed draw call (see GpuMesh::draw): set by the renderer's
+// choice each frame, or held by set_draw_chunk.
 std::size_t g_draw_chunk = GpuMesh::kDrawChunkTriangles;  // GpuMesh::set_draw_chunk
 bool g_draw_chunk_set = false;  // set_draw_chunk with a size: use_tuned_draw_chunk then leaves it
 // Texture units of the pulled draw's index and position views (0: the normals,
@@ -274,6 +275,8 @@ void GpuMesh::use_tuned_draw_chunk(std::size_t triangles) {
 }
 
 std::size_t GpuMesh::draw_chunk() { return g_draw_chunk; }
+
+bool GpuMesh::draw_chunk_held() { return g_draw_chunk_set; }
 
 namespace {
 

@@ -85,6 +85,7 @@ class GpuMesh {
   // ignored while set_draw_chunk holds a size of its own.
   static void use_tuned_draw_chunk(std::size_t triangles);
   static std::size_t draw_chunk();
+  static bool draw_chunk_held();  // set_draw_chunk holds a size
   // Whether draw() with this shading still reads the CPU mesh (the flat representation is built from it).
   bool draws_from_cpu_mesh(ShadingFrequency s) const { return !uses_normal_buffer(s); }
   // Draws with the representation the shading frequency needs, building the

@@ -272,10 +272,18 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     glClear(stats_.effects.depth_test ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT);
   }
   stats_.second_half_triangles = 0;
-  // Repeated frames measure their draw chunk now and then (render/draw_chunk_tuner.hpp).
+  // Repeated frames measure their draw chunk once per upload
+  // (render/draw_chunk_tuner.hpp): whole frames only (not the bands of a large
+  // image), only while no size is held, and counting only the triangles drawn
+  // in chunks (indexed, per fragment).
   DrawChunkTuner& tuner = chunk_tuners_[stats_.effects.cull_back_faces ? 1 : 0];
-  const DrawChunkTuner::Plan chunk = tuner.next(stats_.triangles);
-  GpuMesh::use_tuned_draw_chunk(chunk.chunk);
+  std::size_t chunked = 0;
+  for (const GpuMesh& m : meshes_)
+    if (m.uses_normal_buffer(stats_.effects.shading)) chunked += m.triangle_count();
+  const bool tunable = opt.tile.full_width == 0 && !GpuMesh::draw_chunk_held();
+  const DrawChunkTuner::Plan chunk =
+      tunable ? tuner.next(chunked) : DrawChunkTuner::Plan{GpuMesh::draw_chunk(), false};
+  if (tunable) GpuMesh::use_tuned_draw_chunk(chunk.chunk);
   stats_.draw_chunk = GpuMesh::draw_chunk();
   if (chunk.measure) glFinish();
   const auto t_lit = std::chrono::steady_clock::now();

@@ -61,7 +61,7 @@ struct RenderStats {
   double jit_ms = 0;      // llvmpipe's lazy code generation: a one-triangle draw with a new variant
   int programs_compiled = 0;              // over the renderer's life
   std::size_t second_half_triangles = 0;  // drawn by FrameOptions::second_half's context, to be merged
-  std::size_t draw_chunk = 0;             // triangles per draw call of this frame's lit pass
+  std::size_t draw_chunk = 0;             // triangles per draw call of this frame's indexed draws
   // Triangles of which the frame draws nothing whatever the rounding, left out of a consuming
   // upload (GpuMesh, geometry/undrawn_triangles.hpp): back faces, and ones holding no pixel centre.
   std::size_t not_sent_back_faces = 0, not_sent_no_centre = 0;

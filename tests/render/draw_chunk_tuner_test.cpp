@@ -74,15 +74,15 @@ TEST(DrawChunkTuner, SmallFramesAndUnrecordedFramesChangeNothing) {
 
 TEST(DrawChunkTuner, TwoKindsOfFrameDrawnAlternatelyFallAlike) {
   // Even frames are cheap (culled), odd ones dear; the chunk makes no difference
-  // except 1 ms on the cheap kind: each sum holds one frame of each kind, so
-  // that 1 ms decides.
-  for (const double large_extra : {1.0, -1.0}) {
+  // but on the cheap kind: each sum holds one frame of each kind, so that
+  // decides, beyond the margin (180 against 179 keeps the default, 160 does not).
+  for (const double large_extra : {-1.0, -20.0}) {
     T t;
     const auto c = frames(t, 1 + T::kProbeFrames + 2, [&](std::size_t chunk, int f) {
       const bool cheap = f % 2 == 0;
       return (cheap ? 60.0 : 120.0) + (chunk == T::kLarge && cheap ? large_extra : 0.0);
     });
-    EXPECT_EQ(c.back(), large_extra > 0 ? T::kSmall : T::kLarge) << large_extra;
+    EXPECT_EQ(c.back(), large_extra > -10 ? T::kSmall : T::kLarge) << large_extra;
   }
 }
 
