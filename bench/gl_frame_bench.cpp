@@ -55,7 +55,7 @@ void BM_LegacyVsPhongview(benchmark::State& state) {
   PvFrame pv(OffscreenBackend::OSMesa, scene);
   // Compile and generate code outside the timing, and let the renderer's draw-chunk
   // rounds pass (one for culled frames, one for the others).
-  PvFrame::settle([&](int) { pv.draw(scene, full()), pv.draw(scene, {}); });
+  PvFrame::settle([&] { pv.draw(scene, full()), pv.draw(scene, {}); });
   legacy.draw(scene);
   std::vector<double> l, p, f;
   std::size_t p_chunk = 0, f_chunk = 0;
@@ -105,7 +105,7 @@ void BM_PulledPositions(benchmark::State& state) {
   PvFrame three(OffscreenBackend::OSMesa, scene);
   GpuMesh::allow_rgb32_positions(true);
   PvFrame one(OffscreenBackend::OSMesa, scene);
-  PvFrame::settle([&](int) { three.draw(scene, full()), one.draw(scene, full()); });
+  PvFrame::settle([&] { three.draw(scene, full()), one.draw(scene, full()); });
   if (three.stats().variant.find("PV_PULL_RGB32=0") == std::string::npos ||
       one.stats().variant.find("PV_PULL_RGB32=1") == std::string::npos) {
     state.SkipWithError("the two frames did not use the two layouts");
@@ -148,7 +148,7 @@ void BM_Specialisation(benchmark::State& state) {
   const bool open_mesh = state.range(1) != 0;
   if (open_mesh) open_up(scene);
   PvFrame pv(OffscreenBackend::OSMesa, scene);
-  PvFrame::settle([&](int) { pv.draw(scene, {}), pv.draw(scene, full()); });
+  PvFrame::settle([&] { pv.draw(scene, {}), pv.draw(scene, full()); });
   std::vector<double> s, f;
   for (auto _ : state) {
     s.push_back(pv.draw(scene, {}));

@@ -51,13 +51,13 @@ class PvFrame {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   const RenderStats& stats() const { return renderer_.stats(); }
-  // Calls draw_each(k) for k = 0, 1, ... until the renderer's draw-chunk
+  // Calls draw_each() until the renderer's draw-chunk
   // rounds are over (render/draw_chunk_tuner.hpp), as they are in the
   // viewer's first frames: the timed frames after it draw with the chunk kept.
   // draw_each draws one frame of each kind the benchmark times.
   template <class DrawEach>
   static void settle(DrawEach draw_each) {
-    for (int k = 0; k <= DrawChunkTuner::kProbeFrames; ++k) draw_each(k);
+    for (int k = 0; k <= DrawChunkTuner::kProbeFrames; ++k) draw_each();
   }
   std::vector<std::uint8_t> read_rgb8() {
     context_->make_current();

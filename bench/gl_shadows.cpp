@@ -48,7 +48,7 @@ void BM_ExactShadowCost(benchmark::State& state) {
   off.render.shadows = false;
   PvFrame pv(OffscreenBackend::OSMesa, on);
   // Compile and generate code outside the timing; the draw-chunk rounds pass.
-  PvFrame::settle([&](int) { pv.draw(on, {}), pv.draw(off, {}); });
+  PvFrame::settle([&] { pv.draw(on, {}), pv.draw(off, {}); });
   if (!pv.stats().effects.shadow_passes.empty()) state.SkipWithError("shadows off ran a pass");
   std::vector<double> a, b;
   for (auto _ : state) {
@@ -91,7 +91,7 @@ void BM_ShadowProofCost(benchmark::State& state) {
     full.full_shader = true;
     Scene off = alone;
     off.render.shadows = false;
-    PvFrame::settle([&](int) { pv.draw(alone, full), pv.draw(off, full); });
+    PvFrame::settle([&] { pv.draw(alone, full), pv.draw(off, full); });
     std::vector<double> with, without;
     for (int i = 0; i < 3; ++i) {
       with.push_back(pv.draw(alone, full));

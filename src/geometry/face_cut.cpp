@@ -31,17 +31,16 @@ bool cut_face(std::span<const glm::dvec3> pts, FaceCut& out, std::vector<std::ui
   const std::size_t n = pts.size();
   ears.clear();
   if (n < 3) return false;
-  // A triangle closed on its first corner ([a, b, a]) is, to the general
-  // path, two points and no triangle: refused, with no ears, it gives none here either.
-  if (n == 3 && pts[2] == pts[0]) {
-    out.normal = triangle_normal(pts[0], pts[1], pts[2]);
-    out.fanned = false;
-    return false;
-  }
   if (n == 3) out.normal = triangle_normal(pts[0], pts[1], pts[2]);
   else if (n == 4) out.normal = quad_normal(pts[0], pts[1], pts[2], pts[3]);  // face_normals' choice
   else out.normal = polygon_normal(pts);
   if (out.normal.non_finite) return false;
+  // A triangle closed on its first corner ([a, b, a]) is, to the general
+  // path, two points and no triangle: refused, with no ears, it gives none here either.
+  if (n == 3 && pts[2] == pts[0]) {
+    out.fanned = false;
+    return false;
+  }
   out.fanned = n == 3 || (n == 4 ? quad_is_convex(pts.first<4>(), out.normal.normal)
                                  : simple_and_convex(pts, out.normal.normal));
   if (out.fanned) return true;

@@ -5,10 +5,9 @@ namespace pv {
 
 DrawChunkTuner::Plan DrawChunkTuner::next(std::size_t triangles) {
   pending_ = -1;
-  if (triangles < kMinTriangles || frames_ > kProbeFrames) return {chosen_, false};
+  if (triangles < kMinTriangles || frames_ >= kProbeFrames) return {chosen_, false};  // none, or round over
   if (++frames_ == 0) return {chosen_, false};
   const int at = int(frames_ - 1);
-  if (at >= kProbeFrames) return {chosen_, false};
   const std::size_t candidate = at / kGroup ? kLarge : kSmall;
   if (at % kGroup == 0) return {candidate, false};  // the group's first frame: not counted
   pending_ = at;

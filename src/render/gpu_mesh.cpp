@@ -153,12 +153,12 @@ GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTiming
   }
   // A polygon mesh goes up indexed as the consuming upload sends it, cut into
   // triangles that carry their polygon's normal; the mesh stays as it is.
-  if (g_index_polygons && can_index_consuming(mesh)) {
+  if (g_index_polygons && can_index_cut(mesh)) {
     const auto t_cut = std::chrono::steady_clock::now();
     CutTriangles cut;
     if (cut_faces(mesh, cut) && cut.count > 0) {
       timings.normals_ms += ms_since(t_cut);
-      upload_cut(mesh, cut, timings);
+      upload_indexed(mesh, timings, &cut);
       return;
     }
   }
@@ -173,7 +173,7 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
   // with its polygon's normal: then it goes up as a triangle mesh does.
   CutTriangles cut;
   if (!can_index(mesh)) {
-    if (!can_index_consuming(mesh)) {
+    if (!can_index_cut(mesh)) {
       upload_flat(mesh, &timings);
       return;
     }
@@ -299,7 +299,7 @@ bool GpuMesh::can_index(const PolygonMesh& mesh) {
   return all_triangles(mesh) && fits_indexed(mesh, mesh.face_count());
 }
 
-bool GpuMesh::can_index_consuming(const PolygonMesh& mesh) {
+bool GpuMesh::can_index_cut(const PolygonMesh& mesh) {
   if (all_triangles(mesh)) return can_index(mesh);
   const std::size_t faces = mesh.face_count();
   for (std::size_t f = 0; f < faces; ++f)
@@ -307,27 +307,18 @@ bool GpuMesh::can_index_consuming(const PolygonMesh& mesh) {
   return fits_indexed(mesh, mesh.face_indices.size() - 2 * faces);
 }
 
-void GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t) {
+void GpuMesh::upload_indexed(const PolygonMesh& mesh, UploadTimings& t, const CutTriangles* cut) {
   const auto t0 = std::chrono::steady_clock::now();
-  begin_indexed(faces_);
+  begin_indexed(cut ? cut->count : faces_);
   const glm::dvec3* pos = mesh.positions.data();
+  const std::uint32_t* idx = cut ? cut->corners.get() : mesh.face_indices.data();
   upload_positions(mesh.positions.size(),
                    [&](glm::vec3* out) { relative_positions(pos, mesh.positions.size(), origin_, out); });
-  upload_normals(t,
-                 [&](glm::vec2* out) { triangle_normals(pos, mesh.face_indices.data(), triangles_, out); });
-  upload_indices(mesh.face_indices.data(), mesh.face_indices.size());
-  end_indexed(t, t0);
-}
-
-void GpuMesh::upload_cut(const PolygonMesh& mesh, const CutTriangles& cut, UploadTimings& t) {
-  const auto t0 = std::chrono::steady_clock::now();
-  begin_indexed(cut.count);
-  const glm::dvec3* pos = mesh.positions.data();
-  upload_positions(mesh.positions.size(),
-                   [&](glm::vec3* out) { relative_positions(pos, mesh.positions.size(), origin_, out); });
-  upload_normals(t,
-                 [&](glm::vec2* out) { std::copy(cut.normals.get(), cut.normals.get() + cut.count, out); });
-  upload_indices(cut.corners.get(), 3 * cut.count);
+  upload_normals(t, [&](glm::vec2* out) {
+    if (cut) std::copy(cut->normals.get(), cut->normals.get() + triangles_, out);
+    else triangle_normals(pos, idx, triangles_, out);
+  });
+  upload_indices(idx, 3 * triangles_);
   end_indexed(t, t0);
 }
 
@@ -512,7 +503,7 @@ bool upload_may_consume(const Scene& scene) {
   return scene.render.shading == ShadingFrequency::Fragment && !scene.render.show_normals &&
          !scene.render.show_edges &&
          std::all_of(scene.objects.begin(), scene.objects.end(),
-                     [](const SceneObject& o) { return GpuMesh::can_index_consuming(o.mesh); });
+                     [](const SceneObject& o) { return GpuMesh::can_index_cut(o.mesh); });
 }
 
 void release_cpu_meshes(Scene& scene) {

@@ -57,7 +57,7 @@ class GpuMesh {
   // above, or a polygon mesh of faces of three or more corners, cut into triangles
   // that carry their polygon's normal (geometry/face_cut.hpp; a face that
   // cut_face refuses is cut as the flat buffer's general path draws it).
-  static bool can_index_consuming(const PolygonMesh& mesh);
+  static bool can_index_cut(const PolygonMesh& mesh);
   // True when the indexed representation exists: the per-fragment program
   // then reads normals from the buffer texture (PV_NORMAL_BUFFER).
   bool indexed() const { return indexed_vao_.get() != 0; }
@@ -108,8 +108,8 @@ class GpuMesh {
   const std::vector<FaceNormal>& face_normals() const { return face_normals_; }      // after ensure_face_data
 
  private:
-  void upload_indexed(const PolygonMesh& mesh, UploadTimings& t);
-  void upload_cut(const PolygonMesh& mesh, const CutTriangles& cut, UploadTimings& t);  // a polygon mesh's
+  // A triangle mesh as it is, or (cut) a polygon mesh's triangles with their polygons' normals.
+  void upload_indexed(const PolygonMesh& mesh, UploadTimings& t, const CutTriangles* cut = nullptr);
   // The indexed upload's steps. fill(out) writes the relative float positions;
   // P: glm::dvec3, or glm::vec3 copies equal to the doubles.
   void begin_indexed(std::size_t triangles);
@@ -128,8 +128,8 @@ class GpuMesh {
   gl::VertexArray pull_vao_;                                      // the lit passes' draw: no attributes
   gl::VertexArray adjacency_vao_;
   gl::Buffer adjacency_;
-  std::size_t triangles_ = 0,
-              faces_ = 0;           // triangles_: the indexed buffers' when they exist, else the flat one's
+  std::size_t triangles_ = 0;  // the indexed buffers' when they exist, else the flat one's
+  std::size_t faces_ = 0;
   std::size_t flat_triangles_ = 0;  // the flat buffer's, once built
   UndrawnCount not_sent_;
   bool rgb32_positions_ = false;

@@ -277,13 +277,14 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
   // image), only while no size is held, and counting only the triangles drawn
   // in chunks (indexed, per fragment).
   DrawChunkTuner& tuner = chunk_tuners_[stats_.effects.cull_back_faces ? 1 : 0];
-  std::size_t chunked = 0;
-  for (const GpuMesh& m : meshes_)
-    if (m.uses_normal_buffer(stats_.effects.shading)) chunked += m.triangle_count();
-  const bool tunable = opt.tile.full_width == 0 && !GpuMesh::draw_chunk_held();
-  const DrawChunkTuner::Plan chunk =
-      tunable ? tuner.next(chunked) : DrawChunkTuner::Plan{GpuMesh::draw_chunk(), false};
-  if (tunable) GpuMesh::use_tuned_draw_chunk(chunk.chunk);
+  DrawChunkTuner::Plan chunk;
+  if (opt.tile.full_width == 0 && !GpuMesh::draw_chunk_held()) {
+    std::size_t chunked = 0;
+    for (const GpuMesh& m : meshes_)
+      if (m.uses_normal_buffer(stats_.effects.shading)) chunked += m.triangle_count();
+    chunk = tuner.next(chunked);
+    GpuMesh::use_tuned_draw_chunk(chunk.chunk);
+  }
   stats_.draw_chunk = GpuMesh::draw_chunk();
   if (chunk.measure) glFinish();
   const auto t_lit = std::chrono::steady_clock::now();
