@@ -17,4 +17,4 @@ add_executable(pv_make_mesh make_mesh_main.cpp)
 target_link_libraries(pv_make_mesh PRIVATE pv_geometry pv_warnings)
 # The effect analysis alone, in wall and CPU time (README "Speed").
 add_executable(pv_analysis_time analysis_time_main.cpp)
-target_link_libraries(pv_analysis_time PRIVATE pv_scene pv_warnings)
+target_link_libraries(pv_analysis_time PRIVATE pv_analysis pv_io pv_warnings)

@@ -12,9 +12,9 @@
 
 #include "geometry/closed_surface.hpp"
 #include "geometry/orientation.hpp"
-#include "scene/coincident_faces.hpp"
-#include "scene/effects.hpp"
-#include "scene/scene_input.hpp"
+#include "analysis/coincident_faces.hpp"
+#include "analysis/effects.hpp"
+#include "io/scene_input.hpp"
 
 namespace {
 

@@ -10,9 +10,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "scene/input_file.hpp"
-#include "scene/mesh_import.hpp"
-#include "scene/mesh_parallel.hpp"
+#include "io/input_file.hpp"
+#include "io/mesh_import.hpp"
+#include "io/mesh_parallel.hpp"
 
 namespace pv {
 namespace {

@@ -9,7 +9,7 @@
 #include "geometry/face_normals.hpp"
 #include "geometry/face_cut.hpp"
 #include "geometry/flat_vertex_buffer.hpp"
-#include "scene/mesh_import.hpp"
+#include "io/mesh_import.hpp"
 #include "bench_meshes.hpp"
 
 namespace pv {

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "gl_pv_frame.hpp"
-#include "scene/effects.hpp"
-#include "scene/shadow_analysis.hpp"
+#include "analysis/effects.hpp"
+#include "analysis/shadow_analysis.hpp"
 
 namespace pv::bench {
 namespace {

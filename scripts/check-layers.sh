@@ -1,32 +1,52 @@
 #!/usr/bin/env bash
 # Checks the layering of src/ (docs/architecture.md): every #include "dir/..."
-# points to the same layer or one below it; glad is included only by
+# points to the same layer or one the layer graph below lets it reach; glad is included only by
 # gl/gl.hpp, and gl/gl.hpp only by sources of gl/ and render/ (no header above
 # gl/ pulls GL in); the ui/ headers preprocess without glad. Exits 1 on any breach.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root/src"
 
-# Lowest first; layers on one line are peers and may not include each other.
-order=(geometry scene lighting reference context gl render ui "viewer report" cli)
-declare -A rank
-for i in "${!order[@]}"; do
-  for layer in ${order[$i]}; do rank[$layer]=$i; done
-done
+# Each layer and the layers it may include directly (docs/architecture.md); the
+# same graph as the libraries' links in src/CMakeLists.txt. What a layer may
+# reach is this list and everything the listed layers may reach.
+declare -A uses=(
+  [base]=""
+  [geometry]=""
+  [scene]="geometry base"
+  [io]="scene"
+  [analysis]="scene"
+  [lighting]="scene"
+  [reference]="lighting"
+  [context]="base"
+  [gl]="context"
+  [render]="gl reference analysis io"
+  [ui]="render"
+  [viewer]="ui"
+  [report]="render"
+  [cli]="viewer report"
+)
+declare -A reach
+reach_of() {
+  local layer=$1 out="" dep
+  for dep in ${uses[$layer]}; do out+=" $dep $(reach_of "$dep")"; done
+  echo "$out"
+}
+for layer in "${!uses[@]}"; do reach[$layer]=" $(reach_of "$layer" | tr -s ' ') "; done
 
 fail=0
 for dir in */; do
   dir=${dir%/}
-  [ -n "${rank[$dir]:-}" ] || { echo "check-layers: src/$dir is not in the layer order" >&2; fail=1; continue; }
+  [ -n "${uses[$dir]+set}" ] || { echo "check-layers: src/$dir is not in the layer graph" >&2; fail=1; continue; }
 done
 
 while IFS=: read -r file line text; do
   file=${file#./}
   from=${file%%/*}
   to=$(sed -E 's/.*#include "([a-z_]+)\/.*/\1/' <<<"$text")
-  [ -n "${rank[$to]:-}" ] && [ -n "${rank[$from]:-}" ] || continue
-  if [ "$from" != "$to" ] && [ "${rank[$to]}" -ge "${rank[$from]}" ]; then
-    echo "check-layers: src/$file:$line: $from includes $to ($text), against the layer order" >&2
+  [ -n "${uses[$to]+set}" ] && [ -n "${uses[$from]+set}" ] || continue
+  if [ "$from" != "$to" ] && [[ "${reach[$from]}" != *" $to "* ]]; then
+    echo "check-layers: src/$file:$line: $from includes $to ($text), which the layer graph does not allow" >&2
     fail=1
   fi
 done < <(grep -rnE '^#include "[a-z_]+/' --include='*.hpp' --include='*.cpp' .)
@@ -58,5 +78,5 @@ for h in ui/*.hpp; do
   fi
 done
 
-[ "$fail" -eq 0 ] && echo "check-layers: src/ keeps the layer order; glad stays in gl/"
+[ "$fail" -eq 0 ] && echo "check-layers: src/ keeps the layer graph; glad stays in gl/"
 exit "$fail"

@@ -1,9 +1,20 @@
 # phongview's libraries, one per layer (docs/architecture.md). Each links only
-# the layer below it, so a call against the order fails to link, and
-# scripts/check-layers.sh checks the includes:
-#   geometry <- scene <- lighting <- reference <- context <- gl <- render
-#   <- ui <- viewer, report <- cli
-# Everything up to reference is GL-free; the unit tests link only that much.
+# the layers it uses, so a call against the graph fails to link, and
+# scripts/check-layers.sh checks the includes against the same graph:
+#   base                      errors, quoting, vocabulary types
+#   geometry                  polygons, normals, welds, cuts
+#   scene      -> geometry base        the scene model
+#   io         -> scene                scene files, mesh files, output files
+#   analysis   -> scene                effects, coincident faces, shadows, depth
+#   lighting   -> scene                the Phong function
+#   reference  -> lighting             the double-precision oracle
+#   context    -> base                 OSMesa, EGL, the GLFW window
+#   gl         -> context              handles, framebuffers, programs
+#   render     -> gl reference analysis io
+#   ui         -> render               viewer     -> ui
+#   report     -> render               cli        -> viewer report
+# Everything up to reference, io and analysis is GL-free; the unit tests link
+# only that much.
 
 function(pv_layer name)
   cmake_parse_arguments(L "" "" "PUBLIC;PRIVATE;SOURCES" ${ARGN})
@@ -13,17 +24,20 @@ function(pv_layer name)
   target_link_libraries(pv_${name} PUBLIC ${L_PUBLIC} PRIVATE pv_warnings ${L_PRIVATE})
 endfunction()
 
-pv_layer(geometry PUBLIC glm::glm)
+pv_layer(base)
+pv_layer(geometry PUBLIC glm::glm PRIVATE Threads::Threads)
 target_compile_definitions(pv_geometry PUBLIC GLM_ENABLE_EXPERIMENTAL)
-pv_layer(scene PUBLIC pv_geometry nlohmann_json::nlohmann_json PRIVATE PkgConfig::TINYOBJ Threads::Threads)
+pv_layer(scene PUBLIC pv_geometry pv_base)
+pv_layer(io PUBLIC pv_scene nlohmann_json::nlohmann_json PRIVATE PkgConfig::TINYOBJ Threads::Threads)
+pv_layer(analysis PUBLIC pv_scene PRIVATE Threads::Threads)
 pv_layer(lighting PUBLIC pv_scene)
 pv_layer(reference PUBLIC pv_lighting PRIVATE Threads::Threads)
 add_library(phongview_core INTERFACE)  # the GL-free core, what unit tests link
-target_link_libraries(phongview_core INTERFACE pv_reference)
+target_link_libraries(phongview_core INTERFACE pv_reference pv_io pv_analysis)
 
 # Contexts: OSMesa (opened with dlopen on first use; only its header is
 # needed here), EGL and the GLFW window.
-pv_layer(context PUBLIC pv_reference PRIVATE OpenGL::EGL PkgConfig::GLFW ${CMAKE_DL_LIBS})
+pv_layer(context PUBLIC pv_base PRIVATE OpenGL::EGL PkgConfig::GLFW ${CMAKE_DL_LIBS})
 target_include_directories(pv_context PRIVATE ${OSMESA_INCLUDE_DIRS})
 
 # GL: the glad loader, handles, framebuffers, programs.
@@ -39,7 +53,7 @@ add_custom_command(OUTPUT ${PV_SHADERS_CPP}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   DEPENDS ${PV_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding shaders" VERBATIM)
-pv_layer(render PUBLIC pv_gl PRIVATE PNG::PNG SOURCES ${PV_SHADERS_CPP})
+pv_layer(render PUBLIC pv_gl pv_reference pv_analysis pv_io PRIVATE PNG::PNG SOURCES ${PV_SHADERS_CPP})
 add_library(phongview_gl INTERFACE)  # offscreen rendering without the UI
 target_link_libraries(phongview_gl INTERFACE pv_render)
 

@@ -6,7 +6,7 @@
 #include <charconv>
 #include <filesystem>
 
-#include "scene/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace pv {
 

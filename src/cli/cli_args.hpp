@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/scene_json.hpp"
+#include "io/scene_json.hpp"
 
 namespace pv {
 

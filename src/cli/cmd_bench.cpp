@@ -13,8 +13,8 @@
 #include "cli/commands.hpp"
 #include "cli/usage.hpp"
 #include "context/gl_context.hpp"
-#include "scene/input_error.hpp"
-#include "scene/output_file.hpp"
+#include "base/input_error.hpp"
+#include "io/output_file.hpp"
 
 namespace pv {
 namespace {

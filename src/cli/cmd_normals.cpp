@@ -12,9 +12,9 @@
 #include "cli/normals_explain.hpp"
 #include "geometry/face_normals.hpp"
 #include "geometry/orientation.hpp"
-#include "scene/input_error.hpp"
-#include "scene/mesh_import.hpp"
-#include "scene/scene_json.hpp"
+#include "base/input_error.hpp"
+#include "io/mesh_import.hpp"
+#include "io/scene_json.hpp"
 
 namespace pv {
 namespace {

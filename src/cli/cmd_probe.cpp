@@ -5,9 +5,9 @@
 #include "cli/commands.hpp"
 #include "cli/usage.hpp"
 #include "reference/probe.hpp"
-#include "scene/scene_input.hpp"
+#include "io/scene_input.hpp"
 #include "render/offscreen_render.hpp"
-#include "scene/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace pv {
 

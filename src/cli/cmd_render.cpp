@@ -7,13 +7,13 @@
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage.hpp"
-#include "scene/scene_input.hpp"
+#include "io/scene_input.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
-#include "scene/effects.hpp"
-#include "scene/input_error.hpp"
-#include "scene/quote.hpp"
+#include "analysis/effects.hpp"
+#include "base/input_error.hpp"
+#include "base/quote.hpp"
 
 namespace pv {
 

@@ -12,9 +12,9 @@
 #include "cli/usage.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
-#include "scene/input_error.hpp"
-#include "scene/scene_input.hpp"
-#include "scene/sweep_axis.hpp"
+#include "base/input_error.hpp"
+#include "io/scene_input.hpp"
+#include "io/sweep_axis.hpp"
 #include "ui/contact_sheet.hpp"
 
 namespace pv {

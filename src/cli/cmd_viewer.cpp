@@ -14,13 +14,13 @@
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage.hpp"
-#include "scene/scene_input.hpp"
+#include "io/scene_input.hpp"
 #include "viewer/viewer_core.hpp"
 #include "context/glfw_window.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
-#include "scene/input_error.hpp"
-#include "scene/quote.hpp"
+#include "base/input_error.hpp"
+#include "base/quote.hpp"
 
 namespace pv {
 namespace {

@@ -14,8 +14,8 @@
 #include "cli/usage.hpp"
 #include "context/driver_pinning.hpp"
 #include "context/gl_context.hpp"
-#include "scene/input_error.hpp"
-#include "scene/quote.hpp"
+#include "base/input_error.hpp"
+#include "base/quote.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 
 #include "cli/json_out.hpp"
 #include "geometry/normal_explain.hpp"
-#include "scene/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace pv {
 namespace {

@@ -1,6 +1,6 @@
 // Choosing an offscreen backend: EGL first (the path forward), then OSMesa.
 #include "context/gl_context.hpp"
-#include "scene/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace pv {
 

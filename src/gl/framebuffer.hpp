@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "gl/handles.hpp"
-#include "scene/depth_precision.hpp"
+#include "base/depth_format.hpp"
 
 namespace pv::gl {
 

@@ -14,7 +14,7 @@
 #include "geometry/flat_vertex_buffer.hpp"
 #include "geometry/undrawn_triangles.hpp"
 #include "gl/handles.hpp"
-#include "scene/effects.hpp"
+#include "analysis/effects.hpp"
 #include "scene/scene.hpp"
 
 namespace pv {

@@ -8,8 +8,8 @@
 #include <csetjmp>
 #include <stdexcept>
 
-#include "scene/input_error.hpp"
-#include "scene/output_file.hpp"
+#include "base/input_error.hpp"
+#include "io/output_file.hpp"
 
 namespace pv {
 

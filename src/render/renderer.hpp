@@ -21,8 +21,8 @@
 #include "render/edges_overlay.hpp"
 #include "render/normals_overlay.hpp"
 #include "render/shadow_maps.hpp"
-#include "scene/depth_precision.hpp"
-#include "scene/effects.hpp"
+#include "analysis/depth_precision.hpp"
+#include "analysis/effects.hpp"
 #include "scene/scene.hpp"
 
 namespace pv {

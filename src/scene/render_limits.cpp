@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "scene/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace pv {
 namespace {

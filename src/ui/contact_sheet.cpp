@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <array>
 
-#include "scene/input_error.hpp"
+#include "base/input_error.hpp"
 #include "ui/text_raster.hpp"
 
 namespace pv::ui {

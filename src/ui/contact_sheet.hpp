@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "scene/scene.hpp"
-#include "scene/sweep_axis.hpp"
+#include "io/sweep_axis.hpp"
 
 namespace pv::ui {
 

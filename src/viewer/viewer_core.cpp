@@ -8,14 +8,14 @@
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
-#include "scene/scene_input.hpp"
+#include "io/scene_input.hpp"
 #include "gl/framebuffer.hpp"
 #include "render/png_write.hpp"
 #include "ui/widgets.hpp"
 #include "render/view_compare.hpp"
-#include "scene/input_error.hpp"
-#include "scene/output_file.hpp"
-#include "scene/scene_json.hpp"
+#include "base/input_error.hpp"
+#include "io/output_file.hpp"
+#include "io/scene_json.hpp"
 #include "ui/help_overlay.hpp"
 #include "ui/legend.hpp"
 #include "ui/panels.hpp"

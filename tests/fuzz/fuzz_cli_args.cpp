@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cli/cli_args.hpp"
-#include "scene/input_error.hpp"
+#include "base/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> argv;

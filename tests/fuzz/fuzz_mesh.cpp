@@ -8,9 +8,9 @@
 #include <string>
 #include <string_view>
 
-#include "scene/input_error.hpp"
-#include "scene/mesh_import.hpp"
-#include "scene/mesh_parallel.hpp"
+#include "base/input_error.hpp"
+#include "io/mesh_import.hpp"
+#include "io/mesh_parallel.hpp"
 
 namespace {
 

@@ -20,10 +20,10 @@
 #include "geometry/position_weld.hpp"
 #include "reference/probe.hpp"
 #include "reference/reference_renderer.hpp"
-#include "scene/effects.hpp"
-#include "scene/input_error.hpp"
+#include "analysis/effects.hpp"
+#include "base/input_error.hpp"
 #include "scene/render_limits.hpp"
-#include "scene/scene_json.hpp"
+#include "io/scene_json.hpp"
 
 namespace {
 

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "scene/input_error.hpp"
-#include "scene/scene_json.hpp"
+#include "base/input_error.hpp"
+#include "io/scene_json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string text(reinterpret_cast<const char*>(data), size);

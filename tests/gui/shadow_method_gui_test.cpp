@@ -6,7 +6,7 @@
 
 #include "gui_fixture.hpp"
 #include "reference/shadow_rays.hpp"
-#include "scene/shadow_analysis.hpp"
+#include "analysis/shadow_analysis.hpp"
 #include "ui/widgets.hpp"
 
 namespace pv::test {

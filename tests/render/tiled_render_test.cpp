@@ -11,7 +11,7 @@
 #include "reference/probe.hpp"
 #include "render/offscreen_render.hpp"
 #include "scene/render_limits.hpp"
-#include "scene/scene_json.hpp"
+#include "io/scene_json.hpp"
 
 namespace pv {
 namespace tiled_render_test {

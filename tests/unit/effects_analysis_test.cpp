@@ -8,8 +8,8 @@
 
 #include "geometry/flat_vertex_buffer.hpp"
 #include "geometry/orientation.hpp"
-#include "scene/effects.hpp"
-#include "scene/inside_mesh.hpp"
+#include "analysis/effects.hpp"
+#include "analysis/inside_mesh.hpp"
 
 namespace pv {
 namespace effects_analysis_test {

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "scene/effects.hpp"
+#include "analysis/effects.hpp"
 
 namespace pv {
 namespace effects_lighting_test {

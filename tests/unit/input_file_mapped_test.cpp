@@ -11,9 +11,9 @@
 
 #include <gtest/gtest.h>
 
-#include "scene/input_error.hpp"
-#include "scene/input_file.hpp"
-#include "scene/mesh_import_detail.hpp"
+#include "base/input_error.hpp"
+#include "io/input_file.hpp"
+#include "io/mesh_import_detail.hpp"
 
 namespace pv {
 namespace input_file_mapped_test {

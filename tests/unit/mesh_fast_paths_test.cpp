@@ -14,8 +14,8 @@
 
 #include "geometry/orientation.hpp"
 #include "geometry/position_weld.hpp"
-#include "scene/input_error.hpp"
-#include "scene/mesh_import.hpp"
+#include "base/input_error.hpp"
+#include "io/mesh_import.hpp"
 
 namespace pv {
 namespace mesh_fast_paths_test {

@@ -9,8 +9,8 @@
 
 #include "geometry/face_normals.hpp"
 #include "geometry/orientation.hpp"
-#include "scene/input_error.hpp"
-#include "scene/mesh_import.hpp"
+#include "base/input_error.hpp"
+#include "io/mesh_import.hpp"
 
 namespace pv {
 namespace mesh_import_test {

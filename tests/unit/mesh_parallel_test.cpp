@@ -15,10 +15,10 @@
 #include <gtest/gtest.h>
 
 #include "geometry/prefault.hpp"
-#include "scene/input_error.hpp"
-#include "scene/mesh_import.hpp"
-#include "scene/mesh_import_detail.hpp"
-#include "scene/mesh_parallel.hpp"
+#include "base/input_error.hpp"
+#include "io/mesh_import.hpp"
+#include "io/mesh_import_detail.hpp"
+#include "io/mesh_parallel.hpp"
 
 namespace pv {
 namespace mesh_parallel_test {

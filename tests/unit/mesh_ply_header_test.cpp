@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "geometry/face_normals.hpp"
-#include "scene/input_error.hpp"
-#include "scene/mesh_import.hpp"
+#include "base/input_error.hpp"
+#include "io/mesh_import.hpp"
 
 namespace pv {
 namespace mesh_ply_header_test {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "geometry/normal_explain.hpp"
-#include "scene/scene_json.hpp"
+#include "io/scene_json.hpp"
 
 namespace pv {
 namespace normal_explain_test {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "scene/input_error.hpp"
-#include "scene/output_file.hpp"
+#include "base/input_error.hpp"
+#include "io/output_file.hpp"
 
 namespace pv {
 namespace output_file_test {

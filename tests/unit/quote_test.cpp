@@ -2,8 +2,8 @@
 // control characters, capped in length, and quoting is idempotent.
 #include <gtest/gtest.h>
 
-#include "scene/input_error.hpp"
-#include "scene/quote.hpp"
+#include "base/input_error.hpp"
+#include "base/quote.hpp"
 
 namespace pv {
 namespace quote_test {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "reference/probe.hpp"
-#include "scene/input_error.hpp"
+#include "base/input_error.hpp"
 #include "scene/render_limits.hpp"
 
 namespace pv {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "scene/input_error.hpp"
-#include "scene/scene_json.hpp"
+#include "base/input_error.hpp"
+#include "io/scene_json.hpp"
 
 namespace pv::test {
 

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "scene/input_error.hpp"
-#include "scene/scene_json.hpp"
+#include "base/input_error.hpp"
+#include "io/scene_json.hpp"
 #include "scene/scene_limits.hpp"
 
 namespace pv {

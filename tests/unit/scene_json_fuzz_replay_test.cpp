@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "scene/input_error.hpp"
-#include "scene/mesh_import.hpp"
-#include "scene/scene_json.hpp"
+#include "base/input_error.hpp"
+#include "io/mesh_import.hpp"
+#include "io/scene_json.hpp"
 
 namespace pv {
 namespace scene_json_fuzz_replay_test {

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "scene/input_error.hpp"
-#include "scene/scene_json.hpp"
+#include "base/input_error.hpp"
+#include "io/scene_json.hpp"
 
 namespace pv {
 namespace scene_json_overlays_test {

@@ -1,7 +1,7 @@
 // scene_to_json: what it writes loads back to the same scene.
 #include <gtest/gtest.h>
 
-#include "scene/scene_json.hpp"
+#include "io/scene_json.hpp"
 
 namespace pv {
 namespace scene_json_roundtrip_test {

@@ -1,8 +1,8 @@
 // --set PATH=VALUE: each form, applied before validation, and each bad form.
 #include <gtest/gtest.h>
 
-#include "scene/input_error.hpp"
-#include "scene/scene_json.hpp"
+#include "base/input_error.hpp"
+#include "io/scene_json.hpp"
 
 namespace pv {
 namespace scene_json_set_test {

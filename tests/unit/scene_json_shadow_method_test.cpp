@@ -6,7 +6,7 @@
 #include <string>
 
 #include "render_section.hpp"
-#include "scene/shadow_analysis.hpp"
+#include "analysis/shadow_analysis.hpp"
 
 namespace pv {
 namespace scene_json_shadow_method_test {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "geometry/face_normals.hpp"
-#include "scene/scene_json.hpp"
+#include "io/scene_json.hpp"
 #include "scene/scene_transform.hpp"
 
 namespace pv {

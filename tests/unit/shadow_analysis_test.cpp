@@ -4,7 +4,7 @@
 #include <array>
 
 #include "lighting_builders.hpp"
-#include "scene/effects.hpp"
+#include "analysis/effects.hpp"
 
 namespace pv {
 namespace shadow_analysis_test {

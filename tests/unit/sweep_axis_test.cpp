@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "scene/input_error.hpp"
-#include "scene/sweep_axis.hpp"
+#include "base/input_error.hpp"
+#include "io/sweep_axis.hpp"
 
 namespace pv {
 namespace sweep_axis_test {

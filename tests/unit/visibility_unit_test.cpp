@@ -9,8 +9,8 @@
 
 #include "geometry/uv_sphere.hpp"
 #include "reference/reference_renderer.hpp"
-#include "scene/coincident_faces.hpp"
-#include "scene/depth_precision.hpp"
+#include "analysis/coincident_faces.hpp"
+#include "analysis/depth_precision.hpp"
 
 namespace pv {
 namespace visibility_unit_test {
