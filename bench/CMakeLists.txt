@@ -1,4 +1,4 @@
-# Benchmarks (Google Benchmark) and the baselines the README quotes.
+# Benchmarks (Google Benchmark) and the tools the benchmark scripts use (docs/performance.md).
 find_package(benchmark REQUIRED)
 file(GLOB PV_CORE_BENCH CONFIGURE_DEPENDS core_*.cpp)
 if(PV_CORE_BENCH)
@@ -15,6 +15,6 @@ endif()
 # The benchmark meshes (bench/bench_vs_f3d.sh): the UV sphere in each format.
 add_executable(pv_make_mesh make_mesh_main.cpp)
 target_link_libraries(pv_make_mesh PRIVATE pv_geometry pv_warnings)
-# The effect analysis alone, in wall and CPU time (README "Speed").
+# The effect analysis alone, in wall and CPU time.
 add_executable(pv_analysis_time analysis_time_main.cpp)
 target_link_libraries(pv_analysis_time PRIVATE pv_analysis pv_io pv_warnings)
