@@ -1,4 +1,4 @@
-// The help overlay: one table of inputs, the same list the README gives.
+// The help overlay: one table of inputs, the same list docs/guide/viewer.md gives.
 #include "ui/help_overlay.hpp"
 
 #include <imgui.h>

@@ -1,4 +1,4 @@
-// The help overlay (? or F1) lists every key and mouse action of the README's
+// The help overlay (? or F1) lists every key and mouse action of the viewer guide's
 // table; Ctrl+S saves and Ctrl+O goes to the open field, but not while a text
 // field has the keyboard; single-letter shortcuts ignore Ctrl.
 #include <imgui_internal.h>
@@ -51,10 +51,10 @@ TEST_F(HelpKeysTest, QuestionMarkAndF1ToggleTheHelp) {
   EXPECT_FALSE(core_->ui().show_help);
 }
 
-// Every input in the README's "Mouse and keys" table is in the overlay's list.
-TEST_F(HelpKeysTest, HelpListsEveryInputOfTheReadme) {
-  std::ifstream in(std::filesystem::path(PV_ASSETS).parent_path() / "README.md");
-  ASSERT_TRUE(in) << "README.md not found";
+// Every input in the viewer guide's "Mouse and keys" table is in the overlay's list.
+TEST_F(HelpKeysTest, HelpListsEveryInputOfTheViewerGuide) {
+  std::ifstream in(std::filesystem::path(PV_ASSETS).parent_path() / "docs" / "guide" / "viewer.md");
+  ASSERT_TRUE(in) << "docs/guide/viewer.md not found";
   std::string line;
   bool in_table = false;
   int rows = 0;
@@ -72,8 +72,9 @@ TEST_F(HelpKeysTest, HelpListsEveryInputOfTheReadme) {
     EXPECT_TRUE(found) << "the help overlay does not list '" << input << "'";
     ++rows;
   }
-  EXPECT_GE(rows, 10) << "the README's key table was not found or is short";
-  EXPECT_EQ(std::size_t(rows), ui::input_help().size()) << "the overlay lists inputs the README does not";
+  EXPECT_GE(rows, 10) << "the viewer guide's key table was not found or is short";
+  EXPECT_EQ(std::size_t(rows), ui::input_help().size())
+      << "the overlay lists inputs the viewer guide does not";
 }
 
 TEST_F(HelpKeysTest, CtrlSSavesTheScene) {

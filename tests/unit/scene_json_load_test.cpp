@@ -65,16 +65,16 @@ TEST(SceneJson, EveryKeyOfTheFormat) {
   EXPECT_EQ(s.file, "t.json");
 }
 
-// The defaults a file gets for every key it leaves out are the ones README.md's
-// scene table documents: the table is read and each row's default compared
+// The defaults a file gets for every key it leaves out are the ones the scene
+// table of docs/guide/scene-files.md documents: the table is read and each row's default compared
 // with what the loader produced (not with the structs the loader also uses).
-std::map<std::string, std::string> readme_defaults() {
-  std::ifstream in(std::string(PV_ASSETS) + "/../README.md");
+std::map<std::string, std::string> guide_defaults() {
+  std::ifstream in(std::string(PV_ASSETS) + "/../docs/guide/scene-files.md");
   std::map<std::string, std::string> out;
   std::string line;
   bool in_table = false;
   while (std::getline(in, line)) {
-    if (line.rfind("## Scene files", 0) == 0) in_table = true;
+    if (line.rfind("## Keys", 0) == 0) in_table = true;
     else if (in_table && line.rfind("#", 0) == 0) break;
     if (!in_table || line.rfind("| `", 0) != 0) continue;
     for (std::size_t at; (at = line.find("\\|")) != std::string::npos;)
@@ -91,7 +91,7 @@ std::map<std::string, std::string> readme_defaults() {
   return out;
 }
 
-// A README cell as numbers: "0.2" -> {0.2}, "[2,2,5]" -> {2, 2, 5}, "0.01 / 1000" -> {0.01, 1000}.
+// A table cell as numbers: "0.2" -> {0.2}, "[2,2,5]" -> {2, 2, 5}, "0.01 / 1000" -> {0.01, 1000}.
 std::vector<double> numbers(std::string cell) {
   for (char& c : cell)
     if (c == '[' || c == ']' || c == ',' || c == '/') c = ' ';
@@ -102,7 +102,7 @@ std::vector<double> numbers(std::string cell) {
 }
 
 void expect_colour(const std::map<std::string, std::string>& table, const std::string& key, const rgb& got) {
-  ASSERT_TRUE(table.count(key)) << key << " missing from README's scene table";
+  ASSERT_TRUE(table.count(key)) << key << " missing from the guide's scene table";
   const std::vector<double> v = numbers(table.at(key));
   ASSERT_TRUE(v.size() == 1 || v.size() == 3) << key << ": " << table.at(key);
   EXPECT_EQ(got, v.size() == 1 ? rgb(v[0]) : rgb(v[0], v[1], v[2])) << key;
@@ -110,7 +110,7 @@ void expect_colour(const std::map<std::string, std::string>& table, const std::s
 
 void expect_vec(const std::map<std::string, std::string>& table, const std::string& key,
                 const glm::dvec3& got) {
-  ASSERT_TRUE(table.count(key)) << key << " missing from README's scene table";
+  ASSERT_TRUE(table.count(key)) << key << " missing from the guide's scene table";
   const std::vector<double> v = numbers(table.at(key));
   ASSERT_EQ(v.size(), 3u) << key << ": " << table.at(key);
   EXPECT_EQ(got, glm::dvec3(v[0], v[1], v[2])) << key;
@@ -118,20 +118,20 @@ void expect_vec(const std::map<std::string, std::string>& table, const std::stri
 
 void expect_text(const std::map<std::string, std::string>& table, const std::string& key,
                  const std::string& got) {
-  ASSERT_TRUE(table.count(key)) << key << " missing from README's scene table";
+  ASSERT_TRUE(table.count(key)) << key << " missing from the guide's scene table";
   std::string def = table.at(key);
   std::erase(def, '"');
   EXPECT_EQ(got, def) << key;
 }
 
-TEST(SceneJson, DefaultsAreTheReadmeTable) {
-  const auto t = readme_defaults();
-  ASSERT_GT(t.size(), 20u) << "README.md's scene table not found";
+TEST(SceneJson, DefaultsAreTheGuideTable) {
+  const auto t = guide_defaults();
+  ASSERT_GT(t.size(), 20u) << "docs/guide/scene-files.md's scene table not found";
   const Scene s = load(R"({"camera": {}, "objects": [{"polygons": [[[0,0,0],[1,0,0],[0,1,0]]]}],
                            "lights": [{}]})");
   const auto number = [&](const std::string& key) {
     const std::vector<double> v = numbers(t.count(key) ? t.at(key) : "");
-    EXPECT_EQ(v.size(), 1u) << key << " missing or not one number in README's scene table";
+    EXPECT_EQ(v.size(), 1u) << key << " missing or not one number in the guide's scene table";
     return v.empty() ? -1.0 : v[0];
   };
   // version: what a saved scene declares.
