@@ -20,7 +20,7 @@ uniform mat4 u_map_matrix[6];             // per face: +X, -X, +Y, -Y, +Z, -Z
 
 // The lookup point moves off the face towards the light by this many texels more
 // than the filter's radius: the face's own depth, quantised to a texel, then lies
-// behind it at any angle up to 90 degrees (README, Shadows: the bias).
+// behind it at any angle up to 90 degrees (docs/guide/effects-and-shadows.md: the bias).
 const float kNormalOffsetTexels = 0.75;
 
 float map_depth(vec4 clip) { return u_map_reversed ? clip.z / clip.w : 0.5 * clip.z / clip.w + 0.5; }

@@ -133,7 +133,7 @@ void check_ply_header(std::string_view prefix, const std::string& name);
 //   bytes in memory. The OBJ reader (in pieces of whole lines) and the
 //   fixed-record binary readers (STL, PLY) go through it: copying a piece into
 //   a buffer that stays in the cache is several times faster than first reads
-//   of the mapping's 4 KiB pages (README "Mapped, and read in pieces"), and
+//   of the mapping's 4 KiB pages (docs/guide/mesh-formats.md, "Large files"), and
 //   the file's pages then never count in the process's memory.
 // - release_before(p): for a reader that reads the mapping itself (binary
 //   PLY's face lists of mixed sizes), the input bytes it has passed and will

@@ -1,4 +1,4 @@
-// Exact against map shadows (README, Shadows: the trade-off in numbers).
+// Exact against map shadows (docs/guide/effects-and-shadows.md: the trade-off in numbers).
 #include "report/shadow_report.hpp"
 
 #include <chrono>
