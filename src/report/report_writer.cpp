@@ -150,7 +150,7 @@ std::string bench_markdown(const BenchReport& r) {
   if (r.shading.empty()) o << "\nNot measured: " << r.gl << "\n";
   else shading_table(o, r);
   o << "\n## Visibility\n\nTwo squares tilted 35 degrees, the smaller one in front by 1e-4 of the distance d "
-       "(near 1e-3, far 4d): a depth gap far below a 24-bit buffer's step there; and two coincident squares (the one listed first must win). "
+       "(near 1e-3, far 4d), and two coincident squares (the one listed first must win). "
        "Wrong-face pixels: "
        "face-interior pixels more than 1 level off the reference renderer (the two faces differ by far "
        "more). "
