@@ -11,6 +11,9 @@
 #include "viewer/viewer_core.hpp"
 #include "context/gl_context.hpp"
 #include "gl/framebuffer.hpp"
+#include "lighting/phong.hpp"
+#include "../support/cameras.hpp"
+#include "../support/files.hpp"
 
 namespace pv::test {
 
@@ -34,14 +37,25 @@ inline Scene quad_scene() {
   l.diffuse = rgb(1.0);
   l.specular = rgb(1.0);
   s.lights.push_back(l);
-  s.camera.eye = {0, 0, 3};
-  s.camera.target = {0, 0, 0};
-  s.camera.fov_y_deg = 60;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 100;
+  s.camera = aimed_at_origin({0, 0, 3}, 60, 100);
   s.has_camera = true;
   s.background = rgb(0.1);
   return s;
+}
+
+// The contract's 8-bit value at pixel (x, y) of a scene like quad_scene's: O where
+// the pixel-centre ray meets the plane z = 0, N = +Z, the scene's own lighting.
+inline std::array<int, 3> contract_pixel(const Scene& s, int x, int y, const PhongTerms& terms = {}) {
+  const Ray ray = pixel_ray(s.camera, kW, kH, x + 0.5, y + 0.5);
+  const glm::dvec3 o = ray.origin + ray.direction * (-ray.origin.z / ray.direction.z);
+  const rgb i =
+      phong_shade(s.objects[0].material, s.lights, scene_lighting(s), o, {0, 0, 1}, s.camera.eye, terms);
+  return {to_rgb8(i.r), to_rgb8(i.g), to_rgb8(i.b)};
+}
+
+// Writes text to name in the GUI tests' output folder and returns the path.
+inline std::string write_out_file(const std::string& name, const std::string& text) {
+  return write_file(std::filesystem::path(PV_TEST_OUT) / name, text);
 }
 
 class GuiTest : public ::testing::Test {

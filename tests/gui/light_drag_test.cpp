@@ -7,18 +7,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gui_fixture.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv::test {
 namespace light_drag_test {
 namespace {
-
-glm::dvec2 project(const Camera& c, const glm::dvec3& p) {
-  const glm::dmat4 m =
-      glm::perspective(glm::radians(c.fov_y_deg), double(kW) / kH, c.near_plane, c.far_plane) *
-      glm::lookAt(c.eye, c.target, c.up);
-  const glm::dvec4 clip = m * glm::dvec4(p, 1.0);
-  return {(clip.x / clip.w + 1.0) * 0.5 * kW, (1.0 - clip.y / clip.w) * 0.5 * kH};
-}
 
 // The brightest pixel's x over the quad's middle rows (the highlight).
 int highlight_x(const std::vector<std::uint8_t>& px) {
@@ -39,7 +32,7 @@ TEST_F(GuiTest, DraggingALightMarkerMovesTheLightInThePlaneFacingTheCamera) {
   frame(-1, -1, false);
   const int before = highlight_x(fb_->read_rgb8());
   const Camera cam = core_->camera().camera();
-  const glm::dvec2 marker = project(cam, core_->scene().lights[0].position);
+  const glm::dvec2 marker = glm_pixel(cam, kW, kH, core_->scene().lights[0].position);
   // Whole pixels: ImGui rounds the mouse position down to them (1.86, NewFrame).
   const float x0 = std::floor(float(marker.x)), y0 = std::floor(float(marker.y)), x1 = x0 + 120.0f,
               y1 = y0 + 40.0f;

@@ -2,19 +2,11 @@
 // the light into a spot light (default axis -Z, cutoff 45 deg), and the face's
 // pixels follow the contract: lit inside the cone, black outside it.
 #include "gui_fixture.hpp"
-#include "lighting/phong.hpp"
 #include "ui/widgets.hpp"
 
 namespace pv::test {
 namespace light_type_test {
 namespace {
-
-std::array<int, 3> contract_pixel(const Scene& s, int x, int y) {
-  const Ray ray = pixel_ray(s.camera, kW, kH, x + 0.5, y + 0.5);
-  const glm::dvec3 o = ray.origin + ray.direction * (-ray.origin.z / ray.direction.z);
-  const rgb i = phong_shade(s.objects[0].material, s.lights, scene_lighting(s), o, {0, 0, 1}, s.camera.eye);
-  return {to_rgb8(i.r), to_rgb8(i.g), to_rgb8(i.b)};
-}
 
 TEST_F(GuiTest, ClickingSpotMakesTheLightASpot) {
   const auto header = ui::item_rect("Lights header");

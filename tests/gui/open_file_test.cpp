@@ -10,17 +10,10 @@ namespace pv::test {
 namespace open_file_test {
 namespace {
 
-std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::path(PV_TEST_OUT) / name;
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream(path) << text;
-  return path.string();
-}
-
 TEST_F(GuiTest, BrokenFileShowsItsErrorAndKeepsTheScene) {
-  const std::string bad = write_temp("bad_shininess.json",
-                                     "{\"objects\": [{\"polygons\": [[[0,0,0],[1,0,0],[0,1,0]]],\n"
-                                     "  \"material\": {\"shininess\": -3}}]}\n");
+  const std::string bad = write_out_file("bad_shininess.json",
+                                         "{\"objects\": [{\"polygons\": [[[0,0,0],[1,0,0],[0,1,0]]],\n"
+                                         "  \"material\": {\"shininess\": -3}}]}\n");
   const std::size_t faces_before = scene_face_count(core_->scene());
   const std::array<int, 3> before = pixel(600, 420);
   EXPECT_FALSE(core_->open(bad));
@@ -62,7 +55,7 @@ TEST_F(GuiTest, OpeningTwiceWithoutAFrameBetween) {
       obj += "f " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + n + 2) + " " +
              std::to_string(a + n + 1) + "\n";
     }
-  const std::string grid = write_temp("grid.obj", obj);
+  const std::string grid = write_out_file("grid.obj", obj);
   EXPECT_TRUE(core_->open(grid));
   EXPECT_TRUE(core_->open(std::string(PV_ASSETS) + "/scenes/chain.json"));
   frame(-1, -1, false);

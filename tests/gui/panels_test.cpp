@@ -4,22 +4,11 @@
 #include <cmath>
 
 #include "gui_fixture.hpp"
-#include "lighting/phong.hpp"
 #include "ui/widgets.hpp"
 
 namespace pv::test {
 namespace panels_test {
 namespace {
-
-// The contract's 8-bit value at pixel (x, y) of the quad scene: O by
-// intersecting the pixel-centre ray with the plane z = 0, N = +Z.
-std::array<int, 3> contract_pixel(const Scene& s, int x, int y, const PhongTerms& terms) {
-  const Ray ray = pixel_ray(s.camera, kW, kH, x + 0.5, y + 0.5);
-  const double t = -ray.origin.z / ray.direction.z;
-  const glm::dvec3 o = ray.origin + ray.direction * t;
-  const rgb i = phong_shade(s.objects[0].material, s.lights, o, {0, 0, 1}, s.camera.eye, false, terms);
-  return {to_rgb8(i.r), to_rgb8(i.g), to_rgb8(i.b)};
-}
 
 void expect_near_rgb(const std::array<int, 3>& got, const std::array<int, 3>& want, const char* what) {
   for (int c = 0; c < 3; ++c)

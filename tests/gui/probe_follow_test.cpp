@@ -4,22 +4,13 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "gui_fixture.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv::test {
 namespace probe_follow_test {
 namespace {
-
-// Window pixel of a world point by glm's look-at and perspective, y from the top.
-glm::dvec2 project(const Camera& c, const glm::dvec3& p) {
-  const glm::dmat4 m =
-      glm::perspective(glm::radians(c.fov_y_deg), double(kW) / kH, c.near_plane, c.far_plane) *
-      glm::lookAt(c.eye, c.target, c.up);
-  const glm::dvec4 clip = m * glm::dvec4(p, 1.0);
-  return {(clip.x / clip.w + 1.0) * 0.5 * kW, (1.0 - clip.y / clip.w) * 0.5 * kH};
-}
 
 class ProbeFollowTest : public GuiTest {
  protected:
@@ -51,7 +42,7 @@ TEST_F(ProbeFollowTest, OrbitKeepsPointOAndMovesItsPixel) {
   EXPECT_EQ(p.result.hit->point, o) << "O must stay the clicked point";
   EXPECT_EQ(p.result.hit->face, 0u);
   EXPECT_EQ(p.visibility, ProbeVisibility::Visible);
-  const glm::dvec2 q = project(c, o);
+  const glm::dvec2 q = glm_pixel(c, kW, kH, o);
   EXPECT_EQ(p.x, int(std::floor(q.x)));
   EXPECT_EQ(p.y, int(std::floor(q.y)));
   EXPECT_TRUE(p.x != x0 || p.y != y0) << "O's pixel should have moved with the orbit";

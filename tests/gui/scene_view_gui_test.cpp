@@ -11,17 +11,10 @@ namespace pv::test {
 namespace scene_view_gui_test {
 namespace {
 
-std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::path(PV_TEST_OUT) / name;
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream(path) << text;
-  return path.string();
-}
-
 TEST_F(GuiTest, OpenTakesTheViewAndSaveKeepsIt) {
-  const std::string scene =
-      write_temp("view_scene.json",
-                 R"({"objects": [{"polygons": [[[-1,-1,0],[1,-1,0],[1,1,0],[-1,1,0]]]}], "lights": [{}, {}],
+  const std::string scene = write_out_file(
+      "view_scene.json",
+      R"({"objects": [{"polygons": [[[-1,-1,0],[1,-1,0],[1,1,0],[-1,1,0]]]}], "lights": [{}, {}],
           "render": {"view": "cos_vr", "view_light": 1, "terms": {"specular": false}}})");
   ASSERT_TRUE(core_->open(scene)) << core_->ui().error;
   frame(-1, -1, false);

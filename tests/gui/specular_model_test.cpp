@@ -1,20 +1,11 @@
 // The Phong/Blinn switch under synthetic input: a click sets render.specular_model
 // and the rendered face pixel follows the contract's Blinn value.
 #include "gui_fixture.hpp"
-#include "lighting/phong.hpp"
 #include "ui/widgets.hpp"
 
 namespace pv::test {
 namespace specular_model_test {
 namespace {
-
-// The contract's 8-bit value at pixel (x, y) of the quad scene (O on z = 0, N = +Z).
-std::array<int, 3> contract_pixel(const Scene& s, int x, int y) {
-  const Ray ray = pixel_ray(s.camera, kW, kH, x + 0.5, y + 0.5);
-  const glm::dvec3 o = ray.origin + ray.direction * (-ray.origin.z / ray.direction.z);
-  const rgb i = phong_shade(s.objects[0].material, s.lights, scene_lighting(s), o, {0, 0, 1}, s.camera.eye);
-  return {to_rgb8(i.r), to_rgb8(i.g), to_rgb8(i.b)};
-}
 
 TEST_F(GuiTest, ClickingBlinnSwitchesTheSpecularModel) {
   const auto rect = ui::item_rect("blinn");

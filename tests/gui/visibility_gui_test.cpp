@@ -33,10 +33,7 @@ std::string write_coincident_scene() {
          {"polygons", green},
          {"material",
           {{"ambient", 0.1}, {"diffuse", {0.1, 0.8, 0.2}}, {"specular", 0.3}, {"shininess", 16}}}}}}};
-  const std::string path = std::string(PV_TEST_OUT) + "/coincident_viewer.json";
-  std::filesystem::create_directories(PV_TEST_OUT);
-  std::ofstream(path) << scene.dump();
-  return path;
+  return write_out_file("coincident_viewer.json", scene.dump());
 }
 
 TEST_F(GuiTest, CoincidentFacesShowTheFirstObjectAndTheProbeAgrees) {

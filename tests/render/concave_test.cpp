@@ -5,6 +5,7 @@
 
 #include "backends.hpp"
 #include "render/offscreen_render.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace concave_test {
@@ -17,11 +18,7 @@ constexpr int kW = 120, kH = 120;
 Scene u_shape_scene() {
   Scene s;
   s.has_camera = true;
-  s.camera.eye = {0, 0, 3};
-  s.camera.target = {0, 0, 0};
-  s.camera.fov_y_deg = 60;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 10;
+  s.camera = test::aimed_at_origin({0, 0, 3}, 60, 10);
   s.background = rgb(0.0, 0.0, 0.5);
   SceneObject o;
   o.name = "u";

@@ -10,6 +10,7 @@
 #include "gl/program_cache.hpp"
 #include "planar_reference.hpp"
 #include "render/offscreen_render.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace effects_render_test {
@@ -54,10 +55,7 @@ Scene cube_scene(bool triangles = false) {
   l.specular = rgb(1);
   s.lights.push_back(l);
   s.has_camera = true;
-  s.camera.eye = {2.6, 2.1, 3.4};
-  s.camera.fov_y_deg = 50;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 30;
+  s.camera = test::aimed_at_origin({2.6, 2.1, 3.4}, 50, 30);
   s.background = rgb(0.05, 0.1, 0.15);
   return s;
 }

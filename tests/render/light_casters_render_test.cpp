@@ -15,6 +15,7 @@
 #include "reference/image_compare.hpp"
 #include "reference/reference_renderer.hpp"
 #include "render/offscreen_render.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace light_casters_render_test {
@@ -26,11 +27,7 @@ constexpr int kW = 161, kH = 121;  // odd: the centre pixel's ray is the view ax
 Scene base_scene(bool facing = true) {
   Scene s;
   s.has_camera = true;
-  s.camera.eye = {0, 0, 3};
-  s.camera.target = {0, 0, 0};
-  s.camera.fov_y_deg = 60;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 20;
+  s.camera = test::aimed_at_origin({0, 0, 3}, 60, 20);
   s.background = rgb(0.05, 0.1, 0.15);
   SceneObject o;
   o.name = "floor";

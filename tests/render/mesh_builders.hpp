@@ -1,5 +1,6 @@
 // Meshes the render tests build from others.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -17,6 +18,21 @@ inline void append_scaled(PolygonMesh& m, const PolygonMesh& b, double scale, co
     for (const std::uint32_t i : b.face(f)) idx.push_back(base + i);
     m.add_face(idx);
   }
+}
+
+// The unit cube [0, 1]^3 of six quads, counter-clockwise seen from outside.
+inline PolygonMesh unit_cube() {
+  PolygonMesh m;
+  for (int k = 0; k < 8; ++k) m.positions.push_back({double(k & 1), double((k >> 1) & 1), double(k >> 2)});
+  const std::uint32_t f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                 {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : f) m.add_face(q);
+  return m;
+}
+
+// Reverses face f's corners: its normal turns round.
+inline void flip_face(PolygonMesh& m, std::size_t f) {
+  std::reverse(m.face_indices.begin() + m.face_offsets[f], m.face_indices.begin() + m.face_offsets[f + 1]);
 }
 
 // Opens a closed triangle mesh by dropping its last triangle.

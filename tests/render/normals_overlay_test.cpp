@@ -8,6 +8,7 @@
 
 #include "backends.hpp"
 #include "render/offscreen_render.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace normals_overlay_test {
@@ -18,11 +19,7 @@ constexpr int kW = 160, kH = 120;
 Scene quad_with_degenerate_face(bool show) {
   Scene s;
   s.has_camera = true;
-  s.camera.eye = {2.5, 0.8, 2.5};
-  s.camera.target = {0, 0, 0};
-  s.camera.fov_y_deg = 50;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 20;
+  s.camera = test::aimed_at_origin({2.5, 0.8, 2.5}, 50, 20);
   s.background = rgb(0.0);
   SceneObject o;
   o.name = "quad";

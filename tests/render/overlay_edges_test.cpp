@@ -8,10 +8,9 @@
 #include <array>
 #include <cstdlib>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "backends.hpp"
 #include "render/offscreen_render.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace overlay_edges_test {
@@ -22,11 +21,7 @@ constexpr int kW = 160, kH = 120;
 Scene quad(const glm::dvec3& eye) {
   Scene s;
   s.has_camera = true;
-  s.camera.eye = eye;
-  s.camera.target = {0, 0, 0};
-  s.camera.fov_y_deg = 50;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 20;
+  s.camera = test::aimed_at_origin(eye, 50, 20);
   s.background = rgb(0.0);
   SceneObject o;
   o.name = "quad";
@@ -40,14 +35,6 @@ Scene quad(const glm::dvec3& eye) {
   l.position = {0, 0, 3};
   s.lights.push_back(l);
   return s;
-}
-
-glm::dvec2 project(const Camera& c, const glm::dvec3& p) {
-  const glm::dmat4 m =
-      glm::perspective(glm::radians(c.fov_y_deg), double(kW) / kH, c.near_plane, c.far_plane) *
-      glm::lookAt(c.eye, c.target, c.up);
-  const glm::dvec4 clip = m * glm::dvec4(p, 1.0);
-  return {(clip.x / clip.w + 1.0) * 0.5 * kW, (1.0 - clip.y / clip.w) * 0.5 * kH};
 }
 
 std::array<int, 3> rgb8(const glm::vec3& c) {
@@ -91,7 +78,7 @@ TEST_P(OverlayEdgesRender, VertexArrowsOnlyWhenAskedAtTheVerticesAlongTheNormal)
   const double len = 0.5 * std::sqrt(2.0);
   for (const glm::dvec3 v : {glm::dvec3{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}) {
     for (const double t : {0.3, 0.6, 0.9}) {  // along the arrow from the vertex, N = +Z
-      const glm::dvec2 at = project(s.camera, v + glm::dvec3(0, 0, t * len));
+      const glm::dvec2 at = test::glm_pixel(s.camera, kW, kH, v + glm::dvec3(0, 0, t * len));
       EXPECT_TRUE(near_colour(with_vertices, at, cyan))
           << "no cyan at " << t << " of the arrow from (" << v.x << ", " << v.y << ")";
       EXPECT_FALSE(near_colour(faces_only, at, cyan));
@@ -110,7 +97,7 @@ TEST_P(OverlayEdgesRender, OutlineDrawnDiagonalOnlyWhenAsked) {
   const std::array<int, 3> edge = rgb8(kEdgeColour), diagonal = rgb8(kDiagonalColour);
   // Midpoints of the four polygon edges.
   for (const glm::dvec3 m : {glm::dvec3{0, -1, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}}) {
-    const glm::dvec2 at = project(s.camera, m);
+    const glm::dvec2 at = test::glm_pixel(s.camera, kW, kH, m);
     EXPECT_FALSE(near_colour(plain, at, edge));
     EXPECT_TRUE(near_colour(outline, at, edge)) << "edge midpoint (" << m.x << ", " << m.y << ") not drawn";
     EXPECT_TRUE(near_colour(both, at, edge));
@@ -118,13 +105,13 @@ TEST_P(OverlayEdgesRender, OutlineDrawnDiagonalOnlyWhenAsked) {
   // The convex quad is fanned from vertex 0: its one diagonal runs from (-1,
   // -1) to (1, 1).
   for (const double t : {-0.5, 0.5}) {
-    const glm::dvec2 at = project(s.camera, {t, t, 0});
+    const glm::dvec2 at = test::glm_pixel(s.camera, kW, kH, {t, t, 0});
     EXPECT_FALSE(near_colour(outline, at, diagonal)) << "the diagonal is drawn without being asked for";
     EXPECT_TRUE(near_colour(both, at, diagonal)) << "the diagonal is missing at " << t;
   }
   EXPECT_EQ(count_colour(outline, diagonal), 0);
   // The other diagonal is no edge of the triangulation.
-  EXPECT_FALSE(near_colour(both, project(s.camera, {0.5, -0.5, 0}), diagonal));
+  EXPECT_FALSE(near_colour(both, test::glm_pixel(s.camera, kW, kH, {0.5, -0.5, 0}), diagonal));
   EXPECT_EQ(count_colour(plain, edge), 0);
 }
 

@@ -10,6 +10,7 @@
 #include "reference/reference_renderer.hpp"
 #include "planar_reference.hpp"
 #include "render/offscreen_render.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace render_contract_test {
@@ -48,11 +49,7 @@ PhongLight light(glm::dvec3 pos, double la = 0.2, rgb ld = rgb(1), rgb ls = rgb(
 Scene base_scene() {
   Scene s;
   s.has_camera = true;
-  s.camera.eye = {0.3, 0.2, 3.0};
-  s.camera.target = {0, 0, 0};
-  s.camera.fov_y_deg = 60;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 20;
+  s.camera = test::aimed_at_origin({0.3, 0.2, 3.0}, 60, 20);
   s.background = rgb(0.05, 0.1, 0.15);
   return s;
 }

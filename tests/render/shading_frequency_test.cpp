@@ -13,6 +13,7 @@
 #include "lighting/phong.hpp"
 #include "reference/image_compare.hpp"
 #include "render/offscreen_render.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace shading_frequency_test {
@@ -24,10 +25,7 @@ const std::array<glm::dvec3, 4> kQuad{glm::dvec3{-1, -1, 0}, {1, -1, 0}, {1, 1, 
 Scene quad_scene(ShadingFrequency shading) {
   Scene s;
   s.has_camera = true;
-  s.camera.eye = {0.2, -0.3, 2.2};
-  s.camera.fov_y_deg = 70;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 10;
+  s.camera = test::aimed_at_origin({0.2, -0.3, 2.2}, 70, 10);
   s.background = rgb(0);
   SceneObject o;
   o.mesh.add_polygon(kQuad);

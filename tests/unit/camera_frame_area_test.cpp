@@ -6,33 +6,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "scene/orbit_camera.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace camera_frame_area_test {
 namespace {
 
 constexpr int kW = 1280, kH = 720;
-
-// Pixel of a world point by glm's look-at and perspective, y from the top.
-glm::dvec2 project(const Camera& c, const glm::dvec3& p) {
-  const glm::dmat4 m =
-      glm::perspective(glm::radians(c.fov_y_deg), double(kW) / kH, c.near_plane, c.far_plane) *
-      glm::lookAt(c.eye, c.target, c.up);
-  const glm::dvec4 clip = m * glm::dvec4(p, 1.0);
-  return {(clip.x / clip.w + 1.0) * 0.5 * kW, (1.0 - clip.y / clip.w) * 0.5 * kH};
-}
-
-Camera start_camera() {
-  Camera c;
-  c.eye = {1, 2, 5};
-  c.target = {0.5, 0, -1};
-  c.up = {0, 1, 0};
-  c.fov_y_deg = 50;
-  return c;
-}
 
 // The sphere's outline as seen from the eye: the points where the lines from
 // the eye touch it (the tangent cone), 720 of them.
@@ -57,17 +38,17 @@ TEST(FrameArea, SphereFitsTheColumnsBesideAPanel) {
   Bounds b;
   b.add({-3, 1, 2});
   b.add({5, 4, 7});
-  OrbitCamera cam(start_camera());
+  OrbitCamera cam(test::oblique_camera());
   const FrameArea area{double(kW) / kH, 0.3, 1.0};
   cam.frame(b, area);
   const Camera& c = cam.camera();
-  const glm::dvec2 centre = project(c, b.centre());
+  const glm::dvec2 centre = test::glm_pixel(c, kW, kH, b.centre());
   EXPECT_NEAR(centre.x, 0.65 * kW, 1e-6) << "the centre sits mid-area";
   EXPECT_NEAR(centre.y, 0.5 * kH, 1e-6);
   EXPECT_EQ(cam.pivot(), b.centre());
   double slack = 1e300;
   for (const glm::dvec3& p : silhouette(c.eye, b.centre(), b.radius())) {
-    const glm::dvec2 q = project(c, p);
+    const glm::dvec2 q = test::glm_pixel(c, kW, kH, p);
     EXPECT_GE(q.x, 0.3 * kW - 1e-6);
     EXPECT_LE(q.x, kW + 1e-6);
     EXPECT_GE(q.y, -1e-6);
@@ -76,7 +57,7 @@ TEST(FrameArea, SphereFitsTheColumnsBesideAPanel) {
   }
   EXPECT_LT(slack, 0.5) << "the sphere should touch a border of the area";
   // The view direction is the one it had.
-  const glm::dvec3 d0 = glm::normalize(start_camera().target - start_camera().eye);
+  const glm::dvec3 d0 = glm::normalize(test::oblique_camera().target - test::oblique_camera().eye);
   EXPECT_NEAR(glm::length(glm::normalize(c.target - c.eye) - d0), 0.0, 1e-12);
 }
 
@@ -84,12 +65,12 @@ TEST(FrameArea, ANarrowAreaIsLimitedByItsWidth) {
   Bounds b;
   b.add({-1, -1, -1});
   b.add({1, 1, 1});
-  OrbitCamera cam(start_camera());
+  OrbitCamera cam(test::oblique_camera());
   cam.frame(b, FrameArea{double(kW) / kH, 0.8, 1.0});  // 256 pixels wide, 720 high
   const Camera& c = cam.camera();
   double x0 = 1e300, x1 = -1e300;
   for (const glm::dvec3& p : silhouette(c.eye, b.centre(), b.radius())) {
-    const glm::dvec2 q = project(c, p);
+    const glm::dvec2 q = test::glm_pixel(c, kW, kH, p);
     x0 = std::min(x0, q.x), x1 = std::max(x1, q.x);
   }
   EXPECT_GE(x0, 0.8 * kW - 1e-6);
@@ -101,25 +82,25 @@ TEST(FrameArea, OrbitAndPanKeepThePivotOnItsPixel) {
   Bounds b;
   b.add({-1, -1, -1});
   b.add({1, 2, 1});
-  OrbitCamera cam(start_camera());
+  OrbitCamera cam(test::oblique_camera());
   cam.frame(b, FrameArea{double(kW) / kH, 0.3, 1.0});
-  const glm::dvec2 p0 = project(cam.camera(), cam.pivot());
+  const glm::dvec2 p0 = test::glm_pixel(cam.camera(), kW, kH, cam.pivot());
   const double dist = cam.distance();
   cam.orbit(0.7, -0.3);
-  const glm::dvec2 p1 = project(cam.camera(), cam.pivot());
+  const glm::dvec2 p1 = test::glm_pixel(cam.camera(), kW, kH, cam.pivot());
   EXPECT_NEAR(p1.x, p0.x, 1e-6);
   EXPECT_NEAR(p1.y, p0.y, 1e-6);
   EXPECT_NEAR(cam.distance(), dist, 1e-9 * dist);
   EXPECT_NEAR(glm::length(cam.pivot() - b.centre()), 0.0, 0.0) << "orbit turns about the pivot";
   cam.pan(30, -10, kH);  // the pivot moves with the view: same pixel, another point
-  const glm::dvec2 p2 = project(cam.camera(), cam.pivot());
+  const glm::dvec2 p2 = test::glm_pixel(cam.camera(), kW, kH, cam.pivot());
   EXPECT_NEAR(p2.x, p0.x, 1e-6);
   EXPECT_NEAR(p2.y, p0.y, 1e-6);
 }
 
 TEST(FrameArea, SetMakesTheTargetThePivotAgain) {
-  OrbitCamera cam(start_camera());
-  EXPECT_EQ(cam.pivot(), start_camera().target);
+  OrbitCamera cam(test::oblique_camera());
+  EXPECT_EQ(cam.pivot(), test::oblique_camera().target);
   const glm::dvec3 t0 = cam.camera().target;
   cam.orbit(0.4, 0.2);
   EXPECT_EQ(cam.camera().target, t0) << "without framing, orbit keeps the target";

@@ -8,19 +8,11 @@
 #include <glm/geometric.hpp>
 
 #include "scene/orbit_camera.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace camera_orbit_test {
 namespace {
-
-Camera start_camera() {
-  Camera c;
-  c.eye = {1, 2, 5};
-  c.target = {0.5, 0, -1};
-  c.up = {0, 1, 0};
-  c.fov_y_deg = 50;
-  return c;
-}
 
 // Pixel x, y of a world point in a w x h image (docs/contract.md, Camera and pixels).
 glm::dvec2 project(const Camera& c, const glm::dvec3& p, int w, int h) {
@@ -30,15 +22,15 @@ glm::dvec2 project(const Camera& c, const glm::dvec3& p, int w, int h) {
 }
 
 TEST(OrbitCamera, OrbitKeepsTargetAndDistance) {
-  OrbitCamera cam(start_camera());
+  OrbitCamera cam(test::oblique_camera());
   const double d0 = cam.distance();
   for (int i = 0; i < 50; ++i) cam.orbit(0.3, 0.11);
-  EXPECT_EQ(cam.camera().target, start_camera().target);
+  EXPECT_EQ(cam.camera().target, test::oblique_camera().target);
   EXPECT_NEAR(cam.distance(), d0, 1e-12 * d0);
 }
 
 TEST(OrbitCamera, PitchStopsShortOfThePole) {
-  OrbitCamera cam(start_camera());
+  OrbitCamera cam(test::oblique_camera());
   cam.orbit(0.0, 10.0);  // far past straight above
   const glm::dvec3 dir = glm::normalize(cam.camera().eye - cam.camera().target);
   EXPECT_LT(glm::dot(dir, glm::dvec3(0, 1, 0)), 1.0 - 1e-6) << "the view would flip at the pole";
@@ -46,15 +38,15 @@ TEST(OrbitCamera, PitchStopsShortOfThePole) {
 }
 
 TEST(OrbitCamera, YawOfAFullTurnReturnsTheEye) {
-  OrbitCamera cam(start_camera());
+  OrbitCamera cam(test::oblique_camera());
   for (int i = 0; i < 8; ++i) cam.orbit(M_PI / 4.0, 0.0);
-  const glm::dvec3 e = cam.camera().eye, e0 = start_camera().eye;
+  const glm::dvec3 e = cam.camera().eye, e0 = test::oblique_camera().eye;
   EXPECT_NEAR(glm::length(e - e0), 0.0, 1e-9);
 }
 
 TEST(OrbitCamera, PanMovesTheTargetImageByTheMousePixels) {
   const int w = 800, h = 600;
-  OrbitCamera cam(start_camera());
+  OrbitCamera cam(test::oblique_camera());
   const glm::dvec3 old_target = cam.camera().target;
   const glm::dvec3 dir0 = cam.camera().target - cam.camera().eye;
   cam.pan(40.0, -25.0, h);
@@ -68,7 +60,7 @@ TEST(OrbitCamera, PanMovesTheTargetImageByTheMousePixels) {
 
 TEST(OrbitCamera, ZoomTowardsAPointKeepsItOnScreen) {
   const int w = 640, h = 480;
-  OrbitCamera cam(start_camera());
+  OrbitCamera cam(test::oblique_camera());
   const glm::dvec3 point(1.0, 0.4, -0.5);
   const glm::dvec2 before = project(cam.camera(), point, w, h);
   const double d0 = cam.distance();
@@ -80,16 +72,16 @@ TEST(OrbitCamera, ZoomTowardsAPointKeepsItOnScreen) {
 }
 
 TEST(OrbitCamera, ZoomStopsOutsideTheNearPlane) {
-  OrbitCamera cam(start_camera());
+  OrbitCamera cam(test::oblique_camera());
   cam.zoom_towards(1e-30, cam.camera().target);
-  EXPECT_GE(cam.distance(), start_camera().near_plane * (1 - 1e-9));
+  EXPECT_GE(cam.distance(), test::oblique_camera().near_plane * (1 - 1e-9));
 }
 
 TEST(OrbitCamera, FrameCentresTheBoundsAndShowsEveryCorner) {
   Bounds b;
   b.add({-3, 1, 2});
   b.add({5, 4, 7});
-  OrbitCamera cam(start_camera());
+  OrbitCamera cam(test::oblique_camera());
   cam.frame(b);
   EXPECT_EQ(cam.camera().target, b.centre());
   const int w = 400, h = 400;

@@ -30,22 +30,8 @@ PolygonMesh tetrahedron(const glm::dvec3& c = glm::dvec3(0.0)) {
   return m;
 }
 
-// The unit cube of six quads, counter-clockwise seen from outside.
-PolygonMesh cube() {
-  PolygonMesh m;
-  for (int k = 0; k < 8; ++k) m.positions.push_back({double(k & 1), double((k >> 1) & 1), double(k >> 2)});
-  const std::uint32_t f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                 {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : f) m.add_face(q);
-  return m;
-}
-
-void flip_face(PolygonMesh& m, std::size_t f) {
-  std::reverse(m.face_indices.begin() + m.face_offsets[f], m.face_indices.begin() + m.face_offsets[f + 1]);
-}
-
 void flip_all(PolygonMesh& m) {
-  for (std::size_t f = 0; f < m.face_count(); ++f) flip_face(m, f);
+  for (std::size_t f = 0; f < m.face_count(); ++f) test::flip_face(m, f);
 }
 
 // b's faces and vertices after a's; same: pairs (vertex of b, vertex of a) that are one vertex.
@@ -104,7 +90,7 @@ TEST(ClosedSurface, InwardOpenAndInconsistentAreNot) {
   EXPECT_NE(b.why_not.find("open, inconsistently oriented or not manifold"), std::string::npos) << b.why_not;
 
   PolygonMesh flipped = uv_sphere(6, 8);
-  flip_face(flipped, 17);
+  test::flip_face(flipped, 17);
   EXPECT_FALSE(prove_closed_outward(flipped).proven);
 
   PolygonMesh doubled = tetrahedron();  // a face used twice: its edges have three faces
@@ -154,7 +140,7 @@ TEST(ClosedSurface, VerticesAndEdgesSharedBySeparateSolidsAreNotProven) {
 }
 
 TEST(ClosedSurface, FacesBeyondQuadsOrThatRepeatAVertexAreNotProven) {
-  PolygonMesh pentagon = cube();
+  PolygonMesh pentagon = test::unit_cube();
   pentagon.add_face(std::vector<std::uint32_t>{0, 1, 2, 3, 4});
   EXPECT_EQ(prove_closed_outward(pentagon).why_not,
             "has faces of more than four corners (or fewer than three)");
@@ -162,7 +148,8 @@ TEST(ClosedSurface, FacesBeyondQuadsOrThatRepeatAVertexAreNotProven) {
   repeat.face_indices[5] = repeat.face_indices[4];
   EXPECT_EQ(prove_closed_outward(repeat).why_not,
             "has a face that repeats a vertex or names a missing one (face 1)");
-  PolygonMesh quad_repeat = cube();  // face 2's last corner is its second: not consecutive, still refused
+  PolygonMesh quad_repeat =
+      test::unit_cube();  // face 2's last corner is its second: not consecutive, still refused
   quad_repeat.face_indices[quad_repeat.face_offsets[2] + 3] =
       quad_repeat.face_indices[quad_repeat.face_offsets[2] + 1];
   EXPECT_EQ(prove_closed_outward(quad_repeat).why_not,
@@ -171,21 +158,21 @@ TEST(ClosedSurface, FacesBeyondQuadsOrThatRepeatAVertexAreNotProven) {
 }
 
 TEST(ClosedSurface, QuadMeshesAreProvenOrNotAsTriangleMeshesAre) {
-  const ClosedSurfaceProof c = prove_closed_outward(cube());
+  const ClosedSurfaceProof c = prove_closed_outward(test::unit_cube());
   EXPECT_TRUE(c.proven) << c.why_not;
   EXPECT_EQ(c.components, 1u);
   // A cube and a tetrahedron in one mesh: quads and triangles.
-  const ClosedSurfaceProof both = prove_closed_outward(join(cube(), tetrahedron({5, 0, 0})));
+  const ClosedSurfaceProof both = prove_closed_outward(join(test::unit_cube(), tetrahedron({5, 0, 0})));
   EXPECT_TRUE(both.proven) << both.why_not;
   EXPECT_EQ(both.components, 2u);
-  PolygonMesh inward = cube();
+  PolygonMesh inward = test::unit_cube();
   flip_all(inward);
   EXPECT_NE(prove_closed_outward(inward).why_not.find("no positive volume"), std::string::npos);
-  PolygonMesh flipped = cube();
-  flip_face(flipped, 3);
+  PolygonMesh flipped = test::unit_cube();
+  test::flip_face(flipped, 3);
   EXPECT_NE(prove_closed_outward(flipped).why_not.find("open, inconsistently oriented or not manifold"),
             std::string::npos);
-  PolygonMesh open = cube();
+  PolygonMesh open = test::unit_cube();
   open.face_indices.resize(open.face_indices.size() - 4);
   open.face_offsets.pop_back();
   EXPECT_FALSE(prove_closed_outward(open).proven);
@@ -194,7 +181,7 @@ TEST(ClosedSurface, QuadMeshesAreProvenOrNotAsTriangleMeshesAre) {
 TEST(ClosedSurface, AQuadDrawnAsOneTriangleIsNotProven) {
   // The cube's faces, its corners moved so that face 2 folds over seen along its
   // normal: the ear clipper keeps one of its halves, a hole in the surface drawn.
-  PolygonMesh m = cube();
+  PolygonMesh m = test::unit_cube();
   m.positions = {{0.049, 0.536, 0.140},  {1.236, 0.166, -0.137}, {0.188, 1.586, 0.128},
                  {0.719, 1.185, -0.154}, {0.508, -0.567, 1.887}, {0.459, -0.198, 1.824},
                  {-0.070, 1.163, 1.896}, {0.742, 1.066, 1.972}};
@@ -245,8 +232,8 @@ TEST(ClosedSurface, OneThreadAndTwoAndAnyRangeSizeAgree) {
     }
   // Damage in both halves of the faces: the lowest bad vertex is named either way.
   PolygonMesh damaged = s;
-  flip_face(damaged, damaged.face_count() - 1000);
-  flip_face(damaged, 1000);
+  test::flip_face(damaged, damaged.face_count() - 1000);
+  test::flip_face(damaged, 1000);
   const std::string serial = prove_closed_outward(damaged, false, 10).why_not;
   EXPECT_FALSE(serial.empty());
   EXPECT_EQ(prove_closed_outward(damaged, true, 10).why_not, serial);
@@ -282,7 +269,7 @@ TEST(ClosedSurface, NeverProvesWhatTheFullAnalysisRejects) {
     if (trial % 4 == 1) m = join(m, tetrahedron({4, 0, 0}));
     const int kind = trial % 6;
     std::uniform_int_distribution<std::size_t> face(0, m.face_count() - 1);
-    if (kind == 1) flip_face(m, face(rng));
+    if (kind == 1) test::flip_face(m, face(rng));
     if (kind == 2) {  // drop a face
       const std::size_t f = face(rng);
       const std::uint32_t b = m.face_offsets[f], e = m.face_offsets[f + 1];

@@ -8,29 +8,15 @@
 
 #include <gtest/gtest.h>
 
+#include "../render/mesh_builders.hpp"
 #include "geometry/orientation.hpp"
 
 namespace pv {
 namespace geometry_orientation_test {
 namespace {
 
-// The unit cube with outward (counter-clockwise seen from outside) quads.
-PolygonMesh cube() {
-  PolygonMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.positions.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
-  const std::uint32_t f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                 {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : f) m.add_face(q);
-  return m;
-}
-
-void flip_face(PolygonMesh& m, std::size_t f) {
-  std::reverse(m.face_indices.begin() + m.face_offsets[f], m.face_indices.begin() + m.face_offsets[f + 1]);
-}
-
 TEST(GeometryOrientation, CubeIsClosedAndOutward) {
-  const PolygonMesh m = cube();
+  const PolygonMesh m = test::unit_cube();
   EXPECT_DOUBLE_EQ(signed_volume6(m, {0, 1, 2, 3, 4, 5}), 6.0);  // 6 * unit volume
   const OrientationReport r = analyze_orientation(m);
   EXPECT_EQ(r.edges, 12u);
@@ -44,8 +30,8 @@ TEST(GeometryOrientation, CubeIsClosedAndOutward) {
 }
 
 TEST(GeometryOrientation, FlippedFaceIsReportedAndFixed) {
-  PolygonMesh m = cube();
-  flip_face(m, 3);
+  PolygonMesh m = test::unit_cube();
+  test::flip_face(m, 3);
   const OrientationReport r = analyze_orientation(m);
   EXPECT_EQ(r.inconsistent_edges, 4u);  // the flipped quad's four edges
   EXPECT_FALSE(r.closed_and_consistent);
@@ -59,8 +45,8 @@ TEST(GeometryOrientation, FlippedFaceIsReportedAndFixed) {
 }
 
 TEST(GeometryOrientation, InvertedCubeTurnsOutward) {
-  PolygonMesh m = cube();
-  for (std::size_t f = 0; f < 6; ++f) flip_face(m, f);
+  PolygonMesh m = test::unit_cube();
+  for (std::size_t f = 0; f < 6; ++f) test::flip_face(m, f);
   EXPECT_TRUE(analyze_orientation(m).closed_and_consistent);
   EXPECT_FALSE(analyze_orientation(m).closed_consistent_outward);
   EXPECT_EQ(reorient_components(m, OrientPolicy::Majority).flipped_faces, 0u);  // already consistent
@@ -96,8 +82,8 @@ TEST(GeometryOrientation, MoebiusStripIsNonOrientable) {
 }
 
 TEST(GeometryOrientation, ComponentsAndOneComponentOnly) {
-  PolygonMesh m = cube();
-  PolygonMesh c2 = cube();
+  PolygonMesh m = test::unit_cube();
+  PolygonMesh c2 = test::unit_cube();
   const auto base = static_cast<std::uint32_t>(m.positions.size());
   for (auto p : c2.positions) m.positions.push_back(p + glm::dvec3(5, 0, 0));
   for (std::size_t f = 0; f < 6; ++f) {
@@ -105,8 +91,8 @@ TEST(GeometryOrientation, ComponentsAndOneComponentOnly) {
     for (auto i : c2.face(f)) idx.push_back(i + base);
     m.add_face(idx);
   }
-  flip_face(m, 0);
-  flip_face(m, 7);
+  test::flip_face(m, 0);
+  test::flip_face(m, 7);
   EXPECT_EQ(analyze_orientation(m).components, 2u);
   EXPECT_EQ(reorient_components(m, OrientPolicy::Outward, 1u).flipped_faces, 1u);  // face 7 only
   const OrientationReport r = analyze_orientation(m);
@@ -192,7 +178,7 @@ TEST(GeometryOrientation, PyramidWithABusyApexIsClosedAndOutward) {
 
 TEST(GeometryOrientation, PyramidWithAFlippedSideIsNotConsistent) {
   PolygonMesh m = pyramid(40);
-  flip_face(m, 5);
+  test::flip_face(m, 5);
   const OrientationReport r = analyze_orientation(m);
   EXPECT_EQ(r.inconsistent_edges, 3u);  // the flipped triangle's three edges
   EXPECT_FALSE(r.closed_and_consistent);
@@ -201,7 +187,7 @@ TEST(GeometryOrientation, PyramidWithAFlippedSideIsNotConsistent) {
 }
 
 TEST(GeometryOrientation, OpenBoxIsNotClosed) {
-  PolygonMesh m = cube();
+  PolygonMesh m = test::unit_cube();
   m.face_offsets.pop_back();  // the last quad (1 3 7 5) gone: its four edges are boundary edges
   m.face_indices.resize(m.face_offsets.back());
   const OrientationReport r = analyze_orientation(m);
@@ -215,10 +201,10 @@ TEST(GeometryOrientation, OpenBoxIsNotClosed) {
 // A unit cube and an inverted half cube beside it: the volumes sum to
 // 6 - 0.75 > 0, but each component must be outward on its own.
 TEST(GeometryOrientation, EachComponentMustBeOutward) {
-  PolygonMesh m = cube();
-  PolygonMesh small = cube();
+  PolygonMesh m = test::unit_cube();
+  PolygonMesh small = test::unit_cube();
   for (auto& p : small.positions) p = p * 0.5 + glm::dvec3(3, 0, 0);
-  for (std::size_t f = 0; f < small.face_count(); ++f) flip_face(small, f);
+  for (std::size_t f = 0; f < small.face_count(); ++f) test::flip_face(small, f);
   const auto base = static_cast<std::uint32_t>(m.positions.size());
   m.positions.insert(m.positions.end(), small.positions.begin(), small.positions.end());
   for (std::size_t f = 0; f < small.face_count(); ++f) {

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/files.hpp"
 #include "base/input_error.hpp"
 #include "io/input_file.hpp"
 #include "io/mesh_import_detail.hpp"
@@ -19,21 +20,15 @@ namespace pv {
 namespace input_file_mapped_test {
 namespace {
 
-std::string write_temp(const std::string& name, const std::string& bytes) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("pv_mapped_" + name)).string();
-  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-  return path;
-}
-
 TEST(MappedFile, ReadsTheFilesBytes) {
   const std::string text = "v 1 2 3\nf 1 1 1\n";
-  const std::string path = write_temp("small.obj", text);
+  const std::string path = test::write_temp_file("pv_mapped_small.obj", text);
   {
     const InputFile file(path, 1 << 20, "mesh files");
     const MappedFile mapped(file);
     EXPECT_EQ(mapped.bytes(), text);
   }
-  const std::string empty = write_temp("empty.obj", "");
+  const std::string empty = test::write_temp_file("pv_mapped_empty.obj", "");
   {
     const InputFile file(empty, 1 << 20, "mesh files");
     EXPECT_EQ(MappedFile(file).size(), 0u);
@@ -44,7 +39,7 @@ TEST(MappedFile, ReadsTheFilesBytes) {
 
 TEST(MappedFileDeathTest, FileCutShortWhileMappedIsAClearError) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  const std::string path = write_temp("cut.obj", std::string(1 << 16, 'x'));
+  const std::string path = test::write_temp_file("pv_mapped_cut.obj", std::string(1 << 16, 'x'));
   EXPECT_EXIT(
       {
         const InputFile file(path, 1 << 20, "mesh files");
@@ -65,7 +60,7 @@ TEST(MappedInput, ReadsPiecesFromTheFile) {
   std::string text(3 << 20, '\0');
   for (std::size_t i = 0; i < text.size(); ++i)
     text[i] = static_cast<char>((i * 2654435761u) >> 13);  // no period
-  const std::string path = write_temp("pieces.bin", text);
+  const std::string path = test::write_temp_file("pv_mapped_pieces.bin", text);
   const InputFile file(path, 8 << 20, "mesh files");
   const MappedFile mapped(file);
   const mesh_detail::MappedInput input(mapped.data(), mapped.size(), file.fd(), &path);

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/files.hpp"
 #include "geometry/orientation.hpp"
 #include "geometry/position_weld.hpp"
 #include "base/input_error.hpp"
@@ -146,21 +147,15 @@ namespace {
 
 // Files large enough that the readers hand back what they have read (8 MiB steps):
 // what comes after is still read right, and an error at the end still names its place.
-std::string write_temp(const std::string& name, const std::string& bytes) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("pv_fast_" + name)).string();
-  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-  return path;
-}
-
 TEST(MeshFastPaths, LargeFilesReadPastReleasedInput) {
   std::string obj;
   const int n = 1'500'000;  // "v 1 2 3\n": 12 MB of vertices
   for (int i = 0; i < n; ++i) obj += "v 1 2 3\n";
-  const std::string good = write_temp("good.obj", obj + "f 1 2 3\nf -1 -2 -3\n");
+  const std::string good = test::write_temp_file("pv_fast_good.obj", obj + "f 1 2 3\nf -1 -2 -3\n");
   const PolygonMesh m = load_mesh_file(good);
   EXPECT_EQ(m.positions.size(), std::size_t(n));
   EXPECT_EQ(indices(m), (std::vector<std::uint32_t>{0, 1, 2, n - 1, n - 2, n - 3}));
-  const std::string bad = write_temp("bad.obj", obj + "f 1 2 3\nf 1 2 99999999\n");
+  const std::string bad = test::write_temp_file("pv_fast_bad.obj", obj + "f 1 2 3\nf 1 2 99999999\n");
   try {
     load_mesh_file(bad);
     ADD_FAILURE() << "accepted";
@@ -184,7 +179,7 @@ TEST(MeshFastPaths, LargeFilesReadPastReleasedInput) {
     ply += '\3';
     ply.append(reinterpret_cast<const char*>(k), sizeof k);
   }
-  const std::string ply_path = write_temp("bad.ply", ply);
+  const std::string ply_path = test::write_temp_file("pv_fast_bad.ply", ply);
   try {
     load_mesh_file(ply_path);
     ADD_FAILURE() << "accepted";
@@ -195,7 +190,7 @@ TEST(MeshFastPaths, LargeFilesReadPastReleasedInput) {
   }
   ply[ply.size() - 4] = 2;  // the last index in range
   std::filesystem::remove(ply_path);
-  const std::string ok_path = write_temp("good.ply", ply);
+  const std::string ok_path = test::write_temp_file("pv_fast_good.ply", ply);
   const PolygonMesh p = load_mesh_file(ok_path);
   ASSERT_EQ(p.face_count(), std::size_t(faces));
   EXPECT_EQ(std::vector<std::uint32_t>(p.face(faces - 1).begin(), p.face(faces - 1).end()),

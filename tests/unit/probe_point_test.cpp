@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "reference/probe_point.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace probe_point_test {
@@ -30,11 +31,7 @@ Scene quad_scene() {
   PhongLight l;
   l.position = {0.5, 1.0, 2.0};
   s.lights.push_back(l);
-  s.camera.eye = {0, 0, 3};
-  s.camera.target = {0, 0, 0};
-  s.camera.fov_y_deg = 60;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 100;
+  s.camera = test::aimed_at_origin({0, 0, 3}, 60, 100);
   s.has_camera = true;
   return s;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "reference/reference_renderer.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace reference_renderer_test {
@@ -22,12 +23,7 @@ std::array<glm::dvec3, 4> square(double h, double z0) {
 Scene one_quad_scene() {
   Scene s;
   s.has_camera = true;
-  s.camera.eye = {0, 0, 5};
-  s.camera.target = {0, 0, 0};
-  s.camera.up = {0, 1, 0};
-  s.camera.fov_y_deg = 90;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 100;
+  s.camera = test::aimed_at_origin({0, 0, 5}, 90, 100);
   s.background = rgb(0.2, 0.4, 0.6);
   PhongLight l;
   l.position = {1.25, 1.25, 4};

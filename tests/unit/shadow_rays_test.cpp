@@ -6,6 +6,7 @@
 #include "lighting_builders.hpp"
 #include "reference/probe.hpp"
 #include "reference/shadow_rays.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace shadow_rays_test {
@@ -129,12 +130,7 @@ TEST(ShadowRays, ShadowRemovesDiffuseAndSpecularNeverAmbientOrEmission) {
 TEST(ShadowRays, ProbeNamesTheBlocker) {
   Scene s;
   s.has_camera = true;
-  s.camera.eye = {0, 0, 5};
-  s.camera.target = {0, 0, 0};
-  s.camera.up = {0, 1, 0};
-  s.camera.fov_y_deg = 90;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 100;
+  s.camera = test::aimed_at_origin({0, 0, 5}, 90, 100);
   s.render.shadows = true;
   s.objects.push_back(plate("floor", {0, 0, 0}, 4));
   s.objects.push_back(plate("plate", {1.875, 1.875, 1}, 0.2));
