@@ -50,14 +50,6 @@ rgb phong_shade(const PhongMaterial& m, std::span<const PhongLight> lights, cons
                 const PhongTerms& terms = {}, PhongDetail* detail = nullptr,
                 std::span<const double> visibility = {});
 
-// The version 1 equation's call: no scene ambient, Phong's R.V.
-inline rgb phong_shade(const PhongMaterial& m, std::span<const PhongLight> lights, const glm::dvec3& point,
-                       const glm::dvec3& normal, const glm::dvec3& eye, bool two_sided,
-                       const PhongTerms& terms = {}, PhongDetail* detail = nullptr) {
-  return phong_shade(m, lights, SceneLighting{rgb(0.0), SpecularModel::Phong, two_sided}, point, normal, eye,
-                     terms, detail);
-}
-
 // cos^a with the contract's a == 0 rule (1 wherever lit, also at cos == 0).
 double specular_power(double cos_vr, double shininess);
 

@@ -42,7 +42,7 @@ Scene quad_scene(ShadingFrequency shading) {
 }
 
 rgb contract_at(const Scene& s, const glm::dvec3& p) {
-  return phong_shade(s.objects[0].material, s.lights, p, {0, 0, 1}, s.camera.eye, false);
+  return phong_shade(s.objects[0].material, s.lights, scene_lighting(s), p, {0, 0, 1}, s.camera.eye);
 }
 
 // The expected image and a per-pixel triangle id (-1 off the quad).

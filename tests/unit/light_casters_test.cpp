@@ -12,7 +12,9 @@ namespace pv {
 namespace light_casters_test {
 namespace {
 
+using test::kBlinn;
 using test::kOrigin;
+using test::kPhong;
 using test::kUp;
 PhongMaterial material(double ma, double md, double ms, double a) {
   return test::grey_material(ma, md, ms, a);
@@ -20,8 +22,6 @@ PhongMaterial material(double ma, double md, double ms, double a) {
 PhongLight light(LightType type, glm::dvec3 pos, double la, double ld, double ls) {
   return test::white_light(pos, la, ld, ls, type);
 }
-const SceneLighting kPhong{};
-const SceneLighting kBlinn{rgb(0.0), SpecularModel::Blinn, false};
 
 TEST(LightCasters, AttenuationDividesEveryTerm) {
   // d = 2: k_c + k_l d + k_q d^2 = 1 + 0.5*2 + 0.25*4 = 3, att = 1/3;

@@ -26,6 +26,11 @@ inline PhongLight white_light(glm::dvec3 pos, double la, double ld, double ls,
   return l;
 }
 
+// The scene-wide lighting inputs: no scene ambient, one-sided, and the specular model.
+inline const SceneLighting kPhong{};
+inline const SceneLighting kPhongTwoSided{rgb(0.0), SpecularModel::Phong, true};
+inline const SceneLighting kBlinn{rgb(0.0), SpecularModel::Blinn, false};
+
 inline const glm::dvec3 kUp{0, 0, 1};
 inline const glm::dvec3 kOrigin{0, 0, 0};
 

@@ -13,6 +13,8 @@ namespace {
 
 using test::grey_material;
 using test::kOrigin;
+using test::kPhong;
+using test::kPhongTwoSided;
 using test::kUp;
 using test::white_light;
 
@@ -22,7 +24,7 @@ TEST(Phong, LightStraightAboveEyeStraightAbove) {
   auto m = grey_material(0.1, 0.6, 0.3, 20);
   std::array l{white_light({0, 0, 3}, 0.5, 1, 1)};
   PhongDetail d;
-  rgb I = phong_shade(m, l, kOrigin, kUp, {0, 0, 7}, false, {}, &d);
+  rgb I = phong_shade(m, l, kPhong, kOrigin, kUp, {0, 0, 7}, {}, &d);
   EXPECT_DOUBLE_EQ(I.r, 0.95);
   EXPECT_DOUBLE_EQ(d.lights[0].cos_nl, 1.0);
   EXPECT_DOUBLE_EQ(d.lights[0].cos_vr, 1.0);
@@ -35,7 +37,7 @@ TEST(Phong, LightAt45DegreesEyeAboveDiffuseAndSpecular) {
   auto m = grey_material(0, 1, 1, 2);
   std::array l{white_light({1, 0, 1}, 0, 1, 1)};
   PhongDetail d;
-  rgb I = phong_shade(m, l, kOrigin, kUp, {0, 0, 4}, false, {}, &d);
+  rgb I = phong_shade(m, l, kPhong, kOrigin, kUp, {0, 0, 4}, {}, &d);
   EXPECT_NEAR(d.lights[0].diffuse.r, 1.0 / std::sqrt(2.0), 1e-15);
   EXPECT_NEAR(d.lights[0].specular.r, 0.5, 1e-15);
   EXPECT_NEAR(d.lights[0].reflected.x, -1.0 / std::sqrt(2.0), 1e-15);
@@ -48,7 +50,7 @@ TEST(Phong, LightBehindFaceGivesAmbientOnly) {
   auto m = grey_material(0.2, 0.8, 0.9, 10);
   std::array l{white_light({0, 0, -2}, 0.5, 1, 1)};
   PhongDetail d;
-  rgb I = phong_shade(m, l, kOrigin, kUp, {0, 0, 3}, false, {}, &d);
+  rgb I = phong_shade(m, l, kPhong, kOrigin, kUp, {0, 0, 3}, {}, &d);
   EXPECT_DOUBLE_EQ(I.r, 0.1);
   EXPECT_DOUBLE_EQ(d.lights[0].cos_nl, -1.0);
   EXPECT_EQ(d.lights[0].specular.r, 0.0);
@@ -63,10 +65,10 @@ TEST(Phong, UngatedSpecularShowsSpuriousHighlight) {
   PhongTerms ungated;
   ungated.ungated_specular = true;
   PhongDetail d;
-  rgb I = phong_shade(m, l, kOrigin, kUp, {-1, 0, -1}, false, ungated, &d);
+  rgb I = phong_shade(m, l, kPhong, kOrigin, kUp, {-1, 0, -1}, ungated, &d);
   // R = (-1,0,-1)/sqrt2, V = (-1,0,-1)/sqrt2: cos_vr = 1, a = 1.
   EXPECT_NEAR(I.r, 1.0, 1e-15);
-  rgb J = phong_shade(m, l, kOrigin, kUp, {-1, 0, -1}, false);
+  rgb J = phong_shade(m, l, kPhong, kOrigin, kUp, {-1, 0, -1});
   EXPECT_EQ(J.r, 0.0);
 }
 
@@ -75,7 +77,7 @@ TEST(Phong, GrazingLightGivesNoDiffuseNoSpecular) {
   auto m = grey_material(0.25, 1, 1, 0);
   std::array l{white_light({5, 0, 0}, 0.4, 1, 1)};
   PhongDetail d;
-  rgb I = phong_shade(m, l, kOrigin, kUp, {0, 0, 1}, false, {}, &d);
+  rgb I = phong_shade(m, l, kPhong, kOrigin, kUp, {0, 0, 1}, {}, &d);
   EXPECT_DOUBLE_EQ(d.lights[0].cos_nl, 0.0);
   EXPECT_DOUBLE_EQ(I.r, 0.1);
 }
@@ -87,7 +89,7 @@ TEST(Phong, ExponentZeroGivesFactorOneWhereLit) {
   auto m = grey_material(0, 0, 0.7, 0);
   std::array l{white_light({1, 0, 1}, 0, 0, 1)};
   PhongDetail d;
-  rgb I = phong_shade(m, l, kOrigin, kUp, {1, 0, 1}, false, {}, &d);
+  rgb I = phong_shade(m, l, kPhong, kOrigin, kUp, {1, 0, 1}, {}, &d);
   EXPECT_NEAR(d.lights[0].cos_vr, 0.0, 1e-16);
   EXPECT_DOUBLE_EQ(I.r, 0.7);
   EXPECT_EQ(specular_power(0.0, 0.0), 1.0);
@@ -97,7 +99,7 @@ TEST(Phong, ExponentZeroGivesFactorOneWhereLit) {
 TEST(Phong, LightAtThePointAddsOnlyAmbient) {
   auto m = grey_material(0.5, 1, 1, 8);
   std::array l{white_light({0, 0, 0}, 0.4, 1, 1)};
-  rgb I = phong_shade(m, l, kOrigin, kUp, {0, 0, 1}, false);
+  rgb I = phong_shade(m, l, kPhong, kOrigin, kUp, {0, 0, 1});
   EXPECT_DOUBLE_EQ(I.r, 0.2);
   EXPECT_TRUE(std::isfinite(I.g));
 }
@@ -105,7 +107,7 @@ TEST(Phong, LightAtThePointAddsOnlyAmbient) {
 TEST(Phong, DegenerateFaceGetsAmbientOnly) {
   auto m = grey_material(0.5, 1, 1, 8);
   std::array l{white_light({0, 0, 2}, 0.4, 1, 1)};
-  rgb I = phong_shade(m, l, kOrigin, glm::dvec3(0.0), {0, 0, 1}, false);
+  rgb I = phong_shade(m, l, kPhong, kOrigin, glm::dvec3(0.0), {0, 0, 1});
   EXPECT_DOUBLE_EQ(I.b, 0.2);
 }
 
@@ -118,7 +120,7 @@ TEST(Phong, SeveralLightsAreSummedChannelByChannel) {
   PhongLight l2 = white_light({0, 0, 2}, 0.3, 0, 0);
   l2.diffuse = rgb(0, 1, 0);
   std::array l{l1, l2};
-  rgb I = phong_shade(m, l, kOrigin, kUp, {0, 0, 1}, false);
+  rgb I = phong_shade(m, l, kPhong, kOrigin, kUp, {0, 0, 1});
   EXPECT_NEAR(I.r, 0.5 + 0.05, 1e-15);
   EXPECT_NEAR(I.g, 0.5 + 0.05, 1e-15);
   EXPECT_NEAR(I.b, 0.05, 1e-15);
@@ -129,8 +131,8 @@ TEST(Phong, SeenFromBehindOneSidedVersusTwoSided) {
   // two-sided flips N to -z: diffuse 1, specular 1 (V = L = R).
   auto m = grey_material(0.1, 0.5, 0.25, 4);
   std::array l{white_light({0, 0, -3}, 1, 1, 1)};
-  rgb one = phong_shade(m, l, kOrigin, kUp, {0, 0, -5}, false);
-  rgb two = phong_shade(m, l, kOrigin, kUp, {0, 0, -5}, true);
+  rgb one = phong_shade(m, l, kPhong, kOrigin, kUp, {0, 0, -5});
+  rgb two = phong_shade(m, l, kPhongTwoSided, kOrigin, kUp, {0, 0, -5});
   EXPECT_DOUBLE_EQ(one.r, 0.1);
   EXPECT_DOUBLE_EQ(two.r, 0.1 + 0.5 + 0.25);
 }

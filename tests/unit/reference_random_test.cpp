@@ -101,8 +101,8 @@ TEST(ReferenceRandom, AgreesWithDirectPhongOnRandomPlanarScenes) {
       const bool expect_hit = t > 0 && margin > 0 && depth >= cam.near_plane && depth <= cam.far_plane;
       if (std::abs(margin) < 1e-6 || std::abs(denom) < 1e-6) continue;  // on an edge or grazing
       ASSERT_EQ(img.face_id[p], expect_hit ? 0 : -1) << "scene " << scene_i << " pixel " << x << "," << y;
-      const rgb I = expect_hit ? phong_shade(c.scene.objects[0].material, c.scene.lights, O, c.normal,
-                                             cam.eye, c.scene.render.two_sided)
+      const rgb I = expect_hit ? phong_shade(c.scene.objects[0].material, c.scene.lights,
+                                             scene_lighting(c.scene), O, c.normal, cam.eye)
                                : c.scene.background;
       (expect_hit ? hits : misses)++;
       for (int ch = 0; ch < 3; ++ch) {
