@@ -83,18 +83,4 @@ std::uint32_t PositionWelder::add_to_table(const glm::dvec3& p, std::uint64_t ha
   return i;
 }
 
-std::vector<std::uint32_t> canonical_vertices(const std::vector<glm::dvec3>& positions) {
-  const std::size_t n = positions.size();
-  std::vector<std::uint32_t> canon(n), slots(table_size(n), ~0u);
-  const std::size_t mask = slots.size() - 1;
-  for (std::uint32_t v = 0; v < n; ++v) {
-    const glm::dvec3 p = positions[v] + glm::dvec3(0.0);
-    std::size_t s = position_hash(p) & mask;
-    while (slots[s] != ~0u && !same_bits(positions[slots[s]] + glm::dvec3(0.0), p)) s = (s + 1) & mask;
-    if (slots[s] == ~0u) slots[s] = v;  // the first, so the lowest index with this position
-    canon[v] = slots[s];
-  }
-  return canon;
-}
-
 }  // namespace pv

@@ -42,10 +42,4 @@ class PositionWelder {
   std::vector<Recent> recent_;
 };
 
-// canon[v]: the lowest index whose position has v's bit pattern (-0 == +0),
-// through the hash table. The orientation analysis uses the sorted weld
-// (geometry/sorted_weld.hpp) instead; this is the independent computation its
-// tests compare it with.
-std::vector<std::uint32_t> canonical_vertices(const std::vector<glm::dvec3>& positions);
-
 }  // namespace pv

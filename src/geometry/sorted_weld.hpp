@@ -1,5 +1,5 @@
 // Welding by exact position through a radix sort of the positions' hashes:
-// the same answer as canonical_vertices (geometry/position_weld.hpp), found
+// the lowest index with each position's bit pattern, found
 // with sequential memory traffic, and the common case of a mesh whose
 // positions are all distinct reported as such, so that its own indices serve.
 #pragma once

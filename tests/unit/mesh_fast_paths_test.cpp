@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/canonical_weld.hpp"
 #include "../support/files.hpp"
 #include "geometry/orientation.hpp"
 #include "geometry/position_weld.hpp"
@@ -39,9 +40,9 @@ TEST(PositionWeld, FirstAppearanceOrderSignedZeroOneTableGrows) {
   EXPECT_EQ(w.add({nan, 0, 0}), n);  // bitwise: the same NaN is one position
 }
 
-TEST(PositionWeld, CanonicalVerticesNameTheLowestIndex) {
+TEST(CanonicalWeld, NamesTheLowestIndex) {
   const std::vector<glm::dvec3> p = {{1, 2, 3}, {0, 0, 0}, {1, 2, 3}, {-0.0, 0, 0}, {4, 4, 4}, {1, 2, 3}};
-  EXPECT_EQ(canonical_vertices(p), (std::vector<std::uint32_t>{0, 1, 0, 1, 4, 0}));
+  EXPECT_EQ(test::canonical_vertices(p), (std::vector<std::uint32_t>{0, 1, 0, 1, 4, 0}));
 }
 
 // Binary STL with the given triangles (little-endian host).

@@ -1,7 +1,7 @@
 // The exact-position weld by sorting (geometry/sorted_weld.hpp): the distinct
 // case reported as the identity, duplicates mapped to their lowest index, and
-// the same map as the hash-table weld (geometry/position_weld.hpp) on random
-// positions; the radix sort it uses against std::stable_sort.
+// the same map as the weld's definition (tests/support/canonical_weld.hpp) on
+// random positions; the radix sort it uses against std::stable_sort.
 #include <algorithm>
 #include <cstdint>
 #include <random>
@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "geometry/position_weld.hpp"
+#include "../support/canonical_weld.hpp"
 #include "geometry/radix_sort.hpp"
 #include "geometry/sorted_weld.hpp"
 
@@ -44,7 +44,7 @@ TEST(SortedWeld, ManyCopiesOfOnePosition) {
   EXPECT_EQ(w[10000], 10000u);
 }
 
-TEST(SortedWeld, MatchesTheHashTableWeldOnRandomPositions) {
+TEST(SortedWeld, MatchesTheDefinitionOnRandomPositions) {
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> coord(-3, 3);  // few values: many repeats
   const double y[] = {-0.0, 0.0, 1.0};              // zeros of both signs
@@ -52,7 +52,7 @@ TEST(SortedWeld, MatchesTheHashTableWeldOnRandomPositions) {
     std::vector<glm::dvec3> p(n);
     for (auto& q : p) q = {coord(rng) * 0.25, y[rng() % 3], coord(rng) * 0.5};
     const VertexWeld w = weld_exact_positions(p);
-    const std::vector<std::uint32_t> expected = canonical_vertices(p);
+    const std::vector<std::uint32_t> expected = test::canonical_vertices(p);
     for (std::uint32_t v = 0; v < n; ++v) ASSERT_EQ(w[v], expected[v]) << v;
   }
 }
