@@ -18,14 +18,17 @@ w,h=struct.unpack('>II',d[16:24]); assert (w,h)==(64,48),(w,h)"
 done
 check "osmesa and egl images are identical" cmp -s "$tmp/osmesa.png" "$tmp/egl.png"
 
-# --stats prints one JSON object with the documented keys.
+# --stats prints one JSON object with the documented keys; load, context and
+# encode are separate steps of the command, so together they fit in its total.
 "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/s.png" --size 32x32 --stats >"$tmp/stats.json" 2>/dev/null
 check "--stats JSON has the documented keys" python3 -c "
 import json
 j=json.load(open('$tmp/stats.json'))
 for k in ('backend','effects','skipped','variant','faces','triangles','timings_ms'): assert k in j,k
 assert j['faces']==3 and j['triangles']==6, j
-assert all(v>=0 for v in j['timings_ms'].values())"
+t=j['timings_ms']
+assert all(v>=0 for v in t.values()), t
+assert t['total']>0 and t['load']+t['context']+t['encode']<=t['total'], t"
 
 # probe prints the documented keys; rendered and expected agree within 1 level.
 "$PV" probe "$ROOT/assets/scenes/chain.json" --pixel 64,40 --size 128x96 >"$tmp/probe.json" 2>/dev/null

@@ -9,7 +9,7 @@ source "$(dirname "$0")/common.bash"
 "$PV" render "$ROOT/tests/data/scenes/shadow_box.json" -o "$tmp/box.png" --size 64x48 --stats \
   >"$tmp/box.json" 2>"$tmp/err"
 check "box renders" [ $? -eq 0 ]
-check "box: every shadow pass skipped as closed and convex" python3 -c "
+check "box: every shadow pass skipped as closed and convex, the proofs' cost inside the command's" python3 -c "
 import json
 j=json.load(open('$tmp/box.json'))
 p=j['shadow_passes']
@@ -18,7 +18,8 @@ for l in p:
     assert not l['simulated'], l
     assert l['pass']=='skipped: object 0 (box) is closed and convex with the light and the eye outside it', l
 assert 'shadows' not in j['effects'], j['effects']
-assert j['timings_ms']['shadow_analysis']>=0"
+t=j['timings_ms']
+assert 0<t['shadow_analysis']<=t['total'], t"
 
 # A plate over a floor: the pass is simulated, and the plate's shadow darkens the floor.
 "$PV" render "$ROOT/assets/scenes/shadows.json" -o "$tmp/plate.png" --size 64x48 --stats \
@@ -33,10 +34,11 @@ assert p[0]['pass']=='shadow pass: simulated (object 1 (plate) may stand between
 assert 'shadows' in j['effects'] and 'PV_SHADOWS=1' in j['variant'], j"
 "$PV" render "$ROOT/assets/scenes/shadows.json" -o "$tmp/off.png" --size 64x48 --set render.shadows=false \
   --stats >"$tmp/off.json" 2>/dev/null
-check "shadows off: no passes, and the images differ" python3 -c "
+check "shadows off: no passes, no proofs, and the images differ" python3 -c "
 import json
 j=json.load(open('$tmp/off.json'))
 assert j['shadow_passes']==[], j['shadow_passes']
+assert j['timings_ms']['shadow_analysis']==0, j['timings_ms']
 assert {'effect':'shadows','reason':'not asked for'} in j['skipped']
 assert open('$tmp/off.png','rb').read()!=open('$tmp/plate.png','rb').read()"
 
