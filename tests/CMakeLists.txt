@@ -4,13 +4,14 @@ include(GoogleTest)
 
 set(PV_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# The tests were most of the build. Three things cut it to a fifth: their own
-# code (not the code under test, which keeps its flags) is optimised at -O1,
-# the headers nearly every test includes are compiled once per test binary,
-# and eight test files go to one compiler run (a unity build; each file keeps
-# its helpers in a namespace named after it). Measured: -O1 and the header
-# took three of the largest tests from 7.2-9.6 s each to 3.9-5.1 s; batches
-# of eight took the tests' compile from 363 to 156 CPU seconds.
+# The tests are most of the build, so three things keep their compile short:
+# their own code (not the code under test, which keeps its flags) is optimised
+# at -O1, the headers nearly every test includes are compiled once per test
+# binary, and several test files go to one compiler run (a unity build; each
+# file keeps its helpers in a namespace named after it). A larger batch
+# compiles the shared headers fewer times but leaves fewer compiler runs to
+# spread over the cores: time a clean build of the three test binaries when
+# changing it.
 set(PV_TEST_OPT $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
 set(PV_TEST_PCH <gtest/gtest.h> <nlohmann/json.hpp> <glm/glm.hpp> <glm/gtc/matrix_transform.hpp>
   <algorithm> <array> <cmath> <cstdint> <cstdio> <cstdlib> <cstring> <filesystem> <fstream>

@@ -30,7 +30,7 @@ struct BenchConfig {
 BenchConfig bench_config(BenchMode mode);
 const char* bench_mode_name(BenchMode mode);
 
-// One line of accuracy.csv (the columns are documented in accuracy.md and README.md).
+// One line of accuracy.csv (the columns are documented at the end of accuracy.md).
 struct BenchRow {
   std::string part;       // "normals" or "shading"
   std::string config;     // normals: method; shading: frequency/msaa/exponent

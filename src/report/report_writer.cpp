@@ -150,7 +150,8 @@ std::string bench_markdown(const BenchReport& r) {
   if (r.shading.empty()) o << "\nNot measured: " << r.gl << "\n";
   else shading_table(o, r);
   o << "\n## Visibility\n\nTwo squares tilted 35 degrees, the smaller one in front by 1e-4 of the distance d "
-       "(near 1e-3, far 4d), the issue's case, and two coincident squares (the one listed first must win). "
+       "(near 1e-3, far 4d), the thin-gap case (0.005 apart at 50, near 0.01, far 1e4), and two coincident "
+       "squares (the one listed first must win). "
        "Wrong-face pixels: "
        "face-interior pixels more than 1 level off the reference renderer (the two faces differ by far "
        "more). "

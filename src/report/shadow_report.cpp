@@ -1,4 +1,5 @@
-// Exact against map shadows (README, Shadows: the trade-off in numbers).
+// Exact against map shadows: what each costs per frame and how far each is
+// from the reference's shadow rays, on a sphere over a floor at growing triangle counts.
 #include "report/shadow_report.hpp"
 
 #include <chrono>

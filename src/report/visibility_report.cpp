@@ -99,10 +99,11 @@ std::vector<BenchRow> run_visibility_bench(const BenchConfig& cfg) {
     std::snprintf(name, sizeof name, "gap 1e-4 at d=%g", d);
     scenes.emplace_back(name, pair_scene(d, 1e-4 * d));
   }
-  Scene issue = pair_scene(50.0, 5e-3);  // the reported case: 0.005 apart at 50, near 0.01, far 1e4
-  issue.camera.near_plane = 0.01;
-  issue.camera.far_plane = 1e4;
-  scenes.emplace_back("gap 0.005 at d=50 near 0.01 far 1e4", issue);
+  // A thin gap at a wide near/far ratio: below a 24-bit classic buffer's resolution at 50.
+  Scene thin = pair_scene(50.0, 5e-3);
+  thin.camera.near_plane = 0.01;
+  thin.camera.far_plane = 1e4;
+  scenes.emplace_back("gap 0.005 at d=50 near 0.01 far 1e4", thin);
   scenes.emplace_back("coincident squares", pair_scene(3.0, 0.0));
   std::vector<BenchRow> rows;
   for (const auto& [name, scene] : scenes) {

@@ -68,9 +68,10 @@ def check(name, args, names_file, expect, rss_mib=None, **kw):
     if why: failures.append("%s: %s\n    got: %r" % (name, "; ".join(why), text[:300]))
 
 out_png = P("out.png")
-# What the binary itself takes beyond a release build's ~6 MiB (ASan's shadow
-# memory, about 35 MiB): measured on a refusal that allocates nothing, and
-# added to the limits, so the release build is held to the limits as stated.
+# What the binary itself takes beyond the 10 MiB allowed for a release build's
+# own footprint (a sanitizer's shadow memory, say): measured on a refusal that
+# allocates nothing, and added to the limits, so the release build is held to
+# the limits as stated.
 overhead = [max(0.0, run_measured(["render", P("missing.obj"), "-o", out_png])[3] - 10.0)]
 
 # Special files as inputs: a FIFO (no writer: opening must not block), devices, a directory.

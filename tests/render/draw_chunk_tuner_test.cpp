@@ -50,7 +50,8 @@ TEST(DrawChunkTuner, KeepsTheFasterCandidateAfterItsRound) {
 }
 
 TEST(DrawChunkTuner, TheFirstFrameOfAGroupDoesNotCount) {
-  // The first large frame pays for llvmpipe's binning memory (280 ms), the next ones do not (86).
+  // The first large frame pays once for llvmpipe's binning memory and the next ones do not:
+  // counted, that one frame would make the large chunk lose.
   T t;
   const auto c = frames(t, 1 + T::kProbeFrames + 1, [](std::size_t chunk, int f) {
     if (chunk == T::kSmall) return 120.0;

@@ -126,7 +126,7 @@ TEST_P(Visibility, GeometryAMillionUnitsFromTheOrigin) {
 }
 
 TEST_P(Visibility, NearFarRatioOf1e7) {
-  Scene s = scene_at(glm::dvec3(0), 50.0, 1e-3, 1e4);  // the case, 1e-4 of 50 apart
+  Scene s = scene_at(glm::dvec3(0), 50.0, 1e-3, 1e4);  // a near/far ratio of 1e7, 1e-4 of 50 apart
   add_parallel_pair(s, glm::dvec3(0), 50.0, 5e-3);
   expect_exact(s, "near_far_1e7");
 }
@@ -217,7 +217,8 @@ TEST_P(Visibility, DuplicatedTrianglesWithRotatedVertexOrder) {
   EXPECT_EQ(ref.face_id[48 * kW + 48], 0) << "face 0 (seen from behind) wins in the reference";
 }
 
-// The classic mapping with a 24-bit buffer loses the case: the check above can fail.
+// The classic mapping with a 24-bit buffer loses a gap of 0.005 at 50 (near 0.01, far 1e4):
+// the check above can fail.
 TEST_P(Visibility, ClassicFixedDepthLosesTheThinGap) {
   Scene s = scene_at(glm::dvec3(0), 50.0, 0.01, 1e4);
   add_parallel_pair(s, glm::dvec3(0), 50.0, 5e-3);

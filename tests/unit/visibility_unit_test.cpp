@@ -60,12 +60,12 @@ TEST(ReversedProjection, EqualsGlmZeroToOneWithNearAndFarSwapped) {
   }
 }
 
-TEST(DepthResolution, TheIssuesCaseAt24BitClassic) {
+TEST(DepthResolution, ThinGapAt24BitClassic) {
   // d^2 (f - n) / (n f (2^24 - 1)) with n = 0.01, f = 1e4, d = 50: about 0.0149.
   const Camera c = camera(0.01, 1e4);
   const double r = depth_resolution(c, {DepthFormat::Fixed24, DepthMapping::Classic}, 50);
   EXPECT_NEAR(r, 2500.0 * (1e4 - 0.01) / (0.01 * 1e4 * 16777215.0), 1e-12);
-  EXPECT_GT(r, 0.005);  // the issue's quads 0.005 apart cannot be told apart
+  EXPECT_GT(r, 0.005);  // quads 0.005 apart cannot be told apart
 }
 
 TEST(DepthResolution, ReversedFloatIsRelativeAndFine) {
