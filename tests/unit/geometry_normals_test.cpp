@@ -1,7 +1,6 @@
 // Face normals: hand-derived cases, hard cases with angular error bounds,
 // non-finite input, and scale extremes.
 #include <cmath>
-#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -92,20 +91,22 @@ TEST(GeometryNormals, RepeatedClosingVertexIsDropped) {
 
 TEST(GeometryNormals, MetreTriangleFarFromOrigin) {
   // Edges (1,0,0) and (0,1,1) at 1e7: exact normal (0,-1,1)/sqrt 2; every
-  // coordinate (1e7 + 1) is exact in double.
+  // coordinate (1e7 + 1) is exact in double, and in float too (its spacing in
+  // [2^23, 2^24) is 1), so float's edges and cross product are exact as well.
   const double o = 1e7;
   const P t = {{o, o, o}, {o + 1, o, o}, {o, o + 1, o + 1}};
   const glm::dvec3 exact = glm::dvec3(0, -1, 1) / std::sqrt(2.0);
   const double err = angle(polygon_normal(t).normal, exact);
   EXPECT_LT(err, 1e-5);
   const FaceNormal f = polygon_normal(t, NormalMethod::TriangleFloat);
-  std::printf("metre triangle at 1e7: newell-double error %.3g rad, triangle-float %s %.3g rad\n", err,
-              f.degenerate ? "degenerate" : "valid", f.degenerate ? 0.0 : angle(f.normal, exact));
+  ASSERT_FALSE(f.degenerate);
+  EXPECT_LT(angle(f.normal, exact), 1e-6);
 }
 
 TEST(GeometryNormals, SliverFarOut) {
   // Base (1000,1000,1000)-(1001,1000,1000), apex at the midpoint raised by
-  // h = 2^-24 in y and z (8.4e-8 off the base); (B-A)x(C-A) = (0,-h,h).
+  // h = 2^-24 in y and z (8.4e-8 off the base); (B-A)x(C-A) = (0,-h,h). Float's
+  // spacing at 1000 is 2^-14: the apex rounds onto the base, a degenerate triangle.
   const double h = std::ldexp(1.0, -24), o = 1000.0;
   const P t = {{o, o, o}, {o + 1, o, o}, {o + 0.5, o + h, o + h}};
   const glm::dvec3 exact = glm::dvec3(0, -1, 1) / std::sqrt(2.0);
@@ -113,9 +114,7 @@ TEST(GeometryNormals, SliverFarOut) {
   ASSERT_FALSE(n.degenerate);
   const double err = angle(n.normal, exact);
   EXPECT_LT(err, 1e-5);
-  const FaceNormal f = polygon_normal(t, NormalMethod::TriangleFloat);
-  std::printf("sliver at 1000: newell-double error %.3g rad, triangle-float %s\n", err,
-              f.degenerate ? "degenerate" : "valid");
+  EXPECT_TRUE(polygon_normal(t, NormalMethod::TriangleFloat).degenerate);
 }
 
 TEST(GeometryNormals, TinyAndHugeTriangles) {
