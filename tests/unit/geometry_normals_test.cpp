@@ -11,6 +11,7 @@
 #include "geometry/face_normals.hpp"
 #include "geometry/flat_vertex_buffer.hpp"
 #include "geometry/triangulate.hpp"
+#include "../support/angles.hpp"
 
 namespace pv {
 namespace geometry_normals_test {
@@ -18,10 +19,7 @@ namespace {
 
 using P = std::vector<glm::dvec3>;
 
-// Angle between two unit vectors, accurate for small angles: atan2(|a x b|, a.b).
-double angle(const glm::dvec3& a, const glm::dvec3& b) {
-  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
-}
+using test::angle;
 
 TEST(GeometryNormals, UnitRightTriangleIsExactlyZ) {
   const P t = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};

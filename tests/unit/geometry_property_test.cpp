@@ -13,6 +13,7 @@
 #include "geometry/orientation.hpp"
 #include "geometry/uv_sphere.hpp"
 #include "geometry/triangulate.hpp"
+#include "../support/angles.hpp"
 
 namespace pv {
 namespace geometry_property_test {
@@ -20,9 +21,7 @@ namespace {
 
 using P = std::vector<glm::dvec3>;
 
-double angle(const glm::dvec3& a, const glm::dvec3& b) {
-  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
-}
+using test::angle;
 
 struct Reference {
   glm::dvec3 normal;

@@ -7,14 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "geometry/octahedral_normal.hpp"
+#include "../support/angles.hpp"
 
 namespace pv {
 namespace octahedral_normal_test {
 namespace {
 
-double angle(const glm::dvec3& a, const glm::dvec3& b) {
-  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
-}
+using test::angle;
 
 TEST(OctahedralNormal, HandDerivedPoints) {
   // (1, 2, 2) / 3: |n|_1 = 5/3, so (0.2, 0.4) on the upper half.
