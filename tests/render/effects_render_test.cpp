@@ -7,6 +7,7 @@
 #include <array>
 
 #include "backends.hpp"
+#include "full_shader.hpp"
 #include "gl/program_cache.hpp"
 #include "planar_reference.hpp"
 #include "render/offscreen_render.hpp"
@@ -60,12 +61,6 @@ Scene cube_scene(bool triangles = false) {
   return s;
 }
 
-FrameOptions full_shader() {
-  FrameOptions o;
-  o.full_shader = true;
-  return o;
-}
-
 bool skipped(const RenderStats& s, const std::string& name) {
   const auto& k = s.effects.skipped;
   return std::any_of(k.begin(), k.end(), [&](const SkippedEffect& e) { return e.effect == name; });
@@ -78,7 +73,7 @@ class EffectsRender : public ::testing::TestWithParam<OffscreenBackend> {
                           const Scene* ref_scene = nullptr) {
     OffscreenSession session(GetParam(), kW, kH);
     const Scene& rs = ref_scene ? *ref_scene : scene;
-    const OffscreenImage full = session.render(rs, full_shader());
+    const OffscreenImage full = test::render_full_shader(session, rs);
     const OffscreenImage special = session.render(scene, opt);
     test::PlanarReference ref = test::planar_reference(rs, kW, kH);
     const test::PlanarReference contract = ref;

@@ -10,6 +10,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "backends.hpp"
+#include "full_shader.hpp"
 #include "gl/program_cache.hpp"
 #include "planar_reference.hpp"
 #include "reference/image_compare.hpp"
@@ -88,9 +89,7 @@ class LightCasters : public ::testing::TestWithParam<OffscreenBackend> {
     EXPECT_LT(edge, e.pixels / 50) << name << ": the cone's edge takes too much of the face";
     EXPECT_EQ(e.above_1, 0u) << name << " on " << img.backend << ": max " << e.max_error << " levels at ("
                              << e.worst_x << "," << e.worst_y << ")";
-    FrameOptions full;
-    full.full_shader = true;
-    const OffscreenImage f = session.render(s, full);
+    const OffscreenImage f = test::render_full_shader(session, s);
     const ImageErrorStats ef = compare_rgb8(img.rgb8, f.rgb8, mask, kW, kH);
     EXPECT_LE(ef.max_error, 1) << name << ": specialised against full shader at (" << ef.worst_x << ","
                                << ef.worst_y << ")";
@@ -214,9 +213,7 @@ TEST_P(LightCasters, PerVertexSpecialisedEqualsFullShader) {
   s.lights.push_back(light(LightType::Directional, {}, {0.5, -0.2, -1}));
   OffscreenSession session(GetParam(), kW, kH);
   const OffscreenImage img = session.render(s);
-  FrameOptions full;
-  full.full_shader = true;
-  const OffscreenImage f = session.render(s, full);
+  const OffscreenImage f = test::render_full_shader(session, s);
   const ReferenceImage ref = render_reference(s, kW, kH);
   const ImageErrorStats e = compare_rgb8(img.rgb8, f.rgb8, interior_mask(ref.face_id, kW, kH), kW, kH);
   EXPECT_GT(e.pixels, std::size_t(kW * kH / 4));

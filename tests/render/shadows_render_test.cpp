@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "backends.hpp"
+#include "full_shader.hpp"
 #include "geometry/uv_sphere.hpp"
 #include "reference/image_compare.hpp"
 #include "reference/reference_renderer.hpp"
@@ -44,9 +45,7 @@ class ExactShadows : public ::testing::TestWithParam<OffscreenBackend> {
     EXPECT_GE(shadowed, min_shadowed) << name << ": too few shadowed pixels to test";
     EXPECT_EQ(e.above_1, 0u) << name << " on " << img.backend << ": max " << e.max_error << " levels at ("
                              << e.worst_x << "," << e.worst_y << ")";
-    FrameOptions full;
-    full.full_shader = true;
-    const OffscreenImage f = session.render(s, full);
+    const OffscreenImage f = test::render_full_shader(session, s);
     const ImageErrorStats ef = compare_rgb8(img.rgb8, f.rgb8, mask, kW, kH);
     EXPECT_LE(ef.max_error, 1) << name << ": specialised against full shader";
     std::printf("[ stats    ] %s on %s: %zu pixels (%zu shadowed), max %d levels, %zu above 1, RMSE %.3f\n",
