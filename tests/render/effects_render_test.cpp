@@ -7,9 +7,11 @@
 #include <array>
 
 #include "backends.hpp"
+#include "full_shader.hpp"
 #include "gl/program_cache.hpp"
 #include "planar_reference.hpp"
 #include "render/offscreen_render.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace effects_render_test {
@@ -54,18 +56,9 @@ Scene cube_scene(bool triangles = false) {
   l.specular = rgb(1);
   s.lights.push_back(l);
   s.has_camera = true;
-  s.camera.eye = {2.6, 2.1, 3.4};
-  s.camera.fov_y_deg = 50;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 30;
+  s.camera = test::aimed_at_origin({2.6, 2.1, 3.4}, 50, 30);
   s.background = rgb(0.05, 0.1, 0.15);
   return s;
-}
-
-FrameOptions full_shader() {
-  FrameOptions o;
-  o.full_shader = true;
-  return o;
 }
 
 bool skipped(const RenderStats& s, const std::string& name) {
@@ -80,7 +73,7 @@ class EffectsRender : public ::testing::TestWithParam<OffscreenBackend> {
                           const Scene* ref_scene = nullptr) {
     OffscreenSession session(GetParam(), kW, kH);
     const Scene& rs = ref_scene ? *ref_scene : scene;
-    const OffscreenImage full = session.render(rs, full_shader());
+    const OffscreenImage full = test::render_full_shader(session, rs);
     const OffscreenImage special = session.render(scene, opt);
     test::PlanarReference ref = test::planar_reference(rs, kW, kH);
     const test::PlanarReference contract = ref;

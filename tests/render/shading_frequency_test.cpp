@@ -13,6 +13,7 @@
 #include "lighting/phong.hpp"
 #include "reference/image_compare.hpp"
 #include "render/offscreen_render.hpp"
+#include "../support/cameras.hpp"
 
 namespace pv {
 namespace shading_frequency_test {
@@ -24,10 +25,7 @@ const std::array<glm::dvec3, 4> kQuad{glm::dvec3{-1, -1, 0}, {1, -1, 0}, {1, 1, 
 Scene quad_scene(ShadingFrequency shading) {
   Scene s;
   s.has_camera = true;
-  s.camera.eye = {0.2, -0.3, 2.2};
-  s.camera.fov_y_deg = 70;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 10;
+  s.camera = test::aimed_at_origin({0.2, -0.3, 2.2}, 70, 10);
   s.background = rgb(0);
   SceneObject o;
   o.mesh.add_polygon(kQuad);
@@ -44,7 +42,7 @@ Scene quad_scene(ShadingFrequency shading) {
 }
 
 rgb contract_at(const Scene& s, const glm::dvec3& p) {
-  return phong_shade(s.objects[0].material, s.lights, p, {0, 0, 1}, s.camera.eye, false);
+  return phong_shade(s.objects[0].material, s.lights, scene_lighting(s), p, {0, 0, 1}, s.camera.eye);
 }
 
 // The expected image and a per-pixel triangle id (-1 off the quad).
