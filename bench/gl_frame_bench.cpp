@@ -101,9 +101,7 @@ BENCHMARK(BM_LegacyVsPhongview)
 void BM_PulledPositions(benchmark::State& state) {
   Scene scene = sphere_scene(std::size_t(state.range(0)), 0.5);
   open_up(scene);
-  GpuMesh::allow_rgb32_positions(false);
-  PvFrame three(OffscreenBackend::OSMesa, scene);
-  GpuMesh::allow_rgb32_positions(true);
+  PvFrame three(OffscreenBackend::OSMesa, scene, [](DriverProfile& d) { d.rgb32_positions = false; });
   PvFrame one(OffscreenBackend::OSMesa, scene);
   PvFrame::settle([&] { three.draw(scene, full()), one.draw(scene, full()); });
   if (three.stats().variant.find("PV_PULL_RGB32=0") == std::string::npos ||
@@ -129,12 +127,18 @@ void BM_DrawChunks(benchmark::State& state) {
   const std::size_t sizes[] = {16384, 32768, 65536, 262144, std::size_t(1) << 40};
   constexpr int kSizes = 5;
   std::vector<double> t[kSizes];
-  for (std::size_t c : sizes) GpuMesh::set_draw_chunk(c), pv.draw(scene, full());
+  // Each size held by the driver profile in turn.
+  auto hold = [&](std::size_t chunk) {
+    DriverProfile d = pv.renderer().driver();
+    d.tune_draw_chunk = false;
+    d.draw_chunk = chunk;
+    pv.renderer().set_driver(d);
+  };
+  for (std::size_t c : sizes) hold(c), pv.draw(scene, full());
   in_rotating_order(state, kSizes, [&](int i) {
-    GpuMesh::set_draw_chunk(sizes[i]);
+    hold(sizes[i]);
     t[i].push_back(pv.draw(scene, full()));
   });
-  GpuMesh::set_draw_chunk(0);
   const char* names[] = {"c16k_ms", "c32k_ms", "c64k_ms", "c256k_ms", "one_call_ms"};
   for (int i = 0; i < kSizes; ++i) state.counters[names[i]] = median(t[i]);
 }

@@ -38,10 +38,17 @@ inline Scene sphere_scene(std::size_t triangles, double specular) {
 // phongview's renderer on its own offscreen context and framebuffer.
 class PvFrame {
  public:
-  PvFrame(OffscreenBackend backend, const Scene& scene)
+  // change(driver) adjusts the driver profile the renderer picked before the upload.
+  template <class Change>
+  PvFrame(OffscreenBackend backend, const Scene& scene, Change change)
       : context_(create_offscreen_context(backend, 16, 16)), renderer_(context_->loader()), fb_(kW, kH) {
+    DriverProfile driver = renderer_.driver();
+    change(driver);
+    renderer_.set_driver(driver);
     renderer_.upload(scene);
   }
+  PvFrame(OffscreenBackend backend, const Scene& scene) : PvFrame(backend, scene, [](DriverProfile&) {}) {}
+  Renderer& renderer() { return renderer_; }
   double draw(const Scene& scene, const FrameOptions& opt) {
     context_->make_current();
     fb_.bind_for_drawing();
@@ -57,7 +64,7 @@ class PvFrame {
   // draw_each draws one frame of each kind the benchmark times.
   template <class DrawEach>
   static void settle(DrawEach draw_each) {
-    for (int k = 0; k <= DrawChunkTuner::kProbeFrames; ++k) draw_each();
+    for (int k = 0; k <= DriverProfile::llvmpipe().tuning.probe_frames(); ++k) draw_each();
   }
   std::vector<std::uint8_t> read_rgb8() {
     context_->make_current();

@@ -46,10 +46,9 @@ void BM_KeptUpload(benchmark::State& state) {
     for (int k = 0; k < kUploads; ++k) {
       const int i = (turn + k) % kUploads;
       const PolygonMesh& m = meshes[i == 4 ? 0 : i];
-      GpuMesh::index_polygons_when_kept(i != 4);
       UploadTimings u;
       const auto t0 = std::chrono::steady_clock::now();
-      GpuMesh g(m, glm::dvec3(0.0), u);
+      GpuMesh g(m, glm::dvec3(0.0), u, {.index_polygons = i != 4});
       glFinish();
       t[i].push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
@@ -59,7 +58,6 @@ void BM_KeptUpload(benchmark::State& state) {
     }
     ++turn;
   }
-  GpuMesh::index_polygons_when_kept(true);
   if (!as_expected) state.SkipWithError("an upload did not go up as intended");
   for (int i = 0; i < kUploads; ++i) {
     state.counters[std::string(names[i]) + "_ms"] = median(t[i]);

@@ -8,7 +8,6 @@
 #include "cli/commands.hpp"
 #include "cli/usage.hpp"
 #include "io/scene_input.hpp"
-#include "render/gpu_mesh.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
 #include "analysis/effects.hpp"
@@ -21,24 +20,12 @@ static double ms_between(std::chrono::steady_clock::time_point a, std::chrono::s
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-// One frame only: above this many faces the effect analysis (culling proof and
-// coincident-faces check) takes longer than the back faces it would save (measured on
-// llvmpipe, see README "Speed"); the viewer, drawing many frames, always tries.
-constexpr std::size_t kSingleFrameCullProofFaces = 200000;
-// Above it, the quick closed-surface proof, while it pays: a single frame that
-// is not drawn in bands leaves out every triangle that holds no pixel centre
-// whether or not it culls, so culling saves only the back faces that hold
-// one, about as many as the pixels the back of the surface covers, while the
-// proof reads every face. Measured whole process on 1280x720 frames of the
-// benchmark sphere, the proof paid up to 1M faces and broke even at 2M (2.2
-// faces a pixel); from 3M it cost 1.02-1.35 of the time (README "Speed").
-constexpr double kQuickProofFacesPerPixel = 2.0;
-
 struct CommandTimings {
   double load_ms = 0, context_ms = 0, encode_ms = 0, total_ms = 0;
 };
 
-static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings& t) {
+static nlohmann::json stats_json(const OffscreenImage& img, const DriverProfile& profile,
+                                 const CommandTimings& t) {
   const RenderStats& s = img.stats;
   nlohmann::json skipped = nlohmann::json::array();
   for (const auto& k : s.effects.skipped) skipped.push_back({{"effect", k.effect}, {"reason", k.reason}});
@@ -50,8 +37,14 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
     if (d.simulate) light["method"] = describe_shadow_method(d);  // which method ran, and why
     shadow_passes.push_back(light);
   }
+  // The frame's plan (analysis/frame_plan.hpp), and the driver profile it followed.
+  nlohmann::json plan = nlohmann::json::object(), driver = nlohmann::json::object();
+  for (const auto& [decision, why] : s.plan) plan[decision] = why;
+  for (const auto& [field, value] : describe_profile(profile)) driver[field] = value;
   return {
       {"backend", img.backend},
+      {"driver", driver},
+      {"plan", plan},
       {"gl", img.gl_description},
       {"size", {img.width, img.height}},
       {"effects", s.effects.needed},
@@ -80,7 +73,6 @@ static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings
       {"faces", s.faces},
       {"triangles", s.triangles},
       {"programs_compiled", s.programs_compiled},
-      {"second_context_triangles", s.second_half_triangles},
       // Triangles the frame draws nothing of whatever the rounding, left out of the upload.
       {"not_sent", {{"back_faces", s.not_sent_back_faces}, {"no_pixel_centre", s.not_sent_no_centre}}},
       // compile: glCompileShader + glLinkProgram; jit: llvmpipe's code generation,
@@ -121,31 +113,26 @@ int run_render(const Args& args) {
   const auto t0 = clock::now();
   Scene scene = load_input_scene(file, cli.overrides());
   const auto t1 = clock::now();
-  // Started before the context, so that it overlaps context creation, normals and upload.
-  // Above the limit only the quick culling proof runs (not with shadows, whose facts it lacks).
-  const std::size_t faces = scene_face_count(scene);
-  const bool small = faces <= kSingleFrameCullProofFaces;
-  const long long pixels = static_cast<long long>(width) * height;
-  const bool quick_pays =
-      pixels > kBandedImagePixels || double(faces) <= kQuickProofFacesPerPixel * double(pixels);
-  auto analysis = small                                 ? start_geometry_analysis(scene)
-                  : !scene.render.shadows && quick_pays ? start_quick_geometry_analysis(scene)
-                                                        : std::future<std::pair<GeometryFacts, double>>{};
+  // One frame, the scene handed over to it: the plan chooses its analysis, upload and draw chunk for that.
+  const FrameTarget target = one_frame_target(width, height, drawn_in_bands(width, height));
+  // The analysis runs beside the context's creation, so it is planned for the driver expected before
+  // the real one is known; the upload drops it if the real driver's plan differs.
+  const GeometryAnalysisKind early =
+      plan_analysis(scene_face_count(scene), scene.render.shadows, target, expected_driver(backend)).kind;
+  auto analysis = start_analysis(early, scene);
   OffscreenSession session(backend, width, height);
-  session.renderer().set_cull_proof_limit(kSingleFrameCullProofFaces);
-  if (faces > GpuMesh::kSingleFrameLargeTriangles)  // one frame: fewer, larger chunks
-    GpuMesh::set_draw_chunk(GpuMesh::kSingleFrameDrawChunkTriangles);
-  if (analysis.valid()) session.renderer().adopt_analysis(std::move(analysis));
+  Renderer& renderer = session.renderer();
+  renderer.set_target(target);
+  renderer.adopt_analysis(early, std::move(analysis));
   const auto t1b = clock::now();
   double encode_ms = 0;
-  // One frame: the CPU meshes are freed before it is drawn when it draws only from the GPU's copy.
   const OffscreenImage img =
-      render_png(session, scene, *out, encode_ms, 0, &scene);  // large images: in bands
+      render_png(session, std::move(scene), *out, encode_ms);  // large images: in bands
   const auto t3 = clock::now();
   for (const auto& w : img.stats.depth.warnings) std::fprintf(stderr, "phongview: warning: %s\n", w.c_str());
   if (cli.flag("--stats")) {
     const CommandTimings t{ms_between(t0, t1), ms_between(t1, t1b), encode_ms, ms_between(t0, t3)};
-    std::printf("%s\n", stats_json(img, t).dump(2).c_str());
+    std::printf("%s\n", stats_json(img, renderer.driver(), t).dump(2).c_str());
   } else {
     std::fprintf(stderr, "phongview: rendered %s (%dx%d, %s)\n", quote_input(*out).c_str(), width, height,
                  img.backend.c_str());

@@ -83,21 +83,15 @@ class EglContextImpl final : public GlContext {
     if (!has_extension(ext, "EGL_KHR_no_config_context") &&
         (!eglChooseConfig(display_, config_attribs, &config_, 1, &n) || n < 1))
       fail("eglChooseConfig");
-    create(EGL_NO_CONTEXT);
+    create();
     make_current();
     pin_driver_libraries();
-  }
-  // A context sharing share's objects on its display, which stays share's to terminate.
-  EglContextImpl(EGLDisplay display, EGLConfig config, EGLContext share)
-      : display_(display), config_(config), owns_display_(false) {
-    if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API)");
-    create(share);
   }
   ~EglContextImpl() override {
     if (eglGetCurrentContext() == context_)
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    if (owns_display_) eglTerminate(display_);
+    eglTerminate(display_);
   }
   EglContextImpl(const EglContextImpl&) = delete;
   EglContextImpl& operator=(const EglContextImpl&) = delete;
@@ -110,17 +104,11 @@ class EglContextImpl final : public GlContext {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       fail("eglMakeCurrent without a surface");
   }
-  void release_current() override {
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  }
   int framebuffer_width() const override { return 0; }  // no default framebuffer
   int framebuffer_height() const override { return 0; }
-  std::unique_ptr<GlContext> create_shared() override {
-    return std::make_unique<EglContextImpl>(display_, config_, context_);
-  }
 
  private:
-  void create(EGLContext share) {
+  void create() {
     const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
                                   3,
                                   EGL_CONTEXT_MINOR_VERSION,
@@ -128,19 +116,18 @@ class EglContextImpl final : public GlContext {
                                   EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                   EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                   EGL_NONE};
-    context_ = eglCreateContext(display_, config_, share, ctx_attribs);
+    context_ = eglCreateContext(display_, config_, EGL_NO_CONTEXT, ctx_attribs);
     if (context_ == EGL_NO_CONTEXT) fail("eglCreateContext(GL 3.3 core)");
   }
   [[noreturn]] void fail(const char* what) {
     const std::string msg = std::string("egl: ") + what + " failed: " + egl_error_name(eglGetError());
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    if (owns_display_) eglTerminate(display_);
+    eglTerminate(display_);
     throw GlContextError(msg);
   }
   EGLDisplay display_ = EGL_NO_DISPLAY;
   EGLConfig config_ = nullptr;
   EGLContext context_ = EGL_NO_CONTEXT;
-  bool owns_display_ = true;
 };
 
 }  // namespace

@@ -21,14 +21,8 @@ class GlContext {
   virtual const char* backend_name() const = 0;  // "osmesa", "egl", "glfw"
   virtual GlLoader loader() const = 0;           // for gladLoadGL
   virtual void make_current() = 0;
-  // Leaves the calling thread with no current context (a helper thread's last call).
-  virtual void release_current() {}
   virtual int framebuffer_width() const = 0;   // the default framebuffer (offscreen: the
   virtual int framebuffer_height() const = 0;  // renderer draws into its own FBO anyway)
-  // A second context of the same backend sharing this one's objects (buffers,
-  // textures, programs), to be made current on another thread; nullptr where
-  // the backend offers none. Throws GlContextError when making it fails.
-  virtual std::unique_ptr<GlContext> create_shared() { return nullptr; }
 };
 
 enum class OffscreenBackend { Auto, OSMesa, EGL };

@@ -37,9 +37,7 @@ const OSMesaApi& osmesa_api() {
 
 class OSMesaContextImpl final : public GlContext {
  public:
-  // share: the context whose objects this one shares (nullptr: none).
-  OSMesaContextImpl(int w, int h, OSMesaContext share = nullptr)
-      : width_(w), height_(h), buffer_(std::size_t(w) * h * 4) {
+  OSMesaContextImpl(int w, int h) : width_(w), height_(h), buffer_(std::size_t(w) * h * 4) {
     const int attribs[] = {OSMESA_FORMAT,
                            OSMESA_RGBA,
                            OSMESA_DEPTH_BITS,
@@ -57,9 +55,9 @@ class OSMesaContextImpl final : public GlContext {
     if (!api.create || !api.destroy || !api.make_current || !api.get_proc)
       throw GlContextError(std::string("osmesa: libOSMesa.so.8 could not be loaded: ") +
                            (dlerror() ? "missing entry points" : "not installed (libosmesa6)"));
-    ctx_ = api.create(attribs, share);
+    ctx_ = api.create(attribs, nullptr);
     if (!ctx_) throw GlContextError("osmesa: OSMesaCreateContextAttribs failed for GL 3.3 core");
-    if (!share) make_current();  // a shared one is made current on the thread that draws with it
+    make_current();
   }
   ~OSMesaContextImpl() override { osmesa_api().destroy(ctx_); }
   OSMesaContextImpl(const OSMesaContextImpl&) = delete;
@@ -73,12 +71,8 @@ class OSMesaContextImpl final : public GlContext {
     if (!osmesa_api().make_current(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
       throw GlContextError("osmesa: OSMesaMakeCurrent failed");
   }
-  void release_current() override { osmesa_api().make_current(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
   int framebuffer_width() const override { return width_; }
   int framebuffer_height() const override { return height_; }
-  std::unique_ptr<GlContext> create_shared() override {
-    return std::make_unique<OSMesaContextImpl>(width_, height_, ctx_);
-  }
 
  private:
   OSMesaContext ctx_ = nullptr;

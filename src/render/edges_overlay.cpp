@@ -9,7 +9,6 @@
 
 #include "geometry/face_normals.hpp"
 #include "geometry/triangulate.hpp"
-#include "render/renderer.hpp"
 
 namespace pv {
 namespace {
@@ -55,11 +54,10 @@ void append_polygon_edges(const Scene& scene, const glm::dvec3& eye, const glm::
   }
 }
 
-void EdgesOverlay::draw(Renderer& r, const Scene& scene, const Camera& camera) {
+void EdgesOverlay::draw(const OverlayFrame& frame, const Scene& scene, const Camera& camera) {
   std::vector<OverlayVertex> lines;
-  append_polygon_edges(scene, camera.eye, r.origin(), scene.render.edges_diagonals, lines);
-  pass_.draw(r.programs(), r.view_projection(), lines,
-             true);  // hidden where a face is in front
+  append_polygon_edges(scene, camera.eye, frame.origin, scene.render.edges_diagonals, lines);
+  pass_.draw(frame.programs, frame.view_projection, lines, true);
 }
 
 }  // namespace pv

@@ -9,8 +9,6 @@
 
 namespace pv {
 
-class Renderer;
-
 // Polygon edges (k, k+1) of every face; with diagonals, the triangle edges that
 // are not polygon edges too. Points are lifted towards the eye along their own
 // line of sight, which leaves their image unchanged and keeps them in front of
@@ -24,8 +22,8 @@ inline const glm::vec3 kDiagonalColour(0.4f, 0.7f,
 
 class EdgesOverlay {
  public:
-  // Draws into the bound framebuffer with the renderer's last view-projection.
-  void draw(Renderer& renderer, const Scene& scene, const Camera& camera);
+  // Draws into the bound framebuffer, hidden where a face is in front.
+  void draw(const OverlayFrame& frame, const Scene& scene, const Camera& camera);
 
  private:
   LinePass pass_;

@@ -21,7 +21,6 @@
 #include "geometry/face_cut.hpp"
 #include "geometry/octahedral_normal.hpp"
 #include "geometry/two_halves.hpp"
-#include "render/second_half.hpp"
 
 namespace pv {
 namespace {
@@ -30,15 +29,9 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Triangles per indexed draw call (see GpuMesh::draw): set by the renderer's
-// choice each frame, or held by set_draw_chunk.
-std::size_t g_draw_chunk = GpuMesh::kDrawChunkTriangles;  // GpuMesh::set_draw_chunk
-bool g_draw_chunk_set = false;  // set_draw_chunk with a size: use_tuned_draw_chunk then leaves it
 // Texture units of the pulled draw's index and position views (0: the normals,
 // 1 and 2: the shadow maps, 3: the coincident pass's depth).
 constexpr GLint kCornerUnit = 4, kVertexUnit = 5;
-bool g_rgb32_allowed = true;   // GpuMesh::allow_rgb32_positions
-bool g_index_polygons = true;  // GpuMesh::index_polygons_when_kept
 
 // A float position relative to the origin, from a double (or a float equal to it).
 template <typename P>
@@ -145,15 +138,16 @@ void free_vector(std::vector<T>& v) {
 
 }  // namespace
 
-GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings)
-    : faces_(mesh.face_count()), origin_(origin) {
+GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings,
+                 const MeshUploadOptions& options)
+    : faces_(mesh.face_count()), rgb32_allowed_(options.rgb32_positions), origin_(origin) {
   if (can_index(mesh)) {
     upload_indexed(mesh, timings);
     return;
   }
   // A polygon mesh goes up indexed as the consuming upload sends it, cut into
   // triangles that carry their polygon's normal; the mesh stays as it is.
-  if (g_index_polygons && can_index_cut(mesh)) {
+  if (options.index_polygons && can_index_cut(mesh)) {
     const auto t_cut = std::chrono::steady_clock::now();
     CutTriangles cut;
     if (cut_faces(mesh, cut) && cut.count > 0) {
@@ -166,8 +160,8 @@ GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTiming
 }
 
 GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings& timings,
-                 const WindowMapping* frame)
-    : faces_(consumed.face_count()), origin_(origin) {
+                 const MeshUploadOptions& options, const WindowMapping* frame)
+    : faces_(consumed.face_count()), rgb32_allowed_(options.rgb32_positions), origin_(origin) {
   PolygonMesh mesh = std::exchange(consumed, PolygonMesh{});  // freed here, whatever happens
   // A polygon mesh is cut into triangles first (geometry/face_cut.hpp), each
   // with its polygon's normal: then it goes up as a triangle mesh does.
@@ -261,23 +255,6 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
   end_indexed(timings, t0);
 }
 
-void GpuMesh::allow_rgb32_positions(bool allowed) { g_rgb32_allowed = allowed; }
-
-void GpuMesh::index_polygons_when_kept(bool indexed) { g_index_polygons = indexed; }
-
-void GpuMesh::set_draw_chunk(std::size_t triangles) {
-  g_draw_chunk_set = triangles != 0;
-  g_draw_chunk = triangles ? triangles : kDrawChunkTriangles;
-}
-
-void GpuMesh::use_tuned_draw_chunk(std::size_t triangles) {
-  if (!g_draw_chunk_set) g_draw_chunk = triangles;
-}
-
-std::size_t GpuMesh::draw_chunk() { return g_draw_chunk; }
-
-bool GpuMesh::draw_chunk_held() { return g_draw_chunk_set; }
-
 namespace {
 
 // Whether the buffer textures hold a normal per triangle, a texel per corner
@@ -347,7 +324,7 @@ void GpuMesh::end_indexed(UploadTimings& t, std::chrono::steady_clock::time_poin
   glBindVertexArray(0);
   // The lit passes pull their corners through these (shaders/lit.vert): no copy, views of the buffers.
   corner_texture_ = buffer_texture(indices_.get(), GL_R32UI);
-  rgb32_positions_ = g_rgb32_allowed && gl::has_rgb32_buffer_textures();
+  rgb32_positions_ = rgb32_allowed_ && gl::has_rgb32_buffer_textures();
   vertex_texture_ = buffer_texture(positions_.get(), rgb32_positions_ ? GL_RGB32F : GL_R32F);
   pull_vao_ = gl::make_vertex_array();  // no attributes: the vertex shader fetches its own
   PV_GL_CHECK("GpuMesh indexed upload");
@@ -527,8 +504,8 @@ void draw_triangle_chunks(std::size_t first, std::size_t end, std::size_t chunk,
   }
 }
 
-std::size_t GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles,
-                          SecondHalf* split) {
+void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t chunk,
+                   std::size_t max_triangles) {
   auto limit = [&](std::size_t count) { return max_triangles ? std::min(max_triangles, count) : count; };
   if (uses_normal_buffer(shading)) {
     const std::size_t n = limit(triangles_);
@@ -549,35 +526,13 @@ std::size_t GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std
     } else {  // a depth-only pass with its own vertex shader (the shadow maps): indexed
       glBindVertexArray(indexed_vao_.get());
     }
-    // A large pulled draw: its last triangles on a second context beside this one.
-    const std::size_t split_at =
-        split && corners >= 0 && !max_triangles ? SecondHalf::split_point(n, g_draw_chunk) : n;
-    if (split_at < n) {
-      const PulledDraw rest{gl::Id(program),
-                            normal_texture_.get(),
-                            corner_texture_.get(),
-                            vertex_texture_.get(),
-                            kCornerUnit,
-                            kVertexUnit,
-                            split_at,
-                            n - split_at,
-                            g_draw_chunk};
-      if (split->start(rest)) {
-        draw_triangle_chunks(0, split_at, g_draw_chunk, true);
-        if (split->finish()) return n - split_at;
-        // The helper failed: the rest here, after the first ones, as one draw.
-        draw_triangle_chunks(split_at, n, g_draw_chunk, true);
-        return 0;
-      }
-    }
-    draw_triangle_chunks(0, n, g_draw_chunk, corners >= 0);
-    return 0;
+    draw_triangle_chunks(0, n, chunk, corners >= 0);
+    return;
   }
   if (!flat_vao_) upload_flat(mesh, nullptr);
   if (shading == ShadingFrequency::Face) ensure_centroid_attribute(mesh);
   glBindVertexArray(flat_vao_.get());
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(limit(flat_triangles_) * 3));
-  return 0;
 }
 
 }  // namespace pv

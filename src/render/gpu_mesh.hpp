@@ -19,7 +19,6 @@
 
 namespace pv {
 
-class SecondHalf;     // render/second_half.hpp
 struct CutTriangles;  // geometry/face_cut.hpp
 
 // Draws triangles [first, end) of the bound pulled (glDrawArrays, gl_VertexID
@@ -33,12 +32,21 @@ struct UploadTimings {
   double undrawn_ms = 0;  // finding the triangles a consuming upload leaves out (CPU)
 };
 
+// The upload's choices (analysis/frame_plan.hpp, UploadChoice).
+struct MeshUploadOptions {
+  bool index_polygons = true;   // the upload that keeps the mesh cuts polygon meshes (else flat); the
+                                // consuming upload cuts them whatever
+  bool rgb32_positions = true;  // one RGB32F texel per position where the context has them (GL 4.0
+                                // or its extension), else three R32F ones
+};
+
 class GpuMesh {
  public:
-  GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings);
+  GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings,
+          const MeshUploadOptions& options = {});
   // The consuming upload: takes the mesh (leaving it empty) and frees it while
   // it goes up, so that the CPU mesh and the driver's copies are never both
-  // held whole (README "Speed"). The GPU buffers are bit for bit those of the
+  // held whole. The GPU buffers are bit for bit those of the
   // upload above (but for a polygon mesh whose cut gives no triangle: there
   // flat, here one zero triangle): a polygon mesh is cut as the flat buffer cuts it (the same
   // triangles; against the flat buffer a colour may differ by one level, the
@@ -49,7 +57,7 @@ class GpuMesh {
   // (geometry/undrawn_triangles.hpp); the others keep their order, so that
   // frame's image is the same, bit for bit, and no other frame may be drawn from it.
   GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings& timings,
-          const WindowMapping* frame = nullptr);
+          const MeshUploadOptions& options = {}, const WindowMapping* frame = nullptr);
   // Whether the mesh goes up indexed as it is (triangles only, finite, within
   // the buffer texture's size); needs a current context.
   static bool can_index(const PolygonMesh& mesh);
@@ -62,39 +70,17 @@ class GpuMesh {
   // then reads normals from the buffer texture (PV_NORMAL_BUFFER).
   bool indexed() const { return indexed_vao_.get() != 0; }
   bool uses_normal_buffer(ShadingFrequency s) const { return indexed() && s == ShadingFrequency::Fragment; }
-  // Whether the pulled corners read a position as one RGB32F texel (GL 4.0 or
-  // its extension) rather than three R32F ones (PV_PULL_RGB32).
+  // Whether the pulled corners read a position as one RGB32F texel rather
+  // than three R32F ones (PV_PULL_RGB32).
   bool pulls_rgb32_positions() const { return rgb32_positions_; }
-  // For tests and benchmarks: false makes later uploads use the three-texel
-  // positions of a context without RGB32F buffer textures.
-  static void allow_rgb32_positions(bool allowed);
-  // For tests and benchmarks: false sends polygon meshes flat in the upload
-  // that keeps the mesh (the consuming upload cuts them whatever).
-  static void index_polygons_when_kept(bool indexed);
-  // Triangles per draw call of the indexed draws, each call flushed (see
-  // draw()); 0 restores the default. Frames drawn again and again (the
-  // viewer) choose theirs from measured frames (render/draw_chunk_tuner.hpp)
-  // unless a size is set here; a process's one frame of a large mesh goes
-  // faster in larger chunks (render sets kSingleFrameDrawChunkTriangles above
-  // kSingleFrameLargeTriangles; README "Speed").
-  static constexpr std::size_t kDrawChunkTriangles = 16384;
-  static constexpr std::size_t kSingleFrameDrawChunkTriangles = 65536;
-  static constexpr std::size_t kSingleFrameLargeTriangles = 2'000'000;
-  static void set_draw_chunk(std::size_t triangles);
-  // The renderer's choice for repeated frames (render/draw_chunk_tuner.hpp),
-  // ignored while set_draw_chunk holds a size of its own.
-  static void use_tuned_draw_chunk(std::size_t triangles);
-  static std::size_t draw_chunk();
-  static bool draw_chunk_held();  // set_draw_chunk holds a size
   // Whether draw() with this shading still reads the CPU mesh (the flat representation is built from it).
   bool draws_from_cpu_mesh(ShadingFrequency s) const { return !uses_normal_buffer(s); }
   // Draws with the representation the shading frequency needs, building the
-  // flat one (and per-face centroids) the first time it is asked for.
+  // flat one (and per-face centroids) the first time it is asked for. chunk:
+  // triangles per call of the indexed draws (draw_triangle_chunks).
   // max_triangles: 0 draws all, otherwise at most that many (a warm-up draw).
-  // split: a pulled draw of at least SecondHalf::min_triangles() hands its last
-  // triangles (a little under half) to it. Returns how many the helper drew (0: all drawn here).
-  std::size_t draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles = 0,
-                   SecondHalf* split = nullptr);
+  void draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t chunk,
+            std::size_t max_triangles = 0);
   // Draws the triangles with their edge neighbours (GL_TRIANGLES_ADJACENCY) for the
   // shadow volumes' silhouette test; false (nothing drawn) for a mesh that is not indexed.
   // A neighbour exists across an edge used by exactly two triangles in opposite directions.
@@ -132,6 +118,7 @@ class GpuMesh {
   std::size_t faces_ = 0;
   std::size_t flat_triangles_ = 0;  // the flat buffer's, once built
   UndrawnCount not_sent_;
+  bool rgb32_allowed_ = true;  // MeshUploadOptions::rgb32_positions
   bool rgb32_positions_ = false;
   std::vector<std::uint32_t> triangle_face_;  // flat representation only
   std::vector<glm::dvec3> face_centroids_;

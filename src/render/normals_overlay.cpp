@@ -6,7 +6,6 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/orientation.hpp"
-#include "render/renderer.hpp"
 
 namespace pv {
 
@@ -34,17 +33,18 @@ void NormalsOverlay::append_outlines(const Scene& scene, const glm::dvec3& origi
   }
 }
 
-void NormalsOverlay::draw(Renderer& r, const Scene& scene, const Camera& camera) {
+void NormalsOverlay::draw(const OverlayFrame& frame, const std::vector<GpuMesh>& meshes, const Scene& scene,
+                          const Camera& camera) {
   // One line per face from its centroid along its normal; green when the face
   // turns its front to the camera, red when its back; a degenerate face (no
   // normal) gets a yellow cross at its centroid.
   std::vector<OverlayVertex> lines;
-  const double len = scene.render.normals_length * r.scene_radius();
-  const glm::dvec3 origin = r.origin();
+  const double len = scene.render.normals_length * frame.scene_radius;
+  const glm::dvec3 origin = frame.origin;
   const glm::dvec3 cam_right = glm::normalize(glm::cross(camera.target - camera.eye, camera.up));
   const glm::dvec3 cam_up = glm::normalize(camera.up);
-  for (std::size_t i = 0; i < r.meshes().size(); ++i) {
-    const auto& m = r.meshes()[i];
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    const GpuMesh& m = meshes[i];
     const PolygonMesh* poly = i < scene.objects.size() ? &scene.objects[i].mesh : nullptr;
     for (std::size_t f = 0; f < m.face_count(); ++f) {
       const glm::dvec3 c = m.face_centroids()[f];
@@ -76,7 +76,7 @@ void NormalsOverlay::draw(Renderer& r, const Scene& scene, const Camera& camera)
   analyse(scene);
   append_outlines(scene, origin, lines);
   // Depth-tested: an arrow behind the surface is hidden like the face it belongs to.
-  pass_.draw(r.programs(), r.view_projection(), lines, true);
+  pass_.draw(frame.programs, frame.view_projection, lines, true);
 }
 
 }  // namespace pv

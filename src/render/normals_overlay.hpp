@@ -5,20 +5,21 @@
 #include <cstdint>
 #include <vector>
 
+#include "render/gpu_mesh.hpp"
 #include "render/probe_pass.hpp"
 #include "scene/scene.hpp"
 
 namespace pv {
-
-class Renderer;
 
 inline const glm::vec3 kVertexNormalFront(0.2f, 0.8f, 1.0f);  // a face's normal drawn at its vertices
 inline const glm::vec3 kVertexNormalBack(1.0f, 0.6f, 0.1f);
 
 class NormalsOverlay {
  public:
-  // Draws into the bound framebuffer with the renderer's last view-projection.
-  void draw(Renderer& renderer, const Scene& scene, const Camera& camera);
+  // Draws into the bound framebuffer an arrow per face of the uploaded meshes
+  // (after their ensure_face_data) and the scene's meshes they came from.
+  void draw(const OverlayFrame& frame, const std::vector<GpuMesh>& meshes, const Scene& scene,
+            const Camera& camera);
   // Forget the cached orientation analysis (the meshes' windings changed).
   void invalidate() {
     inconsistent_.clear();

@@ -17,33 +17,29 @@ OffscreenSession::OffscreenSession(OffscreenBackend backend, int width, int heig
 }
 
 OffscreenSession::~OffscreenSession() {
-  second_half_.reset();  // its context before the one it shares
   framebuffer_.reset();  // GL objects go before the context
   renderer_.reset();
   context_.reset();
 }
 
-OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& opt, bool upload) {
+template <typename Draw>
+OffscreenImage OffscreenSession::render_frame(const Scene& scene, Draw draw) {
   using clock = std::chrono::steady_clock;
-  context_->make_current();
-  if (upload) renderer_->upload(scene, opt.release_geometry);
   gl::OffscreenFramebuffer& fb = bind_framebuffer(scene, height_);
   const auto t0 = clock::now();
-  renderer_->draw(scene, effective_camera(scene), width_, height_, opt);
+  draw();
   glFinish();
   const auto t1 = clock::now();
   OffscreenImage img;
   img.rgb8 = fb.read_rgb8();
-  if (second_half_ && renderer_->stats().second_half_triangles > 0)  // the session's own helper drew them
-    second_half_->merge_into(img.rgb8, fb.read_depth());
   const auto t2 = clock::now();
   img.width = width_;
   img.height = height_;
   img.backend = context_->backend_name();
   img.gl_description = renderer_->gl_description();
   img.stats = renderer_->stats();
-  // The frame alone: waiting for the culling proof, compiling and llvmpipe's
-  // code generation are reported on their own (stats).
+  // The frame alone: waiting for the culling proof, compiling and the warm-up
+  // draw are reported on their own (stats), and so is an upload made in the frame.
   img.draw_ms = std::chrono::duration<double, std::milli>(t1 - t0).count() - img.stats.analysis_wait_ms -
                 img.stats.program_ms - img.stats.jit_ms;
   if (img.stats.upload_in_frame)
@@ -52,9 +48,16 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   return img;
 }
 
-SecondHalf& OffscreenSession::second_half() {
-  if (!second_half_) second_half_ = std::make_unique<SecondHalf>(*context_);
-  return *second_half_;
+OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& opt, bool upload) {
+  context_->make_current();
+  if (upload) renderer_->upload(scene);
+  return render_frame(scene, [&] { renderer_->draw(scene, effective_camera(scene), width_, height_, opt); });
+}
+
+OffscreenImage OffscreenSession::render_once(Scene&& scene, const FrameOptions& opt) {
+  context_->make_current();
+  const Camera camera = effective_camera(scene);
+  return render_frame(scene, [&] { renderer_->draw_once(std::move(scene), camera, width_, height_, opt); });
 }
 
 gl::OffscreenFramebuffer& OffscreenSession::bind_framebuffer(const Scene& scene, int rows) {
@@ -100,6 +103,8 @@ OffscreenImage OffscreenSession::render_bands(const Scene& scene, int band_rows,
   return img;
 }
 
+DriverProfile expected_driver(OffscreenBackend) { return DriverProfile::llvmpipe(); }
+
 int band_rows_for(int width) { return int(std::max(1ll, kBandedImagePixels / std::max(1, width))); }
 
 FrameOptions scene_frame_options(const Scene& scene) {
@@ -112,20 +117,16 @@ FrameOptions scene_frame_options(const Scene& scene) {
   return opt;
 }
 
-OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const std::string& path,
-                          double& encode_ms, int band_rows, Scene* release_geometry) {
+bool drawn_in_bands(int width, int height, int band_rows) {
+  return band_rows > 0 || static_cast<long long>(width) * height > kBandedImagePixels;
+}
+
+namespace {
+
+OffscreenImage render_png_bands(OffscreenSession& session, const Scene& scene, const std::string& path,
+                                double& encode_ms, int band_rows) {
   using clock = std::chrono::steady_clock;
   const int w = session.width(), h = session.height();
-  FrameOptions opt = scene_frame_options(scene);
-  if (band_rows <= 0 && static_cast<long long>(w) * h <= kBandedImagePixels) {
-    opt.release_geometry = release_geometry;
-    opt.second_half = &session.second_half();
-    OffscreenImage img = session.render(scene, opt);
-    const auto t0 = clock::now();
-    write_png(path, img.width, img.height, 3, img.rgb8.data());
-    encode_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-    return img;
-  }
   PngStreamWriter png(path, w, h, 3);  // a temporary file until finish()
   encode_ms = 0;
   OffscreenImage img = session.render_bands(
@@ -135,11 +136,35 @@ OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const s
         png.write_rows(band, rows);
         encode_ms += std::chrono::duration<double, std::milli>(clock::now() - t0).count();
       },
-      opt);
+      scene_frame_options(scene));
   const auto t0 = clock::now();
   png.finish();
   encode_ms += std::chrono::duration<double, std::milli>(clock::now() - t0).count();
   return img;
+}
+
+OffscreenImage write_image(OffscreenImage img, const std::string& path, double& encode_ms) {
+  const auto t0 = std::chrono::steady_clock::now();
+  write_png(path, img.width, img.height, 3, img.rgb8.data());
+  encode_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return img;
+}
+
+}  // namespace
+
+OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const std::string& path,
+                          double& encode_ms, int band_rows) {
+  if (drawn_in_bands(session.width(), session.height(), band_rows))
+    return render_png_bands(session, scene, path, encode_ms, band_rows);
+  return write_image(session.render(scene, scene_frame_options(scene)), path, encode_ms);
+}
+
+OffscreenImage render_png(OffscreenSession& session, Scene&& scene, const std::string& path,
+                          double& encode_ms, int band_rows) {
+  if (drawn_in_bands(session.width(), session.height(), band_rows))
+    return render_png_bands(session, scene, path, encode_ms, band_rows);
+  const FrameOptions opt = scene_frame_options(scene);
+  return write_image(session.render_once(std::move(scene), opt), path, encode_ms);
 }
 
 }  // namespace pv

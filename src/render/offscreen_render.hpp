@@ -9,7 +9,6 @@
 #include "context/gl_context.hpp"
 #include "gl/framebuffer.hpp"
 #include "render/renderer.hpp"
-#include "render/second_half.hpp"
 
 namespace pv {
 
@@ -33,12 +32,12 @@ class OffscreenSession {
   int height() const { return height_; }
   // Uploads (when upload is true), draws and reads back. draw_ms covers the
   // frame up to glFinish, less the waits that stats report on their own
-  // (analysis_wait_ms, program_ms, jit_ms, and a consuming upload's normals_ms
-  // and upload_ms: RenderStats::upload_in_frame).
+  // (analysis_wait_ms, program_ms, jit_ms).
   OffscreenImage render(const Scene& scene, const FrameOptions& opt = {}, bool upload = true);
-  // The helper context that may draw half of a large single frame (FrameOptions::second_half), made on
-  // first use; render() merges its half into the image it reads back.
-  SecondHalf& second_half();
+  // The one frame of a scene handed over (Renderer::draw_once): its meshes
+  // are consumed or freed where the frame's plan allows. draw_ms as above,
+  // less the upload's normals_ms, upload_ms and undrawn_ms too.
+  OffscreenImage render_once(Scene&& scene, const FrameOptions& opt = {});
   // The depth buffer of later renders (32-bit float unless asked otherwise; the bench compares).
   void set_depth_format(DepthFormat format) { depth_format_ = format; }
 
@@ -53,13 +52,20 @@ class OffscreenSession {
  private:
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<Renderer> renderer_;
-  std::unique_ptr<SecondHalf> second_half_;
   int width_, height_;
   DepthFormat depth_format_ = DepthFormat::Float32;
   std::unique_ptr<gl::OffscreenFramebuffer> framebuffer_;  // kept between renders of the same sample count
   // Binds a width_ x rows framebuffer of the scene's sample count.
   gl::OffscreenFramebuffer& bind_framebuffer(const Scene& scene, int rows);
+  // Draws (draw(fb)) and reads back one frame of width_ x height_.
+  template <typename Draw>
+  OffscreenImage render_frame(const Scene& scene, Draw draw);
 };
+
+// The driver profile a context of this backend is expected to give, before
+// one exists (the renderer takes the real one from GL_RENDERER): Mesa's
+// software rasteriser, which OSMesa always is and EGL is without a GPU.
+DriverProfile expected_driver(OffscreenBackend backend);
 
 // Images above this many pixels are rendered and encoded in bands.
 inline constexpr long long kBandedImagePixels = 4ll << 20;
@@ -70,12 +76,17 @@ int band_rows_for(int width);
 // view, the light that view shows, and its I_a, I_d, I_s switches.
 FrameOptions scene_frame_options(const Scene& scene);
 
-// Renders scene (with scene_frame_options) and writes it as a PNG at path (scene/output_file.hpp: the old
+// Whether render_png draws a width x height image in bands.
+bool drawn_in_bands(int width, int height, int band_rows = 0);
+
+// Renders scene (with scene_frame_options) and writes it as a PNG at path (io/output_file.hpp: the old
 // file survives any failure); in bands of band_rows rows when band_rows > 0,
 // else when the image exceeds kBandedImagePixels. encode_ms: PNG time.
-// release_geometry (the same scene): a single image frees its CPU meshes once
-// they are no longer needed (FrameOptions::release_geometry); bands draw them again.
 OffscreenImage render_png(OffscreenSession& session, const Scene& scene, const std::string& path,
-                          double& encode_ms, int band_rows = 0, Scene* release_geometry = nullptr);
+                          double& encode_ms, int band_rows = 0);
+// The same for a scene handed over: a single image is its one frame
+// (OffscreenSession::render_once), which may consume its meshes; bands draw them again.
+OffscreenImage render_png(OffscreenSession& session, Scene&& scene, const std::string& path,
+                          double& encode_ms, int band_rows = 0);
 
 }  // namespace pv

@@ -17,6 +17,16 @@ struct OverlayVertex {
   glm::vec3 colour;
 };
 
+// What an overlay draws with: the renderer's programs, the view-projection
+// of its last draw, the origin its positions are relative to, and the
+// scene's radius (which sizes arrows and markers).
+struct OverlayFrame {
+  gl::ProgramCache& programs;
+  const glm::mat4& view_projection;
+  glm::dvec3 origin{0.0};
+  double scene_radius = 1.0;
+};
+
 // Appends an arrow from `from` along `dir` (length len), with a small head.
 void append_arrow(std::vector<OverlayVertex>& out, const glm::dvec3& from, const glm::dvec3& dir, double len,
                   const glm::vec3& colour, const glm::dvec3& origin);

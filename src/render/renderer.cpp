@@ -70,19 +70,19 @@ Renderer::Renderer(GlLoader loader) {
   if (!gl::load(reinterpret_cast<GLADloadfunc>(loader)))
     throw GlContextError("could not load GL 3.3 core entry points");
   gl_description_ = gl::describe_context();
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  driver_ = DriverProfile::for_renderer(renderer ? renderer : "");
+  draw_chunk_ = driver_.draw_chunk;
   clip_control_ = gl::has_clip_control();
   glGetIntegerv(GL_SUBPIXEL_BITS, &subpixel_bits_);
 }
 
 Renderer::~Renderer() = default;
 
-void Renderer::assume_no_clip_control() {
-  if (clip_control_) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // GL's default
-  clip_control_ = false;
-}
+void Renderer::upload(const Scene& scene) { upload(scene, false); }
 
-void Renderer::upload(const Scene& scene, Scene* release_geometry) {
-  for (DrawChunkTuner& t : chunk_tuners_) t = DrawChunkTuner{};  // a new scene: its frames measured afresh
+void Renderer::upload(const Scene& scene, bool handed_over) {
+  for (DrawChunkTuner& t : chunk_tuners_) t = DrawChunkTuner{driver_.tuning};  // a new scene: measured afresh
   bounds_ = scene_bounds(scene);
   origin_ = bounds_.centre();  // double; every float position is relative to it
   scene_radius_ = bounds_.empty() ? 1.0 : std::max(bounds_.radius(), 1e-30);
@@ -90,46 +90,56 @@ void Renderer::upload(const Scene& scene, Scene* release_geometry) {
   geometry_ = {};
   stats_.analysis_ms = stats_.analysis_wait_ms = 0;
   const std::size_t faces = scene_face_count(scene);
-  if (started_job_.valid()) {
+  analysis_ = plan_analysis(faces, scene.render.shadows, target_, driver_);
+  if (started_kind_ == analysis_.kind) {
     geometry_job_ = std::move(started_job_);
-  } else if (faces > cull_proof_limit_) {
-    geometry_.not_analysed = "not attempted: proving it for " + std::to_string(faces) +
-                             " faces costs more than culling saves in one frame";
   } else {
-    geometry_job_ = start_geometry_analysis(scene);
+    if (started_job_.valid()) started_job_.wait();  // another kind than the plan's
+    started_job_ = {};
+    geometry_job_ = start_analysis(analysis_.kind, scene);
   }
+  started_kind_.reset();
+  if (analysis_.kind == GeometryAnalysisKind::None) geometry_.not_analysed = analysis_.reason;
   meshes_.clear();
   sent_for_one_frame_ = false;
   stats_.not_sent_back_faces = stats_.not_sent_no_centre = 0;
   meshes_.reserve(scene.objects.size());
   stats_.faces = stats_.triangles = 0;
-  stats_.upload_in_frame = false;
-  // The draw reads the analysis's result (which waits for its helper thread)
-  // before it consumes the meshes that the analysis reads.
-  consume_at_draw_ = release_geometry && upload_may_consume(scene) ? release_geometry : nullptr;
-  if (consume_at_draw_) {
+  stats_.upload_in_frame = handed_over;
+  UploadFacts facts;
+  facts.handed_over = handed_over;
+  facts.shading = scene.render.shading;
+  facts.show_normals = scene.render.show_normals;
+  facts.show_edges = scene.render.show_edges;
+  facts.all_indexable = handed_over && std::all_of(scene.objects.begin(), scene.objects.end(),
+                                                   [](auto& o) { return GpuMesh::can_index_cut(o.mesh); });
+  upload_ = plan_upload(facts, driver_);
+  consume_pending_ = upload_.consume;
+  if (consume_pending_) {
     // Every object goes up indexed, a face of k corners as k - 2 triangles: known now.
     stats_.faces = faces;
     for (const SceneObject& o : scene.objects)
       stats_.triangles += o.mesh.face_indices.size() - 2 * o.mesh.face_count();
     stats_.normals_ms = stats_.upload_ms = stats_.undrawn_ms = 0;
-    return;  // the next draw uploads, once it has read what it needs of the meshes
+    return;  // the draw uploads, once its plan has read what it needs of the meshes
   }
   UploadTimings t;
+  const MeshUploadOptions options{upload_.index_polygons, upload_.rgb32_positions};
   for (const SceneObject& o : scene.objects) {
-    meshes_.emplace_back(o.mesh, origin_, t);
+    meshes_.emplace_back(o.mesh, origin_, t, options);
     stats_.faces += meshes_.back().face_count();
     stats_.triangles += meshes_.back().triangle_count();
   }
   finish_upload(t);
 }
 
-void Renderer::upload_consuming(const WindowMapping* frame) {
-  Scene& scene = *std::exchange(consume_at_draw_, nullptr);
+void Renderer::upload_consuming(Scene& scene, const WindowMapping* frame) {
+  consume_pending_ = false;
   UploadTimings t;
   stats_.triangles = 0;  // as counted in upload(), unless a polygon mesh went flat after all
+  const MeshUploadOptions options{upload_.index_polygons, upload_.rgb32_positions};
   for (SceneObject& o : scene.objects) {
-    meshes_.emplace_back(std::move(o.mesh), origin_, t, frame);
+    meshes_.emplace_back(std::move(o.mesh), origin_, t, options, frame);
     const GpuMesh& m = meshes_.back();
     stats_.triangles += m.triangle_count() + m.not_sent().back_faces + m.not_sent().no_centre;
     stats_.not_sent_back_faces += m.not_sent().back_faces;
@@ -137,32 +147,6 @@ void Renderer::upload_consuming(const WindowMapping* frame) {
   }
   sent_for_one_frame_ = stats_.not_sent_back_faces + stats_.not_sent_no_centre > 0;
   finish_upload(t);
-  stats_.upload_in_frame = true;
-}
-
-// Only a frame whose every pass rasterises the lit pass's triangles through
-// its matrix and the whole viewport: no shadow pass (its volumes and maps need
-// every triangle), no coincident pass (its priorities number them), no
-// overlay, no tile. Back faces go where it culls them; triangles holding no
-// pixel centre where it takes one sample per pixel.
-std::optional<WindowMapping> Renderer::undrawn_mapping(const Scene& scene, const FrameOptions& opt, int width,
-                                                       int height) const {
-  const EffectSet& e = stats_.effects;
-  if (!leave_out_undrawn_ || e.shadows || e.coincident_priority || e.normals_overlay ||
-      scene.render.show_edges || opt.tile.full_width > 0)
-    return std::nullopt;
-  WindowMapping w;
-  w.clip_from_position = view_projection_;
-  w.width = width;
-  w.height = height;
-  w.zero_to_one_depth = mapping_ == DepthMapping::Reversed;  // glClipControl's GL_ZERO_TO_ONE (choose_depth)
-  w.subpixel_bits = subpixel_bits_;
-  w.culls_back_faces = e.cull_back_faces;
-  GLint sample_buffers = 0;
-  glGetIntegerv(GL_SAMPLE_BUFFERS, &sample_buffers);
-  w.single_sample = sample_buffers == 0 && scene.render.msaa_samples <= 1;
-  if (!w.culls_back_faces && !w.single_sample) return std::nullopt;
-  return w;
 }
 
 void Renderer::finish_upload(const UploadTimings& t) {
@@ -199,108 +183,137 @@ void Renderer::collect_analysis() {
   stats_.analysis_wait_ms = ms_since(t0);
 }
 
-// Reversed-Z where the context can clip to [0, 1]; what the bound depth buffer resolves.
-void Renderer::choose_depth() {
+FrameFacts Renderer::frame_facts(const Scene& scene, const Camera& camera, int width, int height,
+                                 const FrameOptions& opt, bool handed_over) const {
+  FrameFacts f{.scene = scene,
+               .camera = camera,
+               .terms = opt.terms,
+               .full_shader = opt.full_shader,
+               .geometry = geometry_};
+  f.analysis = analysis_;
+  f.upload = upload_;
+  f.origin = origin_;
+  f.triangles = stats_.triangles;
+  f.upload_pending = consume_pending_;
+  f.all_indexed = std::all_of(meshes_.begin(), meshes_.end(), [](const GpuMesh& m) { return m.indexed(); });
+  f.handed_over = handed_over;
+  f.width = width;
+  f.height = height;
+  f.tile = opt.tile;
+  f.clears = opt.clear;
+  f.clip_control = clip_control_;
+  f.subpixel_bits = subpixel_bits_;
+  GLint sample_buffers = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &sample_buffers);
+  f.multisampled_context = sample_buffers > 0;
   const gl::BoundDepth bound = gl::bound_depth();
-  DepthReport& r = stats_.depth;
-  r = {};
-  mapping_ = wanted_mapping_ == DepthMapping::Reversed && clip_control_ ? DepthMapping::Reversed
-                                                                        : DepthMapping::Classic;
-  if (wanted_mapping_ == DepthMapping::Reversed && !clip_control_)
-    r.note = "no glClipControl (GL 4.5 or ARB_clip_control) in this context: classic mapping";
-  const bool reversed = mapping_ == DepthMapping::Reversed;
-  if (clip_control_) glClipControl(GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
-  r.buffer = bound.present;
-  r.setup = {bound.format, mapping_};
-  if (bound.present && bound.format == DepthFormat::Fixed24 && mapping_ == DepthMapping::Reversed)
-    r.note = "24-bit fixed depth: reversed mapping gains nothing without a float buffer";
+  f.depth = {.present = bound.present,
+             .format = bound.format,
+             .samples = bound.samples,
+             .stencil_bits = bound.stencil_bits,
+             .window = bound.framebuffer == 0};
+  return f;
+}
+
+// Where the context can clip, the plan's mapping: [0, 1] for reversed depth, GL's default otherwise.
+void Renderer::apply_depth_mapping() {
+  mapping_ = plan_.depth.setup.mapping;
+  if (clip_control_)
+    glClipControl(GL_LOWER_LEFT,
+                  mapping_ == DepthMapping::Reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
+}
+
+bool Renderer::choose_draw_chunk() {
+  const ChunkChoice& c = plan_.chunk;
+  DrawChunkTuner& tuner = chunk_tuners_[stats_.effects.cull_back_faces ? 1 : 0];
+  bool measure = false;
+  if (c.policy == ChunkPolicy::Fixed) {
+    draw_chunk_ = c.triangles;
+  } else if (c.policy == ChunkPolicy::Kept) {
+    draw_chunk_ = tuner.chosen();
+  } else {
+    // Counting only the triangles drawn in chunks (indexed, per fragment).
+    std::size_t chunked = 0;
+    for (const GpuMesh& m : meshes_)
+      if (m.uses_normal_buffer(stats_.effects.shading)) chunked += m.triangle_count();
+    const DrawChunkTuner::Plan chunk = tuner.next(chunked);
+    draw_chunk_ = chunk.chunk;
+    measure = chunk.measure;
+  }
+  stats_.draw_chunk = draw_chunk_;
+  return measure;
 }
 
 void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height,
                     const FrameOptions& opt) {
+  draw(scene, camera, width, height, opt, nullptr);
+}
+
+void Renderer::draw_once(Scene&& scene, const Camera& camera, int width, int height,
+                         const FrameOptions& opt) {
+  upload(scene, true);
+  draw(scene, camera, width, height, opt, &scene);
+}
+
+void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt,
+                    Scene* handed_over) {
   // A tile keeps the whole image's viewport, shifted by whole pixels so the
   // tile's rectangle falls on the framebuffer (GL clips the rest): every
   // sample point and edge is the whole image's, bit for bit.
   const ImageTile& t = opt.tile;
   if (t.full_width > 0) glViewport(-t.x, -(t.full_height - t.y - height), t.full_width, t.full_height);
   else glViewport(0, 0, width, height);
-  const double aspect =
-      t.full_width > 0 ? double(t.full_width) / double(t.full_height) : double(width) / double(height);
-  choose_depth();
-  view_projection_ = glm::mat4(projection_matrix(camera, aspect, mapping_) * view_matrix(camera, origin_));
   collect_analysis();
-  const auto t_effects = std::chrono::steady_clock::now();
-  stats_.effects = analyze_effects(scene, opt.terms, opt.full_shader, geometry_, camera, aspect);
-  stats_.shadow_analysis_ms = geometry_.shadow.ms + (scene.render.shadows ? ms_since(t_effects) : 0.0);
-  fill_depth_report(stats_.depth, scene, camera, geometry_.coincident.close_pairs);
-  EffectSet& e = stats_.effects;
-  const gl::BoundDepth bound = gl::bound_depth();
-  std::string why_not;
-  if (!bound.present) why_not = "no depth buffer";
-  else if (bound.framebuffer == 0) why_not = "the window's own depth buffer cannot be copied";
-  else if (bound.samples > 0) why_not = "multisampled: the pass compares pixels, not samples";
-  else if (stats_.triangles >= kMaxPriorityTriangles) why_not = "too many triangles to encode priorities";
-  if (e.coincident_priority && !why_not.empty()) {
-    e.coincident_priority = false;
-    e.coincident_reason = why_not;
-    std::erase(e.needed, std::string("coincident-faces"));
-    e.skipped.push_back({"coincident-faces", e.coincident_reason});
-  }
-  if (e.shadows) choose_shadow_methods(scene, bound);
-  // Everything above that reads the scene's meshes has read them: they can go up and leave the CPU.
-  if (consume_at_draw_) {
-    const std::optional<WindowMapping> frame = undrawn_mapping(scene, opt, width, height);
-    upload_consuming(frame ? &*frame : nullptr);
+  const auto t_plan = std::chrono::steady_clock::now();
+  plan_ =
+      plan_frame(frame_facts(scene, camera, width, height, opt, handed_over != nullptr), target_, driver_);
+  stats_.effects = plan_.effects;
+  stats_.depth = plan_.depth;
+  stats_.shadow_analysis_ms = geometry_.shadow.ms + (scene.render.shadows ? ms_since(t_plan) : 0.0);
+  stats_.driver = driver_.name;
+  stats_.plan = describe_plan(plan_);
+  apply_depth_mapping();
+  view_projection_ = plan_.view_projection;
+  // The plan has read what it needs of the scene's meshes: they can go up and leave the CPU.
+  if (consume_pending_) {
+    if (!handed_over) throw std::logic_error("Renderer::draw: a consuming upload waits for draw_once");
+    upload_consuming(*handed_over, plan_.leave_out ? &*plan_.leave_out : nullptr);
   } else if (sent_for_one_frame_) {
     throw std::logic_error("Renderer::draw: the meshes went up without what one frame does not draw");
   }
-  if (opt.release_geometry && !frame_reads_cpu_meshes(meshes_, scene, stats_.effects))
-    release_cpu_meshes(*opt.release_geometry);
+  if (handed_over && plan_.release_meshes) release_cpu_meshes(*handed_over);
   set_shadow_gains(scene, -1);
   set_state(stats_.effects);
   stats_.program_ms = stats_.jit_ms = 0;
   const int compiled_before = programs_.compile_count();
   if (meshes_.empty()) stats_.variant = gl::describe_key(lit_variant_key(stats_.effects, opt.view));
   for (const auto& m : meshes_) program_for(m, opt);  // compile (or fetch) every variant this frame uses
-  if (programs_.compile_count() != compiled_before && opt.clear) warm_up(scene, camera, opt);
+  const bool measure = choose_draw_chunk();
+  if (programs_.compile_count() != compiled_before && plan_.warm_up) warm_up(scene, camera, opt);
   if (opt.clear) {
-    // k / 255 for k = round(255 c): the driver's own float-to-unorm rounding (llvmpipe's
-    // rounds 0.3 down to 76) then cannot differ from the contract's round(255 c).
+    // k / 255 for k = round(255 c): the driver's own float-to-unorm rounding
+    // then cannot differ from the contract's round(255 c).
     auto level = [](double c) { return float(to_rgb8(c)) / 255.0f; };
     glClearColor(level(scene.background.r), level(scene.background.g), level(scene.background.b), 1.0f);
     glClearDepth(mapping_ == DepthMapping::Reversed ? 0.0 : 1.0);
     glClear(stats_.effects.depth_test ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT);
   }
-  stats_.second_half_triangles = 0;
-  // Repeated frames measure their draw chunk once per upload
-  // (render/draw_chunk_tuner.hpp): whole frames only (not the bands of a large
-  // image), only while no size is held, and counting only the triangles drawn
-  // in chunks (indexed, per fragment).
-  DrawChunkTuner& tuner = chunk_tuners_[stats_.effects.cull_back_faces ? 1 : 0];
-  DrawChunkTuner::Plan chunk;
-  if (opt.tile.full_width == 0 && !GpuMesh::draw_chunk_held()) {
-    std::size_t chunked = 0;
-    for (const GpuMesh& m : meshes_)
-      if (m.uses_normal_buffer(stats_.effects.shading)) chunked += m.triangle_count();
-    chunk = tuner.next(chunked);
-    GpuMesh::use_tuned_draw_chunk(chunk.chunk);
-  }
-  stats_.draw_chunk = GpuMesh::draw_chunk();
-  if (chunk.measure) glFinish();
+  if (measure) glFinish();
   const auto t_lit = std::chrono::steady_clock::now();
   if (stats_.effects.coincident_priority) draw_coincident(scene, camera, opt, width, height);
-  else draw_lit(scene, camera, opt, 0, 0, frame_split(scene, opt));
-  if (chunk.measure) {
+  else draw_lit(scene, camera, opt);
+  if (measure) {
     glFinish();
-    tuner.record(ms_since(t_lit));
+    chunk_tuners_[stats_.effects.cull_back_faces ? 1 : 0].record(ms_since(t_lit));
   }
   if (stats_.effects.shadows) draw_shadow_passes(scene, camera, opt);
+  const OverlayFrame overlay{programs_, view_projection_, origin_, scene_radius_};
   if (stats_.effects.normals_overlay) {
     for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
       meshes_[i].ensure_face_data(scene.objects[i].mesh);
-    normals_overlay_.draw(*this, scene, camera);
+    normals_overlay_.draw(overlay, meshes_, scene, camera);
   }
-  if (scene.render.show_edges && !scene.objects.empty()) edges_overlay_.draw(*this, scene, camera);
+  if (scene.render.show_edges && !scene.objects.empty()) edges_overlay_.draw(overlay, scene, camera);
   glBindVertexArray(0);
   glUseProgram(0);
   PV_GL_CHECK("Renderer::draw");
@@ -319,9 +332,9 @@ GLuint Renderer::program_for(const GpuMesh& mesh, const FrameOptions& opt, int p
   return prog;
 }
 
-// llvmpipe generates the code of a program at its first draw, not at link
-// time. A one-triangle draw with the frame's state, cleared afterwards,
-// moves that cost out of the frame and into jit_ms, where --stats shows it.
+// Where the driver generates a program's code at its first draw
+// (DriverProfile::warm_up), a one-triangle draw with the frame's state,
+// cleared afterwards, moves that cost out of the frame and into jit_ms.
 void Renderer::warm_up(const Scene& scene, const Camera& camera, const FrameOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   draw_lit(scene, camera, opt, 1);
@@ -384,20 +397,8 @@ void Renderer::draw_coincident(const Scene& scene, const Camera& camera, const F
   glDepthFunc(mapping_ == DepthMapping::Reversed ? GL_GREATER : GL_LESS);
 }
 
-// Only the lit pass of a single mesh, with nothing drawn after it: a pass
-// drawn later would lose ties to the helper's half that a single draw would
-// have given it (render/second_half.hpp).
-SecondHalf* Renderer::frame_split(const Scene& scene, const FrameOptions& opt) const {
-  const EffectSet& e = stats_.effects;
-  if (!opt.second_half || !opt.clear || opt.tile.full_width > 0 || meshes_.size() != 1 ||
-      scene.objects.size() != 1 || !e.depth_test || e.coincident_priority || e.shadows || e.normals_overlay ||
-      scene.render.show_edges)
-    return nullptr;
-  return opt.second_half;
-}
-
 void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt,
-                        std::size_t max_triangles, int priority, SecondHalf* split) {
+                        std::size_t max_triangles, int priority) {
   GLuint current = 0;
   GLint priority_base = 0;
   for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i) {
@@ -415,8 +416,7 @@ void Renderer::draw_lit(const Scene& scene, const Camera& camera, const FrameOpt
     set_vec3(prog, "u_material.specular", m.specular);
     glUniform1f(glGetUniformLocation(prog, "u_material.shininess"), float(m.shininess));
     set_vec3(prog, "u_material.emission", m.emission);
-    stats_.second_half_triangles +=
-        meshes_[i].draw(scene.objects[i].mesh, stats_.effects.shading, max_triangles, split);
+    meshes_[i].draw(scene.objects[i].mesh, stats_.effects.shading, draw_chunk_, max_triangles);
     if (max_triangles) return;  // the warm-up draws one triangle of the first mesh
   }
 }

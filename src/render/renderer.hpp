@@ -13,102 +13,70 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "analysis/driver_profile.hpp"
+#include "analysis/frame_plan.hpp"
 #include "context/gl_context.hpp"
 #include "gl/program_cache.hpp"
 #include "render/coincident_pass.hpp"
 #include "render/draw_chunk_tuner.hpp"
-#include "render/gpu_mesh.hpp"
 #include "render/edges_overlay.hpp"
+#include "render/frame_stats.hpp"
+#include "render/gpu_mesh.hpp"
 #include "render/normals_overlay.hpp"
 #include "render/shadow_maps.hpp"
-#include "analysis/depth_precision.hpp"
-#include "analysis/effects.hpp"
 #include "scene/scene.hpp"
 
 namespace pv {
 
-// What the lit pass shows: the image, or one quantity of the formula.
-
-struct FrameOptions {
-  PhongTerms terms{};  // the UI's term switches
-  ViewMode view = ViewMode::Lit;
-  int view_light = 0;        // the light whose cosines the false-colour views show
-  bool full_shader = false;  // compile every term in (the unspecialised reference)
-  bool clear = true;         // clear to the scene's background first
-  ImageTile tile{};          // draw one tile of a larger image (draw's width, height: the tile's)
-  // A single frame of the scene being drawn: its CPU meshes are freed once the
-  // frame has read what it needs, unless a pass of this frame draws from them.
-  Scene* release_geometry = nullptr;
-  // A single offscreen frame: a large mesh's last half may be drawn by this
-  // helper's context beside the main one (render/second_half.hpp), when the
-  // frame draws nothing after it; the caller merges its image after glFinish.
-  SecondHalf* second_half = nullptr;
-};
-
-struct RenderStats {
-  EffectSet effects;
-  DepthReport depth;
-  std::string variant;  // the lit program's define set
-  std::size_t faces = 0, triangles = 0;
-  double normals_ms = 0;         // face normals, triangulation, expansion (CPU, at upload)
-  double upload_ms = 0;          // GL buffer creation and transfer, glFinish-bounded
-  bool upload_in_frame = false;  // a consuming upload: normals_ms and upload_ms were spent inside draw()
-  double analysis_ms = 0;  // orientation analysis for the culling proof (once per upload, on a helper thread)
-  double analysis_wait_ms = 0;  // how long the first draw waited for it
-  double shadow_analysis_ms =
-      0;                  // the shadow-pass proofs' facts (part of analysis_ms), and the per-frame decision
-  double program_ms = 0;  // fetching (compiling and linking on first use) the variants of this frame
-  double jit_ms = 0;      // llvmpipe's lazy code generation: a one-triangle draw with a new variant
-  int programs_compiled = 0;              // over the renderer's life
-  std::size_t second_half_triangles = 0;  // drawn by FrameOptions::second_half's context, to be merged
-  std::size_t draw_chunk = 0;             // triangles per draw call of this frame's indexed draws
-  // Triangles of which the frame draws nothing whatever the rounding, left out of a consuming
-  // upload (GpuMesh, geometry/undrawn_triangles.hpp): back faces, and ones holding no pixel centre.
-  std::size_t not_sent_back_faces = 0, not_sent_no_centre = 0;
-  double undrawn_ms = 0;  // finding them (CPU, in the consuming upload)
-};
-
 class Renderer {
  public:
-  // Loads GL through the loader of the current context; throws GlContextError.
+  // Loads GL through the loader of the current context, and takes the driver
+  // profile of its GL_RENDERER (DriverProfile::for_renderer); throws GlContextError.
   explicit Renderer(GlLoader loader);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // The driver's quirks the plan follows (analysis/driver_profile.hpp); a
+  // test or benchmark may set its own. Upload choices apply from the next upload.
+  const DriverProfile& driver() const { return driver_; }
+  void set_driver(const DriverProfile& driver) { driver_ = driver; }
+  // What the frames of the next uploads are drawn for (analysis/frame_plan.hpp): by default frames
+  // drawn again and again, in reversed depth where the context allows it.
+  const FrameTarget& target() const { return target_; }
+  void set_target(const FrameTarget& target) { target_ = target; }
+  void set_depth_mapping(DepthMapping wanted) { target_.wanted_mapping = wanted; }
+
   // Uploads the scene's geometry (call again when geometry changes; materials,
   // lights and camera are read at every draw). The orientation analysis started
-  // here reads the scene's geometry on a helper thread: it must stay alive and
-  // unchanged until collect_analysis(), which the next draw calls.
-  // release_geometry (the same scene, for one frame drawn with FrameOptions::release_geometry):
-  // where no frame reads the CPU meshes (upload_may_consume) and no analysis runs, the
-  // upload waits for that draw, which first reads what the frame needs of the meshes
-  // (face counts, bounds, the effect decisions), then uploads them consuming
-  // (GpuMesh's consuming constructor, stats().upload_in_frame), leaving them empty.
-  void upload(const Scene& scene, Scene* release_geometry = nullptr);
+  // here (plan_analysis) reads the scene's geometry on a helper thread: it must
+  // stay alive and unchanged until collect_analysis(), which the next draw calls.
+  void upload(const Scene& scene);
   // Waits for the analysis of the last upload, if any; after it the scene
   // passed to upload() may be freed. Call it before freeing that scene.
   void collect_analysis();
   // Draws the uploaded geometry with the scene's parameters into the bound
   // framebuffer, whose size is width x height.
   void draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt = {});
+  // One frame of a scene handed over to it: uploads and draws it. Where the
+  // plan allows (UploadChoice::consume), the upload waits until the frame has
+  // read what it needs of the meshes (face counts, bounds, the effect
+  // decisions), then consumes them (GpuMesh's consuming constructor); where
+  // the frame reads nothing else of them (FramePlan::release_meshes) they are
+  // freed after a kept upload. Either way the scene's meshes are left empty
+  // then; its other fields stay. stats().upload_in_frame is set: the upload's
+  // times are part of the call.
+  void draw_once(Scene&& scene, const Camera& camera, int width, int height, const FrameOptions& opt = {});
 
-  // Above this many faces upload() does not run the orientation analysis, so
-  // nothing is culled: for a single frame the proof costs more than culling saves.
-  void set_cull_proof_limit(std::size_t faces) { cull_proof_limit_ = faces; }
-  // The next upload() takes this analysis, already started on the scene it is
-  // given (start_geometry_analysis), instead of starting its own.
-  void adopt_analysis(std::future<std::pair<GeometryFacts, double>> job) { started_job_ = std::move(job); }
-  // Whether a consuming upload leaves out the triangles its frame draws
-  // nothing of (the default; that frame's image is the same either way).
-  void set_leave_out_undrawn(bool leave_out) { leave_out_undrawn_ = leave_out; }
-  // Reversed (the default) needs glClipControl; without it draws fall back to Classic.
-  void set_depth_mapping(DepthMapping wanted) { wanted_mapping_ = wanted; }
-  bool has_clip_control() const { return clip_control_; }
-  // Draws from now on as in a context without glClipControl (GL 3.3 without the
-  // extension): the default clip depth and the classic mapping. For tests of the fallback.
-  void assume_no_clip_control();
+  // The next upload() takes this analysis, of this kind, already started on
+  // the scene it is given (start_analysis), where its plan asks for that
+  // kind; otherwise it waits for the job, drops it and starts its own.
+  void adopt_analysis(GeometryAnalysisKind kind, std::future<std::pair<GeometryFacts, double>> job) {
+    started_kind_ = kind;
+    started_job_ = std::move(job);
+  }
   const RenderStats& stats() const { return stats_; }
+  const FramePlan& plan() const { return plan_; }  // the last draw's
   const std::string& gl_description() const { return gl_description_; }
   gl::ProgramCache& programs() { return programs_; }
   const glm::dvec3& origin() const { return origin_; }  // vertex positions are relative to it
@@ -119,14 +87,20 @@ class Renderer {
   NormalsOverlay& normals_overlay() { return normals_overlay_; }
 
  private:
+  // handed_over: the scene is draw_once's, which may consume its meshes.
+  void upload(const Scene& scene, bool handed_over);
+  // handed_over: draw_once's scene, whose meshes the plan may consume or free.
+  void draw(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& opt,
+            Scene* handed_over);
+  FrameFacts frame_facts(const Scene& scene, const Camera& camera, int width, int height,
+                         const FrameOptions& opt, bool handed_over) const;
   void set_state(const EffectSet& e);
-  // The upload deferred to this draw; frame: its mapping, where it may leave triangles out (undrawn_mapping).
-  void upload_consuming(const WindowMapping* frame);
-  // How this frame reaches the window, when a consuming upload may leave out what it draws nothing of.
-  std::optional<WindowMapping> undrawn_mapping(const Scene& scene, const FrameOptions& opt, int width,
-                                               int height) const;
+  // The upload deferred to this draw; frame: its mapping, where it may leave triangles out.
+  void upload_consuming(Scene& scene, const WindowMapping* frame);
   void finish_upload(const UploadTimings& t);  // glFinish, the upload's stats
-  void choose_depth();
+  void apply_depth_mapping();
+  // The plan's draw chunk: fixed, or the tuner's for this frame. Returns whether to time the lit pass.
+  bool choose_draw_chunk();
   void draw_coincident(const Scene& scene, const Camera& camera, const FrameOptions& opt, int width,
                        int height);
   gl::Id program_for(const GpuMesh& mesh, const FrameOptions& opt, int priority = 0);
@@ -134,12 +108,8 @@ class Renderer {
   void warm_up(const Scene& scene, const Camera& camera, const FrameOptions& opt);
   // max_triangles: 0 draws everything; otherwise that many triangles of the first mesh.
   // priority: 0 the lit pass, 1 the coincident-faces pass.
-  // split: the helper that may draw the last half of the mesh (the frame's main lit pass only).
   void draw_lit(const Scene& scene, const Camera& camera, const FrameOptions& opt,
-                std::size_t max_triangles = 0, int priority = 0, SecondHalf* split = nullptr);
-  // The helper this frame may hand half its triangles to: opt's, when the lit pass of one mesh is all it
-  // draws.
-  SecondHalf* frame_split(const Scene& scene, const FrameOptions& opt) const;
+                std::size_t max_triangles = 0, int priority = 0);
   // The shadow passes (render/shadow_volumes.cpp): after the base pass, per shadowed
   // light a stencil count of shadow volumes (exact) or its shadow map (fast), then its
   // direct terms where the count is 0, or times the map's vis.
@@ -148,28 +118,32 @@ class Renderer {
   void count_shadow_volumes(const Scene& scene, const Camera& camera, const PhongLight& light);
   // The fast method (render/shadow_maps.cpp): light's map, rendered before its pass.
   void render_shadow_map(const Scene& scene, const PhongLight& light);
-  // The method of each simulated pass (scene/shadow_analysis.hpp), from the bound framebuffer.
-  void choose_shadow_methods(const Scene& scene, const gl::BoundDepth& bound);
 
   std::string gl_description_;
+  DriverProfile driver_;
+  FrameTarget target_;
   gl::ProgramCache programs_;
   std::vector<GpuMesh> meshes_;
   // Orientation facts for the culling proof: computed once per upload on a
   // helper thread (overlapping buffer building and upload), collected at the first draw.
   std::future<std::pair<GeometryFacts, double>> geometry_job_;  // facts, ms spent
   std::future<std::pair<GeometryFacts, double>> started_job_;   // for the next upload
+  std::optional<GeometryAnalysisKind> started_kind_;            // started_job_'s (adopt_analysis)
   GeometryFacts geometry_;
-  std::size_t cull_proof_limit_ = SIZE_MAX;
+  AnalysisChoice analysis_;  // the last upload's
+  UploadChoice upload_;      // the last upload's
   glm::dvec3 origin_{0.0};
-  Bounds bounds_;                     // the scene's at upload (its meshes may be gone since)
-  Scene* consume_at_draw_ = nullptr;  // upload() deferred: the next draw uploads this scene consuming
+  Bounds bounds_;                 // the scene's at upload (its meshes may be gone since)
+  bool consume_pending_ = false;  // upload_ consumes: the next draw (draw_once's) uploads
   double scene_radius_ = 1.0;
   glm::mat4 view_projection_{1.0f};
+  FramePlan plan_;
   RenderStats stats_;
   // Triangles per draw call of repeated frames, from their times: one for
   // frames that cull back faces and one for those that do not (llvmpipe's
   // costs differ: a culled triangle is dropped before it is binned).
   DrawChunkTuner chunk_tuners_[2];
+  std::size_t draw_chunk_ = 0;  // this frame's triangles per indexed draw call
   NormalsOverlay normals_overlay_;
   EdgesOverlay edges_overlay_;
   CoincidentPass coincident_pass_;
@@ -177,12 +151,11 @@ class Renderer {
   std::vector<float> ambient_gain_, direct_gain_;
   ShadowMaps shadow_maps_;
   ShadowMapKind map_pass_ = ShadowMapKind::None;  // the map the current light pass samples
-  bool clip_control_ = false;
-  int subpixel_bits_ = 4;          // GL_SUBPIXEL_BITS
-  bool leave_out_undrawn_ = true;  // set_leave_out_undrawn
+  DepthMapping mapping_ = DepthMapping::Classic;  // the plan's
+  bool clip_control_ = false;                     // the context has glClipControl
+  int subpixel_bits_ = 4;                         // GL_SUBPIXEL_BITS
   bool sent_for_one_frame_ =
       false;  // the meshes lack triangles that the frame that uploaded them does not draw
-  DepthMapping wanted_mapping_ = DepthMapping::Reversed, mapping_ = DepthMapping::Classic;
 };
 
 // The lit program's define set for an effect set (also shown by --stats).

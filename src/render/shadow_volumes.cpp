@@ -48,26 +48,10 @@ void Renderer::set_shadow_gains(const Scene& scene, int light) {
   }
 }
 
-void Renderer::choose_shadow_methods(const Scene& scene, const gl::BoundDepth& bound) {
-  EffectSet& e = stats_.effects;
-  if (!bound.present) {
-    for (auto& d : e.shadow_passes)
-      if (d.simulate) d = {false, "the framebuffer has no depth buffer for the light passes"};
-  } else {
-    pv::choose_shadow_methods(e.shadow_passes, scene.render.shadow_method, stats_.triangles,
-                              bound.stencil_bits >= 8);
-  }
-  e.shadows = std::any_of(e.shadow_passes.begin(), e.shadow_passes.end(), [](auto& d) { return d.simulate; });
-  if (e.shadows) return;
-  std::erase(e.needed, std::string("shadows"));
-  e.skipped.push_back(
-      {"shadows", bound.present ? "the framebuffer has no 8-bit stencil" : "no depth buffer"});
-}
-
 void Renderer::render_shadow_map(const Scene& scene, const PhongLight& light) {
   shadow_maps_.render(light, bounds_, origin_, scene.render.shadow_map_size, mapping_, programs_, [&] {
     for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
-      meshes_[i].draw(scene.objects[i].mesh, ShadingFrequency::Fragment);
+      meshes_[i].draw(scene.objects[i].mesh, ShadingFrequency::Fragment, draw_chunk_);
   });
 }
 
@@ -109,7 +93,8 @@ void Renderer::count_shadow_volumes(const Scene& scene, const Camera& camera, co
     meshes_[i].draw_with_adjacency();
   use(false);
   for (std::size_t i = 0; i < meshes_.size() && i < scene.objects.size(); ++i)
-    if (!meshes_[i].indexed()) meshes_[i].draw(scene.objects[i].mesh, ShadingFrequency::Fragment);
+    if (!meshes_[i].indexed())
+      meshes_[i].draw(scene.objects[i].mesh, ShadingFrequency::Fragment, draw_chunk_);
   glDisable(GL_DEPTH_CLAMP);
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "render/frame_stats.hpp"
 #include "scene/scene.hpp"
 #include "ui/ui_state.hpp"
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "lighting/phong.hpp"
-#include "render/renderer.hpp"  // ViewMode, FrameOptions, RenderStats (types only)
+#include "scene/material.hpp"
+#include "scene/scene.hpp"
 
 namespace pv {
 

@@ -59,13 +59,16 @@ Scene two_spheres(bool float_exact, bool shadows) {
   return s;
 }
 
-// As `render` draws above its analysis limit: nothing analysed, so the upload may consume.
-OffscreenImage render_once(OffscreenBackend backend, const Scene& s, Scene* release) {
+// As `render` draws above its analysis limits: one frame, nothing analysed. release: the scene is
+// handed over (OffscreenSession::render_once), so the upload may consume it.
+OffscreenImage render_once(OffscreenBackend backend, Scene& s, bool release) {
   OffscreenSession session(backend, kW, kH);
-  session.renderer().set_cull_proof_limit(0);
-  FrameOptions opt;
-  opt.release_geometry = release;
-  return session.render(s, opt);
+  DriverProfile driver = session.renderer().driver();
+  driver.single_frame_full_analysis_faces = 0;
+  driver.quick_proof_faces_per_pixel = 0;
+  session.renderer().set_driver(driver);
+  session.renderer().set_target(one_frame_target(kW, kH, false));
+  return release ? session.render_once(std::move(s)) : session.render(s);
 }
 
 TEST_P(ConsumingUpload, SamePixelsAndStatsAsTheOrdinaryUpload) {
@@ -73,12 +76,12 @@ TEST_P(ConsumingUpload, SamePixelsAndStatsAsTheOrdinaryUpload) {
     for (const bool shadows : {false, true}) {
       SCOPED_TRACE(std::string(float_exact ? "float-exact" : "not float-exact") +
                    (shadows ? ", shadow map" : ""));
-      const Scene kept = two_spheres(float_exact, shadows);
+      Scene kept = two_spheres(float_exact, shadows);
       if (float_exact) EXPECT_EQ(non_float_coordinates(kept), 0u);
       else EXPECT_GT(non_float_coordinates(kept), 0u);
-      const OffscreenImage ref = render_once(GetParam(), kept, nullptr);
+      const OffscreenImage ref = render_once(GetParam(), kept, false);
       Scene consumed = kept;
-      const OffscreenImage img = render_once(GetParam(), consumed, &consumed);
+      const OffscreenImage img = render_once(GetParam(), consumed, true);
 
       EXPECT_FALSE(ref.stats.upload_in_frame);
       EXPECT_TRUE(img.stats.upload_in_frame);  // the consuming path ran

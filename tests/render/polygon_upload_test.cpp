@@ -55,16 +55,13 @@ std::size_t triangles_of(const Scene& s) {
 // consume false, flat true: the upload that keeps the mesh sends polygons flat.
 OffscreenImage render_once(OffscreenBackend backend, const Scene& kept, bool consume, bool leave_out = true,
                            bool flat = false) {
-  struct Restore {
-    ~Restore() { GpuMesh::index_polygons_when_kept(true); }
-  } restore;
-  GpuMesh::index_polygons_when_kept(!flat);
   OffscreenSession session(backend, kW, kH);
-  session.renderer().set_leave_out_undrawn(leave_out);
-  Scene consumed = kept;
-  FrameOptions opt = scene_frame_options(kept);
-  opt.release_geometry = consume ? &consumed : nullptr;
-  return session.render(consume ? consumed : kept, opt);
+  DriverProfile driver = session.renderer().driver();
+  driver.index_polygons_when_kept = !flat;
+  driver.leave_out_undrawn = leave_out;
+  session.renderer().set_driver(driver);
+  const FrameOptions opt = scene_frame_options(kept);
+  return consume ? session.render_once(Scene(kept), opt) : session.render(kept, opt);
 }
 
 TEST_P(PolygonUpload, IndexedAsTheFlatBufferDrawsThem) {

@@ -35,11 +35,11 @@ Scene open_sphere() {
 }
 
 OffscreenImage render_with(OffscreenBackend backend, const Scene& s, bool rgb32) {
-  GpuMesh::allow_rgb32_positions(rgb32);
   OffscreenSession session(backend, kW, kH);
-  OffscreenImage img = session.render(s, {});
-  GpuMesh::allow_rgb32_positions(true);
-  return img;
+  DriverProfile driver = session.renderer().driver();
+  driver.rgb32_positions = rgb32;
+  session.renderer().set_driver(driver);
+  return session.render(s, {});
 }
 
 TEST_P(PulledPositions, OneTexelAndThreeTexelsDrawTheSamePixels) {

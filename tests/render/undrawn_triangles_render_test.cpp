@@ -16,7 +16,6 @@
 #include "mesh_builders.hpp"
 #include "geometry/uv_sphere.hpp"
 #include "render/offscreen_render.hpp"
-#include "render/second_half.hpp"
 
 namespace pv {
 namespace undrawn_triangles_render_test {
@@ -46,12 +45,11 @@ Scene two_spheres(bool open, bool close_up) {
 OffscreenImage render_once(OffscreenBackend backend, const Scene& kept, bool leave_out,
                            bool classic = false) {
   OffscreenSession session(backend, kW, kH);
-  session.renderer().set_leave_out_undrawn(leave_out);
+  DriverProfile driver = session.renderer().driver();
+  driver.leave_out_undrawn = leave_out;
+  session.renderer().set_driver(driver);
   if (classic) session.renderer().set_depth_mapping(DepthMapping::Classic);
-  Scene consumed = kept;
-  FrameOptions opt = scene_frame_options(kept);
-  opt.release_geometry = &consumed;
-  OffscreenImage img = session.render(consumed, opt);
+  OffscreenImage img = session.render_once(Scene(kept), scene_frame_options(kept));
   EXPECT_TRUE(img.stats.upload_in_frame);
   return img;
 }
@@ -83,27 +81,6 @@ TEST_P(UndrawnTriangles, SameImageWithoutThem) {
       }
 }
 
-// With a second context from 1,000 triangles sent (render/second_half.hpp), in chunks of 512, both
-// contexts draw from the buffers that lack the triangles left out: still the image of the whole mesh.
-TEST_P(UndrawnTriangles, SameImageWithASecondContext) {
-  SecondHalf::set_min_triangles(1000);
-  GpuMesh::set_draw_chunk(512);
-  const Scene s = two_spheres(false, true);
-  OffscreenSession session(GetParam(), kW, kH);
-  Scene consumed = s;
-  FrameOptions opt = scene_frame_options(s);
-  opt.release_geometry = &consumed;
-  opt.second_half = &session.second_half();
-  const OffscreenImage split = session.render(consumed, opt);
-  SecondHalf::set_min_triangles(8'000'000);
-  GpuMesh::set_draw_chunk(0);
-  const OffscreenImage all = render_once(GetParam(), s, false);
-  EXPECT_GT(split.stats.not_sent_back_faces, 0u);
-  EXPECT_GT(split.stats.second_half_triangles, 0u);
-  ASSERT_EQ(split.rgb8.size(), all.rgb8.size());
-  EXPECT_TRUE(split.rgb8 == all.rgb8) << "the images differ";
-}
-
 TEST_P(UndrawnTriangles, ShadowedFramesSendEverythingMultisampledOnesEveryFrontFace) {
   Scene shadowed = two_spheres(false, false);
   shadowed.render.shadows = true;
@@ -121,9 +98,8 @@ TEST_P(UndrawnTriangles, ShadowedFramesSendEverythingMultisampledOnesEveryFrontF
 TEST_P(UndrawnTriangles, AMeshUploadedForOneFrameIsNotDrawnAgain) {
   OffscreenSession session(GetParam(), kW, kH);
   Scene consumed = two_spheres(false, false);
-  FrameOptions opt = scene_frame_options(consumed);
-  opt.release_geometry = &consumed;
-  ASSERT_GT(session.render(consumed, opt).stats.not_sent_back_faces, 0u);
+  const FrameOptions opt = scene_frame_options(consumed);
+  ASSERT_GT(session.render_once(std::move(consumed), opt).stats.not_sent_back_faces, 0u);
   EXPECT_THROW(session.render(consumed, scene_frame_options(consumed), false), std::logic_error);
 }
 

@@ -238,7 +238,9 @@ TEST_P(Visibility, WithoutClipControlFallsBackToClassicAndSaysSo) {
   Scene s = scene_at(glm::dvec3(0), 3.0, 0.01, 100.0);
   add_parallel_pair(s, glm::dvec3(0), 3.0, 0.1);
   OffscreenSession session(GetParam(), kW, kH);
-  session.renderer().assume_no_clip_control();
+  DriverProfile driver = session.renderer().driver();  // as in a context without glClipControl
+  driver.clip_control = false;
+  session.renderer().set_driver(driver);
   const OffscreenImage img = session.render(s);
   EXPECT_EQ(img.stats.depth.setup.mapping, DepthMapping::Classic);
   EXPECT_NE(img.stats.depth.note.find("glClipControl"), std::string::npos) << img.stats.depth.note;
