@@ -44,10 +44,10 @@ std::vector<std::pair<std::string, std::string>> describe_profile(const DriverPr
           {"draw_chunk", std::to_string(d.draw_chunk)},
           {"single_frame_draw_chunk", std::to_string(d.single_frame_draw_chunk)},
           {"single_frame_large_triangles", std::to_string(d.single_frame_large_triangles)},
-          {"tune_draw_chunk", d.tune_draw_chunk ? std::to_string(d.tuning.small) + " or " +
-                                                      std::to_string(d.tuning.large) + ", " +
-                                                      std::to_string(d.tuning.group) + " frames each"
-                                                : "no"},
+          {"tune_draw_chunk", d.tune_draw_chunk
+                                  ? std::to_string(d.tuning.small) + " or " + std::to_string(d.tuning.large) +
+                                        ", " + std::to_string(d.tuning.group) + " frames each"
+                                  : "no"},
           {"warm_up", yes(d.warm_up)}};
 }
 

@@ -23,12 +23,14 @@ void choose_shadows(EffectSet& e, const FrameFacts& f) {
     for (auto& d : e.shadow_passes)
       if (d.simulate) d = {false, "the framebuffer has no depth buffer for the light passes"};
   } else {
-    choose_shadow_methods(e.shadow_passes, f.scene.render.shadow_method, f.triangles, f.depth.stencil_bits >= 8);
+    choose_shadow_methods(e.shadow_passes, f.scene.render.shadow_method, f.triangles,
+                          f.depth.stencil_bits >= 8);
   }
   e.shadows = std::any_of(e.shadow_passes.begin(), e.shadow_passes.end(), [](auto& d) { return d.simulate; });
   if (e.shadows) return;
   std::erase(e.needed, std::string("shadows"));
-  e.skipped.push_back({"shadows", f.depth.present ? "the framebuffer has no 8-bit stencil" : "no depth buffer"});
+  e.skipped.push_back(
+      {"shadows", f.depth.present ? "the framebuffer has no 8-bit stencil" : "no depth buffer"});
 }
 
 // Only a frame whose every pass rasterises the lit pass's triangles through
@@ -60,8 +62,8 @@ void plan_leave_out(FramePlan& p, const FrameFacts& f, const DriverProfile& driv
   }
   p.leave_out = w;
   why = w.culls_back_faces && w.single_sample ? "back faces and triangles that hold no pixel centre"
-        : w.culls_back_faces                  ? "back faces (multisampled: every front face may cover a sample)"
-                                              : "triangles that hold no pixel centre (nothing is culled)";
+        : w.culls_back_faces ? "back faces (multisampled: every front face may cover a sample)"
+                             : "triangles that hold no pixel centre (nothing is culled)";
 }
 
 void plan_release(FramePlan& p, const FrameFacts& f) {
@@ -81,7 +83,8 @@ ChunkChoice plan_chunk(const FrameFacts& f, const FrameTarget& target, const Dri
             "one frame of " + std::to_string(f.triangles) + " triangles (more than " +
                 std::to_string(d.single_frame_large_triangles) + "): fewer, larger calls"};
   if (!d.tune_draw_chunk) return {ChunkPolicy::Fixed, d.draw_chunk, "the driver profile's"};
-  if (f.tile.full_width > 0) return {ChunkPolicy::Kept, 0, "a band of a larger image: the size chosen so far"};
+  if (f.tile.full_width > 0)
+    return {ChunkPolicy::Kept, 0, "a band of a larger image: the size chosen so far"};
   return {ChunkPolicy::Tuned, 0,
           "chosen between " + std::to_string(d.tuning.small) + " and " + std::to_string(d.tuning.large) +
               " from the times of repeated frames"};
@@ -116,14 +119,18 @@ AnalysisChoice plan_analysis(std::size_t faces, bool shadows, const FrameTarget&
   if (!shadows && quick_pays)
     return {K::Quick, target.banded ? "drawn in bands, which cull but leave nothing out"
                                     : n + " faces on " + std::to_string(target.pixels) + " pixels"};
-  return {K::None, "not attempted: proving it for " + n + " faces costs more than culling saves in one frame"};
+  return {K::None,
+          "not attempted: proving it for " + n + " faces costs more than culling saves in one frame"};
 }
 
 std::future<std::pair<GeometryFacts, double>> start_analysis(GeometryAnalysisKind kind, const Scene& scene) {
   switch (kind) {
-    case GeometryAnalysisKind::Full: return start_geometry_analysis(scene);
-    case GeometryAnalysisKind::Quick: return start_quick_geometry_analysis(scene);
-    case GeometryAnalysisKind::None: break;
+    case GeometryAnalysisKind::Full:
+      return start_geometry_analysis(scene);
+    case GeometryAnalysisKind::Quick:
+      return start_quick_geometry_analysis(scene);
+    case GeometryAnalysisKind::None:
+      break;
   }
   return {};
 }
@@ -133,7 +140,8 @@ UploadChoice plan_upload(const UploadFacts& f, const DriverProfile& driver) {
   u.index_polygons = driver.index_polygons_when_kept;
   u.rgb32_positions = driver.rgb32_positions;
   if (!f.handed_over) u.reason = "the scene stays the caller's";
-  else if (f.shading != ShadingFrequency::Fragment) u.reason = "per-vertex or per-face shading draws from the CPU mesh";
+  else if (f.shading != ShadingFrequency::Fragment)
+    u.reason = "per-vertex or per-face shading draws from the CPU mesh";
   else if (f.show_normals || f.show_edges) u.reason = "an overlay reads the CPU mesh";
   else if (!f.all_indexable) u.reason = "an object cannot go up indexed";
   else {
@@ -149,14 +157,15 @@ FramePlan plan_frame(const FrameFacts& f, const FrameTarget& target, const Drive
   p.upload = f.upload;
   // A tile keeps the whole image's projection.
   const ImageTile& t = f.tile;
-  const double aspect = t.full_width > 0 ? double(t.full_width) / double(t.full_height)
-                                         : double(f.width) / double(f.height);
+  const double aspect =
+      t.full_width > 0 ? double(t.full_width) / double(t.full_height) : double(f.width) / double(f.height);
 
   // Reversed-Z where the context can clip to [0, 1]; what the bound depth buffer resolves.
   DepthReport& r = p.depth;
   const bool wants_reversed = target.wanted_mapping == DepthMapping::Reversed;
-  const DepthMapping mapping =
-      wants_reversed && f.clip_control && driver.clip_control ? DepthMapping::Reversed : DepthMapping::Classic;
+  const DepthMapping mapping = wants_reversed && f.clip_control && driver.clip_control
+                                   ? DepthMapping::Reversed
+                                   : DepthMapping::Classic;
   if (wants_reversed && !f.clip_control)
     r.note = "no glClipControl (GL 4.5 or ARB_clip_control) in this context: classic mapping";
   else if (wants_reversed && !driver.clip_control)
@@ -165,7 +174,8 @@ FramePlan plan_frame(const FrameFacts& f, const FrameTarget& target, const Drive
   r.setup = {f.depth.format, mapping};
   if (f.depth.present && f.depth.format == DepthFormat::Fixed24 && mapping == DepthMapping::Reversed)
     r.note = "24-bit fixed depth: reversed mapping gains nothing without a float buffer";
-  p.view_projection = glm::mat4(projection_matrix(f.camera, aspect, mapping) * view_matrix(f.camera, f.origin));
+  p.view_projection =
+      glm::mat4(projection_matrix(f.camera, aspect, mapping) * view_matrix(f.camera, f.origin));
 
   p.effects = analyze_effects(f.scene, f.terms, f.full_shader, f.geometry, f.camera, aspect);
   fill_depth_report(r, f.scene, f.camera, f.geometry.coincident.close_pairs);
@@ -197,9 +207,15 @@ std::vector<std::pair<std::string, std::string>> describe_plan(const FramePlan& 
   }
   std::string chunk;
   switch (p.chunk.policy) {
-    case ChunkPolicy::Fixed: chunk = std::to_string(p.chunk.triangles); break;
-    case ChunkPolicy::Tuned: chunk = "tuned"; break;
-    case ChunkPolicy::Kept: chunk = "kept"; break;
+    case ChunkPolicy::Fixed:
+      chunk = std::to_string(p.chunk.triangles);
+      break;
+    case ChunkPolicy::Tuned:
+      chunk = "tuned";
+      break;
+    case ChunkPolicy::Kept:
+      chunk = "kept";
+      break;
   }
   return {
       {"analysis", std::string(kinds[static_cast<int>(p.analysis.kind)]) + ": " + p.analysis.reason},

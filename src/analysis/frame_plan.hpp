@@ -85,10 +85,10 @@ struct FrameFacts {
   PhongTerms terms{};
   bool full_shader = false;
   const GeometryFacts& geometry;
-  AnalysisChoice analysis{};  // what the upload ran
-  UploadChoice upload{};      // what the upload chose
-  glm::dvec3 origin{0.0};   // positions go up relative to it
-  std::size_t triangles = 0;  // sent, or to be sent by the pending upload
+  AnalysisChoice analysis{};    // what the upload ran
+  UploadChoice upload{};        // what the upload chose
+  glm::dvec3 origin{0.0};       // positions go up relative to it
+  std::size_t triangles = 0;    // sent, or to be sent by the pending upload
   bool upload_pending = false;  // upload.consume, and this frame makes it
   bool all_indexed = false;     // every uploaded mesh is indexed (kept uploads)
   bool handed_over = false;     // the scene is this frame's to free (Renderer::draw_once)
@@ -103,17 +103,18 @@ struct FrameFacts {
 
 enum class ChunkPolicy { Fixed, Tuned, Kept };
 struct ChunkChoice {
-  ChunkPolicy policy = ChunkPolicy::Fixed;  // Tuned: the renderer's tuner; Kept: its choice so far, unmeasured
-  std::size_t triangles = 0;                // Fixed: the size
+  ChunkPolicy policy =
+      ChunkPolicy::Fixed;     // Tuned: the renderer's tuner; Kept: its choice so far, unmeasured
+  std::size_t triangles = 0;  // Fixed: the size
   std::string reason;
 };
 
 struct FramePlan {
   AnalysisChoice analysis;
   UploadChoice upload;
-  DepthReport depth;            // the buffer, its format, the mapping (note: why classic) and what it resolves
+  DepthReport depth;  // the buffer, its format, the mapping (note: why classic) and what it resolves
   glm::mat4 view_projection{1.0f};  // relative to the origin, in the chosen mapping
-  EffectSet effects;            // depth test, culling, the coincident pass, each light's shadow method
+  EffectSet effects;                // depth test, culling, the coincident pass, each light's shadow method
   // The pending consuming upload leaves out what this frame draws nothing of, through this mapping.
   std::optional<WindowMapping> leave_out;
   std::string leave_out_reason;

@@ -1,6 +1,7 @@
 // OSMesa: a core-profile GL 3.3 context rendering into client memory.
-// libOSMesa is opened on first use, not linked: it pulls in LLVM, and loading
-// that at start-up cost every run 50 MB and 70 ms, also runs on EGL.
+// libOSMesa is opened on first use, not linked: it pulls in LLVM, whose
+// loading at start-up would cost every run its memory and time, also the
+// runs on EGL that never use it.
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 

@@ -13,9 +13,6 @@
 #include <unordered_map>
 #include <utility>
 
-#include <sys/mman.h>
-#include <unistd.h>
-
 #include <glm/vec2.hpp>
 
 #include "geometry/face_cut.hpp"
@@ -69,15 +66,6 @@ bool float_exact(const std::vector<glm::dvec3>& positions) {
                      [&](const glm::dvec3& p) { return exact(p.x) && exact(p.y) && exact(p.z); });
 }
 
-// Gives the whole pages of [begin, end) back to the system (they read as zeros after).
-template <typename T>
-void give_back_pages(const T* begin, const T* end) {
-  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-  const auto lo = (reinterpret_cast<std::uintptr_t>(begin) + page - 1) / page * page;
-  const auto hi = reinterpret_cast<std::uintptr_t>(end) / page * page;
-  if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
-}
-
 // Fills the bound buffer of target with count T written by fill(out): straight
 // into the driver's copy through a mapping (no CPU staging array), else, when the
 // driver gives no mapping or loses its contents, through a CPU copy (fill's
@@ -96,17 +84,11 @@ void fill_buffer(GLenum target, std::size_t count, Fill fill) {
   glBufferData(target, bytes, copy.data(), GL_STATIC_DRAW);
 }
 
-// convert(src[i]) for every element, giving src's pages back 4 MiB at a time
-// as they are read (the copy and its source are never both held whole).
+// convert(src[i]) for every element, into an array of its own.
 template <typename T, typename S, typename Convert>
-std::unique_ptr<T[]> consuming_copy(const S* src, std::size_t n, Convert convert) {
+std::unique_ptr<T[]> converted_copy(const S* src, std::size_t n, Convert convert) {
   auto out = std::make_unique_for_overwrite<T[]>(n);  // untouched until written
-  constexpr std::size_t step = (std::size_t(4) << 20) / sizeof(S);
-  for (std::size_t b = 0; b < n; b += step) {
-    const std::size_t e = std::min(n, b + step);
-    for (std::size_t i = b; i < e; ++i) out[i] = convert(src[i]);
-    give_back_pages(src + b, src + e);
-  }
+  for (std::size_t i = 0; i < n; ++i) out[i] = convert(src[i]);
   return out;
 }
 
@@ -190,7 +172,7 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
   const auto t0 = std::chrono::steady_clock::now();
   // Mesa's llvmpipe zero-fills a GL buffer when it is made: each buffer is
   // resident whole from then on, however it is filled. The order below holds
-  // the fewest CPU arrays at each buffer's making (README "Speed").
+  // the fewest CPU arrays at each buffer's making, each freed with its last use.
   free_vector(mesh.face_offsets);  // all triangles now: offsets 3f, known without them
   std::uint32_t* idx = cut.corners ? cut.corners.get() : mesh.face_indices.data();
   begin_indexed(cut.corners ? cut.count : mesh.face_indices.size() / 3);
@@ -199,7 +181,7 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
   std::unique_ptr<glm::vec3[]> floats;
   if (float_exact(mesh.positions)) {
     floats =
-        consuming_copy<glm::vec3>(mesh.positions.data(), n, [](const glm::dvec3& p) { return glm::vec3(p); });
+        converted_copy<glm::vec3>(mesh.positions.data(), n, [](const glm::dvec3& p) { return glm::vec3(p); });
     free_vector(mesh.positions);
   }
   if (frame && !cut.corners) {  // a polygon mesh's went as it was cut
@@ -235,23 +217,18 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
       });
     });
   }
-  // The relative float positions replace their source before the position
-  // buffer is made: the float copies in place (no second array, and no hole of
-  // given-back pages left in the heap for the frame's allocations to fault
-  // back in: README "Speed"), the doubles through a consuming copy.
-  auto rel = [&](const auto& p) { return relative(p, origin_); };
-  std::unique_ptr<glm::vec3[]> positions;
+  // The relative float positions: the float copies in place (no second
+  // array), the doubles written straight into the GL buffer, then freed.
   if (floats) {
     in_two_halves(n, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) floats[i] = rel(floats[i]);
+      for (std::size_t i = b; i < e; ++i) floats[i] = relative(floats[i], origin_);
       return true;
     });
-    positions = std::move(floats);
+    upload_positions(n, [&](glm::vec3* out) { std::copy(floats.get(), floats.get() + n, out); });
   } else {
-    positions = consuming_copy<glm::vec3>(mesh.positions.data(), n, rel);
+    upload_positions(n, [&](glm::vec3* out) { relative_positions(mesh.positions.data(), n, origin_, out); });
+    free_vector(mesh.positions);
   }
-  free_vector(mesh.positions);
-  upload_positions(n, [&](glm::vec3* out) { std::copy(positions.get(), positions.get() + n, out); });
   end_indexed(timings, t0);
 }
 
@@ -468,30 +445,16 @@ bool GpuMesh::draw_with_adjacency() {
   return true;
 }
 
-bool frame_reads_cpu_meshes(const std::vector<GpuMesh>& meshes, const Scene& scene,
-                            const EffectSet& effects) {
-  if (effects.normals_overlay || scene.render.show_edges) return true;
-  // An indexed mesh drawn per fragment (also the shadow volumes' case) needs only its GPU buffers.
-  return std::any_of(meshes.begin(), meshes.end(),
-                     [&](const GpuMesh& m) { return m.draws_from_cpu_mesh(effects.shading); });
-}
-
-bool upload_may_consume(const Scene& scene) {
-  return scene.render.shading == ShadingFrequency::Fragment && !scene.render.show_normals &&
-         !scene.render.show_edges &&
-         std::all_of(scene.objects.begin(), scene.objects.end(),
-                     [](const SceneObject& o) { return GpuMesh::can_index_cut(o.mesh); });
-}
-
 void release_cpu_meshes(Scene& scene) {
   for (auto& o : scene.objects) o.mesh = PolygonMesh{};
 }
 
-// Triangles [first, end) in chunks, each flushed after it is sent: llvmpipe
-// bins a whole draw before rasterising it, which held up to ~100 MiB for a
-// 4M-triangle draw, against ~30 MiB in chunks (README "Speed"). A flush, not a
-// finish: the next chunk is binned while the last one is rasterised (a
-// quarter off the 4M and 10M frames, for 4-12 MiB more).
+// Triangles [first, end) in calls of `chunk`, each flushed after it is sent:
+// llvmpipe bins a whole draw before rasterising it, so one call holds the
+// binning memory of all its triangles, a chunk only a chunk's. A flush, not a
+// finish: the next chunk is binned while the last one is rasterised. The
+// size is the plan's (DriverProfile's draw chunks, chosen with
+// bench/gl_frame_bench.cpp, BM_DrawChunks).
 void draw_triangle_chunks(std::size_t first, std::size_t end, std::size_t chunk, bool pulled) {
   for (; first < end; first += chunk) {
     const std::size_t count = std::min(chunk, end - first);

@@ -73,8 +73,6 @@ class GpuMesh {
   // Whether the pulled corners read a position as one RGB32F texel rather
   // than three R32F ones (PV_PULL_RGB32).
   bool pulls_rgb32_positions() const { return rgb32_positions_; }
-  // Whether draw() with this shading still reads the CPU mesh (the flat representation is built from it).
-  bool draws_from_cpu_mesh(ShadingFrequency s) const { return !uses_normal_buffer(s); }
   // Draws with the representation the shading frequency needs, building the
   // flat one (and per-face centroids) the first time it is asked for. chunk:
   // triangles per call of the indexed draws (draw_triangle_chunks).
@@ -126,12 +124,6 @@ class GpuMesh {
   glm::dvec3 origin_;
 };
 
-// Whether a frame with these effects draws anything from the scene's CPU
-// meshes (a flat representation, the normals or edges overlay).
-bool frame_reads_cpu_meshes(const std::vector<GpuMesh>& meshes, const Scene& scene, const EffectSet& effects);
-// Whether no frame of this scene reads its CPU meshes once they are uploaded:
-// every object goes up indexed, drawn per fragment, no normals or edges overlay.
-bool upload_may_consume(const Scene& scene);
 // Frees every object's CPU mesh (it is left empty, with no faces).
 void release_cpu_meshes(Scene& scene);
 

@@ -1,7 +1,7 @@
-// The renderer's passes: lit geometry with the Phong variant the scene needs
-// (depth test and back-face culling only where the effect analysis allows; the
-// coincident-faces pass only where coplanar faces overlap), then the normals
-// overlay when it is shown. Depth is reversed-Z wherever glClipControl exists.
+// The renderer carries out the frame's plan (analysis/frame_plan.hpp): lit
+// geometry with the Phong variant the scene needs (depth test and back-face
+// culling only where the effect analysis allows; the coincident-faces pass
+// only where coplanar faces overlap), the shadow passes, then the overlays.
 #include "render/renderer.hpp"
 
 #include <chrono>

@@ -120,7 +120,8 @@ TEST(FramePlan, AnalysisOfOneFrameByFacesPerPixel) {
   EXPECT_EQ(plan_analysis(1843200, false, one, d).kind, K::Quick);
   const AnalysisChoice none = plan_analysis(1843201, false, one, d);
   EXPECT_EQ(none.kind, K::None);
-  EXPECT_EQ(none.reason, "not attempted: proving it for 1843201 faces costs more than culling saves in one frame");
+  EXPECT_EQ(none.reason,
+            "not attempted: proving it for 1843201 faces costs more than culling saves in one frame");
   EXPECT_EQ(plan_analysis(200001, true, one, d).kind, K::None) << "the quick proof has no shadow facts";
   const FrameTarget bands = one_frame_target(4000, 3000, true);
   EXPECT_EQ(plan_analysis(50'000'000, false, bands, d).kind, K::Quick) << "bands leave nothing out";
