@@ -23,7 +23,9 @@ check "osmesa and egl images are identical" cmp -s "$tmp/osmesa.png" "$tmp/egl.p
 check "--stats JSON has the documented keys" python3 -c "
 import json
 j=json.load(open('$tmp/stats.json'))
-for k in ('backend','effects','skipped','variant','faces','triangles','timings_ms'): assert k in j,k
+for k in ('backend','driver','plan','effects','skipped','variant','faces','triangles','timings_ms'): assert k in j,k
+assert j['plan']['upload'].startswith('consuming: '), j['plan']
+assert j['plan']['analysis'].startswith('full: 3 faces'), j['plan']
 assert j['faces']==3 and j['triangles']==6, j
 assert all(v>=0 for v in j['timings_ms'].values())"
 

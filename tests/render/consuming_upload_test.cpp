@@ -106,6 +106,32 @@ TEST_P(ConsumingUpload, SamePixelsAndStatsAsTheOrdinaryUpload) {
     }
 }
 
+// The renderer takes its driver profile from the context's GL_RENDERER, and
+// reports each frame's plan: a scene handed over goes up consuming, one kept
+// by the caller goes up kept. A profile set on one renderer stays its own.
+TEST_P(ConsumingUpload, TheDriverIsTheContextsAndThePlanIsReported) {
+  OffscreenSession session(GetParam(), kW, kH);
+  const bool software = session.renderer().gl_description().find("llvmpipe") != std::string::npos;
+  EXPECT_EQ(session.renderer().driver().name, software ? "llvmpipe" : "gpu");
+  Scene s = two_spheres(true, false);
+  const OffscreenImage kept = session.render(s);
+  const OffscreenImage once = session.render_once(std::move(s));
+  EXPECT_EQ(kept.stats.driver, session.renderer().driver().name);
+  auto decision = [](const RenderStats& st, const std::string& key) {
+    for (const auto& [k, v] : st.plan)
+      if (k == key) return v;
+    return std::string("(none)");
+  };
+  EXPECT_EQ(decision(kept.stats, "upload").rfind("kept: ", 0), 0u) << decision(kept.stats, "upload");
+  EXPECT_EQ(decision(once.stats, "upload").rfind("consuming: ", 0), 0u) << decision(once.stats, "upload");
+  EXPECT_EQ(decision(once.stats, "release_meshes"), "consumed by the upload");
+  DriverProfile changed = session.renderer().driver();
+  changed.leave_out_undrawn = false;
+  session.renderer().set_driver(changed);
+  OffscreenSession other(GetParam(), kW, kH);
+  EXPECT_TRUE(other.renderer().driver().leave_out_undrawn);
+}
+
 PV_INSTANTIATE_ON_BOTH_BACKENDS(ConsumingUpload);
 
 }  // namespace
