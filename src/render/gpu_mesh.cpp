@@ -13,15 +13,11 @@
 #include <unordered_map>
 #include <utility>
 
-#include <sys/mman.h>
-#include <unistd.h>
-
 #include <glm/vec2.hpp>
 
 #include "geometry/face_cut.hpp"
 #include "geometry/octahedral_normal.hpp"
 #include "geometry/two_halves.hpp"
-#include "render/second_half.hpp"
 
 namespace pv {
 namespace {
@@ -30,15 +26,9 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Triangles per indexed draw call (see GpuMesh::draw): set by the renderer's
-// choice each frame, or held by set_draw_chunk.
-std::size_t g_draw_chunk = GpuMesh::kDrawChunkTriangles;  // GpuMesh::set_draw_chunk
-bool g_draw_chunk_set = false;  // set_draw_chunk with a size: use_tuned_draw_chunk then leaves it
 // Texture units of the pulled draw's index and position views (0: the normals,
 // 1 and 2: the shadow maps, 3: the coincident pass's depth).
 constexpr GLint kCornerUnit = 4, kVertexUnit = 5;
-bool g_rgb32_allowed = true;   // GpuMesh::allow_rgb32_positions
-bool g_index_polygons = true;  // GpuMesh::index_polygons_when_kept
 
 // A float position relative to the origin, from a double (or a float equal to it).
 template <typename P>
@@ -76,15 +66,6 @@ bool float_exact(const std::vector<glm::dvec3>& positions) {
                      [&](const glm::dvec3& p) { return exact(p.x) && exact(p.y) && exact(p.z); });
 }
 
-// Gives the whole pages of [begin, end) back to the system (they read as zeros after).
-template <typename T>
-void give_back_pages(const T* begin, const T* end) {
-  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-  const auto lo = (reinterpret_cast<std::uintptr_t>(begin) + page - 1) / page * page;
-  const auto hi = reinterpret_cast<std::uintptr_t>(end) / page * page;
-  if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
-}
-
 // Fills the bound buffer of target with count T written by fill(out): straight
 // into the driver's copy through a mapping (no CPU staging array), else, when the
 // driver gives no mapping or loses its contents, through a CPU copy (fill's
@@ -103,17 +84,11 @@ void fill_buffer(GLenum target, std::size_t count, Fill fill) {
   glBufferData(target, bytes, copy.data(), GL_STATIC_DRAW);
 }
 
-// convert(src[i]) for every element, giving src's pages back 4 MiB at a time
-// as they are read (the copy and its source are never both held whole).
+// convert(src[i]) for every element, into an array of its own.
 template <typename T, typename S, typename Convert>
-std::unique_ptr<T[]> consuming_copy(const S* src, std::size_t n, Convert convert) {
+std::unique_ptr<T[]> converted_copy(const S* src, std::size_t n, Convert convert) {
   auto out = std::make_unique_for_overwrite<T[]>(n);  // untouched until written
-  constexpr std::size_t step = (std::size_t(4) << 20) / sizeof(S);
-  for (std::size_t b = 0; b < n; b += step) {
-    const std::size_t e = std::min(n, b + step);
-    for (std::size_t i = b; i < e; ++i) out[i] = convert(src[i]);
-    give_back_pages(src + b, src + e);
-  }
+  for (std::size_t i = 0; i < n; ++i) out[i] = convert(src[i]);
   return out;
 }
 
@@ -145,15 +120,16 @@ void free_vector(std::vector<T>& v) {
 
 }  // namespace
 
-GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings)
-    : faces_(mesh.face_count()), origin_(origin) {
+GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTimings& timings,
+                 const MeshUploadOptions& options)
+    : faces_(mesh.face_count()), rgb32_allowed_(options.rgb32_positions), origin_(origin) {
   if (can_index(mesh)) {
     upload_indexed(mesh, timings);
     return;
   }
   // A polygon mesh goes up indexed as the consuming upload sends it, cut into
   // triangles that carry their polygon's normal; the mesh stays as it is.
-  if (g_index_polygons && can_index_cut(mesh)) {
+  if (options.index_polygons && can_index_cut(mesh)) {
     const auto t_cut = std::chrono::steady_clock::now();
     CutTriangles cut;
     if (cut_faces(mesh, cut) && cut.count > 0) {
@@ -166,8 +142,8 @@ GpuMesh::GpuMesh(const PolygonMesh& mesh, const glm::dvec3& origin, UploadTiming
 }
 
 GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings& timings,
-                 const WindowMapping* frame)
-    : faces_(consumed.face_count()), origin_(origin) {
+                 const MeshUploadOptions& options, const WindowMapping* frame)
+    : faces_(consumed.face_count()), rgb32_allowed_(options.rgb32_positions), origin_(origin) {
   PolygonMesh mesh = std::exchange(consumed, PolygonMesh{});  // freed here, whatever happens
   // A polygon mesh is cut into triangles first (geometry/face_cut.hpp), each
   // with its polygon's normal: then it goes up as a triangle mesh does.
@@ -196,7 +172,7 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
   const auto t0 = std::chrono::steady_clock::now();
   // Mesa's llvmpipe zero-fills a GL buffer when it is made: each buffer is
   // resident whole from then on, however it is filled. The order below holds
-  // the fewest CPU arrays at each buffer's making (README "Speed").
+  // the fewest CPU arrays at each buffer's making, each freed with its last use.
   free_vector(mesh.face_offsets);  // all triangles now: offsets 3f, known without them
   std::uint32_t* idx = cut.corners ? cut.corners.get() : mesh.face_indices.data();
   begin_indexed(cut.corners ? cut.count : mesh.face_indices.size() / 3);
@@ -205,7 +181,7 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
   std::unique_ptr<glm::vec3[]> floats;
   if (float_exact(mesh.positions)) {
     floats =
-        consuming_copy<glm::vec3>(mesh.positions.data(), n, [](const glm::dvec3& p) { return glm::vec3(p); });
+        converted_copy<glm::vec3>(mesh.positions.data(), n, [](const glm::dvec3& p) { return glm::vec3(p); });
     free_vector(mesh.positions);
   }
   if (frame && !cut.corners) {  // a polygon mesh's went as it was cut
@@ -241,42 +217,20 @@ GpuMesh::GpuMesh(PolygonMesh&& consumed, const glm::dvec3& origin, UploadTimings
       });
     });
   }
-  // The relative float positions replace their source before the position
-  // buffer is made: the float copies in place (no second array, and no hole of
-  // given-back pages left in the heap for the frame's allocations to fault
-  // back in: README "Speed"), the doubles through a consuming copy.
-  auto rel = [&](const auto& p) { return relative(p, origin_); };
-  std::unique_ptr<glm::vec3[]> positions;
+  // The relative float positions: the float copies in place (no second
+  // array), the doubles written straight into the GL buffer, then freed.
   if (floats) {
     in_two_halves(n, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) floats[i] = rel(floats[i]);
+      for (std::size_t i = b; i < e; ++i) floats[i] = relative(floats[i], origin_);
       return true;
     });
-    positions = std::move(floats);
+    upload_positions(n, [&](glm::vec3* out) { std::copy(floats.get(), floats.get() + n, out); });
   } else {
-    positions = consuming_copy<glm::vec3>(mesh.positions.data(), n, rel);
+    upload_positions(n, [&](glm::vec3* out) { relative_positions(mesh.positions.data(), n, origin_, out); });
+    free_vector(mesh.positions);
   }
-  free_vector(mesh.positions);
-  upload_positions(n, [&](glm::vec3* out) { std::copy(positions.get(), positions.get() + n, out); });
   end_indexed(timings, t0);
 }
-
-void GpuMesh::allow_rgb32_positions(bool allowed) { g_rgb32_allowed = allowed; }
-
-void GpuMesh::index_polygons_when_kept(bool indexed) { g_index_polygons = indexed; }
-
-void GpuMesh::set_draw_chunk(std::size_t triangles) {
-  g_draw_chunk_set = triangles != 0;
-  g_draw_chunk = triangles ? triangles : kDrawChunkTriangles;
-}
-
-void GpuMesh::use_tuned_draw_chunk(std::size_t triangles) {
-  if (!g_draw_chunk_set) g_draw_chunk = triangles;
-}
-
-std::size_t GpuMesh::draw_chunk() { return g_draw_chunk; }
-
-bool GpuMesh::draw_chunk_held() { return g_draw_chunk_set; }
 
 namespace {
 
@@ -347,7 +301,7 @@ void GpuMesh::end_indexed(UploadTimings& t, std::chrono::steady_clock::time_poin
   glBindVertexArray(0);
   // The lit passes pull their corners through these (shaders/lit.vert): no copy, views of the buffers.
   corner_texture_ = buffer_texture(indices_.get(), GL_R32UI);
-  rgb32_positions_ = g_rgb32_allowed && gl::has_rgb32_buffer_textures();
+  rgb32_positions_ = rgb32_allowed_ && gl::has_rgb32_buffer_textures();
   vertex_texture_ = buffer_texture(positions_.get(), rgb32_positions_ ? GL_RGB32F : GL_R32F);
   pull_vao_ = gl::make_vertex_array();  // no attributes: the vertex shader fetches its own
   PV_GL_CHECK("GpuMesh indexed upload");
@@ -491,30 +445,16 @@ bool GpuMesh::draw_with_adjacency() {
   return true;
 }
 
-bool frame_reads_cpu_meshes(const std::vector<GpuMesh>& meshes, const Scene& scene,
-                            const EffectSet& effects) {
-  if (effects.normals_overlay || scene.render.show_edges) return true;
-  // An indexed mesh drawn per fragment (also the shadow volumes' case) needs only its GPU buffers.
-  return std::any_of(meshes.begin(), meshes.end(),
-                     [&](const GpuMesh& m) { return m.draws_from_cpu_mesh(effects.shading); });
-}
-
-bool upload_may_consume(const Scene& scene) {
-  return scene.render.shading == ShadingFrequency::Fragment && !scene.render.show_normals &&
-         !scene.render.show_edges &&
-         std::all_of(scene.objects.begin(), scene.objects.end(),
-                     [](const SceneObject& o) { return GpuMesh::can_index_cut(o.mesh); });
-}
-
 void release_cpu_meshes(Scene& scene) {
   for (auto& o : scene.objects) o.mesh = PolygonMesh{};
 }
 
-// Triangles [first, end) in chunks, each flushed after it is sent: llvmpipe
-// bins a whole draw before rasterising it, which held up to ~100 MiB for a
-// 4M-triangle draw, against ~30 MiB in chunks (README "Speed"). A flush, not a
-// finish: the next chunk is binned while the last one is rasterised (a
-// quarter off the 4M and 10M frames, for 4-12 MiB more).
+// Triangles [first, end) in calls of `chunk`, each flushed after it is sent:
+// llvmpipe bins a whole draw before rasterising it, so one call holds the
+// binning memory of all its triangles, a chunk only a chunk's. A flush, not a
+// finish: the next chunk is binned while the last one is rasterised. The
+// size is the plan's (DriverProfile's draw chunks, chosen with
+// bench/gl_frame_bench.cpp, BM_DrawChunks).
 void draw_triangle_chunks(std::size_t first, std::size_t end, std::size_t chunk, bool pulled) {
   for (; first < end; first += chunk) {
     const std::size_t count = std::min(chunk, end - first);
@@ -527,8 +467,8 @@ void draw_triangle_chunks(std::size_t first, std::size_t end, std::size_t chunk,
   }
 }
 
-std::size_t GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t max_triangles,
-                          SecondHalf* split) {
+void GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std::size_t chunk,
+                   std::size_t max_triangles) {
   auto limit = [&](std::size_t count) { return max_triangles ? std::min(max_triangles, count) : count; };
   if (uses_normal_buffer(shading)) {
     const std::size_t n = limit(triangles_);
@@ -549,35 +489,13 @@ std::size_t GpuMesh::draw(const PolygonMesh& mesh, ShadingFrequency shading, std
     } else {  // a depth-only pass with its own vertex shader (the shadow maps): indexed
       glBindVertexArray(indexed_vao_.get());
     }
-    // A large pulled draw: its last triangles on a second context beside this one.
-    const std::size_t split_at =
-        split && corners >= 0 && !max_triangles ? SecondHalf::split_point(n, g_draw_chunk) : n;
-    if (split_at < n) {
-      const PulledDraw rest{gl::Id(program),
-                            normal_texture_.get(),
-                            corner_texture_.get(),
-                            vertex_texture_.get(),
-                            kCornerUnit,
-                            kVertexUnit,
-                            split_at,
-                            n - split_at,
-                            g_draw_chunk};
-      if (split->start(rest)) {
-        draw_triangle_chunks(0, split_at, g_draw_chunk, true);
-        if (split->finish()) return n - split_at;
-        // The helper failed: the rest here, after the first ones, as one draw.
-        draw_triangle_chunks(split_at, n, g_draw_chunk, true);
-        return 0;
-      }
-    }
-    draw_triangle_chunks(0, n, g_draw_chunk, corners >= 0);
-    return 0;
+    draw_triangle_chunks(0, n, chunk, corners >= 0);
+    return;
   }
   if (!flat_vao_) upload_flat(mesh, nullptr);
   if (shading == ShadingFrequency::Face) ensure_centroid_attribute(mesh);
   glBindVertexArray(flat_vao_.get());
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(limit(flat_triangles_) * 3));
-  return 0;
 }
 
 }  // namespace pv

@@ -59,13 +59,16 @@ Scene two_spheres(bool float_exact, bool shadows) {
   return s;
 }
 
-// As `render` draws above its analysis limit: nothing analysed, so the upload may consume.
-OffscreenImage render_once(OffscreenBackend backend, const Scene& s, Scene* release) {
+// As `render` draws above its analysis limits: one frame, nothing analysed. release: the scene is
+// handed over (OffscreenSession::render_once), so the upload may consume it.
+OffscreenImage render_once(OffscreenBackend backend, Scene& s, bool release) {
   OffscreenSession session(backend, kW, kH);
-  session.renderer().set_cull_proof_limit(0);
-  FrameOptions opt;
-  opt.release_geometry = release;
-  return session.render(s, opt);
+  DriverProfile driver = session.renderer().driver();
+  driver.single_frame_full_analysis_faces = 0;
+  driver.quick_proof_faces_per_pixel = 0;
+  session.renderer().set_driver(driver);
+  session.renderer().set_target(one_frame_target(kW, kH, false));
+  return release ? session.render_once(std::move(s)) : session.render(s);
 }
 
 TEST_P(ConsumingUpload, SamePixelsAndStatsAsTheOrdinaryUpload) {
@@ -73,12 +76,12 @@ TEST_P(ConsumingUpload, SamePixelsAndStatsAsTheOrdinaryUpload) {
     for (const bool shadows : {false, true}) {
       SCOPED_TRACE(std::string(float_exact ? "float-exact" : "not float-exact") +
                    (shadows ? ", shadow map" : ""));
-      const Scene kept = two_spheres(float_exact, shadows);
+      Scene kept = two_spheres(float_exact, shadows);
       if (float_exact) EXPECT_EQ(non_float_coordinates(kept), 0u);
       else EXPECT_GT(non_float_coordinates(kept), 0u);
-      const OffscreenImage ref = render_once(GetParam(), kept, nullptr);
+      const OffscreenImage ref = render_once(GetParam(), kept, false);
       Scene consumed = kept;
-      const OffscreenImage img = render_once(GetParam(), consumed, &consumed);
+      const OffscreenImage img = render_once(GetParam(), consumed, true);
 
       EXPECT_FALSE(ref.stats.upload_in_frame);
       EXPECT_TRUE(img.stats.upload_in_frame);  // the consuming path ran
@@ -101,6 +104,32 @@ TEST_P(ConsumingUpload, SamePixelsAndStatsAsTheOrdinaryUpload) {
       EXPECT_EQ(img.stats.depth.nearest_resolution, ref.stats.depth.nearest_resolution);
       EXPECT_EQ(depth_summary(img.stats.depth), depth_summary(ref.stats.depth));
     }
+}
+
+// The renderer takes its driver profile from the context's GL_RENDERER, and
+// reports each frame's plan: a scene handed over goes up consuming, one kept
+// by the caller goes up kept. A profile set on one renderer stays its own.
+TEST_P(ConsumingUpload, TheDriverIsTheContextsAndThePlanIsReported) {
+  OffscreenSession session(GetParam(), kW, kH);
+  const bool software = session.renderer().gl_description().find("llvmpipe") != std::string::npos;
+  EXPECT_EQ(session.renderer().driver().name, software ? "llvmpipe" : "gpu");
+  Scene s = two_spheres(true, false);
+  const OffscreenImage kept = session.render(s);
+  const OffscreenImage once = session.render_once(std::move(s));
+  EXPECT_EQ(kept.stats.driver, session.renderer().driver().name);
+  auto decision = [](const RenderStats& st, const std::string& key) {
+    for (const auto& [k, v] : st.plan)
+      if (k == key) return v;
+    return std::string("(none)");
+  };
+  EXPECT_EQ(decision(kept.stats, "upload").rfind("kept: ", 0), 0u) << decision(kept.stats, "upload");
+  EXPECT_EQ(decision(once.stats, "upload").rfind("consuming: ", 0), 0u) << decision(once.stats, "upload");
+  EXPECT_EQ(decision(once.stats, "release_meshes"), "consumed by the upload");
+  DriverProfile changed = session.renderer().driver();
+  changed.leave_out_undrawn = false;
+  session.renderer().set_driver(changed);
+  OffscreenSession other(GetParam(), kW, kH);
+  EXPECT_TRUE(other.renderer().driver().leave_out_undrawn);
 }
 
 PV_INSTANTIATE_ON_BOTH_BACKENDS(ConsumingUpload);
