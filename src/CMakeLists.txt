@@ -13,6 +13,7 @@
 #   render     -> gl reference analysis io
 #   ui         -> render               viewer     -> ui
 #   report     -> render               cli        -> viewer report
+#   (cli's api.cpp and what it uses form pv_api, -> render: the Python module's part)
 # Everything up to reference, io and analysis is GL-free; the unit tests link
 # only that much.
 
@@ -61,11 +62,21 @@ pv_layer(ui PUBLIC pv_render pv_imgui)
 pv_layer(viewer PUBLIC pv_ui PRIVATE PkgConfig::GLFW)
 pv_layer(report PUBLIC pv_render)
 
+# What the commands compute, as values (cli/api.hpp) and the pieces of the
+# command line it needs: the CLI prints them, the Python module returns them.
+# Below the viewer, so that the module links no UI.
+set(PV_API_SOURCES cli/api.cpp cli/cli_args.cpp cli/json_out.cpp cli/normals_explain.cpp)
+add_library(pv_api STATIC ${PV_API_SOURCES})
+target_include_directories(pv_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pv_api PUBLIC pv_render PRIVATE pv_warnings)
+
 file(GLOB PV_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 list(FILTER PV_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+list(TRANSFORM PV_API_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(REMOVE_ITEM PV_CLI_SOURCES ${PV_API_SOURCES})
 add_library(pv_cli STATIC ${PV_CLI_SOURCES})
 target_include_directories(pv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pv_cli PUBLIC pv_viewer pv_report PRIVATE pv_warnings)
+target_link_libraries(pv_cli PUBLIC pv_api pv_viewer pv_report PRIVATE pv_warnings)
 target_compile_definitions(pv_cli PRIVATE PV_VERSION="${PROJECT_VERSION}")  # phongview --version
 add_library(phongview_app INTERFACE)  # everything, for the GL and GUI tests
 target_link_libraries(phongview_app INTERFACE pv_cli)

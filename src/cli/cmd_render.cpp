@@ -2,16 +2,13 @@
 #include <chrono>
 #include <cstdio>
 
-#include <nlohmann/json.hpp>
-
+#include "cli/api.hpp"
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage.hpp"
 #include "io/scene_input.hpp"
-#include "render/gpu_mesh.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/png_write.hpp"
-#include "analysis/effects.hpp"
 #include "base/input_error.hpp"
 #include "base/quote.hpp"
 
@@ -19,90 +16,6 @@ namespace pv {
 
 static double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-// One frame only: above this many faces the effect analysis (culling proof and
-// coincident-faces check) takes longer than the back faces it would save (measured on
-// llvmpipe, see README "Speed"); the viewer, drawing many frames, always tries.
-constexpr std::size_t kSingleFrameCullProofFaces = 200000;
-// Above it, the quick closed-surface proof, while it pays: a single frame that
-// is not drawn in bands leaves out every triangle that holds no pixel centre
-// whether or not it culls, so culling saves only the back faces that hold
-// one, about as many as the pixels the back of the surface covers, while the
-// proof reads every face. Measured whole process on 1280x720 frames of the
-// benchmark sphere, the proof paid up to 1M faces and broke even at 2M (2.2
-// faces a pixel); from 3M it cost 1.02-1.35 of the time (README "Speed").
-constexpr double kQuickProofFacesPerPixel = 2.0;
-
-struct CommandTimings {
-  double load_ms = 0, context_ms = 0, encode_ms = 0, total_ms = 0;
-};
-
-static nlohmann::json stats_json(const OffscreenImage& img, const CommandTimings& t) {
-  const RenderStats& s = img.stats;
-  nlohmann::json skipped = nlohmann::json::array();
-  for (const auto& k : s.effects.skipped) skipped.push_back({{"effect", k.effect}, {"reason", k.reason}});
-  // docs/contract.md, Light casters and shadows: each light's shadow pass, simulated or skipped.
-  nlohmann::json shadow_passes = nlohmann::json::array();
-  for (std::size_t i = 0; i < s.effects.shadow_passes.size(); ++i) {
-    const ShadowPassDecision& d = s.effects.shadow_passes[i];
-    nlohmann::json light{{"light", i}, {"simulated", d.simulate}, {"pass", describe_shadow_pass(d)}};
-    if (d.simulate) light["method"] = describe_shadow_method(d);  // which method ran, and why
-    shadow_passes.push_back(light);
-  }
-  return {
-      {"backend", img.backend},
-      {"gl", img.gl_description},
-      {"size", {img.width, img.height}},
-      {"effects", s.effects.needed},
-      {"skipped", skipped},
-      {"variant", s.variant},
-      {"lights", s.effects.light_count},
-      {"depth_test", s.effects.depth_test},
-      {"depth_reason", s.effects.depth_reason},
-      {"cull_back_faces", s.effects.cull_back_faces},
-      {"cull_reason", s.effects.cull_reason},
-      {"coincident_faces", s.effects.coincident_priority},
-      {"coincident_reason", s.effects.coincident_reason},
-      {"shadow_passes", shadow_passes},
-      // docs/contract.md, Visibility: the depth buffer, its mapping and what it resolves in world units.
-      {"depth",
-       {{"buffer", s.depth.buffer},
-        {"format", s.depth.setup.format == DepthFormat::Float32 ? "float32" : "fixed24"},
-        {"mapping", s.depth.setup.mapping == DepthMapping::Reversed ? "reversed" : "classic"},
-        {"summary", depth_summary(s.depth)},
-        {"note", s.depth.note},
-        {"nearest", s.depth.nearest},
-        {"farthest", s.depth.farthest},
-        {"nearest_resolution", s.depth.nearest_resolution},
-        {"farthest_resolution", s.depth.farthest_resolution},
-        {"warnings", s.depth.warnings}}},
-      {"faces", s.faces},
-      {"triangles", s.triangles},
-      {"programs_compiled", s.programs_compiled},
-      {"second_context_triangles", s.second_half_triangles},
-      // Triangles the frame draws nothing of whatever the rounding, left out of the upload.
-      {"not_sent", {{"back_faces", s.not_sent_back_faces}, {"no_pixel_centre", s.not_sent_no_centre}}},
-      // compile: glCompileShader + glLinkProgram; jit: llvmpipe's code generation,
-      // which it defers to the first draw (a one-triangle warm-up draw, cleared);
-      // first_frame: the frame itself up to glFinish. analysis (orientation, for the
-      // culling proof) runs beside normals and upload; analysis_wait is what the frame waited.
-      {"timings_ms",
-       {{"load", t.load_ms},
-        {"context", t.context_ms},
-        {"normals", s.normals_ms},
-        {"upload", s.upload_ms},
-        {"not_sent", s.undrawn_ms},
-        {"analysis", s.analysis_ms},
-        {"analysis_wait", s.analysis_wait_ms},
-        {"shadow_analysis", s.shadow_analysis_ms},
-        {"compile", s.program_ms},
-        {"jit", s.jit_ms},
-        {"first_frame", img.draw_ms},
-        {"readback", img.readback_ms},
-        {"encode", t.encode_ms},
-        {"total", t.total_ms}}},
-  };
 }
 
 int run_render(const Args& args) {
@@ -122,20 +35,9 @@ int run_render(const Args& args) {
   Scene scene = load_input_scene(file, cli.overrides());
   const auto t1 = clock::now();
   // Started before the context, so that it overlaps context creation, normals and upload.
-  // Above the limit only the quick culling proof runs (not with shadows, whose facts it lacks).
-  const std::size_t faces = scene_face_count(scene);
-  const bool small = faces <= kSingleFrameCullProofFaces;
-  const long long pixels = static_cast<long long>(width) * height;
-  const bool quick_pays =
-      pixels > kBandedImagePixels || double(faces) <= kQuickProofFacesPerPixel * double(pixels);
-  auto analysis = small                                 ? start_geometry_analysis(scene)
-                  : !scene.render.shadows && quick_pays ? start_quick_geometry_analysis(scene)
-                                                        : std::future<std::pair<GeometryFacts, double>>{};
+  auto analysis = start_single_frame_analysis(scene, width, height);
   OffscreenSession session(backend, width, height);
-  session.renderer().set_cull_proof_limit(kSingleFrameCullProofFaces);
-  if (faces > GpuMesh::kSingleFrameLargeTriangles)  // one frame: fewer, larger chunks
-    GpuMesh::set_draw_chunk(GpuMesh::kSingleFrameDrawChunkTriangles);
-  if (analysis.valid()) session.renderer().adopt_analysis(std::move(analysis));
+  prepare_single_frame(session, scene, std::move(analysis));
   const auto t1b = clock::now();
   double encode_ms = 0;
   // One frame: the CPU meshes are freed before it is drawn when it draws only from the GPU's copy.
@@ -145,7 +47,7 @@ int run_render(const Args& args) {
   for (const auto& w : img.stats.depth.warnings) std::fprintf(stderr, "phongview: warning: %s\n", w.c_str());
   if (cli.flag("--stats")) {
     const CommandTimings t{ms_between(t0, t1), ms_between(t1, t1b), encode_ms, ms_between(t0, t3)};
-    std::printf("%s\n", stats_json(img, t).dump(2).c_str());
+    std::printf("%s\n", render_stats_json(img, t).dump(2).c_str());
   } else {
     std::fprintf(stderr, "phongview: rendered %s (%dx%d, %s)\n", quote_input(*out).c_str(), width, height,
                  img.backend.c_str());

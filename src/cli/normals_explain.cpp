@@ -132,24 +132,32 @@ std::size_t parse_face_option(const std::string& text, std::size_t faces) {
   return k;
 }
 
-void print_normals_explain(const PolygonMesh& mesh, const std::vector<ExplainObject>& objects,
-                           std::optional<std::size_t> face, bool json) {
+std::string normals_explain_json(const PolygonMesh& mesh, const std::vector<ExplainObject>& objects,
+                                 std::optional<std::size_t> face) {
   const std::size_t lo = face ? *face : 0, hi = face ? *face + 1 : mesh.face_count();
   std::string out = "{\"faces\":" + std::to_string(mesh.face_count()) + ",\"explain\":[";
   std::vector<glm::dvec3> pts;
   for (std::size_t f = lo; f < hi; ++f) {
     mesh.face_points(f, pts);
-    const NormalExplanation e = explain_normal(pts);
-    if (!json) {
-      face_text(mesh, f, object_of(objects, f), e);
-      continue;
-    }
     if (f != lo) out += ',';
-    face_json(out, mesh, f, object_of(objects, f), e);
+    face_json(out, mesh, f, object_of(objects, f), explain_normal(pts));
   }
-  if (!json) return;
-  out += "]}\n";
-  std::fwrite(out.data(), 1, out.size(), stdout);
+  return out + "]}\n";
+}
+
+void print_normals_explain(const PolygonMesh& mesh, const std::vector<ExplainObject>& objects,
+                           std::optional<std::size_t> face, bool json) {
+  if (json) {
+    const std::string out = normals_explain_json(mesh, objects, face);
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return;
+  }
+  const std::size_t lo = face ? *face : 0, hi = face ? *face + 1 : mesh.face_count();
+  std::vector<glm::dvec3> pts;
+  for (std::size_t f = lo; f < hi; ++f) {
+    mesh.face_points(f, pts);
+    face_text(mesh, f, object_of(objects, f), explain_normal(pts));
+  }
 }
 
 }  // namespace pv

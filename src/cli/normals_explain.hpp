@@ -20,6 +20,10 @@ struct ExplainObject {
 void print_normals_explain(const PolygonMesh& mesh, const std::vector<ExplainObject>& objects,
                            std::optional<std::size_t> face, bool json);
 
+// The same as the JSON text that prints (a newline at its end).
+std::string normals_explain_json(const PolygonMesh& mesh, const std::vector<ExplainObject>& objects,
+                                 std::optional<std::size_t> face);
+
 // Parses --face K against the face count; throws InputError naming --face.
 std::size_t parse_face_option(const std::string& text, std::size_t faces);
 

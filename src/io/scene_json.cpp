@@ -46,18 +46,10 @@ std::string lower_extension(const std::string& path) {
 
 // A mesh file alone: one object, the default material, a light placed for it.
 Scene mesh_scene(const std::string& path) {
-  Scene s;
-  SceneObject o;
   const fs::path p(path);
-  o.name = p.stem().string();
-  o.mesh_path = p.filename().string();
-  o.mesh_file = path;
-  o.mesh = load_mesh_file(path);
-  ErrorSite site{path, nullptr, {}};
-  Budget budget;
-  budget.add(site, "", o.mesh.positions.size(), o.mesh.face_count());
-  s.objects.push_back(std::move(o));
-  s.lights.push_back(default_light(s));
+  Scene s = scene_of_mesh(load_mesh_file(path), p.stem().string(), path);
+  s.objects[0].mesh_path = p.filename().string();
+  s.objects[0].mesh_file = path;
   s.file = path;
   return s;
 }
@@ -67,6 +59,19 @@ std::string read_scene_text(const std::string& path) {
 }
 
 }  // namespace
+
+Scene scene_of_mesh(PolygonMesh mesh, const std::string& name, const std::string& file) {
+  ErrorSite site{file, nullptr, {}};
+  Budget budget;
+  budget.add(site, "", mesh.positions.size(), mesh.face_count());
+  Scene s;
+  SceneObject o;
+  o.name = name;
+  o.mesh = std::move(mesh);
+  s.objects.push_back(std::move(o));
+  s.lights.push_back(default_light(s));
+  return s;
+}
 
 SceneOverride parse_override(const std::string& arg) {
   const auto eq = arg.find('=');

@@ -26,6 +26,11 @@ Scene load_scene_file(const std::string& path, const std::vector<SceneOverride>&
 Scene load_scene_json(const std::string& text, const std::string& file, const std::string& base_dir,
                       const std::vector<SceneOverride>& overrides = {});
 
+// A mesh alone as a mesh file is read (load_scene_file): one object named
+// name, the default material, a light placed for it, a framing camera; the
+// scene limits are checked (file names the input in errors). No overrides.
+Scene scene_of_mesh(PolygonMesh mesh, const std::string& name, const std::string& file);
+
 // Applies overrides to a scene already loaded (the built-in default scene).
 Scene apply_overrides(const Scene& scene, const std::vector<SceneOverride>& overrides);
 

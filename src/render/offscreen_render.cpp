@@ -52,6 +52,13 @@ OffscreenImage OffscreenSession::render(const Scene& scene, const FrameOptions& 
   return img;
 }
 
+void OffscreenSession::resize(int width, int height) {
+  if (width == width_ && height == height_) return;
+  framebuffer_.reset();  // made again at the next render, at the new size
+  width_ = width;
+  height_ = height;
+}
+
 SecondHalf& OffscreenSession::second_half() {
   if (!second_half_) second_half_ = std::make_unique<SecondHalf>(*context_);
   return *second_half_;

@@ -29,6 +29,9 @@ class OffscreenSession {
   ~OffscreenSession();
   Renderer& renderer() { return *renderer_; }
   GlContext& context() { return *context_; }
+  // Later renders draw width x height images with the same context and renderer
+  // (with the context current: the old framebuffer is deleted).
+  void resize(int width, int height);
   int width() const { return width_; }
   int height() const { return height_; }
   // Uploads (when upload is true), draws and reads back. draw_ms covers the

@@ -1,0 +1,280 @@
+// What render, probe and normals compute (see api.hpp).
+#include "cli/api.hpp"
+
+#include <cstring>
+
+#include "base/input_error.hpp"
+#include "cli/json_out.hpp"
+#include "cli/normals_explain.hpp"
+#include "geometry/face_normals.hpp"
+#include "geometry/orientation.hpp"
+#include "io/mesh_import.hpp"
+#include "reference/probe.hpp"
+#include "render/gpu_mesh.hpp"
+#include "scene/scene_transform.hpp"
+
+namespace pv {
+
+// ---- Scenes given otherwise than as a file.
+
+Scene mesh_memory_scene(PolygonMesh mesh, const std::string& name, const std::vector<SceneOverride>& overrides) {
+  Scene s = scene_of_mesh(std::move(mesh), name, "");
+  if (overrides.empty()) return s;
+  for (const auto& ov : overrides)
+    if (ov.path.rfind("objects[0].polygons", 0) == 0 || ov.path.rfind("objects[0].mesh", 0) == 0 ||
+        ov.path == "objects" || ov.path == "objects[0]")
+      throw InputError("", ov.path, "the geometry of a mesh given as arrays cannot be set");
+  // The overrides go through the scene-file path as for any scene
+  // (apply_overrides), with a stand-in triangle in place of the mesh, which
+  // the text need not hold; the mesh then takes the object's transform.
+  PolygonMesh real = std::move(s.objects[0].mesh);
+  s.objects[0].mesh = PolygonMesh{};
+  const glm::dvec3 stand_in[3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  s.objects[0].mesh.add_polygon(stand_in);
+  Scene out = apply_overrides(s, overrides);
+  out.objects[0].mesh = std::move(real);
+  apply_transform(out.objects[0].mesh, out.objects[0].transform);
+  return out;
+}
+
+// ---- render: one frame.
+
+// One frame only: above this many faces the effect analysis (culling proof and
+// coincident-faces check) takes longer than the back faces it would save (measured on
+// llvmpipe, see README "Speed"); the viewer, drawing many frames, always tries.
+constexpr std::size_t kSingleFrameCullProofFaces = 200000;
+// Above it, the quick closed-surface proof, while it pays: a single frame that
+// is not drawn in bands leaves out every triangle that holds no pixel centre
+// whether or not it culls, so culling saves only the back faces that hold
+// one, about as many as the pixels the back of the surface covers, while the
+// proof reads every face. Measured whole process on 1280x720 frames of the
+// benchmark sphere, the proof paid up to 1M faces and broke even at 2M (2.2
+// faces a pixel); from 3M it cost 1.02-1.35 of the time (README "Speed").
+constexpr double kQuickProofFacesPerPixel = 2.0;
+
+std::future<std::pair<GeometryFacts, double>> start_single_frame_analysis(const Scene& scene, int width,
+                                                                          int height) {
+  // Above the limit only the quick culling proof runs (not with shadows, whose facts it lacks).
+  const std::size_t faces = scene_face_count(scene);
+  const bool small = faces <= kSingleFrameCullProofFaces;
+  const long long pixels = static_cast<long long>(width) * height;
+  const bool quick_pays =
+      pixels > kBandedImagePixels || double(faces) <= kQuickProofFacesPerPixel * double(pixels);
+  return small                                 ? start_geometry_analysis(scene)
+         : !scene.render.shadows && quick_pays ? start_quick_geometry_analysis(scene)
+                                               : std::future<std::pair<GeometryFacts, double>>{};
+}
+
+void prepare_single_frame(OffscreenSession& session, const Scene& scene,
+                          std::future<std::pair<GeometryFacts, double>> analysis) {
+  session.renderer().set_cull_proof_limit(kSingleFrameCullProofFaces);
+  // One frame: fewer, larger chunks for a large mesh; 0 gives back the default.
+  GpuMesh::set_draw_chunk(scene_face_count(scene) > GpuMesh::kSingleFrameLargeTriangles
+                              ? GpuMesh::kSingleFrameDrawChunkTriangles
+                              : 0);
+  if (analysis.valid()) session.renderer().adopt_analysis(std::move(analysis));
+}
+
+OffscreenImage render_single_frame(OffscreenSession& session, const Scene& scene, Scene* release_geometry) {
+  const int w = session.width(), h = session.height();
+  FrameOptions opt = scene_frame_options(scene);
+  if (static_cast<long long>(w) * h <= kBandedImagePixels) {  // as render_png decides
+    opt.release_geometry = release_geometry;
+    opt.second_half = &session.second_half();
+    return session.render(scene, opt);
+  }
+  const std::size_t row_bytes = std::size_t(w) * 3;
+  std::vector<std::uint8_t> rgb8(row_bytes * std::size_t(h));
+  OffscreenImage img = session.render_bands(
+      scene, band_rows_for(w),
+      [&](const std::uint8_t* band, int first_row, int rows) {
+        std::memcpy(rgb8.data() + row_bytes * std::size_t(first_row), band, row_bytes * std::size_t(rows));
+      },
+      opt);
+  img.rgb8 = std::move(rgb8);
+  return img;
+}
+
+nlohmann::json render_stats_json(const OffscreenImage& img, const CommandTimings& t) {
+  const RenderStats& s = img.stats;
+  nlohmann::json skipped = nlohmann::json::array();
+  for (const auto& k : s.effects.skipped) skipped.push_back({{"effect", k.effect}, {"reason", k.reason}});
+  // docs/contract.md, Light casters and shadows: each light's shadow pass, simulated or skipped.
+  nlohmann::json shadow_passes = nlohmann::json::array();
+  for (std::size_t i = 0; i < s.effects.shadow_passes.size(); ++i) {
+    const ShadowPassDecision& d = s.effects.shadow_passes[i];
+    nlohmann::json light{{"light", i}, {"simulated", d.simulate}, {"pass", describe_shadow_pass(d)}};
+    if (d.simulate) light["method"] = describe_shadow_method(d);  // which method ran, and why
+    shadow_passes.push_back(light);
+  }
+  return {
+      {"backend", img.backend},
+      {"gl", img.gl_description},
+      {"size", {img.width, img.height}},
+      {"effects", s.effects.needed},
+      {"skipped", skipped},
+      {"variant", s.variant},
+      {"lights", s.effects.light_count},
+      {"depth_test", s.effects.depth_test},
+      {"depth_reason", s.effects.depth_reason},
+      {"cull_back_faces", s.effects.cull_back_faces},
+      {"cull_reason", s.effects.cull_reason},
+      {"coincident_faces", s.effects.coincident_priority},
+      {"coincident_reason", s.effects.coincident_reason},
+      {"shadow_passes", shadow_passes},
+      // docs/contract.md, Visibility: the depth buffer, its mapping and what it resolves in world units.
+      {"depth",
+       {{"buffer", s.depth.buffer},
+        {"format", s.depth.setup.format == DepthFormat::Float32 ? "float32" : "fixed24"},
+        {"mapping", s.depth.setup.mapping == DepthMapping::Reversed ? "reversed" : "classic"},
+        {"summary", depth_summary(s.depth)},
+        {"note", s.depth.note},
+        {"nearest", s.depth.nearest},
+        {"farthest", s.depth.farthest},
+        {"nearest_resolution", s.depth.nearest_resolution},
+        {"farthest_resolution", s.depth.farthest_resolution},
+        {"warnings", s.depth.warnings}}},
+      {"faces", s.faces},
+      {"triangles", s.triangles},
+      {"programs_compiled", s.programs_compiled},
+      {"second_context_triangles", s.second_half_triangles},
+      // Triangles the frame draws nothing of whatever the rounding, left out of the upload.
+      {"not_sent", {{"back_faces", s.not_sent_back_faces}, {"no_pixel_centre", s.not_sent_no_centre}}},
+      // compile: glCompileShader + glLinkProgram; jit: llvmpipe's code generation,
+      // which it defers to the first draw (a one-triangle warm-up draw, cleared);
+      // first_frame: the frame itself up to glFinish. analysis (orientation, for the
+      // culling proof) runs beside normals and upload; analysis_wait is what the frame waited.
+      {"timings_ms",
+       {{"load", t.load_ms},
+        {"context", t.context_ms},
+        {"normals", s.normals_ms},
+        {"upload", s.upload_ms},
+        {"not_sent", s.undrawn_ms},
+        {"analysis", s.analysis_ms},
+        {"analysis_wait", s.analysis_wait_ms},
+        {"shadow_analysis", s.shadow_analysis_ms},
+        {"compile", s.program_ms},
+        {"jit", s.jit_ms},
+        {"first_frame", img.draw_ms},
+        {"readback", img.readback_ms},
+        {"encode", t.encode_ms},
+        {"total", t.total_ms}}},
+  };
+}
+
+// ---- probe.
+
+void check_probe_pixel(const std::string& text, int x, int y, int width, int height) {
+  if (x < 0 || y < 0 || x >= width || y >= height)
+    throw InputError(
+        "", "--pixel",
+        "(" + text + ") is outside the " + std::to_string(width) + "x" + std::to_string(height) + " image");
+}
+
+nlohmann::json probe_pixel_json(OffscreenSession& session, const Scene& scene, int x, int y) {
+  const int width = session.width(), height = session.height();
+  const SceneRaycaster raycaster(scene);
+  PixelProbe p = probe_pixel(scene, raycaster, width, height, x, y);
+  // The renderer as a new session's: every face may go to the culling proof, the default draw chunk.
+  session.renderer().set_cull_proof_limit(SIZE_MAX);
+  GpuMesh::set_draw_chunk(0);
+  const OffscreenImage img = session.render(scene);
+  const std::size_t i = (std::size_t(y) * width + x) * 3;
+  p.rendered_rgb8 = std::array<std::uint8_t, 3>{img.rgb8[i], img.rgb8[i + 1], img.rgb8[i + 2]};
+  nlohmann::json j = probe_json(scene, p);
+  j["backend"] = img.backend;
+  return j;
+}
+
+// ---- normals.
+
+namespace {
+
+void append(PolygonMesh& all, const PolygonMesh& m) {
+  const auto base = static_cast<std::uint32_t>(all.positions.size());
+  all.positions.insert(all.positions.end(), m.positions.begin(), m.positions.end());
+  for (std::size_t f = 0; f < m.face_count(); ++f) {
+    for (const auto i : m.face(f)) all.face_indices.push_back(i + base);
+    all.face_offsets.push_back(static_cast<std::uint32_t>(all.face_indices.size()));
+  }
+}
+
+void put_list(std::string& out, const char* key, const std::vector<std::uint32_t>& v) {
+  out += ",\"";
+  out += key;
+  out += "\":[";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) out += ',';
+    out += std::to_string(v[i]);
+  }
+  out += ']';
+}
+
+}  // namespace
+
+NormalsInput normals_input_file(const std::string& file) {
+  if (!is_mesh_path(file)) return normals_input_scene(load_scene_file(file));
+  NormalsInput in;
+  in.mesh = load_mesh_file(file);
+  in.parts.push_back({file, 0, in.mesh.face_count()});
+  return in;
+}
+
+NormalsInput normals_input_scene(const Scene& scene) {
+  NormalsInput in;
+  for (const auto& obj : scene.objects) {
+    in.parts.push_back({obj.name, in.mesh.face_count(), obj.mesh.face_count()});
+    append(in.mesh, obj.mesh);
+  }
+  return in;
+}
+
+std::string normals_json_text(const NormalsInput& in) {
+  const std::vector<FaceNormal> n = face_normals(in.mesh);
+  const FaceClassification c = classify_faces(in.mesh, n);
+  const OrientationReport o = analyze_orientation(in.mesh);
+  std::string out = "{\"faces\":" + std::to_string(n.size()) + ",\"normals\":[";
+  out.reserve(n.size() * 60 + 256);
+  for (std::size_t f = 0; f < n.size(); ++f) {
+    out += f ? ",[" : "[";
+    for (int k = 0; k < 3; ++k) {
+      if (k) out += ',';
+      put_json_number(out, n[f].normal[k]);
+    }
+    out += ']';
+  }
+  out += ']';
+  put_list(out, "degenerate", c.degenerate);
+  put_list(out, "non_planar", c.non_planar);
+  put_list(out, "concave", c.concave);
+  out += ",\"inconsistent_edges\":" + std::to_string(o.inconsistent_edges);
+  out += ",\"components\":" + std::to_string(o.components);
+  out += ",\"boundary_edges\":" + std::to_string(o.boundary_edges);
+  out += ",\"non_manifold_edges\":" + std::to_string(o.non_manifold_edges);
+  out += ",\"non_orientable_components\":" + std::to_string(o.non_orientable_components);
+  out += ",\"objects\":[";
+  for (std::size_t i = 0; i < in.parts.size(); ++i) {
+    out += i ? ",{" : "{";
+    out += "\"name\":" + json_string(in.parts[i].name) +
+           ",\"first_face\":" + std::to_string(in.parts[i].first_face) +
+           ",\"faces\":" + std::to_string(in.parts[i].faces) + "}";
+  }
+  out += "]}\n";
+  return out;
+}
+
+std::string normals_explain_json_text(const NormalsInput& in, std::optional<std::size_t> face) {
+  std::vector<ExplainObject> objects;
+  for (const auto& p : in.parts) objects.push_back({p.name, p.first_face});
+  return normals_explain_json(in.mesh, objects, face);
+}
+
+// ---- The reference.
+
+ReferenceImage scene_reference_image(const Scene& scene, int width, int height) {
+  ReferenceOptions opt;
+  opt.terms = scene_frame_options(scene).terms;
+  return render_reference(scene, width, height, opt);
+}
+
+}  // namespace pv
