@@ -2,11 +2,15 @@
 # the pure Python half (__init__.py, copied from here) and the compiled
 # _phongview, so that PYTHONPATH=build/python python3 -c "import phongview" works.
 # It is built for Debian's own python3 (with Debian's pybind11 and numpy), not
-# for whichever python3 comes first on PATH: PHONGVIEW_PYTHON names another.
-set(PHONGVIEW_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python 3 the module is built for and tested with")
-set(Python_EXECUTABLE ${PHONGVIEW_PYTHON})
+# for whichever python3 comes first on PATH: PHONGVIEW_PYTHON_EXECUTABLE names another.
+set(PHONGVIEW_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
+  "The Python 3 the module is built for and tested with")
+set(Python_EXECUTABLE ${PHONGVIEW_PYTHON_EXECUTABLE})
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+if(NOT Python_EXECUTABLE STREQUAL PHONGVIEW_PYTHON_EXECUTABLE)
+  message(FATAL_ERROR "found ${Python_EXECUTABLE}, not ${PHONGVIEW_PYTHON_EXECUTABLE}")
+endif()
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
 # The package's folder under an install prefix: Debian's python3 finds the

@@ -58,8 +58,15 @@ struct MeshArrays {
   std::size_t corners = 0;
 };
 
+// Bad arrays: InputError in Python, "KEY: message", no file (there is none to name).
+struct ArrayError : std::runtime_error {
+  std::string key;
+  ArrayError(const std::string& key_, const std::string& message)
+      : std::runtime_error(key_ + ": " + message), key(key_) {}
+};
+
 [[noreturn]] void mesh_fail(const std::string& key, const std::string& message) {
-  throw pv::InputError("", key, message);
+  throw ArrayError(key, message);
 }
 
 std::string face_key(std::size_t f, std::size_t j) {
@@ -386,6 +393,11 @@ PYBIND11_MODULE(_phongview, m) {
       err.attr("line") = none_if(e.line <= 0, py::int_(e.line));
       err.attr("column") = none_if(e.column <= 0, py::int_(e.column));
       err.attr("key") = none_if(e.key_path.empty(), py::str(e.key_path));
+      PyErr_SetObject(g_input_error->ptr(), err.ptr());
+    } catch (const ArrayError& e) {
+      if (!g_input_error) throw;
+      py::object err = (*g_input_error)(pv::quote_input(e.what(), 2000));
+      err.attr("key") = py::str(e.key);
       PyErr_SetObject(g_input_error->ptr(), err.ptr());
     } catch (const pv::GlContextError& e) {
       if (!g_context_error) throw;

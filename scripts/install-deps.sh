@@ -14,6 +14,9 @@ PACKAGES=(
   clang-format                      # scripts/check-format.sh
   xvfb xauth                        # the window test runs under xvfb-run
   util-linux                        # setpriv: a CLI test runs one case as nobody
+  python3-dev pybind11-dev python3-pybind11 python3-numpy   # the Python module (python/)
+  python3-pytest                    # its tests
+  dpkg-dev file                     # cpack -G DEB: dpkg-shlibdeps finds the package's dependencies
 )
 
 missing=()

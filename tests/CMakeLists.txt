@@ -68,3 +68,16 @@ endforeach()
 if(PHONGVIEW_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The Python module's tests (pytest), run with the Python it is built for,
+# one CTest test per file: the module's results against the command's.
+if(PHONGVIEW_PYTHON)
+  file(GLOB PV_PY_TESTS CONFIGURE_DEPENDS python/test_*.py)
+  foreach(t ${PV_PY_TESTS})
+    get_filename_component(name ${t} NAME_WE)
+    add_test(NAME python.${name} COMMAND ${PHONGVIEW_PYTHON_EXECUTABLE} -m pytest ${t} -q -p no:cacheprovider
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.${name} PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PHONGVIEW_EXE=$<TARGET_FILE:phongview>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

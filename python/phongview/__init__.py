@@ -179,8 +179,9 @@ def mesh(vertices, faces, name="mesh"):
                     _fail("faces[%d][%d]" % (i, j), "expected an integer vertex index, got %r" % (index,))
                 if not 0 <= index < len(v):
                     _fail("faces[%d][%d]" % (i, j), "vertex index %d is out of range (%d vertices)" % (index, len(v)))
-    if flat.dtype.kind == "u" and flat.size and flat.max() > _np.iinfo(_np.int64).max:
-        big = int(_np.argmax(flat > _np.iinfo(_np.int64).max))
+    too_big = _np.uint64(_np.iinfo(_np.int64).max)  # as uint64: a Python int would compare in float64
+    if flat.dtype.kind == "u" and flat.size and flat.max() > too_big:
+        big = int(_np.argmax(flat > too_big))
         face = int(_np.searchsorted(offsets, big, side="right")) - 1
         _fail("faces[%d][%d]" % (face, big - offsets[face]),
               "vertex index %d is out of range (%d vertices)" % (flat[big], len(v)))
@@ -265,7 +266,8 @@ def stats(scene=None, size=(640, 480), backend="auto", set=None):
 
     Its timings_ms are this call's: "context" is the time to get the
     process's context (made on first use, then only made current), "encode"
-    is 0 (no PNG is written).
+    is 0 (no PNG is written). programs_compiled counts over the life of the
+    process's context, which every call shares.
     """
     _, text, _ = _phongview._render(_source(scene), _words(size, backend, set))
     return _json.loads(text)
