@@ -17,7 +17,8 @@ namespace pv {
 
 // ---- Scenes given otherwise than as a file.
 
-Scene mesh_memory_scene(PolygonMesh mesh, const std::string& name, const std::vector<SceneOverride>& overrides) {
+Scene mesh_memory_scene(PolygonMesh mesh, const std::string& name,
+                        const std::vector<SceneOverride>& overrides) {
   Scene s = scene_of_mesh(std::move(mesh), name, "");
   if (overrides.empty()) return s;
   for (const auto& ov : overrides)
