@@ -91,16 +91,17 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "viewer and offscreen renderer for the Pho
 set(CPACK_PACKAGE_CONTACT "phongview developers <phongview@localhost>")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # The libraries it links are found by dpkg-shlibdeps; these it opens itself
-# or needs otherwise: OSMesa (dlopen), Mesa's EGL and its llvmpipe driver,
+# or needs otherwise: OSMesa (dlopen), Mesa's EGL vendor library and its llvmpipe driver,
 # and the Python the module was built for, with numpy.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(PV_DEB_DEPENDS "libosmesa6, libegl1, libegl-mesa0, libgl1-mesa-dri")
+set(PV_DEB_DEPENDS "libosmesa6, libegl-mesa0, libgl1-mesa-dri")
 if(PHONGVIEW_PYTHON)
   math(EXPR PV_PY_NEXT "${PV_PYTHON_MINOR} + 1")
-  string(APPEND PV_DEB_DEPENDS ", python3 (>= ${PV_PYTHON_MAJOR}.${PV_PYTHON_MINOR}), "
-         "python3 (<< ${PV_PYTHON_MAJOR}.${PV_PY_NEXT}), python3-numpy")
+  string(APPEND PV_DEB_DEPENDS ", python3 (>= ${PV_PYTHON_MAJOR}.${PV_PYTHON_MINOR}~), "
+         "python3 (<< ${PV_PYTHON_MAJOR}.${PV_PY_NEXT}~), python3-numpy")
 endif()
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "${PV_DEB_DEPENDS}")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "Renders scenes and meshes with the Phong lighting model, on screen or \
