@@ -2,9 +2,10 @@
 
     import numpy as np, phongview
     v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
-    img = phongview.render(phongview.mesh(v, [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]))
-    p = phongview.probe(phongview.mesh(v, [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]), pixel=(320, 240))
-    print(p["lights"][0]["terms"])
+    tet = phongview.mesh(v, [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    img = phongview.render(tet, size=(640, 480))        # numpy (480, 640, 3) uint8
+    p = phongview.probe(tet, pixel=(300, 300))
+    print(p["total"], [(l["ambient"], l["diffuse"], l["specular"]) for l in p["lights"]])
 
 Every call does what the command of the same name does, with the same code,
 and gives what that command writes: `render` the pixels of the PNG that

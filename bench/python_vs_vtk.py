@@ -1,0 +1,207 @@
+#!/usr/bin/env python3
+"""phongview.render of a large mesh given as numpy arrays, to a numpy image,
+against VTK's offscreen render of the same arrays (vtkPolyData, a render
+window with offscreen rendering, vtkWindowToImageFilter), side by side in one
+run, alternating which goes first (docs/python.md, Speed).
+
+Each render runs in a process of its own, which loads the arrays (.npy), times
+the render from the arrays to the image array, and exits; this process
+measures each child's wall time and peak resident memory (os.wait4's
+ru_maxrss), so both pay their own imports and their first frame, as a script
+that renders one image does.
+
+    flock /tmp/pv-cpu.lock /usr/bin/python3 bench/python_vs_vtk.py [--triangles 1000000]
+        [--size 1280x720] [--rounds 5] [--json OUT.json]
+
+Needs the module built (build/python, or PYTHONPATH), Debian's python3-vtk9
+(apt-get install python3-vtk9: it is not among phongview's own packages)
+and Xvfb (xvfb): Debian's VTK draws through GLX, so its children get an X
+server of their own here, started once for the run; phongview's draw
+without one (EGL). Both draw on the same Mesa llvmpipe.
+"""
+import argparse
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BUILD_PYTHON = os.path.join(HERE, "..", "build", "python")
+
+
+def torus(triangles):
+    """A closed torus of about `triangles` triangles: an R x C grid of quads, two triangles each."""
+    import numpy as np
+    rings = max(3, int(round((triangles / 4) ** 0.5)))
+    cols = max(3, triangles // (2 * rings))
+    u = np.linspace(0, 2 * np.pi, rings, endpoint=False)[:, None]
+    v = np.linspace(0, 2 * np.pi, cols, endpoint=False)[None, :]
+    x = (1 + 0.35 * np.cos(v)) * np.cos(u)
+    y = (1 + 0.35 * np.cos(v)) * np.sin(u)
+    z = 0.35 * np.sin(v) * np.ones_like(u)
+    vertices = np.stack([x, y, z], axis=-1).reshape(-1, 3)
+    i, j = np.meshgrid(np.arange(rings), np.arange(cols), indexing="ij")
+    a = i * cols + j
+    b = ((i + 1) % rings) * cols + j
+    c = ((i + 1) % rings) * cols + (j + 1) % cols
+    d = i * cols + (j + 1) % cols
+    faces = np.concatenate([np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3)])
+    return vertices, faces.astype(np.int64)
+
+
+# ---- The children: load the arrays, render them, report the render's time.
+
+def child_phongview(vertices, faces, width, height):
+    import phongview
+    t0 = time.perf_counter()
+    img = phongview.render(phongview.mesh(vertices, faces), size=(width, height))
+    return time.perf_counter() - t0, img
+
+
+def child_vtk(vertices, faces, width, height):
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray, vtk_to_numpy
+    t0 = time.perf_counter()
+    points = vtk.vtkPoints()
+    points.SetData(numpy_to_vtk(vertices, deep=False))
+    cells = vtk.vtkCellArray()
+    offsets = np.arange(0, faces.size + 1, 3, dtype=np.int64)
+    connectivity = faces.reshape(-1)
+    cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=False), numpy_to_vtkIdTypeArray(connectivity, deep=False))
+    poly = vtk.vtkPolyData()
+    poly.SetPoints(points)
+    poly.SetPolys(cells)
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputData(poly)
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    renderer = vtk.vtkRenderer()
+    renderer.AddActor(actor)
+    renderer.ResetCamera()
+    window = vtk.vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.AddRenderer(renderer)
+    window.SetSize(width, height)
+    window.Render()
+    grab = vtk.vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    out = grab.GetOutput()
+    w, h, _ = out.GetDimensions()
+    img = vtk_to_numpy(out.GetPointData().GetScalars()).reshape(h, w, -1)[::-1]  # row 0 at the top
+    return time.perf_counter() - t0, img
+
+
+def run_child(args):
+    import numpy as np
+    width, height = map(int, args.size.split("x"))
+    vertices = np.load(os.path.join(args.mesh, "vertices.npy"))
+    faces = np.load(os.path.join(args.mesh, "faces.npy"))
+    seconds, img = (child_phongview if args.child == "phongview" else child_vtk)(vertices, faces, width, height)
+    covered = float((img != img[0, 0]).any(axis=-1).mean())  # the share of pixels not the background's
+    print(json.dumps({"render_s": seconds, "shape": list(img.shape), "covered": covered}))
+
+
+# ---- The parent.
+
+def measure_child(tool, mesh_dir, size, env):
+    cmd = [sys.executable, os.path.abspath(__file__), "--child", tool, "--mesh", mesh_dir, "--size", size]
+    out_file = tempfile.TemporaryFile()
+    err_file = tempfile.TemporaryFile()
+    t0 = time.perf_counter()
+    pid = os.posix_spawn(cmd[0], cmd, env, file_actions=[
+        (os.POSIX_SPAWN_DUP2, out_file.fileno(), 1), (os.POSIX_SPAWN_DUP2, err_file.fileno(), 2)])
+    _, status, usage = os.wait4(pid, 0)
+    wall = time.perf_counter() - t0
+    out_file.seek(0)
+    err_file.seek(0)
+    out, err = out_file.read().decode(), err_file.read().decode()
+    if os.waitstatus_to_exitcode(status) != 0:
+        raise SystemExit("%s failed (status %d):\n%s" % (tool, os.waitstatus_to_exitcode(status), err[-3000:]))
+    result = json.loads(out.strip().splitlines()[-1])
+    result.update(wall_s=wall, peak_mib=usage.ru_maxrss / 1024)
+    return result
+
+
+def start_xvfb():
+    xvfb = shutil.which("Xvfb")
+    if not xvfb:
+        raise SystemExit("Xvfb not found: apt-get install xvfb (Debian's VTK draws through an X server)")
+    for n in range(97, 120):
+        if not os.path.exists("/tmp/.X11-unix/X%d" % n) and not os.path.exists("/tmp/.X%d-lock" % n):
+            proc = subprocess.Popen([xvfb, ":%d" % n, "-screen", "0", "1920x1080x24", "-nolisten", "tcp"],
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            for _ in range(100):
+                if os.path.exists("/tmp/.X11-unix/X%d" % n):
+                    return proc, ":%d" % n
+                time.sleep(0.05)
+            proc.kill()
+    raise SystemExit("could not start Xvfb")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--triangles", type=int, default=1_000_000)
+    ap.add_argument("--size", default="1280x720")
+    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--json")
+    ap.add_argument("--child", choices=["phongview", "vtk"], help=argparse.SUPPRESS)
+    ap.add_argument("--mesh", help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    if args.child:
+        return run_child(args)
+
+    import numpy as np
+    try:
+        subprocess.run([sys.executable, "-c", "import vtk"], check=True, capture_output=True)
+    except subprocess.CalledProcessError:
+        raise SystemExit("VTK's Python module is missing: apt-get install python3-vtk9")
+    env = dict(os.environ)
+    if os.path.isdir(BUILD_PYTHON):
+        env["PYTHONPATH"] = os.path.abspath(BUILD_PYTHON) + os.pathsep + env.get("PYTHONPATH", "")
+    tmp = tempfile.mkdtemp(prefix="pv_vs_vtk_")
+    xvfb = None
+    try:
+        vertices, faces = torus(args.triangles)
+        np.save(os.path.join(tmp, "vertices.npy"), vertices)
+        np.save(os.path.join(tmp, "faces.npy"), faces)
+        xvfb, display = start_xvfb()
+        envs = {"phongview": {k: v for k, v in env.items() if k != "DISPLAY"}, "vtk": dict(env, DISPLAY=display)}
+        print("%d triangles (%d vertices), %s, %d rounds, alternating; %s" % (
+            len(faces), len(vertices), args.size, args.rounds, sys.executable))
+        results = {"phongview": [], "vtk": []}
+        for r in range(args.rounds):
+            order = ["phongview", "vtk"] if r % 2 == 0 else ["vtk", "phongview"]
+            for tool in order:
+                res = measure_child(tool, tmp, args.size, envs[tool])
+                results[tool].append(res)
+                print("  round %d %-9s wall %6.3f s  render %6.3f s  peak %7.1f MiB  covered %.3f" % (
+                    r, tool, res["wall_s"], res["render_s"], res["peak_mib"], res["covered"]))
+        med = {t: {k: statistics.median(x[k] for x in rs) for k in ("wall_s", "render_s", "peak_mib")}
+               for t, rs in results.items()}
+        print("\nmedians        wall s   render s   peak MiB")
+        for t in ("phongview", "vtk"):
+            print("  %-9s  %8.3f  %9.3f  %9.1f" % (t, med[t]["wall_s"], med[t]["render_s"], med[t]["peak_mib"]))
+        ratio = {k: med["phongview"][k] / med["vtk"][k] for k in med["vtk"]}
+        print("  phongview / vtk: wall %.2f, render %.2f, peak memory %.2f" % (
+            ratio["wall_s"], ratio["render_s"], ratio["peak_mib"]))
+        if args.json:
+            with open(args.json, "w") as f:
+                json.dump({"triangles": int(len(faces)), "size": args.size, "runs": results, "medians": med,
+                           "ratios": ratio}, f, indent=1)
+    finally:
+        if xvfb:
+            xvfb.terminate()
+            xvfb.wait()
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
