@@ -231,21 +231,28 @@ auto with_session(pv::OffscreenBackend backend, int width, int height, double& c
 
 // ---- The calls.
 
-// The command-line words phongview/__init__.py builds: --size, --backend, --set, --pixel.
+// The command-line words phongview/__init__.py builds (--size, --backend,
+// --set, --pixel), read in the order the commands read theirs, so that of
+// several faults the same one is reported.
 struct Options {
   int width = 1280, height = 720;
   pv::OffscreenBackend backend = pv::OffscreenBackend::Auto;
   std::vector<pv::SceneOverride> overrides;
-  std::optional<std::string> pixel;
+  int x = 0, y = 0;  // probe's --pixel
 };
 
-Options read_options(const std::vector<std::string>& words) {
+Options read_options(const std::vector<std::string>& words, bool probe = false) {
   const pv::CliArgs cli(words, {"--size", "--backend", "--set", "--pixel"}, {});
   Options o;
+  const auto pixel = cli.value("--pixel");
+  if (probe) {  // src/cli/cmd_probe.cpp
+    if (!pixel) throw pv::InputError("", "--pixel", "probe needs a pixel: --pixel X,Y");
+    pv::parse_int_pair(*pixel, ',', "--pixel", o.x, o.y);
+  }
   cli.size(o.width, o.height);
+  if (probe) pv::check_probe_pixel(*pixel, o.x, o.y, o.width, o.height);
   o.backend = pv::parse_backend(cli.value("--backend").value_or("auto"));
   o.overrides = cli.overrides();
-  o.pixel = cli.value("--pixel");
   return o;
 }
 
@@ -292,15 +299,12 @@ py::tuple render_call(const py::tuple& source_tuple, const std::vector<std::stri
 std::string probe_call(const py::tuple& source_tuple, const std::vector<std::string>& words) {
   const Source source = read_source(source_tuple);
   py::gil_scoped_release unlocked;
-  const Options o = read_options(words);
-  if (!o.pixel) throw pv::InputError("", "--pixel", "probe needs a pixel: --pixel X,Y");
-  int x = 0, y = 0;
-  pv::parse_int_pair(*o.pixel, ',', "--pixel", x, y);
-  pv::check_probe_pixel(*o.pixel, x, y, o.width, o.height);
+  const Options o = read_options(words, true);
   const pv::Scene scene = drawing_scene(source, o.overrides);
   double context_ms = 0;
-  return with_session(o.backend, o.width, o.height, context_ms,
-                      [&](pv::OffscreenSession& s) { return pv::probe_pixel_json(s, scene, x, y).dump(); });
+  return with_session(o.backend, o.width, o.height, context_ms, [&](pv::OffscreenSession& s) {
+    return pv::probe_pixel_json(s, scene, o.x, o.y).dump();
+  });
 }
 
 std::string normals_call(const py::tuple& source_tuple, bool explain,

@@ -121,6 +121,14 @@ def test_backend_and_face_refused_as_the_cli_refuses_them(tmp_path):
     with pytest.raises(phongview.InputError) as e:
         phongview.render(None, size=(8, 8), backend="vulkan")
     assert str(e.value) == cli_error("render", "-o", tmp_path / "x.png", "--size", "8x8", "--backend", "vulkan")
+    # Of several faults, the one the command reports first.
+    with pytest.raises(phongview.InputError) as e:
+        phongview.probe(None, pixel=(99, 0), size=(8, 8), backend="vulkan", set={"x": 1})
+    assert str(e.value) == cli_error("probe", "--pixel", "99,0", "--size", "8x8", "--backend", "vulkan",
+                                     "--set", "x=1")
+    with pytest.raises(phongview.InputError) as e:
+        phongview.render(None, size=(0, 8), backend="vulkan")
+    assert str(e.value) == cli_error("render", "-o", tmp_path / "x.png", "--size", "0x8", "--backend", "vulkan")
     chain = str(ROOT / "assets/scenes/chain.json")
     for face in [3, -1]:
         with pytest.raises(phongview.InputError) as e:
