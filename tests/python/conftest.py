@@ -51,6 +51,36 @@ def cli_error(*args):
     return lines[0][len(PREFIX):]
 
 
+def torus(triangles):
+    """A closed torus of about `triangles` triangles as numpy arrays: vertices (N, 3), faces (F, 3)."""
+    import numpy as np
+    rings = max(3, int(round((triangles / 4) ** 0.5)))
+    cols = max(3, triangles // (2 * rings))
+    u = np.linspace(0, 2 * np.pi, rings, endpoint=False)[:, None]
+    v = np.linspace(0, 2 * np.pi, cols, endpoint=False)[None, :]
+    r = 1 + 0.35 * np.cos(v)
+    vertices = np.stack([r * np.cos(u), r * np.sin(u), 0.35 * np.sin(v) * np.ones_like(u)], -1).reshape(-1, 3)
+    i, j = np.meshgrid(np.arange(rings), np.arange(cols), indexing="ij")
+    a, b = i * cols + j, ((i + 1) % rings) * cols + j
+    c, d = ((i + 1) % rings) * cols + (j + 1) % cols, i * cols + (j + 1) % cols
+    faces = np.concatenate([np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3)])
+    return vertices, faces
+
+
+def write_ply(path, vertices, faces):
+    """Binary PLY, coordinates as doubles: the same numbers as the arrays."""
+    import numpy as np
+    header = ("ply\nformat binary_little_endian 1.0\nelement vertex %d\nproperty double x\nproperty double y\n"
+              "property double z\nelement face %d\nproperty list uchar int vertex_indices\nend_header\n"
+              % (len(vertices), len(faces)))
+    rec = np.zeros(len(faces), np.dtype([("n", "u1"), ("i", "<i4", (3,))]))
+    rec["n"], rec["i"] = 3, faces
+    with open(path, "wb") as f:
+        f.write(header.encode())
+        f.write(np.ascontiguousarray(vertices, "<f8").tobytes())
+        f.write(rec.tobytes())
+
+
 @pytest.fixture
 def root():
     return ROOT

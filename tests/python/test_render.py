@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import phongview
-from conftest import ROOT, cli, cli_image, set_words
+from conftest import ROOT, cli, cli_image, set_words, torus, write_ply
 
 SCENES = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "assets" / "scenes").glob("*.json")) + sorted(
     str(p.relative_to(ROOT)) for p in (ROOT / "tests" / "data" / "scenes").glob("*.json")) + [
@@ -67,6 +67,18 @@ def test_an_image_drawn_in_bands_is_the_cli_image(tmp_path):
     size = (2100, 2050)
     np.testing.assert_array_equal(phongview.render("assets/scenes/chain.json", size=size),
                                   cli_image(tmp_path, "assets/scenes/chain.json", size))
+
+
+@pytest.mark.parametrize("triangles", [300_000, 2_100_000])
+def test_large_numpy_meshes_render_as_the_same_file(tmp_path, triangles):
+    # Above 200k faces the single frame's quick culling proof, above 2M its larger draw chunk
+    # (src/cli/api.cpp); a small scene after them is drawn as a fresh process draws it.
+    v, f = torus(triangles)
+    write_ply(tmp_path / "torus.ply", v, f)
+    img = phongview.render(phongview.mesh(v, f), size=(320, 240))
+    np.testing.assert_array_equal(img, cli_image(tmp_path, tmp_path / "torus.ply", (320, 240)))
+    np.testing.assert_array_equal(phongview.render("assets/scenes/chain.json", size=(120, 90)),
+                                  cli_image(tmp_path, "assets/scenes/chain.json", (120, 90)))
 
 
 def test_sizes_alternate_on_one_context(tmp_path):
