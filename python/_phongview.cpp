@@ -206,7 +206,7 @@ pv::OffscreenSession& session_for(pv::OffscreenBackend backend, int width, int h
 
 // Runs fn(session) with the context current on this thread, then leaves it
 // current nowhere (another thread's call makes it current there). A failure
-// inside drops the session: the next call starts from a new one.
+// inside drops the context and its renderer: the next call starts afresh.
 template <class Fn>
 auto with_session(pv::OffscreenBackend backend, int width, int height, double& context_ms, Fn&& fn) {
   Gl& g = gl();

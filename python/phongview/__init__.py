@@ -254,7 +254,7 @@ def render(scene=None, size=(640, 480), backend="auto", set=None):
 
     size is (width, height). backend: "auto" (EGL, then OSMesa), "osmesa"
     or "egl". The depth buffer's warnings, which the command prints, are
-    issued as PhongviewWarning.
+    emitted as PhongviewWarning.
     """
     pixels, _, warns = _phongview._render(_source(scene), _words(size, backend, set))
     for w in warns:

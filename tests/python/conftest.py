@@ -1,4 +1,4 @@
-"""Shared helpers of the Python module's tests: the phongview command beside
+"""What the Python module's tests share: the phongview command beside
 the module (PHONGVIEW_EXE, set by CTest; else build/phongview), run as the
 CLI tests run it, and its PNGs decoded with pngread (not phongview's code)."""
 import json

@@ -112,3 +112,12 @@ def test_stats_and_probe_share_the_context_with_render():
     b = phongview.stats(CHAIN, size=(100, 80))
     assert a["backend"] == b["backend"] in ("egl", "osmesa")
     assert b["timings_ms"]["context"] < 1000  # made current, not made again
+
+
+def test_the_guides_example_runs(capsys):
+    text = (ROOT / "docs" / "python.md").read_text()
+    code = text.split("```python\n", 1)[1].split("```", 1)[0]
+    assert len(code.strip().splitlines()) == 5
+    exec(compile(code, "docs/python.md", "exec"), {})
+    total, terms = capsys.readouterr().out.split(" [", 1)
+    assert float(total.strip("[]").split(",")[0]) > 0 and "(" in terms  # the sum, then each light's three terms
