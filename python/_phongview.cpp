@@ -178,17 +178,34 @@ struct Gl {
   std::mutex mutex;
   std::unique_ptr<pv::OffscreenSession> session;
   pv::OffscreenBackend backend = pv::OffscreenBackend::Auto;
+  bool forked = false;  // this process was forked from one that held a context
 };
 // Never destroyed by the C++ runtime at exit (the driver may be gone by then):
 // _close, which phongview registers with atexit, frees the context.
-Gl& gl() {
-  static Gl* g = new Gl;
-  return *g;
+Gl* g_gl = new Gl;
+Gl& gl() { return *g_gl; }
+
+// In the child of a fork (os.register_at_fork): the parent's context is not
+// this process's to use or free (the driver's threads stayed in the parent),
+// and the mutex may have been held by a thread that is not here. A fresh
+// state, which refuses to draw if the parent had drawn: a new context on the
+// driver state copied from the parent could hang.
+void after_fork_in_child() {
+  const bool had_context = g_gl->session != nullptr;
+  (void)g_gl->session.release();
+  g_gl = new Gl;  // the old one, and its mutex, left as they were
+  g_gl->forked = had_context;
 }
 
 // With gl().mutex held: the session, current on this thread, at this size.
 pv::OffscreenSession& session_for(pv::OffscreenBackend backend, int width, int height, double& context_ms) {
   Gl& g = gl();
+  if (g.forked)
+    throw pv::GlContextError(
+        "this process was forked from one that had drawn with phongview, whose GL context cannot serve it: "
+        "draw in a process started afresh (multiprocessing's 'spawn' or 'forkserver'), or first draw after "
+        "the "
+        "fork");
   const auto t0 = std::chrono::steady_clock::now();
   if (g.session && g.backend != backend) {
     g.session->context().make_current();
@@ -384,6 +401,7 @@ PYBIND11_MODULE(_phongview, m) {
   m.def("_reference", &reference_call);
   m.def("_save_png", &save_png_call);
   m.def("_close", &close_call);
+  m.def("_after_fork_in_child", &after_fork_in_child);
   m.attr("version") = PV_VERSION;
 
   py::register_exception_translator([](std::exception_ptr p) {

@@ -25,7 +25,8 @@ draws and kept. Calls that draw (render, stats, probe) from several threads
 are served one at a time, in turn: each waits for the one before, none fails
 for it. The GIL is released while a call loads, draws or writes, so other
 Python threads run meanwhile; normals and reference draw nothing and run
-side by side.
+side by side. A process forked after its parent has drawn cannot draw
+(ContextError): use multiprocessing's "spawn" or "forkserver" start method.
 """
 
 import atexit as _atexit
@@ -72,6 +73,7 @@ class PhongviewWarning(UserWarning):
 
 _phongview._set_error_types(InputError, ContextError)
 _atexit.register(_phongview._close)
+_os.register_at_fork(after_in_child=_phongview._after_fork_in_child)
 
 
 def _png_bytes(pixels):

@@ -121,3 +121,39 @@ def test_the_guides_example_runs(capsys):
     exec(compile(code, "docs/python.md", "exec"), {})
     total, terms = capsys.readouterr().out.split(" [", 1)
     assert float(total.strip("[]").split(",")[0]) > 0 and "(" in terms  # the sum, then each light's three terms
+
+
+def test_a_process_forked_after_drawing_refuses_to_draw_and_still_reads():
+    import os
+    phongview.render(CHAIN, size=(32, 24))
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: report through the pipe, never return into pytest
+        code = 1
+        try:
+            try:
+                phongview.render(CHAIN, size=(32, 24))
+            except phongview.ContextError as e:
+                if "forked" in str(e) and phongview.normals(CHAIN)["faces"] == 3:
+                    code = 0
+        finally:
+            os.write(w, bytes([code]))
+            os._exit(0)
+    os.close(w)
+    got = os.read(r, 1)
+    os.waitpid(pid, 0)
+    assert got == b"\x00"
+    np.testing.assert_array_equal(phongview.render(CHAIN, size=(32, 24)), phongview.render(CHAIN, size=(32, 24)))
+
+
+def test_a_process_forked_before_drawing_draws():
+    import subprocess
+    import sys
+    code = ("import multiprocessing as mp, phongview\n"
+            "def f(_): return phongview.render(None, size=(16, 12)).sum()\n"
+            "if __name__ == '__main__':\n"
+            "    with mp.get_context('fork').Pool(2) as p: a = p.map(f, [0, 1])\n"
+            "    assert a[0] == a[1] == phongview.render(None, size=(16, 12)).sum(), a\n"
+            "    print('ok')\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr
