@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """phongview.render of a large mesh given as numpy arrays, to a numpy image,
 against VTK's offscreen render of the same arrays (vtkPolyData, a render
-window with offscreen rendering, vtkWindowToImageFilter), side by side in one
-run, alternating which goes first (docs/python.md, Speed).
+window with offscreen rendering, vtkWindowToImageFilter), and Open3D's when
+python3-open3d is installed, side by side in one run, alternating which goes
+first (docs/python.md, Speed).
 
 Each render runs in a process of its own, which loads the arrays (.npy), times
 the render from the arrays to the image array, and exits; this process
@@ -15,9 +16,9 @@ that renders one image does.
 
 Needs the module built (build/python, or PYTHONPATH), Debian's python3-vtk9
 (apt-get install python3-vtk9: it is not among phongview's own packages)
-and Xvfb (xvfb): Debian's VTK draws through GLX, so its children get an X
-server of their own here, started once for the run; phongview's draw
-without one (EGL). Both draw on the same Mesa llvmpipe.
+and Xvfb (xvfb): Debian's VTK (and Open3D) draw through GLX, so their
+children get an X server of their own here, started once for the run;
+phongview's draw without one (EGL). All draw on the same Mesa llvmpipe.
 """
 import argparse
 import json
@@ -99,12 +100,32 @@ def child_vtk(vertices, faces, width, height):
     return time.perf_counter() - t0, img
 
 
+def child_open3d(vertices, faces, width, height):
+    import numpy as np
+    import open3d as o3d
+    t0 = time.perf_counter()
+    mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(vertices), o3d.utility.Vector3iVector(faces))
+    mesh.compute_vertex_normals()  # the legacy visualizer lights a mesh by its normals
+    vis = o3d.visualization.Visualizer()
+    if not vis.create_window(width=width, height=height, visible=False):
+        raise SystemExit("open3d: no window")
+    vis.add_geometry(mesh)
+    shot = np.asarray(vis.capture_screen_float_buffer(do_render=True))
+    img = np.round(shot * 255).astype(np.uint8)
+    seconds = time.perf_counter() - t0
+    vis.destroy_window()
+    return seconds, img
+
+
+CHILDREN = {"phongview": child_phongview, "vtk": child_vtk, "open3d": child_open3d}
+
+
 def run_child(args):
     import numpy as np
     width, height = map(int, args.size.split("x"))
     vertices = np.load(os.path.join(args.mesh, "vertices.npy"))
     faces = np.load(os.path.join(args.mesh, "faces.npy"))
-    seconds, img = (child_phongview if args.child == "phongview" else child_vtk)(vertices, faces, width, height)
+    seconds, img = CHILDREN[args.child](vertices, faces, width, height)
     covered = float((img != img[0, 0]).any(axis=-1).mean())  # the share of pixels not the background's
     print(json.dumps({"render_s": seconds, "shape": list(img.shape), "covered": covered}))
 
@@ -152,7 +173,7 @@ def main():
     ap.add_argument("--size", default="1280x720")
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--json")
-    ap.add_argument("--child", choices=["phongview", "vtk"], help=argparse.SUPPRESS)
+    ap.add_argument("--child", choices=sorted(CHILDREN), help=argparse.SUPPRESS)
     ap.add_argument("--mesh", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.child:
@@ -173,12 +194,18 @@ def main():
         np.save(os.path.join(tmp, "vertices.npy"), vertices)
         np.save(os.path.join(tmp, "faces.npy"), faces)
         xvfb, display = start_xvfb()
-        envs = {"phongview": {k: v for k, v in env.items() if k != "DISPLAY"}, "vtk": dict(env, DISPLAY=display)}
+        tools = ["phongview", "vtk"]
+        # Open3D (python3-open3d) when it imports: its legacy visualizer, a hidden GLFW window on
+        # the same X server (Debian's build has no headless renderer).
+        if subprocess.run([sys.executable, "-c", "import open3d"], capture_output=True).returncode == 0:
+            tools.append("open3d")
+        envs = {t: dict(env, DISPLAY=display) for t in tools}
+        envs["phongview"] = {k: v for k, v in env.items() if k != "DISPLAY"}
         print("%d triangles (%d vertices), %s, %d rounds, alternating; %s" % (
             len(faces), len(vertices), args.size, args.rounds, sys.executable))
-        results = {"phongview": [], "vtk": []}
+        results = {t: [] for t in tools}
         for r in range(args.rounds):
-            order = ["phongview", "vtk"] if r % 2 == 0 else ["vtk", "phongview"]
+            order = tools[r % len(tools):] + tools[:r % len(tools)]
             for tool in order:
                 res = measure_child(tool, tmp, args.size, envs[tool])
                 results[tool].append(res)
@@ -187,11 +214,13 @@ def main():
         med = {t: {k: statistics.median(x[k] for x in rs) for k in ("wall_s", "render_s", "peak_mib")}
                for t, rs in results.items()}
         print("\nmedians        wall s   render s   peak MiB")
-        for t in ("phongview", "vtk"):
+        for t in tools:
             print("  %-9s  %8.3f  %9.3f  %9.1f" % (t, med[t]["wall_s"], med[t]["render_s"], med[t]["peak_mib"]))
-        ratio = {k: med["phongview"][k] / med["vtk"][k] for k in med["vtk"]}
-        print("  phongview / vtk: wall %.2f, render %.2f, peak memory %.2f" % (
-            ratio["wall_s"], ratio["render_s"], ratio["peak_mib"]))
+        ratio = {}
+        for t in tools[1:]:
+            ratio[t] = {k: med["phongview"][k] / med[t][k] for k in med[t]}
+            print("  phongview / %s: wall %.2f, render %.2f, peak memory %.2f" % (
+                t, ratio[t]["wall_s"], ratio[t]["render_s"], ratio[t]["peak_mib"]))
         if args.json:
             with open(args.json, "w") as f:
                 json.dump({"triangles": int(len(faces)), "size": args.size, "runs": results, "medians": med,
