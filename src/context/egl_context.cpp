@@ -104,6 +104,9 @@ class EglContextImpl final : public GlContext {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       fail("eglMakeCurrent without a surface");
   }
+  void release_current() override {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
   int framebuffer_width() const override { return 0; }  // no default framebuffer
   int framebuffer_height() const override { return 0; }
 

@@ -21,6 +21,8 @@ class GlContext {
   virtual const char* backend_name() const = 0;  // "osmesa", "egl", "glfw"
   virtual GlLoader loader() const = 0;           // for gladLoadGL
   virtual void make_current() = 0;
+  // Leaves the calling thread with no current context, so that another thread can make it current.
+  virtual void release_current() {}
   virtual int framebuffer_width() const = 0;   // the default framebuffer (offscreen: the
   virtual int framebuffer_height() const = 0;  // renderer draws into its own FBO anyway)
 };

@@ -72,6 +72,7 @@ class OSMesaContextImpl final : public GlContext {
     if (!osmesa_api().make_current(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
       throw GlContextError("osmesa: OSMesaMakeCurrent failed");
   }
+  void release_current() override { osmesa_api().make_current(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
   int framebuffer_width() const override { return width_; }
   int framebuffer_height() const override { return height_; }
 

@@ -60,6 +60,13 @@ OffscreenImage OffscreenSession::render_once(Scene&& scene, const FrameOptions& 
   return render_frame(scene, [&] { renderer_->draw_once(std::move(scene), camera, width_, height_, opt); });
 }
 
+void OffscreenSession::resize(int width, int height) {
+  if (width == width_ && height == height_) return;
+  framebuffer_.reset();  // made again at the next render, at the new size
+  width_ = width;
+  height_ = height;
+}
+
 gl::OffscreenFramebuffer& OffscreenSession::bind_framebuffer(const Scene& scene, int rows) {
   const int samples = scene.render.msaa_samples > 1 ? scene.render.msaa_samples : 0;
   if (!framebuffer_ || framebuffer_->samples() != samples || framebuffer_->height() != rows ||
