@@ -12,7 +12,6 @@
 
 #include "io/input_file.hpp"
 #include "io/mesh_import.hpp"
-#include "io/mesh_parallel.hpp"
 
 namespace pv {
 namespace {
@@ -23,15 +22,14 @@ void BM_ImportThreads(benchmark::State& st, const char* fmt, long triangles, int
   static std::map<std::string, std::string> files;
   const std::string path = std::string(dir) + "/sphere_" + std::to_string(triangles) + "." + fmt;
   if (!files.count(path)) files[path] = read_input_file(path, kMaxMeshFileBytes, "mesh files");
-  mesh_detail::set_parallel_min_elements(threads == 2 ? mesh_detail::kParallelMinElements
-                                                      : std::numeric_limits<std::size_t>::max());
+  const std::size_t two_thread_min =
+      threads == 2 ? kTwoThreadMinItems : std::numeric_limits<std::size_t>::max();
   std::size_t faces = 0;
   for (auto _ : st) {
-    const PolygonMesh m = load_mesh_memory(files[path], fmt, path);
+    const PolygonMesh m = load_mesh_memory(files[path], fmt, path, nullptr, two_thread_min);
     faces = m.face_count();
     benchmark::DoNotOptimize(m.face_indices.data());
   }
-  mesh_detail::set_parallel_min_elements(mesh_detail::kParallelMinElements);
   st.counters["Mtriangles/s"] =
       benchmark::Counter(double(faces) * double(st.iterations()) / 1e6, benchmark::Counter::kIsRate);
 }
@@ -44,12 +42,15 @@ void BM_ImportThreads(benchmark::State& st, const char* fmt, long triangles, int
       ->Unit(benchmark::kMillisecond)                                   \
       ->UseRealTime()
 
+PV_IMPORT_BENCH(obj, 200000);
 PV_IMPORT_BENCH(obj, 1000000);
 PV_IMPORT_BENCH(obj, 4000000);
 PV_IMPORT_BENCH(obj, 10000000);
+PV_IMPORT_BENCH(ply, 200000);
 PV_IMPORT_BENCH(ply, 1000000);
 PV_IMPORT_BENCH(ply, 4000000);
 PV_IMPORT_BENCH(ply, 10000000);
+PV_IMPORT_BENCH(stl, 200000);
 PV_IMPORT_BENCH(stl, 1000000);
 PV_IMPORT_BENCH(stl, 4000000);
 PV_IMPORT_BENCH(stl, 10000000);

@@ -12,7 +12,7 @@ cd "$root/src"
 # reach is this list and everything the listed layers may reach.
 declare -A uses=(
   [base]=""
-  [geometry]=""
+  [geometry]="base"
   [scene]="geometry base"
   [io]="scene"
   [analysis]="scene"

@@ -1,8 +1,8 @@
 # phongview's libraries, one per layer (docs/architecture.md). Each links only
 # the layers it uses, so a call against the graph fails to link, and
 # scripts/check-layers.sh checks the includes against the same graph:
-#   base                      errors, quoting, vocabulary types
-#   geometry                  polygons, normals, welds, cuts
+#   base                      errors, quoting, vocabulary types, two threads
+#   geometry   -> base                 polygons, normals, the weld, cuts
 #   scene      -> geometry base        the scene model
 #   io         -> scene                scene files, mesh files, output files
 #   analysis   -> scene                effects, coincident faces, shadows, depth
@@ -24,8 +24,8 @@ function(pv_layer name)
   target_link_libraries(pv_${name} PUBLIC ${L_PUBLIC} PRIVATE pv_warnings ${L_PRIVATE})
 endfunction()
 
-pv_layer(base)
-pv_layer(geometry PUBLIC glm::glm PRIVATE Threads::Threads)
+pv_layer(base PUBLIC Threads::Threads)
+pv_layer(geometry PUBLIC pv_base glm::glm)
 target_compile_definitions(pv_geometry PUBLIC GLM_ENABLE_EXPERIMENTAL)
 pv_layer(scene PUBLIC pv_geometry pv_base)
 pv_layer(io PUBLIC pv_scene nlohmann_json::nlohmann_json PRIVATE PkgConfig::TINYOBJ Threads::Threads)

@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "geometry/exact_weld.hpp"
 #include "geometry/face_normals.hpp"
 
 namespace pv {
@@ -40,23 +41,13 @@ bool on_plane(const PolygonMesh& mesh, const glm::dvec4& pl, double tol) {
                      [&](const glm::dvec3& p) { return std::abs(plane_distance(pl, p)) <= tol; });
 }
 
-struct PositionHash {
-  std::size_t operator()(const glm::dvec3& p) const {
-    const std::hash<double> h;
-    return h(p.x) ^ (h(p.y) * 31) ^ (h(p.z) * 1000003);
-  }
-};
-
 // Locally convex at every edge: the faces on either side of an edge lie on or
 // below each other's planes. For a closed, consistently outward surface of one
 // component this makes it the boundary of a convex body (van Heijenoort's
 // theorem on locally convex surfaces), so no segment from a face towards a
 // light outside meets it again.
 bool convex_at_every_edge(const PolygonMesh& mesh, const std::vector<glm::dvec4>& planes, double tol) {
-  std::unordered_map<glm::dvec3, std::uint32_t, PositionHash> weld;  // exact position -> vertex id
-  std::vector<std::uint32_t> id(mesh.positions.size());
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-    id[i] = weld.try_emplace(mesh.positions[i], std::uint32_t(weld.size())).first->second;
+  const VertexWeld id = weld_exact_positions(mesh.positions);   // one id per exact position
   std::unordered_map<std::uint64_t, std::uint32_t> first_face;  // undirected edge -> first face on it
   auto below = [&](std::uint32_t f, std::uint32_t g) {
     for (auto i : mesh.face(g))

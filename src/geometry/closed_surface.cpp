@@ -17,7 +17,7 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/face_cut.hpp"
-#include "geometry/two_halves.hpp"
+#include "base/parallel.hpp"
 
 namespace pv {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "geometry/octahedral_normal.hpp"
 #include "geometry/triangulate.hpp"
-#include "geometry/two_halves.hpp"
+#include "base/parallel.hpp"
 
 namespace pv {
 namespace {

@@ -61,7 +61,7 @@ struct CutTriangles {
 // the flat vertex buffer draws them, corner for corner: face after face, each
 // in its cut's order; a face that cut_face refuses as the buffer's general
 // path draws it (nothing for a normal that is not finite, else the ear
-// clipper's fewer triangles). Two threads from kTwoHalvesMinItems faces, each
+// clipper's fewer triangles). Two threads from kTwoThreadMinItems faces, each
 // writing (and so faulting in) its own part of the arrays. False, the output
 // then unspecified, only when a face has fewer than three corners.
 //
@@ -77,7 +77,7 @@ bool cut_faces(const PolygonMesh& mesh, CutTriangles& out, const UndrawnTest* te
 // buffer draws it as fewer than size - 2 triangles, or not at all), else
 // face_count(): a mesh closed as its faces list it may be drawn with a hole
 // there (a quad folded over seen along its normal loses one of its halves).
-// Two threads from kTwoHalvesMinItems faces when two_threads.
+// Two threads from kTwoThreadMinItems faces when two_threads.
 std::size_t first_face_drawn_short(const PolygonMesh& mesh, bool two_threads = true);
 
 }  // namespace pv

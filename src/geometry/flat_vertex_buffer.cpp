@@ -7,7 +7,7 @@
 
 #include "geometry/face_cut.hpp"
 #include "geometry/triangulate.hpp"
-#include "geometry/two_halves.hpp"
+#include "base/parallel.hpp"
 
 namespace pv {
 namespace {

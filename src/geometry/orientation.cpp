@@ -12,7 +12,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "geometry/sorted_weld.hpp"
+#include "geometry/exact_weld.hpp"
 
 namespace pv {
 namespace {

@@ -6,7 +6,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "geometry/two_halves.hpp"
+#include "base/parallel.hpp"
 
 namespace pv {
 

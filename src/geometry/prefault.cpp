@@ -6,7 +6,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
-#include "geometry/two_halves.hpp"
+#include "base/parallel.hpp"
 
 namespace pv {
 

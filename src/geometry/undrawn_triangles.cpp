@@ -10,7 +10,7 @@
 
 #include <glm/vec2.hpp>
 
-#include "geometry/two_halves.hpp"
+#include "base/parallel.hpp"
 
 namespace pv {
 namespace {

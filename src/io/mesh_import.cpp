@@ -1,5 +1,5 @@
 // Mesh file import: maps the file, picks the reader by extension, checks the
-// result has faces; welding of STL corners.
+// result has faces.
 #include "io/mesh_import.hpp"
 
 #include <algorithm>
@@ -38,12 +38,13 @@ bool is_mesh_path(const std::string& path) {
 namespace {
 
 PolygonMesh parse_mesh(std::string_view bytes, const std::string& ext, const std::string& name,
-                       std::vector<std::string>* warnings, mesh_detail::MappedInput* input) {
+                       std::vector<std::string>* warnings, mesh_detail::MappedInput* input,
+                       std::size_t two_thread_min) {
   const std::string e = lower_ext(ext);
   PolygonMesh m;
-  if (e == "obj") m = mesh_detail::parse_obj(bytes, name, warnings, input);
-  else if (e == "ply") m = mesh_detail::parse_ply(bytes, name, input);
-  else if (e == "stl") m = mesh_detail::parse_stl(bytes, name, input);
+  if (e == "obj") m = mesh_detail::parse_obj(bytes, name, warnings, input, two_thread_min);
+  else if (e == "ply") m = mesh_detail::parse_ply(bytes, name, input, two_thread_min);
+  else if (e == "stl") m = mesh_detail::parse_stl(bytes, name, input, two_thread_min);
   else if (e == "off") m = mesh_detail::parse_off(bytes, name);
   else throw InputError(name, "", "unknown mesh format '" + ext + "' (expected .obj .ply .stl .off)");
   if (m.face_count() == 0)
@@ -56,11 +57,11 @@ PolygonMesh parse_mesh(std::string_view bytes, const std::string& ext, const std
 }  // namespace
 
 PolygonMesh load_mesh_memory(std::string_view bytes, const std::string& ext, const std::string& name,
-                             std::vector<std::string>* warnings) {
-  return parse_mesh(bytes, ext, name, warnings, nullptr);
+                             std::vector<std::string>* warnings, std::size_t two_thread_min) {
+  return parse_mesh(bytes, ext, name, warnings, nullptr, two_thread_min);
 }
 
-PolygonMesh load_mesh_file(const std::string& path) {
+PolygonMesh load_mesh_file(const std::string& path, std::size_t two_thread_min) {
   if (!is_mesh_path(path)) throw InputError(path, "", "not a mesh file (expected .obj .ply .stl .off)");
   // The file is mapped, not copied. A PLY header states its counts: they are
   // checked on the first bytes, before the rest is read (a 21M-face file is
@@ -72,7 +73,7 @@ PolygonMesh load_mesh_file(const std::string& path) {
   std::vector<std::string> warnings;
   // The OBJ and binary readers copy pieces from the file (MappedInput::read), not through the mapping.
   mesh_detail::MappedInput input(bytes.data(), bytes.size(), file.fd(), &path);
-  PolygonMesh m = parse_mesh(bytes.bytes(), path, path, &warnings, &input);
+  PolygonMesh m = parse_mesh(bytes.bytes(), path, path, &warnings, &input, two_thread_min);
   for (const auto& w : warnings)
     std::fprintf(stderr, "phongview: warning: %s\n", quote_input(w, 1000).c_str());
   return m;
@@ -104,17 +105,6 @@ void MappedInput::release_before(const char* p) {
   if (hi < lo + kStep) return;
   ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);  // read again from the file if need be
   released_ = static_cast<std::size_t>(reinterpret_cast<const char*>(hi) - begin_);
-}
-
-void weld_positions(PolygonMesh& mesh) {
-  std::vector<glm::dvec3> kept;
-  kept.reserve(mesh.positions.size() / 4 + 16);
-  PositionWelder welder(kept, mesh.positions.size() / 4 + 16);
-  std::vector<std::uint32_t> remap(mesh.positions.size());
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) remap[i] = welder.add(mesh.positions[i]);
-  for (auto& i : mesh.face_indices) i = remap[i];
-  kept.shrink_to_fit();
-  mesh.positions = std::move(kept);
 }
 
 }  // namespace mesh_detail

@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "geometry/polygon_mesh.hpp"
-#include "geometry/position_weld.hpp"
 #include "base/input_error.hpp"
+#include "base/parallel.hpp"
+#include "geometry/polygon_mesh.hpp"
 #include "scene/scene_limits.hpp"
 
 namespace pv::mesh_detail {
@@ -213,15 +213,15 @@ void for_each_record_piece(const MappedInput* input, const char* base, std::size
 // The readers: bytes in, polygon mesh out (indices validated), or InputError.
 // input (optional): the mapped file the bytes are, read through it in pieces
 // (OBJ, binary STL and PLY) or told how far the reader has got (binary PLY's
-// face lists of mixed sizes).
+// face lists of mixed sizes). two_thread_min: the elements from which a
+// reader splits its work over two threads (base/parallel.hpp); the result is
+// the same either way.
 PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
-                      MappedInput* input = nullptr);
-PolygonMesh parse_ply(std::string_view bytes, const std::string& name, MappedInput* input = nullptr);
-PolygonMesh parse_stl(std::string_view bytes, const std::string& name, MappedInput* input = nullptr);
+                      MappedInput* input = nullptr, std::size_t two_thread_min = kTwoThreadMinItems);
+PolygonMesh parse_ply(std::string_view bytes, const std::string& name, MappedInput* input = nullptr,
+                      std::size_t two_thread_min = kTwoThreadMinItems);
+PolygonMesh parse_stl(std::string_view bytes, const std::string& name, MappedInput* input = nullptr,
+                      std::size_t two_thread_min = kTwoThreadMinItems);
 PolygonMesh parse_off(std::string_view bytes, const std::string& name);
-
-// Merges bit-identical positions (STL stores each triangle's corners apart)
-// so that shared edges are seen; -0 and +0 are one position.
-void weld_positions(PolygonMesh& mesh);
 
 }  // namespace pv::mesh_detail

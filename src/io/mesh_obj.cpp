@@ -10,9 +10,9 @@
 #include <map>
 #include <stdexcept>
 
+#include "base/parallel.hpp"
 #include "geometry/prefault.hpp"
 #include "io/mesh_import_detail.hpp"
-#include "io/mesh_parallel.hpp"
 #include "base/quote.hpp"
 
 namespace pv::mesh_detail {
@@ -161,18 +161,18 @@ struct Split {
   int parts = 1;
 };
 
-Split split_lines(std::string_view bytes, const MappedInput* input) {
+Split split_lines(std::string_view bytes, const MappedInput* input, std::size_t two_thread_min) {
   Split s;
   s.chunk[0] = bytes;
   // A line is at least 2 bytes: a file of fewer bytes than twice the threshold has fewer lines.
-  if (use_two_threads(bytes.size() / 2)) {
+  if (use_two_threads(bytes.size() / 2, two_thread_min)) {
     const std::size_t nl = bytes.find('\n', bytes.size() / 2);
     if (nl != std::string_view::npos && nl + 1 < bytes.size()) {
       s.chunk[0] = bytes.substr(0, nl + 1);
       s.chunk[1] = bytes.substr(nl + 1);
-      run_two_parts([&](int i) { s.counts[i] = count_lines(input, s.chunk[i]); });
-      if (use_two_threads(s.counts[0].vertices + s.counts[0].faces + s.counts[1].vertices +
-                          s.counts[1].faces)) {
+      run_two_parts([&](int i) { s.counts[i] = count_lines(input, s.chunk[i]); }, true);
+      if (use_two_threads(s.counts[0].vertices + s.counts[0].faces + s.counts[1].vertices + s.counts[1].faces,
+                          two_thread_min)) {
         s.parts = 2;
         return s;
       }
@@ -226,8 +226,8 @@ void join_chunks(ObjReader& first, const ObjReader& rest, PolygonMesh& mesh,
 }  // namespace
 
 PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
-                      MappedInput* input) {
-  const Split s = split_lines(bytes, input);
+                      MappedInput* input, std::size_t two_thread_min) {
+  const Split s = split_lines(bytes, input, two_thread_min);
   PolygonMesh mesh;
   std::vector<std::uint32_t> second;  // the second chunk's corners, appended at the end
   size_for(s, mesh, second);
@@ -244,14 +244,16 @@ PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vect
     // it past the corner limit earlier, and it is then read again, placed
     // after the first, to name the line where it passed the limit.
     std::exception_ptr rest_error;
-    run_two_parts([&](int i) {
-      if (i == 0) return first.run(input);
-      try {
-        rest.run(input);
-      } catch (...) {
-        rest_error = std::current_exception();
-      }
-    });
+    run_two_parts(
+        [&](int i) {
+          if (i == 0) return first.run(input);
+          try {
+            rest.run(input);
+          } catch (...) {
+            rest_error = std::current_exception();
+          }
+        },
+        true);
     c0 = mesh.face_indices.size();
     if (c0 + second.size() > kMaxMeshCorners) {
       second.clear();

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cstring>
 
+#include "base/parallel.hpp"
 #include "geometry/prefault.hpp"
 #include "io/mesh_import_detail.hpp"
-#include "io/mesh_parallel.hpp"
 
 namespace pv::mesh_detail {
 namespace {
@@ -188,8 +188,9 @@ struct PlyReader {
   const std::string& name;
   std::string_view bytes;
   MappedInput* input = nullptr;
-  PlyReader(std::string_view data, const std::string& n, MappedInput* in)
-      : cur(data, n), name(n), bytes(data), input(in) {}
+  std::size_t two_thread_min = kTwoThreadMinItems;
+  PlyReader(std::string_view data, const std::string& n, MappedInput* in, std::size_t two_min)
+      : cur(data, n), name(n), bytes(data), input(in), two_thread_min(two_min) {}
 
   // Binary vertices without lists: a fixed stride, the bytes checked once for
   // the whole element. false: left to the general reader (which names the byte).
@@ -222,8 +223,8 @@ struct PlyReader {
       for_each_record_piece(input, base, k0, k1, stride, convert);
     };
     const std::size_t n = std::size_t(e.count), half = n / 2;
-    if (use_two_threads(n)) run_two_parts([&](int part) { part ? read(half, n) : read(0, half); });
-    else read(0, n);
+    run_two_parts([&](int part) { part ? read(half, n) : read(0, half); },
+                  use_two_threads(n, two_thread_min));
     body.at += std::size_t(e.count) * stride;
     return true;
   }
@@ -235,7 +236,7 @@ struct PlyReader {
   // differs or that the checks refuse, where the serial reader goes on.
   std::uint64_t uniform_faces(Body& body, const Element& e) {
     if (body.format == Format::Ascii || e.props.size() != 1 || e.props[0].kind == 'f' ||
-        !use_two_threads(std::size_t(e.count)))
+        !use_two_threads(std::size_t(e.count), two_thread_min))
       return 0;
     const Property& p = e.props[0];
     const bool big = body.format == Format::Big;
@@ -255,27 +256,29 @@ struct PlyReader {
     resize_prefaulted(mesh.face_indices, base_i + count * n);
     resize_prefaulted(mesh.face_offsets, base_f + 1 + count);
     std::size_t refused[2] = {count, count};  // each half's first face refused
-    run_two_parts([&](int part) {
-      const std::size_t k0 = part ? count / 2 : 0, k1 = part ? count : count / 2;
-      for_each_record_piece(input, d, k0, k1, rec, [&](const char* recs, std::size_t p0, std::size_t p1) {
-        for (std::size_t k = p0; k < p1; ++k) {
-          const char* r = recs + (k - p0) * rec;
-          std::uint32_t* out = mesh.face_indices.data() + base_i + k * n;
-          bool ok = binary_raw(r, p.count_size, big) == n;
-          for (std::size_t j = 0; ok && j < n; ++j) {
-            const std::uint64_t idx = binary_raw(r + csize + j * isize, p.size, big);
-            ok = !(p.kind == 'i' && (idx & sign)) && idx < nv;
-            out[j] = static_cast<std::uint32_t>(idx);
-          }
-          if (!ok) {
-            refused[part] = k;
-            return false;
-          }
-          mesh.face_offsets[base_f + 1 + k] = static_cast<std::uint32_t>(base_i + (k + 1) * n);
-        }
-        return true;
-      });
-    });
+    run_two_parts(
+        [&](int part) {
+          const std::size_t k0 = part ? count / 2 : 0, k1 = part ? count : count / 2;
+          for_each_record_piece(input, d, k0, k1, rec, [&](const char* recs, std::size_t p0, std::size_t p1) {
+            for (std::size_t k = p0; k < p1; ++k) {
+              const char* r = recs + (k - p0) * rec;
+              std::uint32_t* out = mesh.face_indices.data() + base_i + k * n;
+              bool ok = binary_raw(r, p.count_size, big) == n;
+              for (std::size_t j = 0; ok && j < n; ++j) {
+                const std::uint64_t idx = binary_raw(r + csize + j * isize, p.size, big);
+                ok = !(p.kind == 'i' && (idx & sign)) && idx < nv;
+                out[j] = static_cast<std::uint32_t>(idx);
+              }
+              if (!ok) {
+                refused[part] = k;
+                return false;
+              }
+              mesh.face_offsets[base_f + 1 + k] = static_cast<std::uint32_t>(base_i + (k + 1) * n);
+            }
+            return true;
+          });
+        },
+        true);
     // Half 1 read from the middle assuming fixed records: right only when half 0 had them all.
     const std::size_t done = refused[0] < count / 2 ? refused[0] : refused[1];
     mesh.face_indices.resize(base_i + done * n);
@@ -413,8 +416,9 @@ void check_ply_header(std::string_view prefix, const std::string& name) {
   check_header_counts(parse_header(cur), cur);
 }
 
-PolygonMesh parse_ply(std::string_view bytes, const std::string& name, MappedInput* input) {
-  PlyReader r(bytes, name, input);
+PolygonMesh parse_ply(std::string_view bytes, const std::string& name, MappedInput* input,
+                      std::size_t two_thread_min) {
+  PlyReader r(bytes, name, input, two_thread_min);
   r.run();
   return std::move(r.mesh);
 }

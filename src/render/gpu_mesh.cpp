@@ -20,7 +20,7 @@
 
 #include "geometry/face_cut.hpp"
 #include "geometry/octahedral_normal.hpp"
-#include "geometry/two_halves.hpp"
+#include "base/parallel.hpp"
 #include "render/second_half.hpp"
 
 namespace pv {

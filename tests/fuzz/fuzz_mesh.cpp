@@ -10,15 +10,14 @@
 
 #include "base/input_error.hpp"
 #include "io/mesh_import.hpp"
-#include "io/mesh_parallel.hpp"
 
 namespace {
 
-// The mesh, checked, or the error's message.
-std::string read(std::string_view bytes, pv::PolygonMesh& m) {
+// The mesh, checked, or the error's message; two_thread_min as load_mesh_memory takes it.
+std::string read(std::string_view bytes, pv::PolygonMesh& m, std::size_t two_thread_min) {
   try {
     std::vector<std::string> warnings;
-    m = pv::load_mesh_memory(bytes, PV_FUZZ_MESH_EXT, "fuzz." PV_FUZZ_MESH_EXT, &warnings);
+    m = pv::load_mesh_memory(bytes, PV_FUZZ_MESH_EXT, "fuzz." PV_FUZZ_MESH_EXT, &warnings, two_thread_min);
     // Every face index must name a vertex (the reader's promise).
     for (auto i : m.face_indices)
       if (i >= m.positions.size()) __builtin_trap();
@@ -41,10 +40,8 @@ bool same_positions(const pv::PolygonMesh& a, const pv::PolygonMesh& b) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   pv::PolygonMesh serial, two;
-  pv::mesh_detail::set_parallel_min_elements(~std::size_t(0));
-  const std::string serial_error = read(bytes, serial);
-  pv::mesh_detail::set_parallel_min_elements(0);
-  const std::string two_error = read(bytes, two);
+  const std::string serial_error = read(bytes, serial, SIZE_MAX);
+  const std::string two_error = read(bytes, two, 1);
   if (serial_error != two_error || !same_positions(serial, two) || serial.face_offsets != two.face_offsets ||
       serial.face_indices != two.face_indices)
     __builtin_trap();

@@ -17,7 +17,7 @@
 #include "geometry/closed_surface.hpp"
 #include "geometry/flat_vertex_buffer.hpp"
 #include "geometry/orientation.hpp"
-#include "geometry/position_weld.hpp"
+#include "geometry/exact_weld.hpp"
 #include "reference/probe.hpp"
 #include "reference/reference_renderer.hpp"
 #include "analysis/effects.hpp"
@@ -68,9 +68,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       // The quick culling proof never proves what the full analysis rejects,
       // where every position is distinct (the full one welds equal positions).
       const pv::ClosedSurfaceProof quick = pv::prove_closed_outward(o.mesh, false, 2);
-      const std::vector<std::uint32_t> canon = pv::canonical_vertices(o.mesh.positions);
-      bool distinct = true;
-      for (std::uint32_t v = 0; v < canon.size(); ++v) distinct = distinct && canon[v] == v;
+      const bool distinct = pv::weld_exact_positions(o.mesh.positions).identity();
       if (quick.proven && distinct && !pv::analyze_orientation(o.mesh).closed_consistent_outward)
         __builtin_trap();
     }

@@ -18,7 +18,7 @@
 #include "geometry/flat_vertex_buffer.hpp"
 #include "geometry/octahedral_normal.hpp"
 #include "geometry/triangulate.hpp"
-#include "geometry/two_halves.hpp"
+#include "base/parallel.hpp"
 #include "geometry/undrawn_triangles.hpp"
 #include "../render/mesh_builders.hpp"
 
@@ -159,13 +159,13 @@ TEST(FaceCut, FacesTheFastPathRefusesAreCutAsTheGeneralPathDrawsThem) {
 
 TEST(FaceCut, LargeMixedMeshIsEachFacesTriangulation) {
   // Triangles, quads (planar, twisted and concave) and 5- to 9-gons (convex
-  // and concave), more faces than kTwoHalvesMinItems so that two threads cut
+  // and concave), more faces than kTwoThreadMinItems so that two threads cut
   // them; each face's triangles must be triangulate_polygon's with
   // polygon_normal's normal, at its place in the sequence.
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   PolygonMesh m;
-  const std::size_t faces = kTwoHalvesMinItems + 1234;
+  const std::size_t faces = kTwoThreadMinItems + 1234;
   for (std::size_t f = 0; f < faces; ++f) {
     const int n = 3 + int(f % 7);
     P pts;
@@ -199,7 +199,7 @@ TEST(FaceCut, LargeMixedMeshIsEachFacesTriangulation) {
 
 TEST(FaceCut, TestedAsCutLeavesOutWhatTheTrianglesTestWould) {
   // A bumpy sphere of quads (most not planar; triangles at the poles) and
-  // scattered concave prisms, more faces than kTwoHalvesMinItems, seen in
+  // scattered concave prisms, more faces than kTwoThreadMinItems, seen in
   // one frame. Cut with the frame's test, the triangles kept (and their
   // normals) must be those of the plain cut after keep_possibly_drawn: a quad
   // goes whole only where each triangle of either cut would go alone.
@@ -214,7 +214,7 @@ TEST(FaceCut, TestedAsCutLeavesOutWhatTheTrianglesTestWould) {
   for (int k = 0; k < 2000; ++k)
     test::append_scaled(m, darts, 1e-4 * (1 + k % 300),
                         {0.9 * std::cos(0.7 * k), 0.9 * std::sin(1.1 * k), 1.1});
-  ASSERT_GT(m.face_count(), kTwoHalvesMinItems);
+  ASSERT_GT(m.face_count(), kTwoThreadMinItems);
   for (const int tests : {1, 2, 3}) {
     SCOPED_TRACE("tests " + std::to_string(tests));
     WindowMapping w;

@@ -1,5 +1,4 @@
-// The linear-time paths of mesh import: welding by bit pattern in a flat
-// table, STL corners welded while reading, binary PLY read element-wide, and
+// The linear-time paths of mesh import: STL corners welded while reading, binary PLY read element-wide, and
 // the general reader's errors where the fast path meets anything it refuses.
 #include <array>
 #include <cmath>
@@ -13,7 +12,6 @@
 #include <gtest/gtest.h>
 
 #include "geometry/orientation.hpp"
-#include "geometry/position_weld.hpp"
 #include "base/input_error.hpp"
 #include "io/mesh_import.hpp"
 
@@ -22,26 +20,6 @@ namespace mesh_fast_paths_test {
 namespace {
 
 std::vector<std::uint32_t> indices(const PolygonMesh& m) { return m.face_indices; }
-
-TEST(PositionWeld, FirstAppearanceOrderSignedZeroOneTableGrows) {
-  std::vector<glm::dvec3> kept;
-  PositionWelder w(kept, 1);  // expects 1: the table must grow past it
-  EXPECT_EQ(w.add({0, 0, 0}), 0u);
-  EXPECT_EQ(w.add({1, 0, 0}), 1u);
-  EXPECT_EQ(w.add({-0.0, 0, -0.0}), 0u);  // -0 and +0 are one position
-  for (int i = 0; i < 5000; ++i) EXPECT_EQ(w.add({double(i), 7, 0}), std::uint32_t(i + 2));
-  for (int i = 0; i < 5000; ++i) ASSERT_EQ(w.add({double(i), 7, 0}), std::uint32_t(i + 2));
-  EXPECT_EQ(kept.size(), 5002u);
-  EXPECT_EQ(w.add({1, 0, 0}), 1u);
-  const double nan = std::nan("");
-  const std::uint32_t n = w.add({nan, 0, 0});
-  EXPECT_EQ(w.add({nan, 0, 0}), n);  // bitwise: the same NaN is one position
-}
-
-TEST(PositionWeld, CanonicalVerticesNameTheLowestIndex) {
-  const std::vector<glm::dvec3> p = {{1, 2, 3}, {0, 0, 0}, {1, 2, 3}, {-0.0, 0, 0}, {4, 4, 4}, {1, 2, 3}};
-  EXPECT_EQ(canonical_vertices(p), (std::vector<std::uint32_t>{0, 1, 0, 1, 4, 0}));
-}
 
 // Binary STL with the given triangles (little-endian host).
 std::string stl_of(const std::vector<std::array<glm::vec3, 3>>& tris) {

@@ -18,7 +18,6 @@
 #include "base/input_error.hpp"
 #include "io/mesh_import.hpp"
 #include "io/mesh_import_detail.hpp"
-#include "io/mesh_parallel.hpp"
 
 namespace pv {
 namespace mesh_parallel_test {
@@ -30,41 +29,40 @@ struct Loaded {
   std::string error;  // the InputError's message, "" when it loaded
 };
 
-// Runs load() with the two-thread threshold at min_elements (0: every reader
-// that can split does), restoring the default after: its mesh, or its InputError.
+// Runs load(warnings, two_thread_min) with the readers' two-thread minimum
+// at two_thread_min (1: every reader that can split does): its mesh, or its InputError.
 template <class Load>
-Loaded loaded_under(std::size_t min_elements, Load load) {
-  mesh_detail::set_parallel_min_elements(min_elements);
+Loaded loaded_under(std::size_t two_thread_min, Load load) {
   Loaded r;
   try {
-    r.mesh = load(r.warnings);
+    r.mesh = load(r.warnings, two_thread_min);
   } catch (const InputError& e) {
     r.error = e.what();
   }
-  mesh_detail::set_parallel_min_elements(mesh_detail::kParallelMinElements);
   return r;
 }
 
 // Bytes loaded from memory, named name in errors.
-Loaded load_with(const std::string& bytes, const char* ext, std::size_t min_elements,
+Loaded load_with(const std::string& bytes, const char* ext, std::size_t two_thread_min,
                  const std::string& name = "m") {
-  return loaded_under(min_elements, [&](std::vector<std::string>& warnings) {
-    return load_mesh_memory(bytes, ext, name, &warnings);
+  return loaded_under(two_thread_min, [&](std::vector<std::string>& warnings, std::size_t min) {
+    return load_mesh_memory(bytes, ext, name, &warnings, min);
   });
 }
 
 // The same for a file written at path with bytes, loaded as phongview loads one.
-Loaded load_file_with(const std::string& path, const std::string& bytes, std::size_t min_elements) {
+Loaded load_file_with(const std::string& path, const std::string& bytes, std::size_t two_thread_min) {
   std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-  return loaded_under(min_elements, [&](std::vector<std::string>&) { return load_mesh_file(path); });
+  return loaded_under(two_thread_min,
+                      [&](std::vector<std::string>&, std::size_t min) { return load_mesh_file(path, min); });
 }
 
 constexpr std::size_t kSerial = std::numeric_limits<std::size_t>::max();
 
-// The two-thread read (with the threshold at min_elements) equals the serial
+// The two-thread read (with the minimum at two_thread_min) equals the serial
 // one, mesh, warnings and error alike.
-Loaded expect_same_as_serial(const std::string& bytes, const char* ext, std::size_t min_elements = 0) {
-  const Loaded serial = load_with(bytes, ext, kSerial), two = load_with(bytes, ext, min_elements);
+Loaded expect_same_as_serial(const std::string& bytes, const char* ext, std::size_t two_thread_min = 1) {
+  const Loaded serial = load_with(bytes, ext, kSerial), two = load_with(bytes, ext, two_thread_min);
   EXPECT_EQ(two.error, serial.error);
   EXPECT_EQ(two.warnings, serial.warnings);
   // Bit for bit (NaN coordinates included).
@@ -289,32 +287,6 @@ namespace pv {
 namespace mesh_parallel_test {
 namespace {
 
-TEST(MeshParallel, TwoPartsReportTheFirstPartsError) {
-  const auto thrown = [](bool fail0, bool fail1) -> std::string {
-    try {
-      mesh_detail::run_two_parts([&](int part) {
-        if (part == 0 && fail0) throw InputError("a", "", "part 0");
-        if (part == 1 && fail1) throw InputError("b", "", "part 1");
-      });
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  };
-  EXPECT_EQ(thrown(false, false), "");
-  EXPECT_NE(thrown(false, true).find("part 1"), std::string::npos);
-  EXPECT_NE(thrown(true, false).find("part 0"), std::string::npos);
-  EXPECT_NE(thrown(true, true).find("part 0"), std::string::npos);
-}
-
-}  // namespace
-}  // namespace mesh_parallel_test
-}  // namespace pv
-
-namespace pv {
-namespace mesh_parallel_test {
-namespace {
-
 // A binary STL of a w x w grid of quads as triangle pairs, every corner stored
 // apart (as STL does), with -0 for +0 in the upper half's copies of one row
 // and a NaN corner in each half: the halves' welds, merged, number every
@@ -373,7 +345,7 @@ TEST(MeshParallel, FilesReadInPiecesGiveTheMemoryMesh) {
     ASSERT_GT(bytes.size(), 2 * mesh_detail::kReadPieceBytes);
     const std::string path =
         (std::filesystem::temp_directory_path() / (std::string("pv_pieces.") + ext)).string();
-    const Loaded memory = load_with(bytes, ext, kSerial, path), file = load_file_with(path, bytes, 0);
+    const Loaded memory = load_with(bytes, ext, kSerial, path), file = load_file_with(path, bytes, 1);
     std::filesystem::remove(path);
     const bool damaged = &bytes == &files[2].first;
     SCOPED_TRACE(path + (damaged ? " (damaged)" : ""));
@@ -399,8 +371,8 @@ TEST(MeshParallel, ObjFileReadInPiecesOfWholeLines) {
   obj.insert(long_at, "# " + std::string(3 * mesh_detail::kReadPieceBytes / 2, 'x') + "\n");
   ASSERT_GT(obj.size(), 4 * mesh_detail::kReadPieceBytes);
   const std::string path = (std::filesystem::temp_directory_path() / "pv_pieces.obj").string();
-  for (const std::size_t min_elements : {kSerial, std::size_t(0)}) {
-    SCOPED_TRACE(min_elements == 0 ? "two threads" : "serial");
+  for (const std::size_t min_elements : {kSerial, std::size_t(1)}) {
+    SCOPED_TRACE(min_elements == 1 ? "two threads" : "serial");
     const Loaded r = load_file_with(path, obj, min_elements);
     ASSERT_TRUE(r.error.empty()) << r.error;
     ASSERT_EQ(r.mesh.positions.size(), 2u * (n + 1));
