@@ -6,6 +6,8 @@ both binaries' --stats load stage.
 
 Usage: bench/ab_binaries.py A_BINARY B_BINARY [--runs 3] [--sizes 1000000]
        [--formats obj,ply,stl] [--make-mesh build/bench/pv_make_mesh]
+Formats stl-shuffled (the binary STL's facets in a random order) and stl-ascii
+are written by pv_make_mesh as sphere_N_shuffled.stl and sphere_N_ascii.stl.
 """
 import argparse
 import json
@@ -18,6 +20,19 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bench_vs_f3d import fmt_s, mesh_path, timed  # noqa: E402
+
+
+def sphere_path(make_mesh, folder, n, fmt):
+    """mesh_path's sphere, or for a variant such as stl-ascii sphere_N_ascii.stl (written once)."""
+    if "-" not in fmt:
+        return mesh_path(make_mesh, folder, n, fmt)
+    ext, kind = fmt.split("-", 1)
+    path = os.path.join(folder, f"sphere_{n}_{kind}.{ext}")
+    if not os.path.exists(path):
+        os.makedirs(folder, exist_ok=True)
+        subprocess.run([make_mesh, str(n), fmt, path + ".part"], check=True)
+        os.replace(path + ".part", path)
+    return path
 
 
 def main():
@@ -39,7 +54,7 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|---|")
     for fmt in a.formats.split(","):
         for n in [int(x) for x in a.sizes.split(",")]:
-            path = mesh_path(a.make_mesh, a.meshes or work, n, fmt)
+            path = sphere_path(a.make_mesh, a.meshes or work, n, fmt)
             res = {"a": [], "b": []}
             load = {"a": [], "b": []}
             tris = 0

@@ -1,12 +1,18 @@
 // Writes the benchmark UV sphere (src/geometry/uv_sphere.cpp) as OBJ, binary
 // PLY, binary STL or OFF, optionally with the two triangles of each band
-// quad merged into one quad: the inputs of bench/bench_vs_f3d.sh.
-// Usage: pv_make_mesh TRIANGLES obj|ply|stl|off PATH [quads]
+// quad merged into one quad: the inputs of bench/bench_vs_f3d.py and
+// bench/ab_binaries.py. stl-shuffled is the binary STL with its facets in a
+// random order (a fixed seed: the same file each time), which the weld must
+// read about as fast as the one in row order; stl-ascii the ASCII STL.
+// Usage: pv_make_mesh TRIANGLES obj|ply|stl|stl-shuffled|stl-ascii|off PATH [quads]
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
+#include <numeric>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -61,7 +67,8 @@ std::vector<std::vector<std::uint32_t>> faces_of(const pv::PolygonMesh& m, bool 
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: pv_make_mesh TRIANGLES obj|ply|stl|off PATH [quads]\n");
+    std::fprintf(stderr,
+                 "usage: pv_make_mesh TRIANGLES obj|ply|stl|stl-shuffled|stl-ascii|off PATH [quads]\n");
     return 2;
   }
   const pv::PolygonMesh m = pv::uv_sphere_of_about(std::strtoull(argv[1], nullptr, 10));
@@ -111,12 +118,26 @@ int main(int argc, char** argv) {
         w.raw(&k, 4);
       }
     }
-  } else if (fmt == "stl") {
+  } else if (fmt == "stl-ascii") {
+    w.put("solid sphere\n");
+    for (std::size_t f = 0; f < m.face_count(); ++f) {
+      w.put("facet normal 0 0 0\nouter loop\n");
+      for (auto i : m.face(f)) vec(m.positions[i], "vertex ");
+      w.put("endloop\nendfacet\n");
+    }
+    w.put("endsolid sphere\n");
+  } else if (fmt == "stl" || fmt == "stl-shuffled") {
     char header[80] = "binary STL: UV sphere";
     w.raw(header, 80);
     const auto n = static_cast<std::uint32_t>(m.face_count());
     w.raw(&n, 4);
-    for (std::size_t f = 0; f < m.face_count(); ++f) {
+    std::vector<std::size_t> order(m.face_count());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    if (fmt == "stl-shuffled") {
+      std::mt19937_64 rng(20261225);
+      std::shuffle(order.begin(), order.end(), rng);
+    }
+    for (const std::size_t f : order) {
       const float zero[3] = {0, 0, 0};
       w.raw(zero, 12);
       for (auto i : m.face(f)) {

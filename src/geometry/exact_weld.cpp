@@ -3,7 +3,7 @@
 #include "geometry/exact_weld.hpp"
 
 #include <algorithm>
-#include <array>
+#include <bit>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -36,11 +36,11 @@ constexpr std::size_t kMaxRecent = 1u << 16;  // a welder's cache entries a part
 constexpr int kBucketBits = 10;
 constexpr std::size_t kBuckets = std::size_t(1) << kBucketBits;
 constexpr int kBucketShift = 32 - kBucketBits;
-// Within a bucket, the hash's other 22 bits in two passes of 11.
-constexpr int kDigitBits = 11;
-constexpr std::size_t kDigits = std::size_t(1) << kDigitBits;
-// Below this many items a bucket is sorted by comparison (its digit counts would cost more).
-constexpr std::size_t kSmallBucket = 256;
+// Within a bucket the hash's other 22 bits remain: a bucket is spread by
+// their top bits over about as many bins as it has items, at most 2^11
+// (one counting pass), and each bin then sorted by comparison.
+constexpr int kRestBits = 32 - kBucketBits;
+constexpr int kMaxBinBits = 11;
 // canon[g] of an item found again: the first item with its bits, so marked.
 constexpr std::uint32_t kRepeat = 0x80000000u;
 
@@ -50,24 +50,27 @@ using Item = std::uint64_t;
 std::uint32_t hash_of(Item e) { return static_cast<std::uint32_t>(e >> 32); }
 std::uint32_t index_of(Item e) { return static_cast<std::uint32_t>(e); }
 
-// Sorts a bucket's items (ascending index already) by hash, stably, so by
-// their whole value; tmp: scratch of at least the bucket's size.
-void sort_bucket(std::span<Item> b, std::vector<Item>& tmp) {
-  if (b.size() < kSmallBucket) return std::sort(b.begin(), b.end());
-  if (tmp.size() < b.size()) tmp.resize(b.size());
-  Item* from = b.data();
-  Item* to = tmp.data();
-  std::array<std::uint32_t, kDigits> count;
-  for (int pass = 0; pass < 2; ++pass) {
-    const int shift = 32 + pass * kDigitBits;
-    count.fill(0);
-    for (std::size_t i = 0; i < b.size(); ++i) ++count[(from[i] >> shift) & (kDigits - 1)];
-    std::uint32_t sum = 0;
-    for (auto& c : count) sum += std::exchange(c, sum);
-    for (std::size_t i = 0; i < b.size(); ++i) to[count[(from[i] >> shift) & (kDigits - 1)]++] = from[i];
-    std::swap(from, to);
+// The bucket's items (ascending index) sorted by their whole value, so by
+// hash and, within a hash, by index: in out, of the bucket's size.
+void sort_bucket(std::span<const Item> b, Item* out, std::vector<std::uint32_t>& count) {
+  const int bits = std::min(kMaxBinBits, static_cast<int>(std::bit_width(b.size())));
+  const int shift = 32 + kRestBits - bits;
+  const std::size_t bins = std::size_t(1) << bits;
+  count.assign(bins + 1, 0);
+  for (const Item e : b) ++count[((e >> shift) & (bins - 1)) + 1];
+  for (std::size_t k = 1; k <= bins; ++k) count[k] += count[k - 1];
+  std::vector<std::uint32_t> at(count.begin(), count.end() - 1);
+  for (const Item e : b) out[at[(e >> shift) & (bins - 1)]++] = e;
+  for (std::size_t k = 0; k < bins; ++k) {
+    Item* lo = out + count[k];
+    Item* const hi = out + count[k + 1];
+    if (hi - lo > 16) {
+      std::sort(lo, hi);
+      continue;
+    }
+    for (Item* i = lo + 1; i < hi; ++i)  // a bin holds a few items: insertion
+      for (Item* j = i; j > lo && *j < *(j - 1); --j) std::swap(*j, *(j - 1));
   }
-  // Two passes: the sorted items are back in b.
 }
 
 // Marks the repeats among the items [0, n): afterwards canon[g] is g for the
@@ -136,16 +139,17 @@ std::size_t mark_repeats(std::uint32_t n, const KeyOf& key_of, std::uint32_t* ca
   std::size_t repeats[2] = {0, 0};
   run_two_parts(
       [&](int t) {
-        std::vector<Item> tmp;
-        std::vector<std::uint32_t> run;
+        std::vector<Item> sorted;
+        std::vector<std::uint32_t> count, run;
         for (std::size_t bucket = t ? kBuckets / 2 : 0, end = t ? kBuckets : kBuckets / 2; bucket < end;
              ++bucket) {
-          const std::span<Item> b(items.get() + start[bucket], start[bucket + 1] - start[bucket]);
-          sort_bucket(b, tmp);
-          for (std::size_t i = 0; i < b.size();) {
+          const std::span<const Item> in(items.get() + start[bucket], start[bucket + 1] - start[bucket]);
+          if (sorted.size() < in.size()) sorted.resize(in.size());
+          sort_bucket(in, sorted.data(), count);
+          for (std::size_t i = 0; i < in.size();) {
             std::size_t j = i + 1;
-            while (j < b.size() && hash_of(b[j]) == hash_of(b[i])) ++j;
-            if (j - i > 1) repeats[t] += weld_run(b.data() + i, b.data() + j, run);
+            while (j < in.size() && hash_of(sorted[j]) == hash_of(sorted[i])) ++j;
+            if (j - i > 1) repeats[t] += weld_run(sorted.data() + i, sorted.data() + j, run);
             i = j;
           }
         }

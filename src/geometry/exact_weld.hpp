@@ -6,13 +6,13 @@
 //
 // The weld proper costs the same whatever the order of what it welds: each
 // pattern's 32-bit hash, with its index, is bucketed by the hash's top bits,
-// each bucket sorted by hash (a radix sort that stays in the core's cache),
-// and only patterns of one hash are compared, by their bits. Memory: 12 bytes
-// an item beside the patterns, never a table's worst case. A welder feeds it
-// only the corners its small cache of recent ones misses: a file in any
-// spatially coherent order repeats most corners within a few thousand
-// triangles, and those are never kept; a file in random order keeps nearly
-// every corner and costs the sort of all of them.
+// each bucket sorted by hash in the core's cache (a counting pass over its
+// bins, then small sorts), and only patterns of one hash are compared, by
+// their bits. Memory: 12 bytes an item beside the patterns, never a table's
+// worst case. A welder feeds it only the corners its small cache of recent
+// ones misses: a file in any spatially coherent order repeats most corners
+// within a few thousand triangles, and those are never kept; a file in
+// random order keeps nearly every corner and costs the sort of all of them.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -83,15 +83,31 @@ class ExactWelder {
   // and for the cache's size).
   ExactWelder(std::size_t corners_hint0, std::size_t corners_hint1);
 
-  // Part p's next corner: returns its provisional id, which finish() turns
-  // into the corner's final index.
-  std::uint32_t add(int p, const Key& key) {
+  // Part p's next `count` corners, each next() call the next one's key:
+  // writes each one's provisional id to ids[i], which finish() turns into
+  // its final index.
+  template <class Next>
+  void add(int p, std::size_t count, Next&& next, std::uint32_t* ids) {
     Part& part = parts_[p];
-    Recent& r = part.recent[weld_hash(key) >> part.recent_shift];
-    if (r.id != kNone && r.key == key) return r.id;
-    r = {key, static_cast<std::uint32_t>(part.keys.size())};
-    part.keys.push_back(key);
-    return r.id;
+    Recent* const recent = part.recent.data();
+    const int shift = part.recent_shift;
+    std::vector<Key>& keys = part.keys;
+    for (std::size_t i = 0; i < count; ++i) {
+      const Key key = next();
+      Recent& r = recent[weld_hash(key) >> shift];
+      if (r.id == kNone || !(r.key == key)) {
+        r = {key, static_cast<std::uint32_t>(keys.size())};
+        keys.push_back(key);
+      }
+      ids[i] = r.id;
+    }
+  }
+  // One corner: its provisional id.
+  std::uint32_t add(int p, const Key& key) {
+    std::uint32_t id;
+    add(
+        p, 1, [&] { return key; }, &id);
+    return id;
   }
 
   // Distinct corners kept so far, an upper bound of the distinct positions:

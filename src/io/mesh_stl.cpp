@@ -32,12 +32,15 @@ PolygonMesh parse_binary(std::string_view bytes, std::uint32_t n, const std::str
   const char* records = bytes.data() + 84;
   auto weld_part = [&](int part) {
     const auto weld = [&](const char* piece, std::size_t t0, std::size_t t1) {  // triangles t0 .. t1 - 1
-      const char* c = piece + 12;                                               // past the stored normal
-      std::uint32_t* ids = &m.face_indices[3 * t0];
-      for (std::size_t t = t0; t < t1; ++t, c += 50 - 36)
-        for (int k = 0; k < 3; ++k, c += 12)
-          *ids++ = welder.add(part, FloatBits{plus_zero_bits(le32(c)), plus_zero_bits(le32(c + 4)),
-                                              plus_zero_bits(le32(c + 8))});
+      const char* c = piece + 12;  // the first corner, past the stored normal
+      int k = 0;                   // c's corner in its record
+      const auto next = [&] {
+        const FloatBits b{plus_zero_bits(le32(c)), plus_zero_bits(le32(c + 4)), plus_zero_bits(le32(c + 8))};
+        c += ++k < 3 ? 12 : 12 + 2 + 12;  // past the attribute word and the next stored normal
+        k = k < 3 ? k : 0;
+        return b;
+      };
+      welder.add(part, 3 * (t1 - t0), next, &m.face_indices[3 * t0]);
       return true;
     };
     for_each_record_piece(input, records, part == 0 ? 0 : mid, part == 0 ? mid : n, 50, weld);
