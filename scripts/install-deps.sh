@@ -14,6 +14,7 @@ PACKAGES=(
   clang-format                      # scripts/check-format.sh
   xvfb xauth                        # the window test runs under xvfb-run
   util-linux                        # setpriv: a CLI test runs one case as nobody
+  strace                            # a CLI test counts the huge-page re-execution
 )
 
 missing=()

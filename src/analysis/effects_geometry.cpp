@@ -64,8 +64,10 @@ GeometryFacts analyze_geometry(const Scene& scene) {
 }
 
 // From this many faces the quick proof takes two threads: below it one thread
-// finishes within the time render's context creation takes on the other core
-// (README "Speed").
+// finishes within the time render's context creation takes on the other core,
+// so a second thread would only take that core from it. Chosen with
+// bench/analysis_time_main.cpp (pv_analysis_time's "quick proof", wall
+// against process CPU) beside render --stats' context time.
 constexpr std::size_t kQuickProofTwoThreadFaces = 2'000'000;
 
 GeometryFacts analyze_geometry_quickly(const Scene& scene) {

@@ -46,7 +46,8 @@ std::vector<ShadowPassDecision> decide_shadow_passes(const Scene& scene, const S
                                                      const glm::dvec3& eye);
 
 // render.shadow_method "auto" picks shadow maps above this many drawn triangles:
-// there stencil shadow volumes cost more than a map pass (README, Shadows: the bench).
+// there stencil shadow volumes (a silhouette pass over every triangle) cost
+// more than a map pass. Chosen by bench/gl_shadows.cpp's BM_ExactShadowCost.
 inline constexpr std::size_t kAutoShadowMapTriangles = 20000;
 
 // The method of each simulated pass: the scene's choice, or for "auto" by the

@@ -42,14 +42,17 @@ int dispatch(const std::vector<std::string>& argv) {
 
 // Large buffers (a mesh file's bytes, its positions, the vertex buffers, the
 // driver's copies, and the driver's own framebuffers and code) are touched
-// once, page by page; on virtual machines a 4 KiB page fault is expensive
-// enough to dominate a render (measured: 2.6x the wall time at 1M triangles,
-// and a quarter of a 10k-triangle render, mostly the driver's own buffers).
-// glibc backs large allocations with transparent huge pages when
-// glibc.malloc.hugetlb=1 is set, but reads its tunables only at start-up, so
-// phongview re-executes itself once with it set where that pays: for every
-// command that creates a GL context, and for any input file large enough (the
-// second start-up costs about as much as 8 MB of page faults).
+// once, page by page, and on a virtual machine a 4 KiB page fault costs more
+// than writing the page. glibc backs large allocations with transparent huge
+// pages when glibc.malloc.hugetlb=1 is set, but reads its tunables only at
+// start-up, so phongview re-executes itself once with it set where that pays:
+// for every command that creates a GL context, and for any input file large
+// enough that its faults outweigh a second start-up (kHugePageInputBytes).
+// This reaches every allocation, the driver's included; geometry/prefault.hpp
+// answers another part of the same cost, spreading the faults of the
+// readers' own arrays over two threads, and each pays without the other
+// (bench/ab_binaries.py, this binary against a wrapper that sets
+// PHONGVIEW_NO_HUGEPAGES=1, or against a build without prefault).
 // PHONGVIEW_NO_HUGEPAGES=1 opts out; sanitizer builds (their own allocator)
 // skip it.
 #if !PV_ADDRESS_SANITIZER

@@ -1,5 +1,5 @@
 // Reading little-endian words from bytes, whatever the host's byte order (the
-// binary STL reader and its corner weld).
+// binary STL reader).
 #pragma once
 #include <cstdint>
 

@@ -21,7 +21,7 @@ bool all_triangles(const PolygonMesh& mesh) {
 }
 
 // Each half on its thread when large (a render asks for the bounds a few
-// times, 12 ms a time at 5M positions on one core), then the second half's
+// times, each a pass over every position), then the second half's
 // box added to the first's: min and max keep the first of equal values, so
 // this is the serial fold's box, bit for bit (-0 against +0 included).
 Bounds mesh_bounds(const PolygonMesh& mesh) {

@@ -1,7 +1,7 @@
-// Faulting in fresh memory on two threads before it is written: on a virtual
-// machine a page of fresh memory costs most the first time it is touched
-// (this one measured 0.5 GB/s on one thread against 1.3 on two; README
-// "Speed"). Used by the mesh readers and the corner weld.
+// Faulting in fresh memory on two threads before it is written: the kernel
+// maps and zeroes each page of fresh memory the first time it is touched, and
+// on a virtual machine that costs more than writing the page; two threads
+// share the cost. Used by the mesh readers and the weld.
 #pragma once
 #include <cstddef>
 #include <vector>

@@ -11,7 +11,8 @@
 namespace pv {
 
 // Sorts v by key(element) (a std::uint32_t), stably: four passes of 8 bits
-// (256 write streams: faster here than three passes of 11 bits), each a scatter; the
+// (256 write streams, few enough that each stream's next line stays in the
+// cache; 11-bit digits would need 2048), each a scatter; the
 // four counts are taken in one first pass. tmp: scratch of v's size, whose contents
 // are left undefined (an even number of passes ends in v).
 template <class T, class Key>

@@ -131,10 +131,10 @@ void check_ply_header(std::string_view prefix, const std::string& name);
 // - read(p, n, buffer): the n bytes at p, copied from the file with pread into
 //   a buffer the reader reuses, when the input has a file; p itself when it is
 //   bytes in memory. The OBJ reader (in pieces of whole lines) and the
-//   fixed-record binary readers (STL, PLY) go through it: copying a piece into
-//   a buffer that stays in the cache is several times faster than first reads
-//   of the mapping's 4 KiB pages (README "Mapped, and read in pieces"), and
-//   the file's pages then never count in the process's memory.
+//   fixed-record binary readers (STL, PLY) go through it: a piece copied into
+//   a buffer that stays in the cache costs one system call, where reading the
+//   mapping costs a page fault every 4 KiB, and the file's pages then never
+//   count in the process's memory.
 // - release_before(p): for a reader that reads the mapping itself (binary
 //   PLY's face lists of mixed sizes), the input bytes it has passed and will
 //   not read again are handed back to the system while it reads on (the

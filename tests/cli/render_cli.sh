@@ -71,8 +71,20 @@ check "probe pixel outside the image: exit 2" bash -c "[ $rc -eq 2 ] && grep -q 
 "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/no/such/dir/x.png" 2>"$tmp/err"; rc=$?
 check "unwritable output: exit 2 naming it" bash -c "[ $rc -eq 2 ] && grep -q 'no/such/dir' '$tmp/err'"
 
-# phongview re-executes itself with huge-page malloc for every command that draws: a small scene
-# and a large mesh (over 8 MB) render the same as with that turned off.
+# phongview re-executes itself once with huge-page malloc for every command that draws, and for
+# a large input file; never with PHONGVIEW_NO_HUGEPAGES=1, nor for a command without GL on a
+# small file: the execve calls counted, and the images the same with and without.
+execs() {  # execve calls of the command "$@" (strace -f), the first included
+  strace -f -qq -e trace=execve -e signal=none -o "$tmp/trace" "$@" >/dev/null 2>&1
+  grep -c 'execve(' "$tmp/trace"
+}
+reexec=2  # the first execve and the re-execution; a sanitizer build (its own allocator) skips it
+grep -aq __asan_init "$PV" && reexec=1
+check "render re-executes once" [ "$(execs "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/x.png" --size 16x12)" = $reexec ]
+check "PHONGVIEW_NO_HUGEPAGES=1: no re-execution" \
+  [ "$(PHONGVIEW_NO_HUGEPAGES=1 execs "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/x.png" --size 16x12)" = 1 ]
+check "normals of a small file: no re-execution" \
+  [ "$(execs "$PV" normals "$ROOT/tests/data/meshes/cube.obj")" = 1 ]
 "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/small.png" --size 160x120 2>/dev/null
 PHONGVIEW_NO_HUGEPAGES=1 "$PV" render "$ROOT/assets/scenes/chain.json" -o "$tmp/small_plain.png" --size 160x120 \
   2>/dev/null
@@ -81,6 +93,7 @@ python3 "$ROOT/bench/make_sphere_obj.py" 250000 "$tmp/big.obj"
 "$PV" render "$tmp/big.obj" -o "$tmp/big.png" --size 160x120 2>/dev/null; rc=$?
 PHONGVIEW_NO_HUGEPAGES=1 "$PV" render "$tmp/big.obj" -o "$tmp/big_plain.png" --size 160x120 2>/dev/null
 check "large mesh renders (exit $rc)" [ $rc -eq 0 ]
+check "normals of a large file re-executes once" [ "$(execs "$PV" normals "$tmp/big.obj")" = $reexec ]
 check "large mesh: same image with and without huge pages" cmp -s "$tmp/big.png" "$tmp/big_plain.png"
 
 # No GL context: exit 3, saying what was tried. An EGL loader with no vendor library cannot start.
