@@ -37,10 +37,10 @@ constexpr int kBucketBits = 10;
 constexpr std::size_t kBuckets = std::size_t(1) << kBucketBits;
 constexpr int kBucketShift = 32 - kBucketBits;
 // Within a bucket the hash's other 22 bits remain: a bucket is spread by
-// their top bits over about as many bins as it has items, at most 2^11
+// their top bits over about as many bins as it has items, at most 2^12
 // (one counting pass), and each bin then sorted by comparison.
 constexpr int kRestBits = 32 - kBucketBits;
-constexpr int kMaxBinBits = 11;
+constexpr int kMaxBinBits = 12;
 // canon[g] of an item found again: the first item with its bits, so marked.
 constexpr std::uint32_t kRepeat = 0x80000000u;
 
@@ -56,10 +56,11 @@ void sort_bucket(std::span<const Item> b, Item* out, std::vector<std::uint32_t>&
   const int bits = std::min(kMaxBinBits, static_cast<int>(std::bit_width(b.size())));
   const int shift = 32 + kRestBits - bits;
   const std::size_t bins = std::size_t(1) << bits;
-  count.assign(bins + 1, 0);
+  count.assign(2 * bins + 1, 0);  // bin k: [count[k], count[k + 1]); its write cursor at count[bins + 1 + k]
+  std::uint32_t* const at = count.data() + bins + 1;
   for (const Item e : b) ++count[((e >> shift) & (bins - 1)) + 1];
   for (std::size_t k = 1; k <= bins; ++k) count[k] += count[k - 1];
-  std::vector<std::uint32_t> at(count.begin(), count.end() - 1);
+  std::copy_n(count.begin(), bins, at);
   for (const Item e : b) out[at[(e >> shift) & (bins - 1)]++] = e;
   for (std::size_t k = 0; k < bins; ++k) {
     Item* lo = out + count[k];
