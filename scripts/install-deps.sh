@@ -17,6 +17,7 @@ PACKAGES=(
   python3-dev pybind11-dev python3-pybind11 python3-numpy   # the Python module (python/)
   python3-pytest                    # its tests
   dpkg-dev file                     # cpack -G DEB: dpkg-shlibdeps finds the package's dependencies
+  strace                            # a CLI test counts the huge-page re-execution
 )
 
 missing=()
