@@ -12,7 +12,7 @@ if(PV_GL_BENCH)
   # libOSMesa comes first so that its GL entry points, not glvnd's, serve the legacy calls.
   target_link_libraries(pv_bench_gl PRIVATE PkgConfig::OSMESA phongview_gl benchmark::benchmark pv_warnings)
 endif()
-# The benchmark meshes (bench/bench_vs_f3d.sh): the UV sphere in each format.
+# The benchmark meshes (bench/bench_vs_f3d.py): the UV sphere in each format.
 add_executable(pv_make_mesh make_mesh_main.cpp)
 target_link_libraries(pv_make_mesh PRIVATE pv_geometry pv_warnings)
 # The effect analysis alone, in wall and CPU time.

@@ -61,17 +61,17 @@ def ensure_tools(need_f3d, need_xvfb):
 
 
 def timed(cmd, env=None):
-    """Runs cmd under /usr/bin/time -v: (wall s, peak RSS MiB, exit code, stdout)."""
+    """Runs cmd under /usr/bin/time -v: (wall s, peak RSS MiB, exit code, stdout). The wall time is
+    measured here around the whole process (time -v prints it to 10 ms only); time -v gives the peak RSS."""
     with tempfile.NamedTemporaryFile("r", suffix=".time") as tf:
+        start = time.perf_counter()
         p = subprocess.run(["/usr/bin/time", "-v", "-o", tf.name] + cmd, stdout=subprocess.PIPE,
                            stderr=subprocess.DEVNULL, env=env)
-        wall = rss = None
+        wall = time.perf_counter() - start
+        rss = None
         for line in open(tf.name):
             line = line.strip()
-            if line.startswith("Elapsed (wall clock) time"):
-                parts = line.rsplit(" ", 1)[1].split(":")
-                wall = sum(float(x) * 60 ** i for i, x in enumerate(reversed(parts)))
-            elif line.startswith("Maximum resident set size"):
+            if line.startswith("Maximum resident set size"):
                 rss = int(line.rsplit(" ", 1)[1]) / 1024.0
     return wall, rss, p.returncode, p.stdout
 
@@ -321,7 +321,7 @@ STAGE_KEYS = ["load", "context", "normals", "not_sent", "upload", "analysis", "a
 
 
 def stages_table(r):
-    out = ["phongview's stages (render --stats of the last run, ms; analysis runs on a helper thread, "
+    out = ["phongview's stages (render --stats of the last run, ms; analysis runs on a thread of its own, "
            "analysis_wait is what the frame waited for it; sent: the triangles uploaded, not_sent: "
            "finding the ones the frame draws nothing of)\n",
            "| format | triangles | sent | " + " | ".join(STAGE_KEYS) + " | culled | analysis/load |",

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what phongview needs, builds it and runs the whole test suite through
-# CTest: unit, offscreen render (OSMesa and EGL), GUI, CLI and the window test
-# under Xvfb; then the sanitizer and fuzzing runs. Exits non-zero on any
+# CTest: unit, offscreen render (OSMesa and EGL), GUI, CLI, the Python module's
+# tests (pytest) and the window test under Xvfb; then the sanitizer and fuzzing runs. Exits non-zero on any
 # failure and on any test that did not run.
 set -euo pipefail
 cd "$(dirname "$0")/.."

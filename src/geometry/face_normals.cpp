@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -121,19 +122,10 @@ FaceNormal newell_float(std::span<const glm::dvec3> pts) {
 }  // namespace
 
 const char* normal_method_name(NormalMethod m) {
-  switch (m) {
-    case NormalMethod::TriangleFloat:
-      return "triangle-float";
-    case NormalMethod::TriangleDouble:
-      return "triangle-double";
-    case NormalMethod::TriangleKahan:
-      return "triangle-kahan";
-    case NormalMethod::NewellFloat:
-      return "newell-float";
-    case NormalMethod::NewellDouble:
-      return "newell-double";
-  }
-  return "?";
+  static constexpr const char* kNames[] = {"triangle-float", "triangle-double", "triangle-kahan",
+                                           "newell-float", "newell-double"};  // in NormalMethod's order
+  const auto i = static_cast<std::size_t>(m);
+  return i < std::size(kNames) ? kNames[i] : "?";
 }
 
 std::size_t open_point_count(std::span<const glm::dvec3> pts) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <cstdio>
 
 #include <glm/geometric.hpp>
@@ -12,19 +13,10 @@
 namespace pv {
 
 const char* explain_verdict_name(ExplainVerdict v) {
-  switch (v) {
-    case ExplainVerdict::Ok:
-      return "ok";
-    case ExplainVerdict::Collinear:
-      return "collinear";
-    case ExplainVerdict::Reflex:
-      return "reflex";
-    case ExplainVerdict::NonPlanar:
-      return "non_planar";
-    case ExplainVerdict::Degenerate:
-      return "degenerate";
-  }
-  return "?";
+  static constexpr const char* kNames[] = {"ok", "collinear", "reflex", "non_planar",
+                                           "degenerate"};  // in ExplainVerdict's order
+  const auto i = static_cast<std::size_t>(v);
+  return i < std::size(kNames) ? kNames[i] : "?";
 }
 
 namespace {

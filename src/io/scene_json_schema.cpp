@@ -14,6 +14,13 @@ SchemaNode object_of(std::initializer_list<std::pair<std::string, const SchemaNo
   return SchemaNode{Kind::Object, m, nullptr};
 }
 
+// An object whose members are all plain values.
+SchemaNode leaves_of(std::initializer_list<const char*> names) {
+  SchemaNode n{Kind::Object, {}, nullptr};
+  for (const char* name : names) n.members.emplace_back(name, &kLeaf);
+  return n;
+}
+
 }  // namespace
 
 const SchemaNode* SchemaNode::member(std::string_view name) const {
@@ -29,36 +36,20 @@ std::vector<std::string> SchemaNode::member_names() const {
 }
 
 const SchemaNode& schema_camera() {
-  static const SchemaNode n = object_of({{"eye", &kLeaf},
-                                         {"target", &kLeaf},
-                                         {"up", &kLeaf},
-                                         {"fov_y_deg", &kLeaf},
-                                         {"near", &kLeaf},
-                                         {"far", &kLeaf}});
+  static const SchemaNode n = leaves_of({"eye", "target", "up", "fov_y_deg", "near", "far"});
   return n;
 }
 const SchemaNode& schema_light() {
-  static const SchemaNode n = object_of({{"position", &kLeaf},
-                                         {"ambient", &kLeaf},
-                                         {"diffuse", &kLeaf},
-                                         {"specular", &kLeaf},
-                                         {"type", &kLeaf},
-                                         {"direction", &kLeaf},
-                                         {"cutoff_deg", &kLeaf},
-                                         {"spot_exponent", &kLeaf},
-                                         {"attenuation", &kLeaf}});
+  static const SchemaNode n = leaves_of({"position", "ambient", "diffuse", "specular", "type", "direction",
+                                         "cutoff_deg", "spot_exponent", "attenuation"});
   return n;
 }
 const SchemaNode& schema_material() {
-  static const SchemaNode n = object_of({{"ambient", &kLeaf},
-                                         {"diffuse", &kLeaf},
-                                         {"specular", &kLeaf},
-                                         {"shininess", &kLeaf},
-                                         {"emission", &kLeaf}});
+  static const SchemaNode n = leaves_of({"ambient", "diffuse", "specular", "shininess", "emission"});
   return n;
 }
 const SchemaNode& schema_transform() {
-  static const SchemaNode n = object_of({{"translate", &kLeaf}, {"rotate_deg", &kLeaf}, {"scale", &kLeaf}});
+  static const SchemaNode n = leaves_of({"translate", "rotate_deg", "scale"});
   return n;
 }
 const SchemaNode& schema_object() {
@@ -70,19 +61,19 @@ const SchemaNode& schema_object() {
   return n;
 }
 const SchemaNode& schema_normals() {
-  static const SchemaNode n = object_of({{"show", &kLeaf}, {"length", &kLeaf}, {"at_vertices", &kLeaf}});
+  static const SchemaNode n = leaves_of({"show", "length", "at_vertices"});
   return n;
 }
 const SchemaNode& schema_edges() {
-  static const SchemaNode n = object_of({{"show", &kLeaf}, {"diagonals", &kLeaf}});
+  static const SchemaNode n = leaves_of({"show", "diagonals"});
   return n;
 }
 const SchemaNode& schema_terms() {
-  static const SchemaNode n = object_of({{"ambient", &kLeaf}, {"diffuse", &kLeaf}, {"specular", &kLeaf}});
+  static const SchemaNode n = leaves_of({"ambient", "diffuse", "specular"});
   return n;
 }
 const SchemaNode& schema_shadow_map() {
-  static const SchemaNode n = object_of({{"size", &kLeaf}, {"pcf", &kLeaf}});
+  static const SchemaNode n = leaves_of({"size", "pcf"});
   return n;
 }
 const SchemaNode& schema_render() {

@@ -1,5 +1,5 @@
 // Writing 8-bit RGB or RGBA images as PNG (libpng), rows from the top, to an
-// atomic OutputFile (scene/output_file.hpp): the old file survives a failure.
+// atomic OutputFile (io/output_file.hpp): the old file survives a failure.
 #pragma once
 #include <cstdint>
 #include <memory>

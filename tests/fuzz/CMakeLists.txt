@@ -6,7 +6,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 # The code under test gets coverage instrumentation and the same sanitizers.
-foreach(layer geometry scene lighting reference)
+foreach(layer base geometry scene io analysis lighting reference)
   target_compile_options(pv_${layer} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 endforeach()
 

@@ -18,29 +18,8 @@ namespace {
 using test::grey_material;
 using test::white_light;
 
-// The cube [c - h, c + h]^3, quads wound counter-clockwise seen from outside.
-SceneObject cube(const char* name, glm::dvec3 c, double h) {
-  SceneObject o;
-  o.name = name;
-  for (int i = 0; i < 8; ++i)
-    o.mesh.positions.push_back(c + h * glm::dvec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1));
-  const std::uint32_t faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                     {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : faces) o.mesh.add_face(f);
-  o.material = grey_material(0.2, 0.6, 0.3, 8);
-  return o;
-}
-
-// A square of half-side h in the plane z = c.z, facing +z.
-SceneObject square(const char* name, glm::dvec3 c, double h) {
-  SceneObject o;
-  o.name = name;
-  const std::array<glm::dvec3, 4> q{c + glm::dvec3{-h, -h, 0}, c + glm::dvec3{h, -h, 0},
-                                    c + glm::dvec3{h, h, 0}, c + glm::dvec3{-h, h, 0}};
-  o.mesh.add_polygon(q);
-  o.material = grey_material(0.2, 0.6, 0.3, 8);
-  return o;
-}
+SceneObject cube(const char* name, glm::dvec3 c, double h) { return test::cube_object(name, c, h); }
+SceneObject square(const char* name, glm::dvec3 c, double h) { return test::square_object(name, c, h); }
 
 Scene lit(Scene s) {
   s.lights.push_back(white_light({4, 3, 5}, 0.2, 1, 1));

@@ -20,7 +20,7 @@
 #include "io/mesh_import_detail.hpp"
 
 namespace pv {
-namespace mesh_parallel_test {
+namespace mesh_two_threads_test {
 namespace {
 
 struct Loaded {
@@ -119,7 +119,7 @@ std::size_t face_line_at(const std::string& text, std::size_t at) {
   return b;
 }
 
-TEST(MeshParallel, ObjChunksGiveTheSerialMesh) {
+TEST(MeshTwoThreads, ObjChunksGiveTheSerialMesh) {
   const std::string obj = obj_strip(300);
   const Loaded two = expect_same_as_serial(obj, "obj");
   ASSERT_TRUE(two.error.empty()) << two.error;
@@ -143,7 +143,7 @@ std::string with_line_replaced(std::string text, std::size_t at, const std::stri
   return text.replace(at, text.find('\n', at) - at, bad);
 }
 
-TEST(MeshParallel, ObjErrorInTheSecondChunkNamesItsLine) {
+TEST(MeshTwoThreads, ObjErrorInTheSecondChunkNamesItsLine) {
   const std::string strip = obj_strip(300);
   const std::size_t at = face_line_at(strip, strip.size() * 3 / 4);  // well inside the second chunk
   const std::string obj = with_line_replaced(strip, at, "f 1 2");
@@ -163,7 +163,7 @@ TEST(MeshParallel, ObjErrorInTheSecondChunkNamesItsLine) {
       << b.error;
 }
 
-TEST(MeshParallel, ObjErrorsInBothChunksNameTheFirst) {
+TEST(MeshTwoThreads, ObjErrorsInBothChunksNameTheFirst) {
   const std::string strip = obj_strip(300);
   const std::size_t early = face_line_at(strip, strip.size() / 4),
                     late = face_line_at(strip, strip.size() * 3 / 4);
@@ -215,7 +215,7 @@ std::string ply_grid(int w, const std::vector<int>& quads = {}) {
   return s;
 }
 
-TEST(MeshParallel, BinaryPlyHalvesGiveTheSerialMesh) {
+TEST(MeshTwoThreads, BinaryPlyHalvesGiveTheSerialMesh) {
   const Loaded two = expect_same_as_serial(ply_grid(40), "ply");
   ASSERT_TRUE(two.error.empty()) << two.error;
   EXPECT_EQ(two.mesh.positions.size(), 1600u);
@@ -228,7 +228,7 @@ TEST(MeshParallel, BinaryPlyHalvesGiveTheSerialMesh) {
             (std::vector<std::uint32_t>{1558, 1599, 1598}));
 }
 
-TEST(MeshParallel, BinaryPlyMixedFaceSizesFallBackToSerial) {
+TEST(MeshTwoThreads, BinaryPlyMixedFaceSizesFallBackToSerial) {
   // A quad in the first half, one in the second, one as the very last face.
   const int cells = 39 * 39;
   for (const std::vector<int>& quads :
@@ -240,7 +240,7 @@ TEST(MeshParallel, BinaryPlyMixedFaceSizesFallBackToSerial) {
   }
 }
 
-TEST(MeshParallel, BinaryPlyErrorInEitherHalfIsTheSerialReaders) {
+TEST(MeshTwoThreads, BinaryPlyErrorInEitherHalfIsTheSerialReaders) {
   std::string ply = ply_grid(40);
   const std::size_t face_bytes = 13, faces = 2 * 39 * 39, body = ply.size() - faces * face_bytes;
   for (std::size_t face : {std::size_t(100), faces * 3 / 4}) {
@@ -254,16 +254,16 @@ TEST(MeshParallel, BinaryPlyErrorInEitherHalfIsTheSerialReaders) {
 }
 
 }  // namespace
-}  // namespace mesh_parallel_test
+}  // namespace mesh_two_threads_test
 }  // namespace pv
 
 namespace pv {
-namespace mesh_parallel_test {
+namespace mesh_two_threads_test {
 namespace {
 
 // Damaged files (bytes overwritten, cut short) read alike on both paths:
 // the same mesh or the same first error, wherever the split falls.
-TEST(MeshParallel, DamagedFilesReadAlikeOnBothPaths) {
+TEST(MeshTwoThreads, DamagedFilesReadAlikeOnBothPaths) {
   const std::pair<std::string, const char*> files[] = {
       {obj_strip(60), "obj"}, {ply_grid(12), "ply"}, {ply_grid(12, {3, 50, 120}), "ply"}};
   std::uint64_t rng = 0x9e3779b97f4a7c15ull;
@@ -280,11 +280,11 @@ TEST(MeshParallel, DamagedFilesReadAlikeOnBothPaths) {
 }
 
 }  // namespace
-}  // namespace mesh_parallel_test
+}  // namespace mesh_two_threads_test
 }  // namespace pv
 
 namespace pv {
-namespace mesh_parallel_test {
+namespace mesh_two_threads_test {
 namespace {
 
 // A binary STL of a w x w grid of quads as triangle pairs, every corner stored
@@ -314,7 +314,7 @@ std::string stl_grid(int w) {
   return s;
 }
 
-TEST(MeshParallel, BinaryStlHalvesWeldToTheSerialMesh) {
+TEST(MeshTwoThreads, BinaryStlHalvesWeldToTheSerialMesh) {
   const std::string stl = stl_grid(30);
   const Loaded two = expect_same_as_serial(stl, "stl");
   ASSERT_TRUE(two.error.empty()) << two.error;
@@ -333,7 +333,7 @@ TEST(MeshParallel, BinaryStlHalvesWeldToTheSerialMesh) {
 // Files are read in pieces copied from the file (binary STL and PLY, several
 // pieces of kReadPieceBytes here, on two threads): the mesh, or the first
 // error, of the same bytes read from memory by the serial reader.
-TEST(MeshParallel, FilesReadInPiecesGiveTheMemoryMesh) {
+TEST(MeshTwoThreads, FilesReadInPiecesGiveTheMemoryMesh) {
   std::string bad_ply = ply_grid(300);
   const std::size_t faces = 2 * 299 * 299, body = bad_ply.size() - faces * 13;
   const std::int32_t out =
@@ -364,7 +364,7 @@ TEST(MeshParallel, FilesReadInPiecesGiveTheMemoryMesh) {
 // An OBJ file of several pieces with a line longer than a piece, read from the
 // file serially and on two threads: every vertex and face where the strip
 // puts them, and an error past the long line named at its own line.
-TEST(MeshParallel, ObjFileReadInPiecesOfWholeLines) {
+TEST(MeshTwoThreads, ObjFileReadInPiecesOfWholeLines) {
   const int n = 60000;
   std::string obj = obj_strip(n);
   const std::size_t long_at = obj.find('\n', mesh_detail::kReadPieceBytes + 1000) + 1;
@@ -400,7 +400,7 @@ TEST(MeshParallel, ObjFileReadInPiecesOfWholeLines) {
 
 // resize_prefaulted is resize: the old elements kept, the new ones zero, above
 // and below the size from which it faults the new storage in first.
-TEST(MeshParallel, ResizePrefaultedIsResize) {
+TEST(MeshTwoThreads, ResizePrefaultedIsResize) {
   for (const std::size_t n : {std::size_t(1000), std::size_t(5'000'000)}) {
     std::vector<std::uint32_t> v = {7, 8, 9};
     resize_prefaulted(v, n);
@@ -414,5 +414,5 @@ TEST(MeshParallel, ResizePrefaultedIsResize) {
 }
 
 }  // namespace
-}  // namespace mesh_parallel_test
+}  // namespace mesh_two_threads_test
 }  // namespace pv
