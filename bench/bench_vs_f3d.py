@@ -29,6 +29,7 @@ import argparse
 import datetime
 import json
 import os
+import re
 import shlex
 import shutil
 import statistics
@@ -524,6 +525,36 @@ def page(r):
     return "\n".join(lines)
 
 
+# Other benchmarks write sections of their own into the page, between these markers; this script keeps
+# them when it rewrites the page, and each of them rewrites its own section whole.
+SECTION_RE = re.compile(r"<!-- section (?P<name>[a-z_]+) -->\n.*?<!-- end section (?P=name) -->\n", re.S)
+
+
+def section(name, text):
+    return f"<!-- section {name} -->\n{text.rstrip()}\n<!-- end section {name} -->\n"
+
+
+def kept_sections(path):
+    """The other benchmarks' sections of the page at path, as they stand (none when it does not exist)."""
+    try:
+        return [m.group(0) for m in SECTION_RE.finditer(open(path).read())]
+    except OSError:
+        return []
+
+
+def write_section(path, name, text):
+    """Rewrites the section name of the page at path whole (appended when the page has none yet)."""
+    page_text = open(path).read()
+    new = section(name, text)
+    found = [m for m in SECTION_RE.finditer(page_text) if m.group("name") == name]
+    if found:
+        m = found[0]
+        page_text = page_text[:m.start()] + new + page_text[m.end():]
+    else:
+        page_text = page_text.rstrip("\n") + "\n\n" + new
+    write_whole(path, page_text)
+
+
 def write_whole(path, text):
     """Writes path whole: a temporary file beside it, renamed over it once every byte is written."""
     folder = os.path.dirname(os.path.abspath(path))
@@ -575,7 +606,8 @@ def main():
             json.dump(res, f, indent=1)
             f.write("\n")
     if a.write_docs:
-        write_whole(a.write_docs, page(res))
+        kept = kept_sections(a.write_docs)
+        write_whole(a.write_docs, page(res) + "".join("\n" + k for k in kept))
         print(f"bench_vs_f3d: wrote {a.write_docs}", file=sys.stderr)
 
 

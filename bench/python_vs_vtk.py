@@ -21,6 +21,7 @@ children get an X server of their own here, started once for the run;
 phongview's draw without one (EGL). All draw on the same Mesa llvmpipe.
 """
 import argparse
+import datetime
 import json
 import os
 import shutil
@@ -29,6 +30,9 @@ import subprocess
 import sys
 import tempfile
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_vs_f3d import write_section  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BUILD_PYTHON = os.path.join(HERE, "..", "build", "python")
@@ -167,12 +171,49 @@ def start_xvfb():
     raise SystemExit("could not start Xvfb")
 
 
+# The targets: phongview.render at most this share of VTK's wall time and of its peak memory.
+TARGET_WALL, TARGET_MEMORY = 0.25, 0.5
+NAMES = {"phongview": "`phongview.render`", "vtk": "VTK", "open3d": "Open3D"}
+
+
+def docs_section(triangles, vertices, size, rounds, med, ratio):
+    """This benchmark's section of docs/performance.md: the run, its medians, the targets judged."""
+    from bench_vs_f3d import machine
+
+    m = machine(None, None)
+    lines = [
+        "## The Python module against VTK and Open3D",
+        "",
+        "`bench/python_vs_vtk.py --write-docs docs/performance.md` rewrites this section whole. A torus of",
+        f"{triangles:,} triangles ({vertices:,} vertices) given as numpy arrays, rendered at {size} to a numpy",
+        "image, each render a process of its own, alternating, {} rounds; medians. Run on {}, {} CPUs ({}), {}."
+        .format(rounds, datetime.date.today().isoformat(), m["cpus"], m["cpu"], sys.executable),
+        "How each tool is driven: [python.md](python.md#speed).",
+        "",
+        "| | process wall s | render s (arrays to image) | peak MiB |",
+        "|---|---|---|---|",
+    ]
+    for t, v in med.items():
+        lines.append("| %s | %.3f | %.3f | %.0f |" % (NAMES.get(t, t), v["wall_s"], v["render_s"], v["peak_mib"]))
+    for t, r in ratio.items():
+        lines.append("| phongview / %s | %.2f | %.2f | %.2f |" % (NAMES.get(t, t), r["wall_s"], r["render_s"],
+                                                               r["peak_mib"]))
+    if "vtk" in ratio:
+        w, mem = ratio["vtk"]["wall_s"], ratio["vtk"]["peak_mib"]
+        lines += ["", "Targets against VTK: wall time at most %.2f of its (%s: %.2f), peak memory at most %.2f of"
+                  " its (%s: %.2f)." % (TARGET_WALL, "met" if w <= TARGET_WALL else "missed", w, TARGET_MEMORY,
+                                       "met" if mem <= TARGET_MEMORY else "missed", mem)]
+    return "\n".join(lines) + "\n"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--triangles", type=int, default=1_000_000)
     ap.add_argument("--size", default="1280x720")
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--json")
+    ap.add_argument("--write-docs", dest="write_docs", metavar="PAGE",
+                    help="rewrite this benchmark's section of PAGE (docs/performance.md) with the run")
     ap.add_argument("--child", choices=sorted(CHILDREN), help=argparse.SUPPRESS)
     ap.add_argument("--mesh", help=argparse.SUPPRESS)
     args = ap.parse_args()
@@ -221,6 +262,10 @@ def main():
             ratio[t] = {k: med["phongview"][k] / med[t][k] for k in med[t]}
             print("  phongview / %s: wall %.2f, render %.2f, peak memory %.2f" % (
                 t, ratio[t]["wall_s"], ratio[t]["render_s"], ratio[t]["peak_mib"]))
+        if args.write_docs:
+            write_section(args.write_docs, "python_vs_vtk",
+                          docs_section(len(faces), len(vertices), args.size, args.rounds, med, ratio))
+            print("python_vs_vtk: wrote its section of %s" % args.write_docs, file=sys.stderr)
         if args.json:
             with open(args.json, "w") as f:
                 json.dump({"triangles": int(len(faces)), "size": args.size, "runs": results, "medians": med,

@@ -53,6 +53,7 @@ std::uint32_t index_of(Item e) { return static_cast<std::uint32_t>(e); }
 // The bucket's items (ascending index) sorted by their whole value, so by
 // hash and, within a hash, by index: in out, of the bucket's size.
 void sort_bucket(std::span<const Item> b, Item* out, std::vector<std::uint32_t>& count) {
+  if (b.empty()) return;  // out may then be no array at all
   const int bits = std::min(kMaxBinBits, static_cast<int>(std::bit_width(b.size())));
   const int shift = 32 + kRestBits - bits;
   const std::size_t bins = std::size_t(1) << bits;
