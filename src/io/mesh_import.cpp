@@ -43,7 +43,7 @@ PolygonMesh parse_mesh(std::string_view bytes, const std::string& ext, const std
   const std::string e = lower_ext(ext);
   PolygonMesh m;
   if (e == "obj") m = mesh_detail::parse_obj(bytes, name, warnings, input, two_thread_min);
-  else if (e == "ply") m = mesh_detail::parse_ply(bytes, name, input, two_thread_min);
+  else if (e == "ply") m = mesh_detail::parse_ply(bytes, name, warnings, input, two_thread_min);
   else if (e == "stl") m = mesh_detail::parse_stl(bytes, name, input, two_thread_min);
   else if (e == "off") m = mesh_detail::parse_off(bytes, name);
   else throw InputError(name, "", "unknown mesh format '" + ext + "' (expected .obj .ply .stl .off)");

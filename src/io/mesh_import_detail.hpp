@@ -218,8 +218,8 @@ void for_each_record_piece(const MappedInput* input, const char* base, std::size
 // the same either way.
 PolygonMesh parse_obj(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
                       MappedInput* input = nullptr, std::size_t two_thread_min = kTwoThreadMinItems);
-PolygonMesh parse_ply(std::string_view bytes, const std::string& name, MappedInput* input = nullptr,
-                      std::size_t two_thread_min = kTwoThreadMinItems);
+PolygonMesh parse_ply(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
+                      MappedInput* input = nullptr, std::size_t two_thread_min = kTwoThreadMinItems);
 PolygonMesh parse_stl(std::string_view bytes, const std::string& name, MappedInput* input = nullptr,
                       std::size_t two_thread_min = kTwoThreadMinItems);
 PolygonMesh parse_off(std::string_view bytes, const std::string& name);

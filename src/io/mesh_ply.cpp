@@ -1,10 +1,14 @@
 // PLY reader: ASCII, binary little and big endian; vertex x/y/z of any
 // scalar type, the face list vertex_indices (or vertex_index) with any
-// count and index types; other elements and properties are skipped.
+// count and index types, triangle strips (element tristrips, -1 restarts a
+// strip); other properties are skipped, other elements skipped and named in
+// one warning.
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "base/parallel.hpp"
+#include "base/quote.hpp"
 #include "geometry/prefault.hpp"
 #include "io/mesh_import_detail.hpp"
 
@@ -165,6 +169,22 @@ struct Body {
 }  // namespace
 
 namespace {
+
+// A face or strip index read as a double, as text for an error: NaN and
+// values beyond long long are not converted (that is undefined).
+std::string index_text(double idx) {
+  if (std::isnan(idx)) return "nan";
+  if (!(std::fabs(idx) < 9e18)) return idx < 0 ? "-inf" : "inf";
+  return std::to_string(static_cast<long long>(idx));
+}
+
+// "vertex (8), edge (12)": the elements of the header with their counts.
+std::string element_list(const Header& h) {
+  std::string s;
+  for (const auto& e : h.elements)
+    s += (s.empty() ? "" : ", ") + quote_input(e.name, 40) + " (" + std::to_string(e.count) + ")";
+  return s;
+}
 
 // Smallest number of bytes one element can take: binary fixed sizes (a list
 // at least its count), ASCII at least 2 per value ("0 ").
@@ -377,13 +397,69 @@ struct PlyReader {
           const double idx = body.value(p.size, p.kind);
           if (i != face_list || !is_face) continue;
           if (!(idx >= 0 && idx < double(mesh.positions.size())))
-            body.fail_here("face vertex index " + std::to_string(static_cast<long long>(idx)) +
-                           " is out of range (" + std::to_string(mesh.positions.size()) + " vertices)");
+            body.fail_here("face vertex index " + index_text(idx) + " is out of range (" +
+                           std::to_string(mesh.positions.size()) + " vertices)");
           mesh.face_indices.push_back(static_cast<std::uint32_t>(idx));
         }
       }
       if (is_vertex) mesh.positions.push_back(pos);
       if (is_face) mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.face_indices.size()));
+    }
+  }
+
+  // Triangle strips: each element one list of vertex indices, -1 restarting
+  // the strip. The k-th triangle of a strip s is (s[k], s[k+1], s[k+2]), its
+  // first two corners swapped for odd k so that every triangle keeps the
+  // strip's orientation; triangles with two equal corners (the joins of
+  // strips) are dropped. The limits apply to the triangles made.
+  void read_strips(Body& body, const Element& e) {
+    int list = -1;
+    for (int i = 0; i < int(e.props.size()); ++i) {
+      const auto& p = e.props[std::size_t(i)];
+      if (p.list && list < 0 && (p.name == "vertex_indices" || p.name == "vertex_index")) list = i;
+    }
+    if (list < 0) cur.fail("the tristrips element has no vertex_indices list");
+    const double nv = double(mesh.positions.size());
+    for (std::uint64_t k = 0; k < e.count; ++k) {
+      if (body.format == Format::Ascii) cur.skip_space_and_comments();
+      for (int i = 0; i < int(e.props.size()); ++i) {
+        const auto& p = e.props[std::size_t(i)];
+        if (!p.list) {
+          body.value(p.size, p.kind);
+          continue;
+        }
+        const double n = body.value(p.count_size, p.count_kind);
+        if (n < 0 || n > double(body.bytes.size()))
+          body.fail_here("impossible list length " + std::to_string(n));
+        std::uint32_t a = 0, b = 0;  // the strip's last two corners
+        std::uint64_t in_strip = 0;  // corners of the strip so far
+        for (std::uint64_t j = 0; j < std::uint64_t(n); ++j) {
+          const double idx = body.value(p.size, p.kind);
+          if (i != list) continue;
+          if (idx == -1) {
+            in_strip = 0;
+            continue;
+          }
+          if (!(idx >= 0 && idx < nv))
+            body.fail_here("strip " + std::to_string(k) + ": vertex index " + index_text(idx) +
+                           " is out of range (" + std::to_string(mesh.positions.size()) + " vertices)");
+          const auto c = static_cast<std::uint32_t>(idx);
+          if (in_strip >= 2 && a != b && b != c && a != c) {
+            if (mesh.face_count() + 1 > kMaxSceneFaces)
+              body.fail_here("more than " + std::to_string(kMaxSceneFaces) + " faces (the limit)");
+            if (mesh.face_indices.size() + 3 > kMaxMeshCorners)
+              body.fail_here("more than " + std::to_string(kMaxMeshCorners) + " face corners (the limit)");
+            const bool odd = (in_strip - 2) % 2 == 1;
+            mesh.face_indices.push_back(odd ? b : a);
+            mesh.face_indices.push_back(odd ? a : b);
+            mesh.face_indices.push_back(c);
+            mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.face_indices.size()));
+          }
+          a = b;
+          b = c;
+          ++in_strip;
+        }
+      }
     }
   }
 
@@ -400,11 +476,30 @@ struct PlyReader {
       if (need > 0 && e.count > left / need)
         cur.fail("the header says " + std::to_string(e.count) + " " + e.name + " elements but only " +
                  std::to_string(left) + " bytes follow");
-      const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
-      if (is_face && !have_vertices) cur.fail("the face element comes before the vertex element");
-      read_element(body, e, is_vertex, is_face);
+      const bool is_vertex = e.name == "vertex", is_face = e.name == "face",
+                 is_strips = e.name == "tristrips";
+      if ((is_face || is_strips) && !have_vertices)
+        cur.fail("the " + e.name + " element comes before the vertex element");
+      if (is_strips) read_strips(body, e);
+      else read_element(body, e, is_vertex, is_face);
+      if (!is_vertex && !is_face && !is_strips) unread.push_back(&e);
       have_vertices = have_vertices || is_vertex;
     }
+    if (mesh.face_count() == 0)
+      fail(name, 0,
+           h.elements.empty() ? "no faces: the file has no elements"
+                              : "no faces: the file's elements are " + element_list(h));
+  }
+
+  // The elements read past, not used: named in one warning.
+  std::vector<const Element*> unread;
+  std::string unread_warning() const {
+    if (unread.empty()) return {};
+    std::string w = quote_input(name) + ": PLY element" + (unread.size() > 1 ? "s " : " ");
+    for (std::size_t i = 0; i < unread.size(); ++i)
+      w += (i ? ", \"" : "\"") + quote_input(unread[i]->name, 40) + "\" (" +
+           std::to_string(unread[i]->count) + (unread[i]->count == 1 ? " item)" : " items)");
+    return w + (unread.size() > 1 ? " are not read" : " is not read");
   }
 };
 
@@ -416,10 +511,11 @@ void check_ply_header(std::string_view prefix, const std::string& name) {
   check_header_counts(parse_header(cur), cur);
 }
 
-PolygonMesh parse_ply(std::string_view bytes, const std::string& name, MappedInput* input,
-                      std::size_t two_thread_min) {
+PolygonMesh parse_ply(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings,
+                      MappedInput* input, std::size_t two_thread_min) {
   PlyReader r(bytes, name, input, two_thread_min);
   r.run();
+  if (warnings && !r.unread.empty()) warnings->push_back(r.unread_warning());
   return std::move(r.mesh);
 }
 
