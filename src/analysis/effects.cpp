@@ -112,6 +112,9 @@ EffectSet analyze_effects(const Scene& s, const PhongTerms& terms, bool full_sha
       full_shader ? CullDecision{false, "full shader"} : decide_culling(s, geometry, camera, aspect);
   e.cull_back_faces = c.cull;
   e.cull_reason = c.reason;
+  if (!e.two_sided && geometry.meshes.size() == s.objects.size())
+    for (std::size_t i = 0; i < s.objects.size(); ++i)
+      if (geometry.meshes[i].faces_inward) e.inward_objects.push_back(s.objects[i].name);
   return e;
 }
 

@@ -25,6 +25,9 @@ struct SkippedEffect {
 // per upload (the geometry does not change between frames).
 struct MeshFacts {
   bool closed_consistent_outward = false;
+  // Closed and consistently oriented with the normals pointing in (the full
+  // analysis only: the quick one leaves it false).
+  bool faces_inward = false;
   std::size_t boundary_edges = 0, inconsistent_edges = 0, non_manifold_edges = 0;
   std::size_t non_orientable_components = 0;
   std::size_t components = 0;
@@ -81,6 +84,8 @@ struct EffectSet {
   std::vector<ShadowPassDecision> shadow_passes;
   std::vector<std::string> needed;     // names of the effects simulated
   std::vector<SkippedEffect> skipped;  // names of the effects left out, with reasons
+  // Objects drawn one-sided that are closed but face inward (MeshFacts::faces_inward): render warns.
+  std::vector<std::string> inward_objects;
 };
 
 // The effects to simulate. terms are the UI's switches (all on by default).

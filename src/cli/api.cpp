@@ -1,6 +1,7 @@
 // What render, probe and normals compute (see api.hpp).
 #include "cli/api.hpp"
 
+#include <cstdint>
 #include <cstring>
 
 #include "base/input_error.hpp"
@@ -210,6 +211,32 @@ NormalsInput normals_input_scene(const Scene& scene) {
   return in;
 }
 
+namespace {
+
+// The orientation of faces first .. first + count - 1 on their own.
+OrientationReport part_orientation(const PolygonMesh& mesh, std::size_t first, std::size_t count) {
+  PolygonMesh part;
+  std::vector<std::uint32_t> index(mesh.positions.size(), UINT32_MAX);  // the part's number of each vertex
+  for (std::size_t f = first; f < first + count; ++f) {
+    for (const std::uint32_t v : mesh.face(f)) {
+      if (index[v] == UINT32_MAX) {
+        index[v] = static_cast<std::uint32_t>(part.positions.size());
+        part.positions.push_back(mesh.positions[v]);
+      }
+      part.face_indices.push_back(index[v]);
+    }
+    part.face_offsets.push_back(static_cast<std::uint32_t>(part.face_indices.size()));
+  }
+  return analyze_orientation(part);
+}
+
+void put_verdict(std::string& out, const OrientationReport& o) {
+  out += std::string(",\"closed\":") + (orientation_closed(o) ? "true" : "false");
+  out += std::string(",\"orientation\":\"") + orientation_verdict(o) + "\"";
+}
+
+}  // namespace
+
 std::string normals_json_text(const NormalsInput& in) {
   const std::vector<FaceNormal> n = face_normals(in.mesh);
   const FaceClassification c = classify_faces(in.mesh, n);
@@ -233,12 +260,20 @@ std::string normals_json_text(const NormalsInput& in) {
   out += ",\"boundary_edges\":" + std::to_string(o.boundary_edges);
   out += ",\"non_manifold_edges\":" + std::to_string(o.non_manifold_edges);
   out += ",\"non_orientable_components\":" + std::to_string(o.non_orientable_components);
+  put_verdict(out, o);
   out += ",\"objects\":[";
   for (std::size_t i = 0; i < in.parts.size(); ++i) {
+    const auto& p = in.parts[i];
+    // One object of the whole file is the file's report; others are analysed on their own.
+    const OrientationReport po = p.first_face == 0 && p.faces == in.mesh.face_count()
+                                     ? o
+                                     : part_orientation(in.mesh, p.first_face, p.faces);
     out += i ? ",{" : "{";
-    out += "\"name\":" + json_string(in.parts[i].name) +
-           ",\"first_face\":" + std::to_string(in.parts[i].first_face) +
-           ",\"faces\":" + std::to_string(in.parts[i].faces) + "}";
+    out += "\"name\":" + json_string(p.name) + ",\"first_face\":" + std::to_string(p.first_face) +
+           ",\"faces\":" + std::to_string(p.faces);
+    put_verdict(out, po);
+    out += ",\"boundary_edges\":" + std::to_string(po.boundary_edges) +
+           ",\"non_manifold_edges\":" + std::to_string(po.non_manifold_edges) + "}";
   }
   out += "]}\n";
   return out;

@@ -31,10 +31,13 @@ void print_summary(const std::string& file, const std::vector<FaceNormal>& n, co
   list("concave", c.concave);
   std::printf("  edges       %zu: %zu inconsistent, %zu boundary, %zu non-manifold\n", o.edges,
               o.inconsistent_edges, o.boundary_edges, o.non_manifold_edges);
-  std::printf("  components  %zu (%zu non-orientable); %s\n", o.components, o.non_orientable_components,
-              o.closed_consistent_outward ? "closed, consistently oriented, outward"
-              : o.closed_and_consistent   ? "closed and consistently oriented, inward"
-                                          : "not closed and consistently oriented");
+  std::printf("  components  %zu (%zu non-orientable)\n", o.components, o.non_orientable_components);
+  const std::string v = orientation_verdict(o);
+  std::printf("  orientation %s: %s\n", v.c_str(),
+              v == "outward"  ? "closed, consistently oriented, the normals point out"
+              : v == "inward" ? "closed, consistently oriented, the normals point in (the mesh is inside out)"
+              : v == "open"   ? "consistently oriented, not closed (boundary or non-manifold edges)"
+                              : "some edge is used twice in one direction by its two faces");
 }
 
 }  // namespace

@@ -45,6 +45,16 @@ int run_render(const Args& args) {
       render_png(session, std::move(scene), *out, encode_ms);  // large images: in bands
   const auto t3 = clock::now();
   for (const auto& w : img.stats.depth.warnings) std::fprintf(stderr, "phongview: warning: %s\n", w.c_str());
+  const auto& inward = img.stats.effects.inward_objects;
+  if (!inward.empty()) {
+    std::string names;
+    for (const auto& n : inward) names += (names.empty() ? "" : ", ") + quote_input(n);
+    std::fprintf(
+        stderr,
+        "phongview: warning: %s face%s inward: rendered one-sided as it is; render.two_sided=true or "
+        "Re-orient shows the outside\n",
+        names.c_str(), inward.size() == 1 ? "s" : "");
+  }
   if (cli.flag("--stats")) {
     const CommandTimings t{ms_between(t0, t1), ms_between(t1, t1b), encode_ms, ms_between(t0, t3)};
     std::printf("%s\n", render_stats_json(img, session.renderer().driver(), t).dump(2).c_str());

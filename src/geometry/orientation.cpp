@@ -326,6 +326,16 @@ OrientationReport analyze_orientation(const PolygonMesh& mesh) {
   return r;
 }
 
+bool orientation_closed(const OrientationReport& r) {
+  return r.components > 0 && r.boundary_edges == 0 && r.non_manifold_edges == 0;
+}
+
+const char* orientation_verdict(const OrientationReport& r) {
+  if (r.inconsistent_edges > 0) return "inconsistent";
+  if (!orientation_closed(r)) return "open";
+  return r.closed_consistent_outward ? "outward" : "inward";
+}
+
 ReorientResult reorient_components(PolygonMesh& mesh, OrientPolicy policy,
                                    std::optional<std::uint32_t> component) {
   OrientationReport r;

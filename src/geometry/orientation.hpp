@@ -33,6 +33,14 @@ struct OrientationReport {
 
 OrientationReport analyze_orientation(const PolygonMesh& mesh);
 
+// The verdict normals reports (docs/guide/normals.md): closed when the mesh
+// has faces and every edge is shared by exactly two faces (an edge of three
+// or more faces is non-manifold: not closed, never inconsistent).
+bool orientation_closed(const OrientationReport& r);
+// "inconsistent" (some edge used twice in one direction), else "open" (not
+// closed), else "outward" (every component encloses a positive volume), else "inward".
+const char* orientation_verdict(const OrientationReport& r);
+
 enum class OrientPolicy {
   Majority,  // keep the winding that most faces of the component already have
   Outward,   // closed components: positive signed volume; open ones: majority

@@ -51,7 +51,9 @@ def test_a_numpy_mesh_renders_as_the_same_obj(tmp_path, quads):
     assert p == json.loads(cli("probe", obj, "--pixel", "100,75", "--size", "200x150").stdout)
     assert p["object_name"] == "mesh"  # the OBJ's stem, as phongview names a mesh file's object
     n, want = phongview.normals(m), json.loads(cli("normals", obj, "--json").stdout)
-    assert n["objects"] == [{"name": "mesh", "first_face": 0, "faces": len(faces)}]
+    # The sphere is closed (its rings wrap round, its poles fan), its faces listed to point out.
+    assert n["objects"] == [{"name": "mesh", "first_face": 0, "faces": len(faces), "closed": True,
+                             "orientation": "outward", "boundary_edges": 0, "non_manifold_edges": 0}]
     n.pop("objects"), want.pop("objects")  # a file's object is named by its path
     assert n == want
 
