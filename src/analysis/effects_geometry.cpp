@@ -35,7 +35,7 @@ GeometryFacts analyze_geometry(const Scene& scene) {
     MeshFacts m;
     const OrientationReport r = analyze_orientation(o.mesh);
     m.closed_consistent_outward = r.closed_consistent_outward;
-    m.faces_inward = r.closed_and_consistent && !r.closed_consistent_outward;
+    m.faces_inward = std::string_view(orientation_verdict(r)) == "inward";
     m.boundary_edges = r.boundary_edges;
     m.inconsistent_edges = r.inconsistent_edges;
     m.non_manifold_edges = r.non_manifold_edges;

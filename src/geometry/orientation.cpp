@@ -61,6 +61,7 @@ void for_each_face_edge(const PolygonMesh& mesh, const VertexWeld& weld, OnEdge 
 }
 
 void sort_bucket(EdgeUse* b, EdgeUse* e) {
+  if (e - b < 2) return;  // nothing to sort (and b may be null: no b + 1)
   const auto by_hi = [](const EdgeUse& l, const EdgeUse& r) { return l.hi < r.hi; };
   if (e - b > 32) return std::stable_sort(b, e, by_hi);  // a vertex shared by many faces
   for (EdgeUse* i = b + 1; i < e; ++i)                   // insertion sort: stable, buckets are small
@@ -327,7 +328,7 @@ OrientationReport analyze_orientation(const PolygonMesh& mesh) {
 }
 
 bool orientation_closed(const OrientationReport& r) {
-  return r.components > 0 && r.boundary_edges == 0 && r.non_manifold_edges == 0;
+  return r.edges > 0 && r.boundary_edges == 0 && r.non_manifold_edges == 0;
 }
 
 const char* orientation_verdict(const OrientationReport& r) {

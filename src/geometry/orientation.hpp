@@ -34,7 +34,7 @@ struct OrientationReport {
 OrientationReport analyze_orientation(const PolygonMesh& mesh);
 
 // The verdict normals reports (docs/guide/normals.md): closed when the mesh
-// has faces and every edge is shared by exactly two faces (an edge of three
+// has edges and every edge is shared by exactly two faces (an edge of three
 // or more faces is non-manifold: not closed, never inconsistent).
 bool orientation_closed(const OrientationReport& r);
 // "inconsistent" (some edge used twice in one direction), else "open" (not

@@ -29,6 +29,19 @@ TEST(GeometryOrientation, CubeIsClosedAndOutward) {
   EXPECT_TRUE(r.inconsistent_faces.empty());
 }
 
+// Faces whose corners are all one position have no edges: not closed, so
+// not inward either (a zero volume is not positive), and nothing to sort.
+TEST(GeometryOrientation, FacesOnOnePointHaveNoEdgesAndAreOpen) {
+  PolygonMesh m;
+  m.positions.assign(4, glm::dvec3(1, 1, 1));
+  m.add_face(std::vector<std::uint32_t>{0, 1, 2});
+  m.add_face(std::vector<std::uint32_t>{1, 2, 3});
+  const OrientationReport r = analyze_orientation(m);
+  EXPECT_EQ(r.edges, 0u);
+  EXPECT_FALSE(orientation_closed(r));
+  EXPECT_STREQ(orientation_verdict(r), "open");
+}
+
 TEST(GeometryOrientation, FlippedFaceIsReportedAndFixed) {
   PolygonMesh m = test::unit_cube();
   test::flip_face(m, 3);
