@@ -75,6 +75,9 @@ SETS = [
     ("eye at target", "camera.eye=[0,0,0]", "--set camera.eye: camera.eye equals camera.target"),
     ("light type", 'lights[0].type="sun"', "--set lights[0].type: expected 'point', 'directional' or 'spot', got \"sun\""),
     ("zero direction", "lights[0].direction=[0,0,0]", "--set lights[0].direction: must be a nonzero vector"),
+    # Beyond a drawing bound (scene/render_limits.hpp), checked once the scene is whole: still the --set's fault.
+    ("shininess 1e308", "objects[0].material.shininess=1e308", "<command line>: --set objects[0].material.shininess: must be <= 1e6, got 1e+308"),
+    ("colour 1e7", "lights[0].diffuse=[1,1e7,1]", "<command line>: --set lights[0].diffuse[1]: must be <= 1e6"),
 ]
 
 def run(args, prefix=()):
