@@ -44,6 +44,10 @@ OutputFile::OutputFile(const std::string& requested) : path_(requested) {
   const bool exists = ::stat(target.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) fail(requested, "it is a directory");
   regular_ = !exists || S_ISREG(st.st_mode);
+  // The rename would replace a file its owner made read-only (the folder
+  // allows it): refused as a plain open() for writing would be, the old file kept.
+  if (exists && regular_ && ::faccessat(AT_FDCWD, target.c_str(), W_OK, AT_EACCESS) != 0)
+    fail(requested, std::strerror(errno));
   if (!regular_) {
     // O_NONBLOCK: a FIFO without a reader fails (ENXIO) instead of blocking.
     fd_ = ::open(target.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);

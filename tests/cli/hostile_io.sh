@@ -17,9 +17,11 @@ def write(name, data):
 
 failures, count = [], [0]
 
-def run(args, limit_fsize=None, timeout=20):
+def run(args, limit_fsize=None, timeout=20, as_nobody=False):
     """Runs phongview; returns (exit status or None after a hang, stdout, stderr, 0)."""
     def pre():
+        if as_nobody:
+            os.setgroups([]); os.setgid(65534); os.setuid(65534)
         if limit_fsize is not None:
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # writes past the limit fail with EFBIG
             resource.setrlimit(resource.RLIMIT_FSIZE, (limit_fsize, limit_fsize))
@@ -154,6 +156,19 @@ count[0] += 1
 with open(old, "rb") as f:
     if f.read() != b"the old file" * 100: failures.append("failed write: the old file was changed")
 if sorted(os.listdir(tmp)) != before: failures.append("failed write left files: %s" % (set(os.listdir(tmp)) - set(before)))
+# A read-only old file is kept and named (root may write any file: the case runs as nobody then).
+nobody = os.geteuid() == 0
+if nobody:
+    os.chmod(tmp, 0o777)
+ro = write("ro.png", b"read-only" * 100)
+if nobody:
+    os.chown(ro, 65534, 65534)
+os.chmod(ro, 0o444)
+check("read-only output", ["render", "-o", ro, "--size", "8x8"], ro, "cannot write: Permission denied",
+      as_nobody=nobody)
+count[0] += 1
+with open(ro, "rb") as f:
+    if f.read() != b"read-only" * 100: failures.append("read-only output: the old file was replaced")
 count[0] += 1
 code, _, err, _ = run(["render", "-o", "/dev/null", "--size", "16x16"])
 if code != 0: failures.append("/dev/null as output: exit %s, %r" % (code, err[:200]))
