@@ -1,10 +1,12 @@
 // Scene JSON v1 document -> Scene: version, camera, lights, render settings.
 #include "io/scene_json_build.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
+#include "scene/render_limits.hpp"
 #include "scene/scene_limits.hpp"
 
 namespace pv::scene_json {
@@ -184,6 +186,10 @@ PhongLight default_light(const Scene& scene) {
   const glm::dvec3 up = glm::cross(back, right);
   const double r = std::max(b.radius(), 1e-3);
   light.position = b.centre() + 2.0 * r * (right + up + 1.5 * back);
+  // A mesh near the edge of the coordinate range would put it past the edge,
+  // where the range check refuses a key the user never wrote: kept inside.
+  for (int a = 0; a < 3; ++a)
+    light.position[a] = std::clamp(light.position[a], -kMaxCoordinate, kMaxCoordinate);
   return light;
 }
 

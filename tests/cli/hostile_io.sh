@@ -129,7 +129,12 @@ os.unlink(zeros)
 huge = write("huge_colour.json", '{"objects": [{"polygons": [%s]}], "lights": [{"diffuse": 1e38}]}' % TRI)
 check("colour 1e38", ["render", huge, "-o", out_png], huge, "lights[0].diffuse[0]: must be <= 1e6")
 far = write("far.json", '{"objects": [{"polygons": [[[0,0,0],[1e20,0,0],[0,1,0]]]}]}')
-check("coordinate 1e20", ["render", far, "-o", out_png], far, "outside the coordinate range")
+check("coordinate 1e20", ["render", far, "-o", out_png], far, "objects[0]: vertex 1 (1e+20, 0, 0) is outside the coordinate range")
+# A mesh inside the range near its edge: the light phongview places for it stays inside too.
+edge = write("edge.obj", "v 9e14 9e14 9e14\nv 9.5e14 9e14 9e14\nv 9e14 9.5e14 9e14\nf 1 2 3\n")
+count[0] += 1
+code, _, err, _ = run(["render", edge, "-o", out_png, "--size", "16x16"])
+if code != 0: failures.append("mesh near the range's edge: exit %s, %r" % (code, err[:300]))
 shiny = write("shiny.json", '{"objects": [{"polygons": [%s], "material": {"shininess": 1e300}}]}' % TRI)
 check("shininess 1e300", ["probe", shiny, "--pixel", "1,1"], shiny, "must be <= 1e6")
 
