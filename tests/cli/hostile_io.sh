@@ -17,8 +17,9 @@ def write(name, data):
 
 failures, count = [], [0]
 
-def run(args, limit_fsize=None, timeout=20, as_nobody=False):
-    """Runs phongview; returns (exit status or None after a hang, stdout, stderr, 0)."""
+def run(args, limit_fsize=None, timeout=20, as_nobody=False, binary=None):
+    """Runs phongview (binary: another copy of it); returns (exit status or None after a hang, stdout,
+    stderr, 0)."""
     def pre():
         if as_nobody:
             os.setgroups([]); os.setgid(65534); os.setuid(65534)
@@ -26,7 +27,8 @@ def run(args, limit_fsize=None, timeout=20, as_nobody=False):
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # writes past the limit fail with EFBIG
             resource.setrlimit(resource.RLIMIT_FSIZE, (limit_fsize, limit_fsize))
     env = dict(os.environ, PHONGVIEW_NO_HUGEPAGES="1")
-    p = subprocess.Popen([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=pre, env=env)
+    p = subprocess.Popen([binary or exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=pre,
+                         env=env)
     try:
         out, err = p.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
@@ -162,15 +164,22 @@ with open(old, "rb") as f:
     if f.read() != b"the old file" * 100: failures.append("failed write: the old file was changed")
 if sorted(os.listdir(tmp)) != before: failures.append("failed write left files: %s" % (set(os.listdir(tmp)) - set(before)))
 # A read-only old file is kept and named (root may write any file: the case runs as nobody then).
+# nobody may not reach the build tree (a checkout in a private folder): it runs a copy in tmp.
 nobody = os.geteuid() == 0
+binary = None
 if nobody:
     os.chmod(tmp, 0o777)
+    binary = P("phongview-copy")
+    shutil.copy(exe, binary)
+    os.chmod(binary, 0o755)
 ro = write("ro.png", b"read-only" * 100)
 if nobody:
     os.chown(ro, 65534, 65534)
 os.chmod(ro, 0o444)
 check("read-only output", ["render", "-o", ro, "--size", "8x8"], ro, "cannot write: Permission denied",
-      as_nobody=nobody)
+      as_nobody=nobody, binary=binary)
+if binary:
+    os.unlink(binary)
 count[0] += 1
 with open(ro, "rb") as f:
     if f.read() != b"read-only" * 100: failures.append("read-only output: the old file was replaced")
