@@ -482,7 +482,7 @@ struct PlyReader {
         cur.fail("the " + e.name + " element comes before the vertex element");
       if (is_strips) read_strips(body, e);
       else read_element(body, e, is_vertex, is_face);
-      if (!is_vertex && !is_face && !is_strips) unread.push_back(&e);
+      if (!is_vertex && !is_face && !is_strips) unread.push_back({e.name, e.count});
       have_vertices = have_vertices || is_vertex;
     }
     if (mesh.face_count() == 0)
@@ -491,14 +491,19 @@ struct PlyReader {
                               : "no faces: the file's elements are " + element_list(h));
   }
 
-  // The elements read past, not used: named in one warning.
-  std::vector<const Element*> unread;
+  // The elements read past, not used (their names and counts: the header does
+  // not outlive run()): named in one warning.
+  struct Unread {
+    std::string name;
+    std::uint64_t count = 0;
+  };
+  std::vector<Unread> unread;
   std::string unread_warning() const {
     if (unread.empty()) return {};
     std::string w = quote_input(name) + ": PLY element" + (unread.size() > 1 ? "s " : " ");
     for (std::size_t i = 0; i < unread.size(); ++i)
-      w += (i ? ", \"" : "\"") + quote_input(unread[i]->name, 40) + "\" (" +
-           std::to_string(unread[i]->count) + (unread[i]->count == 1 ? " item)" : " items)");
+      w += (i ? ", \"" : "\"") + quote_input(unread[i].name, 40) + "\" (" + std::to_string(unread[i].count) +
+           (unread[i].count == 1 ? " item)" : " items)");
     return w + (unread.size() > 1 ? " are not read" : " is not read");
   }
 };

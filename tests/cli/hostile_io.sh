@@ -27,6 +27,16 @@ def run(args, limit_fsize=None, timeout=20, as_nobody=False, binary=None):
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # writes past the limit fail with EFBIG
             resource.setrlimit(resource.RLIMIT_FSIZE, (limit_fsize, limit_fsize))
     env = dict(os.environ, PHONGVIEW_NO_HUGEPAGES="1")
+    if as_nobody and "suppressions=" in env.get("LSAN_OPTIONS", ""):
+        # The sanitizer build's leak suppressions, copied where nobody can read them.
+        opts = env["LSAN_OPTIONS"].split(":")
+        for i, o in enumerate(opts):
+            if o.startswith("suppressions="):
+                copy = P("lsan.supp")
+                shutil.copy(o.split("=", 1)[1], copy)
+                os.chmod(copy, 0o644)
+                opts[i] = "suppressions=" + copy
+        env["LSAN_OPTIONS"] = ":".join(opts)
     p = subprocess.Popen([binary or exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=pre,
                          env=env)
     try:
@@ -180,6 +190,8 @@ check("read-only output", ["render", "-o", ro, "--size", "8x8"], ro, "cannot wri
       as_nobody=nobody, binary=binary)
 if binary:
     os.unlink(binary)
+    if os.path.exists(P("lsan.supp")):
+        os.unlink(P("lsan.supp"))
 count[0] += 1
 with open(ro, "rb") as f:
     if f.read() != b"read-only" * 100: failures.append("read-only output: the old file was replaced")
