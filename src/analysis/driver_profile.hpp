@@ -11,8 +11,8 @@
 
 namespace pv {
 
-// Frames drawn again and again choose their draw chunk between two sizes from
-// their measured times (render/draw_chunk_tuner.hpp): one round, once per
+// Frames drawn again and again choose their draw chunk between two sizes by
+// timing their own frames (render/draw_chunk_tuner.hpp): one round, once per
 // upload, each candidate for `group` frames in turn, the first frame of each
 // group not counted (a driver's first frame in a new chunk size can pay for
 // its binning memory); the large chunk is kept only when its sum is `margin`
@@ -74,7 +74,8 @@ struct DriverProfile {
   // rasterised on the CPU.
   static DriverProfile llvmpipe();
   // A GPU driver: rasterising is cheap next to any CPU work that would spare
-  // it, and a draw call is not binned on the CPU. Its sizes are not measured.
+  // it, and a draw call is not binned on the CPU. No benchmark in bench/
+  // chooses its sizes yet: they follow from that model alone.
   static DriverProfile gpu();
   // The profile of the driver whose GL_RENDERER string this is.
   static DriverProfile for_renderer(std::string_view gl_renderer);

@@ -103,8 +103,9 @@ struct FrameFacts {
 
 enum class ChunkPolicy { Fixed, Tuned, Kept };
 struct ChunkChoice {
-  ChunkPolicy policy =
-      ChunkPolicy::Fixed;     // Tuned: the renderer's tuner; Kept: its choice so far, unmeasured
+  // Fixed: `triangles`; Tuned: the renderer's tuner decides; Kept: the tuner's
+  // choice so far, not tuned again.
+  ChunkPolicy policy = ChunkPolicy::Fixed;
   std::size_t triangles = 0;  // Fixed: the size
   std::string reason;
 };

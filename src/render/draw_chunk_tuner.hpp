@@ -22,7 +22,7 @@ class DrawChunkTuner {
     bool measure = false;  // time this frame's lit pass (glFinish before and after) and record() it
   };
   // The plan for the next frame of this many triangles. The first frame that
-  // could be tuned is neither measured nor changed (`render` draws only that
+  // could be tuned is neither timed nor changed (`render` draws only that
   // one; the renderer does not ask for the bands of a large image).
   Plan next(std::size_t triangles);
   // The measured frame's milliseconds, after a next() that asked for them.

@@ -82,7 +82,7 @@ Renderer::~Renderer() = default;
 void Renderer::upload(const Scene& scene) { upload(scene, false); }
 
 void Renderer::upload(const Scene& scene, bool handed_over) {
-  for (DrawChunkTuner& t : chunk_tuners_) t = DrawChunkTuner{driver_.tuning};  // a new scene: measured afresh
+  for (DrawChunkTuner& t : chunk_tuners_) t = DrawChunkTuner{driver_.tuning};  // a new scene: timed afresh
   bounds_ = scene_bounds(scene);
   origin_ = bounds_.centre();  // double; every float position is relative to it
   scene_radius_ = bounds_.empty() ? 1.0 : std::max(bounds_.radius(), 1e-30);

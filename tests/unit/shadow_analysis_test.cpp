@@ -13,8 +13,8 @@ namespace {
 using test::grey_material;
 using test::white_light;
 
-SceneObject cube(const char* name, glm::dvec3 c, double h) { return test::cube_object(name, c, h); }
-SceneObject square(const char* name, glm::dvec3 c, double h) { return test::square_object(name, c, h); }
+constexpr auto cube = &test::cube_object;
+constexpr auto square = &test::square_object;
 
 Scene with_camera(Scene s) {
   s.has_camera = true;
