@@ -382,7 +382,7 @@ struct PlyReader {
           continue;
         }
         const double n = body.value(p.count_size, p.count_kind);
-        if (n < 0 || n > double(body.bytes.size()))
+        if (!(n >= 0 && n <= double(body.bytes.size())))  // NaN too
           body.fail_here("impossible list length " + std::to_string(n));
         if (i == face_list && is_face && n < 3)
           body.fail_here("face " + std::to_string(k) + " has fewer than 3 vertices");
@@ -429,7 +429,7 @@ struct PlyReader {
           continue;
         }
         const double n = body.value(p.count_size, p.count_kind);
-        if (n < 0 || n > double(body.bytes.size()))
+        if (!(n >= 0 && n <= double(body.bytes.size())))  // NaN too
           body.fail_here("impossible list length " + std::to_string(n));
         std::uint32_t a = 0, b = 0;  // the strip's last two corners
         std::uint64_t in_strip = 0;  // corners of the strip so far

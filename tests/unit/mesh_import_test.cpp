@@ -171,6 +171,11 @@ TEST(MeshImport, MalformedAndHostileFilesAreRefused) {
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 nan 1\n",
       "ply", "bad:13: face vertex index nan is out of range (3 vertices)");
+  // So is a NaN list length (never converted to a count).
+  expect_refused(
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\nnan 0 1 2\n",
+      "ply", "impossible list length nan");
   expect_refused("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", "stl", "");
   expect_refused("garbage", "stl", "not an STL");
   expect_refused("v 0 0 0", "xyz", "unknown mesh format");
